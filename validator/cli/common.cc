@@ -1,0 +1,37 @@
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include "cli/commands.h"
+
+namespace fiatlux::cli {
+
+std::string default_spec_path() {
+  if (const char* env = std::getenv("FIATLUX_SPEC_DIR")) return std::string(env) + "/cse167.json";
+  return FIATLUX_DEFAULT_SPEC_DIR "/cse167.json";
+}
+
+void add_pair_options(CLI::App& cmd, PairOptions& opts) {
+  cmd.add_option("--spec", opts.spec,
+                 "The light-model spec (JSON). Default: the bundled cse167.json");
+  cmd.add_option("vertex", opts.vertex, "The vertex shader")->required();
+  cmd.add_option("fragment", opts.fragment, "The fragment shader")->required();
+}
+
+int report_error(const Error& e) {
+  std::cerr << "fiatlux: " << e.format() << "\n";
+  switch (e.kind) {
+    case ErrorKind::Usage:
+    case ErrorKind::Input: return kExitUsage;
+    case ErrorKind::Unavailable:
+    case ErrorKind::Internal: return kExitInternal;
+  }
+  return kExitInternal;
+}
+
+bool stdout_is_terminal() { return ::isatty(STDOUT_FILENO) == 1 && !std::getenv("NO_COLOR"); }
+
+}  // namespace fiatlux::cli

@@ -1,0 +1,31 @@
+// fiatlux: validates and autogrades Phong-lighting GLSL shaders. A thin front over the library.
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+  using namespace fiatlux::cli;
+  CLI::App app{"fiatlux: validates and autogrades Phong-lighting GLSL shaders, term by term"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "fiatlux " FIATLUX_VERSION);
+  LintOptions lint;
+  add_lint_command(app, lint);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? kExitPass : kExitUsage;
+  }
+  try {
+    if (app.got_subcommand("lint")) return run_lint_command(lint);
+  } catch (const std::exception& e) {
+    std::cerr << "fiatlux: internal error: " << e.what()
+              << "\n  this is a bug in fiatlux, not in the shaders; please report it with the "
+                 "input files\n";
+    return kExitInternal;
+  }
+  return kExitUsage;
+}

@@ -1,0 +1,1 @@
+fiatlux_library(common SOURCES diagnostics.cc location.cc source.cc strings.cc)

@@ -1,0 +1,43 @@
+// One diagnostic format for every stage: severity, stable rule id, file:line:col, message, hint.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "common/location.h"
+
+namespace fiatlux {
+
+enum class Severity { Note, Warning, Error };
+const char* severity_name(Severity s);
+
+struct Diagnostic {
+  Severity severity = Severity::Error;
+  std::string rule;     // stable id, e.g. "uniform-missing"
+  Location where;
+  std::string message;  // one sentence, no trailing period needed
+  std::string hint;     // what to change; may be empty
+};
+
+// Collects diagnostics in the order they are reported.
+class DiagnosticSink {
+ public:
+  void report(Diagnostic d) { items_.push_back(std::move(d)); }
+  void error(std::string rule, Location where, std::string message, std::string hint = {});
+  void warning(std::string rule, Location where, std::string message, std::string hint = {});
+  void note(std::string rule, Location where, std::string message, std::string hint = {});
+
+  const std::vector<Diagnostic>& items() const { return items_; }
+  std::vector<Diagnostic>& items() { return items_; }
+  int count(Severity s) const;
+  int errors() const { return count(Severity::Error); }
+  int warnings() const { return count(Severity::Warning); }
+  bool has_rule(const std::string& rule) const;
+  // Stable order for output: by file, line, column, then the order reported.
+  void sort();
+
+ private:
+  std::vector<Diagnostic> items_;
+};
+
+}  // namespace fiatlux

@@ -1,0 +1,65 @@
+#include "frontend/info_log.h"
+
+#include <regex>
+
+#include "common/strings.h"
+
+namespace fiatlux::frontend {
+
+int column_of_token(const std::string& text, int line, const std::string& token) {
+  auto lines = split_lines(text);
+  if (line < 1 || line > static_cast<int>(lines.size())) return 1;
+  const std::string& l = lines[static_cast<size_t>(line - 1)];
+  if (!token.empty()) {
+    auto at = l.find(token);
+    if (at != std::string::npos) return static_cast<int>(at) + 1;
+  }
+  auto first = l.find_first_not_of(" \t");
+  return first == std::string::npos ? 1 : static_cast<int>(first) + 1;
+}
+
+void remap_info_log(const std::string& log, const SourceFile& file, const std::string& rule_prefix,
+                    DiagnosticSink& sink) {
+  // "ERROR: 0:12: 'token' : message" or "WARNING: 0:3: message".
+  static const std::regex located(R"(^(ERROR|WARNING): (\d+):(\d+): (.*)$)");
+  static const std::regex quoted(R"(^'([^']*)' : (.*)$)");
+  for (const auto& raw : split_lines(log)) {
+    std::string line = raw;
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (line.empty()) continue;
+    std::smatch m;
+    if (std::regex_match(line, m, located)) {
+      const bool error = m[1] == "ERROR";
+      const int lineno = std::stoi(m[3]);
+      std::string rest = m[4];
+      std::string token;
+      std::smatch q;
+      std::string message = rest;
+      if (std::regex_match(rest, q, quoted)) {
+        token = q[1];
+        message = token.empty() ? std::string(q[2]) : "'" + token + "': " + std::string(q[2]);
+      }
+      Location where{file.path, lineno, column_of_token(file.text, lineno, token)};
+      Diagnostic d{error ? Severity::Error : Severity::Warning,
+                   rule_prefix + (error ? "-error" : "-warning"), where, message,
+                   error ? "fix this line; glslang (the GLSL reference compiler) rejects it" : ""};
+      sink.report(std::move(d));
+      continue;
+    }
+    if (line.rfind("ERROR: ", 0) == 0) {
+      std::string msg = line.substr(7);
+      // Summary lines repeat what was already reported.
+      if (msg.find("compilation errors") != std::string::npos ||
+          msg.find("No code generated") != std::string::npos)
+        continue;
+      if (msg.rfind("Linking ", 0) == 0) {
+        auto colon = msg.find(": ");
+        if (colon != std::string::npos) msg = msg.substr(colon + 2);
+      }
+      sink.report({Severity::Error, rule_prefix + "-error", Location{file.path}, msg,
+                   "the stages do not fit together; see the message"});
+    }
+  }
+}
+
+}  // namespace fiatlux::frontend

@@ -1,0 +1,202 @@
+#include "frontend/reflect.h"
+
+#include <glslang/Include/intermediate.h>
+#include <glslang/MachineIndependent/localintermediate.h>
+#include <glslang/Public/ShaderLang.h>
+
+#include <algorithm>
+#include <regex>
+#include <set>
+
+namespace fiatlux::frontend {
+namespace {
+
+using glslang::TType;
+
+bool type_has(const TType& t, bool (*pred)(glslang::TBasicType)) {
+  if (t.isStruct()) {
+    for (const auto& member : *t.getStruct())
+      if (type_has(*member.type, pred)) return true;
+    return false;
+  }
+  return pred(t.getBasicType());
+}
+
+bool is_int_basic(glslang::TBasicType b) {
+  return b == glslang::EbtInt || b == glslang::EbtUint || b == glslang::EbtInt64 ||
+         b == glslang::EbtUint64 || b == glslang::EbtInt16 || b == glslang::EbtUint16 ||
+         b == glslang::EbtInt8 || b == glslang::EbtUint8;
+}
+bool is_bool_basic(glslang::TBasicType b) { return b == glslang::EbtBool; }
+bool is_double_basic(glslang::TBasicType b) { return b == glslang::EbtDouble; }
+
+std::string basic_type_name(const TType& t) {
+  if (t.isStruct()) return t.getTypeName().c_str();
+  std::string prefix;
+  std::string scalar;
+  switch (t.getBasicType()) {
+    case glslang::EbtFloat: scalar = "float"; break;
+    case glslang::EbtDouble: scalar = "double"; prefix = "d"; break;
+    case glslang::EbtInt: scalar = "int"; prefix = "i"; break;
+    case glslang::EbtUint: scalar = "uint"; prefix = "u"; break;
+    case glslang::EbtBool: scalar = "bool"; prefix = "b"; break;
+    case glslang::EbtSampler: return t.getSampler().getString().c_str();
+    default: return t.getBasicTypeString().c_str();
+  }
+  if (t.isMatrix()) {
+    std::string m = prefix + "mat" + std::to_string(t.getMatrixCols());
+    if (t.getMatrixCols() != t.getMatrixRows()) m += "x" + std::to_string(t.getMatrixRows());
+    return m;
+  }
+  if (t.isVector()) return prefix + "vec" + std::to_string(t.getVectorSize());
+  return scalar;
+}
+
+TypeInfo type_info(const TType& t) {
+  TypeInfo info;
+  info.name = basic_type_name(t);
+  info.is_struct = t.isStruct();
+  info.is_integer = type_has(t, is_int_basic);
+  info.has_bool = type_has(t, is_bool_basic);
+  info.is_double = type_has(t, is_double_basic);
+  if (t.isArray()) info.array_size = t.isSizedArray() ? t.getOuterArraySize() : -1;
+  return info;
+}
+
+Location loc_of(const glslang::TSourceLoc& loc, const SourceFile& file) {
+  return Location{file.path, loc.line, loc.column > 0 ? loc.column : 1};
+}
+
+void add_uniform(Reflection& out, DeclaredUniform u, Stage stage) {
+  for (auto& existing : out.uniforms) {
+    if (existing.name == u.name) {
+      if (std::find(existing.stages.begin(), existing.stages.end(), stage) == existing.stages.end())
+        existing.stages.push_back(stage);
+      return;
+    }
+  }
+  u.stages = {stage};
+  out.uniforms.push_back(std::move(u));
+}
+
+// Flattens a uniform of type `t` named `name` into GL-style leaves. Nesting is bounded by GLSL
+// itself (structs cannot recurse); arrays of structs are expanded element by element, capped so a
+// hostile `uniform S s[100000];` cannot blow up the report.
+void flatten(const TType& t, const std::string& name, const Location& where, Stage stage,
+             Reflection& out, int depth) {
+  constexpr int kMaxExpandedElements = 64;
+  if (depth > 8) return;
+  if (t.isStruct() && t.isArray()) {
+    const int n = t.isSizedArray() ? std::min(t.getOuterArraySize(), kMaxExpandedElements) : 1;
+    TType element(t, 0);  // dereference the outer array
+    for (int i = 0; i < n; ++i)
+      flatten(element, name + "[" + std::to_string(i) + "]", where, stage, out, depth + 1);
+    return;
+  }
+  if (t.isStruct()) {
+    for (const auto& member : *t.getStruct()) {
+      const TType& mt = *member.type;
+      Location mloc = where;
+      if (member.loc.line > 0) mloc = Location{where.file, member.loc.line,
+                                               member.loc.column > 0 ? member.loc.column : 1};
+      flatten(mt, name + "." + mt.getFieldName().c_str(), mloc, stage, out, depth + 1);
+    }
+    return;
+  }
+  DeclaredUniform u;
+  u.name = name;
+  u.type = type_info(t);
+  u.where = where;
+  add_uniform(out, std::move(u), stage);
+}
+
+// glslang keeps no position for stage inputs and outputs in the linker objects: find the
+// declaration in the text ("in"/"out" ... name, on one line).
+Location find_io_declaration(const SourceFile& file, const std::string& name, bool input) {
+  const std::regex re(std::string(R"((^|[^\w])()") + (input ? "in" : "out") +
+                      R"()\b[^;=(){}]*?\b()" + name + R"()\b)");
+  const std::regex block_end(R"(\}\s*()" + name + R"()\b)");
+  int line = 0;
+  size_t start = 0;
+  while (start <= file.text.size()) {
+    ++line;
+    size_t end = file.text.find('\n', start);
+    std::string l = file.text.substr(start, end == std::string::npos ? std::string::npos
+                                                                     : end - start);
+    std::smatch m;
+    if (std::regex_search(l, m, re)) {
+      return Location{file.path, line, static_cast<int>(m.position(3)) + 1};
+    }
+    // The instance name after a struct's closing brace: "} fragDirLight;".
+    if (std::regex_search(l, m, block_end)) {
+      return Location{file.path, line, static_cast<int>(m.position(1)) + 1};
+    }
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return Location{file.path, 1, 1};
+}
+
+InterfaceVar interface_var(const glslang::TIntermSymbol& sym, const SourceFile& file, bool input) {
+  InterfaceVar v;
+  v.name = sym.getName().c_str();
+  v.type = type_info(sym.getType());
+  const auto& q = sym.getType().getQualifier();
+  v.flat = q.flat;
+  v.location = q.hasLocation() ? static_cast<int>(q.layoutLocation) : -1;
+  v.where = sym.getLoc().line > 0 ? loc_of(sym.getLoc(), file)
+                                   : find_io_declaration(file, v.name, input);
+  return v;
+}
+
+}  // namespace
+
+void reflect_stage(const glslang::TIntermediate& intermediate, Stage stage, const SourceFile& file,
+                   Reflection& out) {
+  auto* root = intermediate.getTreeRoot();
+  if (!root || !root->getAsAggregate()) return;
+  for (auto* node : root->getAsAggregate()->getSequence()) {
+    auto* agg = node->getAsAggregate();
+    if (!agg || agg->getOp() != glslang::EOpLinkerObjects) continue;
+    for (auto* obj : agg->getSequence()) {
+      auto* sym = obj->getAsSymbolNode();
+      if (!sym) continue;
+      const std::string name = sym->getName().c_str();
+      if (name.rfind("gl_", 0) == 0) continue;  // built-ins
+      const TType& type = sym->getType();
+      const auto storage = type.getQualifier().storage;
+      if (storage == glslang::EvqUniform) {
+        if (type.getBasicType() == glslang::EbtBlock) {
+          // A uniform block: GL names its members "Block.member" whatever the instance name.
+          std::string block = type.getTypeName().c_str();
+          for (const auto& member : *type.getStruct())
+            flatten(*member.type, block + "." + member.type->getFieldName().c_str(),
+                    loc_of(member.loc, file), stage, out, 1);
+        } else {
+          flatten(type, name, loc_of(sym->getLoc(), file), stage, out, 0);
+        }
+      } else if (storage == glslang::EvqVaryingIn) {
+        (stage == Stage::Vertex ? out.attributes : out.fragment_inputs)
+            .push_back(interface_var(*sym, file, true));
+      } else if (storage == glslang::EvqVaryingOut) {
+        (stage == Stage::Vertex ? out.vertex_outputs : out.fragment_outputs)
+            .push_back(interface_var(*sym, file, false));
+      }
+    }
+  }
+}
+
+void mark_live_uniforms(glslang::TProgram& program, Reflection& out) {
+  std::set<std::string> live;
+  for (int i = 0; i < program.getNumUniformVariables(); ++i) {
+    std::string name = program.getUniform(i).name;
+    out.live_uniforms.push_back(name);
+    live.insert(name);
+    // Arrays of basic types may be named "weights" or "weights[0]".
+    auto bracket = name.rfind('[');
+    if (bracket != std::string::npos && name.back() == ']') live.insert(name.substr(0, bracket));
+  }
+  for (auto& u : out.uniforms) u.live = live.count(u.name) > 0 || live.count(u.name + "[0]") > 0;
+}
+
+}  // namespace fiatlux::frontend

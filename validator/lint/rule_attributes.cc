@@ -1,0 +1,60 @@
+// attribute-missing, attribute-type, attribute-location, attribute-location-unset.
+#include "lint/rules.h"
+
+namespace fiatlux::lint {
+namespace {
+
+class AttributeRule : public Rule {
+ public:
+  const char* name() const override { return "attributes"; }
+
+  void run(const LintInput& in, DiagnosticSink& sink) const override {
+    const auto& refl = in.compiled.reflection;
+    for (const auto& f : in.spec.attributes) {
+      const std::string want = glsl_name(f.type);
+      const auto* a = refl.attribute(f.name);
+      if (!a) {
+        std::string hint = "declare 'layout (location = " +
+                           std::to_string(f.location.value_or(0)) + ") in " + want + " " + f.name +
+                           ";' in the vertex shader";
+        for (const auto& other : refl.attributes) {
+          if (near_name(f.name, other.name)) {
+            hint = "did you mean '" + f.name + "' for '" + other.name + "'? " + hint;
+            break;
+          }
+        }
+        sink.error("attribute-missing", Location{in.vertex.path, 1, 1},
+                   "the vertex shader has no input '" + f.name + "' (the vertex " + f.semantic +
+                       ")",
+                   hint);
+        continue;
+      }
+      if (a->type.name != want || a->type.array_size != 0) {
+        sink.error("attribute-type", a->where,
+                   "vertex input '" + a->name + "' is " + a->type.str() + "; the spec makes it " +
+                       want,
+                   "declare it as 'in " + want + " " + a->name + ";'");
+      }
+      if (!f.location) continue;
+      if (a->location < 0) {
+        sink.warning("attribute-location-unset", a->where,
+                     "vertex input '" + a->name + "' has no layout location; the host binds it at "
+                     "location " + std::to_string(*f.location),
+                     "write 'layout (location = " + std::to_string(*f.location) + ") in " + want +
+                         " " + a->name + ";'");
+      } else if (a->location != *f.location) {
+        sink.error("attribute-location", a->where,
+                   "vertex input '" + a->name + "' is at location " + std::to_string(a->location) +
+                       " but the host feeds the " + f.semantic + " at location " +
+                       std::to_string(*f.location),
+                   "write 'layout (location = " + std::to_string(*f.location) + ")'");
+      }
+    }
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Rule> make_attribute_rule() { return std::make_unique<AttributeRule>(); }
+
+}  // namespace fiatlux::lint

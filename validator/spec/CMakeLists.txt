@@ -1,0 +1,2 @@
+fiatlux_library(spec SOURCES spec.cc spec_loader.cc spec_reader.cc json_positions.cc
+                DEPS fiatlux_common nlohmann_json::nlohmann_json)

@@ -1,0 +1,102 @@
+// The light-model spec: which uniforms and attributes a shader pair must declare, by semantic,
+// and the conventions, tolerances and accepted variants its check uses. Loaded from JSON
+// (specs/*.json, schema in specs/schema/); every element keeps its position in the JSON file so
+// that later stages can point at the spec.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/expected.h"
+#include "common/location.h"
+
+namespace fiatlux::spec {
+
+enum class GlslType { Bool, Int, Float, Vec2, Vec3, Vec4, Mat3, Mat4 };
+const char* glsl_type_name(GlslType t);
+std::optional<GlslType> parse_glsl_type(const std::string& s);
+
+// One named, typed uniform (or struct member, or attribute) standing for a semantic of the model.
+struct Field {
+  std::string semantic;  // what it means to the model: "ambient", "position", "cutoff", ...
+  std::string name;      // what the shader calls it: "ambient", "pos", "cutOff", ...
+  GlslType type = GlslType::Float;
+  std::optional<int> location;  // attributes only: a fixed layout location, if the spec demands one
+  Location where;               // the field's object in the spec file
+};
+
+// A struct uniform (the material or a light): a single instance or an array of them.
+struct StructUniform {
+  std::string name;               // instance name: "dirLight", "pointLights"
+  std::vector<Field> members;     // by semantic
+  std::optional<int> array_size;  // set when the uniform is an array of structs
+  std::optional<Field> count;     // optional count uniform for arrays ("numPointLights")
+  Location where;
+
+  const Field* member(const std::string& semantic) const;
+};
+
+enum class LightKind { Directional, Point, Spot };
+const char* light_kind_name(LightKind k);  // "directional", "point", "spot"
+
+struct Light {
+  LightKind kind = LightKind::Directional;
+  StructUniform uniform;
+};
+
+// The model's conventions (MODEL.md "Conventions"); the defaults are the CSE 167 slides'.
+struct Conventions {
+  bool dir_light_dir_toward_scene = true;  // l = −normalize(dir); false: l = normalize(dir)
+  bool spot_dir_away_from_light = true;    // ŝ points from the light into the scene
+  bool cutoff_in_radians = true;           // false: degrees
+  bool cutoff_is_half_angle = true;
+  std::string attenuation = "inverse_c_d2";  // 1/(c·d²)
+  bool ambient_attenuated = false;
+  bool ambient_cut_by_cone = false;
+  bool final_clamp_allowed = true;  // the shader may clamp its colour to [0, 1]
+};
+
+// Feeds the per-sample error bound (validator/model/tolerance.h documents the rule).
+struct Tolerance {
+  double safety_factor = 4.0;   // multiplies the analytic float32 bound
+  double absolute_floor = 1e-6; // per colour component
+  double acos_floor_rad = 2e-4; // acos has no precision guarantee: measured llvmpipe figure, doubled
+};
+
+struct Spec {
+  std::string path;  // the file it was loaded from
+  std::string name;
+  std::string description;
+  std::vector<int> glsl_versions;       // accepted #version numbers
+  std::vector<std::string> glsl_profiles;  // accepted profiles ("core"); empty profile = core
+  std::string vertex_file = "shader.vert";
+  std::string fragment_file = "shader.frag";
+  std::vector<Field> attributes;   // semantics "position", "normal"
+  std::vector<Field> transforms;   // semantics "model", "view", "projection", "eye"
+  StructUniform material;          // semantics "ambient", "diffuse", "specular", "shininess"
+  std::vector<Light> lights;       // at most one entry per kind
+  Conventions conventions;
+  Tolerance tolerance;
+  std::vector<std::string> accepted_variants;
+  Location versions_where;
+
+  const Field* attribute(const std::string& semantic) const;
+  const Field* transform(const std::string& semantic) const;
+  const Light* light(LightKind kind) const;
+};
+
+// The member semantics each struct must define (and the GLSL type the model needs for each).
+struct RequiredMember {
+  const char* semantic;
+  GlslType type;
+};
+const std::vector<RequiredMember>& required_members(LightKind kind);
+const std::vector<RequiredMember>& required_material_members();
+
+// Loads and validates a spec. A bad spec (unreadable, a JSON syntax error, an unknown key, a wrong
+// type, a missing field, a bad value) is an Error of kind Input whose `where` points into the JSON.
+Expected<Spec> load_spec(const std::string& path);
+Expected<Spec> parse_spec(const std::string& path, const std::string& text);
+
+}  // namespace fiatlux::spec

@@ -1,0 +1,384 @@
+// Loads a spec: nlohmann parses, json_positions indexes, SpecReader validates with positions.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <regex>
+
+#include "common/source.h"
+#include "spec/spec.h"
+#include "spec/spec_reader.h"
+
+namespace fiatlux::spec {
+namespace {
+
+using nlohmann::json;
+
+const std::vector<std::string> kAcceptedVariantIds = {
+    "specular_gated_by_ndotl",  // specular only where n·l > 0 (the textbook form)
+    "reflect_by_hand",          // r = 2(n·l)n − l instead of reflect(−l, n): the same function
+    "cone_test_on_cosines",     // cos(angle) ≥ cos(cutoff) instead of acos: the same test
+};
+
+bool is_identifier(const std::string& s) {
+  static const std::regex re("[A-Za-z_][A-Za-z0-9_]*");
+  return std::regex_match(s, re);
+}
+
+class Loader {
+ public:
+  Loader(const SpecReader& r, Spec& spec) : r_(r), spec_(spec) {}
+
+  Status load(const json& root) {
+    if (auto s = r_.check_keys(root, "",
+                               {"$schema", "spec_version", "name", "description", "glsl", "files",
+                                "attributes", "transforms", "material", "lights", "conventions",
+                                "tolerance", "accepted_variants"},
+                               {"spec_version", "name", "glsl", "attributes", "transforms",
+                                "material", "lights"});
+        !s)
+      return s;
+    auto version = r_.get_int(root, "", "spec_version", 1, 1);
+    if (!version) return version.error();
+    auto name = r_.get_string(root, "", "name");
+    if (!name) return name.error();
+    spec_.name = *name;
+    if (root.contains("description")) {
+      auto d = r_.get_string(root, "", "description");
+      if (!d) return d.error();
+      spec_.description = *d;
+    }
+    if (auto s = glsl(root.at("glsl"), "/glsl"); !s) return s;
+    if (root.contains("files")) {
+      if (auto s = files(root.at("files"), "/files"); !s) return s;
+    }
+    if (auto s = fields(root.at("attributes"), "/attributes", {"position", "normal"},
+                        spec_.attributes, /*attribute=*/true);
+        !s)
+      return s;
+    if (auto s = fields(root.at("transforms"), "/transforms", {"model", "view", "projection", "eye"},
+                        spec_.transforms, false);
+        !s)
+      return s;
+    if (auto s = struct_uniform(root.at("material"), "/material", required_material_members(),
+                                spec_.material, /*allow_array=*/false);
+        !s)
+      return s;
+    if (auto s = lights(root.at("lights"), "/lights"); !s) return s;
+    if (root.contains("conventions")) {
+      if (auto s = conventions(root.at("conventions"), "/conventions"); !s) return s;
+    }
+    if (root.contains("tolerance")) {
+      if (auto s = tolerance(root.at("tolerance"), "/tolerance"); !s) return s;
+    }
+    if (root.contains("accepted_variants")) {
+      if (auto s = variants(root.at("accepted_variants"), "/accepted_variants"); !s) return s;
+    }
+    return unique_names();
+  }
+
+ private:
+  Status glsl(const json& j, const std::string& ptr) {
+    if (auto s = r_.check_keys(j, ptr, {"versions", "profiles"}, {"versions"}); !s) return s;
+    const auto& versions = j.at("versions");
+    const std::string vptr = SpecReader::child(ptr, "versions");
+    spec_.versions_where = r_.value_location(vptr);
+    if (!versions.is_array() || versions.empty()) {
+      return r_.error_at(vptr, "\"versions\" must be a non-empty array of #version numbers",
+                         "for example [330, 400, 410, 420, 430, 440, 450, 460]");
+    }
+    static const std::vector<int> known = {110, 120, 130, 140, 150, 330, 400,
+                                           410, 420, 430, 440, 450, 460};
+    for (size_t i = 0; i < versions.size(); ++i) {
+      const std::string ip = vptr + "/" + std::to_string(i);
+      if (!versions[i].is_number_integer() ||
+          std::find(known.begin(), known.end(), versions[i].get<long long>()) == known.end()) {
+        return r_.error_at(ip, "not a desktop GLSL version: " + versions[i].dump(),
+                           "use one of 110 120 130 140 150 330 400 410 420 430 440 450 460");
+      }
+      spec_.glsl_versions.push_back(versions[i].get<int>());
+    }
+    if (j.contains("profiles")) {
+      const auto& p = j.at("profiles");
+      const std::string pp = SpecReader::child(ptr, "profiles");
+      if (!p.is_array()) return r_.error_at(pp, "\"profiles\" must be an array of strings");
+      for (size_t i = 0; i < p.size(); ++i) {
+        if (!p[i].is_string() || (p[i] != "core" && p[i] != "compatibility")) {
+          return r_.error_at(pp + "/" + std::to_string(i),
+                             "a profile is \"core\" or \"compatibility\"");
+        }
+        spec_.glsl_profiles.push_back(p[i].get<std::string>());
+      }
+    } else {
+      spec_.glsl_profiles = {"core"};
+    }
+    return ok_status();
+  }
+
+  Status files(const json& j, const std::string& ptr) {
+    if (auto s = r_.check_keys(j, ptr, {"vertex", "fragment"}, {}); !s) return s;
+    for (auto [key, dest] : {std::pair{"vertex", &spec_.vertex_file},
+                             std::pair{"fragment", &spec_.fragment_file}}) {
+      if (!j.contains(key)) continue;
+      auto v = r_.get_string(j, ptr, key);
+      if (!v) return v.error();
+      if (v->find('/') != std::string::npos || *v == "." || *v == "..") {
+        return r_.error_at(SpecReader::child(ptr, key),
+                           "a submission's file name must be a plain name, not a path");
+      }
+      *dest = *v;
+    }
+    return ok_status();
+  }
+
+  // {"semantic": {"name": ..., "type": ..., ["location": N]}}: every semantic in `required`.
+  Status fields(const json& j, const std::string& ptr, const std::vector<std::string>& required,
+                std::vector<Field>& out, bool attribute) {
+    if (auto s = r_.check_keys(j, ptr, required, required); !s) return s;
+    for (const auto& semantic : required) {
+      auto f = field(j.at(semantic), SpecReader::child(ptr, semantic), semantic, attribute);
+      if (!f) return f.error();
+      out.push_back(*f);
+    }
+    return ok_status();
+  }
+
+  Expected<Field> field(const json& j, const std::string& ptr, const std::string& semantic,
+                        bool attribute) {
+    std::vector<std::string> keys = {"name", "type"};
+    if (attribute) keys.push_back("location");
+    if (auto s = r_.check_keys(j, ptr, keys, {"name", "type"}); !s) return s.error();
+    Field f;
+    f.semantic = semantic;
+    f.where = r_.value_location(ptr);
+    auto name = r_.get_string(j, ptr, "name");
+    if (!name) return name.error();
+    if (!is_identifier(*name)) {
+      return r_.error_at(SpecReader::child(ptr, "name"),
+                         "\"" + *name + "\" is not a GLSL identifier");
+    }
+    f.name = *name;
+    auto type = r_.get_choice(j, ptr, "type",
+                              {"bool", "int", "float", "vec2", "vec3", "vec4", "mat3", "mat4"});
+    if (!type) return type.error();
+    f.type = *parse_glsl_type(*type);
+    if (attribute && j.contains("location")) {
+      auto loc = r_.get_int(j, ptr, "location", 0, 15);
+      if (!loc) return loc.error();
+      f.location = *loc;
+    }
+    return f;
+  }
+
+  Status struct_uniform(const json& j, const std::string& ptr,
+                        const std::vector<RequiredMember>& required, StructUniform& out,
+                        bool allow_array) {
+    std::vector<std::string> keys = {"name", "members"};
+    if (allow_array) keys.push_back("array");
+    if (auto s = r_.check_keys(j, ptr, keys, {"name", "members"}); !s) return s;
+    out.where = r_.value_location(ptr);
+    auto name = r_.get_string(j, ptr, "name");
+    if (!name) return name.error();
+    if (!is_identifier(*name)) {
+      return r_.error_at(SpecReader::child(ptr, "name"),
+                         "\"" + *name + "\" is not a GLSL identifier");
+    }
+    out.name = *name;
+    const std::string mptr = SpecReader::child(ptr, "members");
+    std::vector<std::string> semantics;
+    for (const auto& m : required) semantics.push_back(m.semantic);
+    const auto& members = j.at("members");
+    if (auto s = r_.check_keys(members, mptr, semantics, semantics); !s) return s;
+    for (const auto& m : required) {
+      const std::string fp = SpecReader::child(mptr, m.semantic);
+      auto f = field(members.at(m.semantic), fp, m.semantic, false);
+      if (!f) return f.error();
+      if (f->type != m.type) {
+        return r_.error_at(SpecReader::child(fp, "type"),
+                           "the model needs \"" + std::string(m.semantic) + "\" to be a " +
+                               glsl_type_name(m.type) + ", not a " + glsl_type_name(f->type));
+      }
+      out.members.push_back(*f);
+    }
+    if (j.contains("array")) {
+      const std::string ap = SpecReader::child(ptr, "array");
+      const auto& a = j.at("array");
+      if (auto s = r_.check_keys(a, ap, {"size", "count"}, {"size"}); !s) return s;
+      auto size = r_.get_int(a, ap, "size", 1, 64);
+      if (!size) return size.error();
+      out.array_size = *size;
+      if (a.contains("count")) {
+        auto c = field(a.at("count"), SpecReader::child(ap, "count"), "count", false);
+        if (!c) return c.error();
+        if (c->type != GlslType::Int) {
+          return r_.error_at(SpecReader::child(SpecReader::child(ap, "count"), "type"),
+                             "a light count uniform must be an int");
+        }
+        out.count = *c;
+      }
+    }
+    return ok_status();
+  }
+
+  Status lights(const json& j, const std::string& ptr) {
+    if (auto s = r_.check_keys(j, ptr, {"directional", "point", "spot"}, {}); !s) return s;
+    if (j.empty()) {
+      return r_.error_at(ptr, "\"lights\" declares no light",
+                         "declare at least one of \"directional\", \"point\", \"spot\"");
+    }
+    for (auto kind : {LightKind::Directional, LightKind::Point, LightKind::Spot}) {
+      const char* key = light_kind_name(kind);
+      if (!j.contains(key)) continue;
+      Light light;
+      light.kind = kind;
+      if (auto s = struct_uniform(j.at(key), SpecReader::child(ptr, key), required_members(kind),
+                                  light.uniform, /*allow_array=*/true);
+          !s)
+        return s;
+      spec_.lights.push_back(std::move(light));
+    }
+    return ok_status();
+  }
+
+  Status conventions(const json& j, const std::string& ptr) {
+    if (auto s = r_.check_keys(j, ptr,
+                               {"directional_dir", "spot_dir", "cutoff_units", "cutoff",
+                                "attenuation", "ambient_attenuated", "ambient_cut_by_cone",
+                                "final_clamp"},
+                               {});
+        !s)
+      return s;
+    auto& c = spec_.conventions;
+    auto choice = [&](const char* key, std::vector<std::string> choices,
+                      auto&& apply) -> Status {
+      if (!j.contains(key)) return ok_status();
+      auto v = r_.get_choice(j, ptr, key, choices);
+      if (!v) return v.error();
+      apply(*v);
+      return ok_status();
+    };
+    if (auto s = choice("directional_dir", {"toward_scene", "toward_light"},
+                        [&](const std::string& v) { c.dir_light_dir_toward_scene = v == "toward_scene"; });
+        !s)
+      return s;
+    if (auto s = choice("spot_dir", {"away_from_light"}, [&](const std::string&) {}); !s) return s;
+    if (auto s = choice("cutoff_units", {"radians", "degrees"},
+                        [&](const std::string& v) { c.cutoff_in_radians = v == "radians"; });
+        !s)
+      return s;
+    if (auto s = choice("cutoff", {"half_angle"}, [&](const std::string&) {}); !s) return s;
+    if (auto s = choice("attenuation", {"inverse_c_d2"},
+                        [&](const std::string& v) { c.attenuation = v; });
+        !s)
+      return s;
+    if (auto s = choice("final_clamp", {"allowed", "forbidden"},
+                        [&](const std::string& v) { c.final_clamp_allowed = v == "allowed"; });
+        !s)
+      return s;
+    for (auto [key, dest] : {std::pair{"ambient_attenuated", &c.ambient_attenuated},
+                             std::pair{"ambient_cut_by_cone", &c.ambient_cut_by_cone}}) {
+      if (!j.contains(key)) continue;
+      auto b = r_.get_bool(j, ptr, key);
+      if (!b) return b.error();
+      *dest = *b;
+    }
+    return ok_status();
+  }
+
+  Status tolerance(const json& j, const std::string& ptr) {
+    if (auto s = r_.check_keys(j, ptr, {"safety_factor", "absolute_floor", "acos_floor_rad"}, {});
+        !s)
+      return s;
+    auto& t = spec_.tolerance;
+    for (auto [key, dest, lo, hi] :
+         {std::tuple{"safety_factor", &t.safety_factor, 1.0, 1000.0},
+          std::tuple{"absolute_floor", &t.absolute_floor, 0.0, 0.1},
+          std::tuple{"acos_floor_rad", &t.acos_floor_rad, 0.0, 0.1}}) {
+      if (!j.contains(key)) continue;
+      auto v = r_.get_number(j, ptr, key, lo, hi);
+      if (!v) return v.error();
+      *dest = *v;
+    }
+    return ok_status();
+  }
+
+  Status variants(const json& j, const std::string& ptr) {
+    if (!j.is_array()) return r_.error_at(ptr, "\"accepted_variants\" must be an array of ids");
+    for (size_t i = 0; i < j.size(); ++i) {
+      const std::string ip = ptr + "/" + std::to_string(i);
+      if (!j[i].is_string() ||
+          std::find(kAcceptedVariantIds.begin(), kAcceptedVariantIds.end(), j[i]) ==
+              kAcceptedVariantIds.end()) {
+        std::string list;
+        for (const auto& v : kAcceptedVariantIds) list += (list.empty() ? "" : ", ") + v;
+        return r_.error_at(ip, "unknown accepted variant " + j[i].dump(), "known: " + list);
+      }
+      spec_.accepted_variants.push_back(j[i].get<std::string>());
+    }
+    return ok_status();
+  }
+
+  // Two semantics mapped to the same top-level uniform name would make the check ambiguous.
+  Status unique_names() {
+    std::vector<std::pair<std::string, Location>> names;
+    for (const auto& f : spec_.transforms) names.emplace_back(f.name, f.where);
+    names.emplace_back(spec_.material.name, spec_.material.where);
+    for (const auto& l : spec_.lights) {
+      names.emplace_back(l.uniform.name, l.uniform.where);
+      if (l.uniform.count) names.emplace_back(l.uniform.count->name, l.uniform.count->where);
+    }
+    for (size_t i = 0; i < names.size(); ++i) {
+      for (size_t k = 0; k < i; ++k) {
+        if (names[i].first == names[k].first) {
+          return make_error(ErrorKind::Input,
+                            "uniform name \"" + names[i].first + "\" is used twice (also at " +
+                                names[k].second.str() + ")",
+                            names[i].second, "give each uniform its own name");
+        }
+      }
+    }
+    return ok_status();
+  }
+
+  const SpecReader& r_;
+  Spec& spec_;
+};
+
+// nlohmann's message is "[json.exception.parse_error.101] parse error at line 3, column 5: syntax
+// error while parsing value - invalid literal; last read: 'x'"; keep the part after the position.
+std::string syntax_message(const std::string& what) {
+  auto colon = what.find(": ");
+  std::string msg = colon == std::string::npos ? what : what.substr(colon + 2);
+  return "JSON " + msg;
+}
+
+}  // namespace
+
+Expected<Spec> parse_spec(const std::string& path, const std::string& text) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // e.byte is the 1-based offset of the last character read: the one that broke the syntax.
+    size_t offset = e.byte > 0 ? e.byte - 1 : 0;
+    return make_error(ErrorKind::Input, syntax_message(e.what()),
+                      location_of_offset(path, text, offset),
+                      "fix the JSON syntax (a missing comma or quote is the usual cause)");
+  }
+  auto positions = index_json_positions(path, text);
+  if (!positions) return positions.error();
+  SpecReader reader(path, text, std::move(*positions));
+  if (!root.is_object()) return reader.error_at("", "a spec must be a JSON object");
+  Spec spec;
+  spec.path = path;
+  Loader loader(reader, spec);
+  if (auto s = loader.load(root); !s) return s.error();
+  return spec;
+}
+
+Expected<Spec> load_spec(const std::string& path) {
+  auto file = load_text_file(path, "spec", SourceLimits{4u << 20, false});
+  if (!file) return file.error();
+  return parse_spec(path, file->text);
+}
+
+}  // namespace fiatlux::spec
