@@ -32,6 +32,7 @@ struct DeclaredUniform {
   TypeInfo type;
   std::vector<Stage> stages;  // the stages that declare it
   Location where;             // its declaration (the member's, for struct members)
+  Location instance_where;    // the declaration of the uniform it belongs to ("} pointLight;")
   bool live = false;          // glslang's reflection lists it as used by the linked program
 };
 

@@ -21,9 +21,12 @@ int column_of_token(const std::string& text, int line, const std::string& token)
 void remap_info_log(const std::string& log, const SourceFile& file, const std::string& rule_prefix,
                     DiagnosticSink& sink) {
   // "ERROR: 0:12: 'token' : message" or "WARNING: 0:3: message".
-  static const std::regex located(R"(^(ERROR|WARNING): (\d+):(\d+): (.*)$)");
+  // glslang names the string (our file path) or its number: "ERROR: path:12: ..." / "0:12:".
+  static const std::regex located(R"(^(ERROR|WARNING): (.+?):(\d+): (.*)$)");
   static const std::regex quoted(R"(^'([^']*)' : (.*)$)");
-  for (const auto& raw : split_lines(log)) {
+  const auto lines = split_lines(log);
+  for (size_t li = 0; li < lines.size(); ++li) {
+    const std::string& raw = lines[li];
     std::string line = raw;
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
     if (line.empty()) continue;
@@ -35,14 +38,26 @@ void remap_info_log(const std::string& log, const SourceFile& file, const std::s
       std::string token;
       std::smatch q;
       std::string message = rest;
+      std::string text = rest;
       if (std::regex_match(rest, q, quoted)) {
         token = q[1];
+        text = q[2];
         message = token.empty() ? std::string(q[2]) : "'" + token + "': " + std::string(q[2]);
       }
+      while (!message.empty() && message.back() == ' ') message.pop_back();
+      // glslang closes each failed stage with this line; it adds nothing.
+      if (token.empty() && message.find("compilation terminated") != std::string::npos) continue;
       Location where{file.path, lineno, column_of_token(file.text, lineno, token)};
       Diagnostic d{error ? Severity::Error : Severity::Warning,
                    rule_prefix + (error ? "-error" : "-warning"), where, message,
                    error ? "fix this line; glslang (the GLSL reference compiler) rejects it" : ""};
+      // glslang's terse wording for a rule students trip on, said plainly.
+      if (text.find("must be qualified as flat") != std::string::npos) {
+        d.rule = "varying-not-flat";
+        d.message = "a fragment input of type '" + token +
+                    "' must be qualified flat: integer and double values cannot be interpolated";
+        d.hint = "write 'flat in' here and 'flat out' on the vertex output";
+      }
       sink.report(std::move(d));
       continue;
     }
@@ -55,6 +70,13 @@ void remap_info_log(const std::string& log, const SourceFile& file, const std::s
       if (msg.rfind("Linking ", 0) == 0) {
         auto colon = msg.find(": ");
         if (colon != std::string::npos) msg = msg.substr(colon + 2);
+      }
+      // Continuation lines ("    vertex stage: ...") belong to this message.
+      while (li + 1 < lines.size() && !lines[li + 1].empty() && lines[li + 1][0] == ' ') {
+        std::string more = lines[++li];
+        more.erase(0, more.find_first_not_of(' '));
+        while (!more.empty() && (more.back() == ' ' || more.back() == '\r')) more.pop_back();
+        msg += (msg.back() == ':' ? " " : "; ") + more;
       }
       sink.report({Severity::Error, rule_prefix + "-error", Location{file.path}, msg,
                    "the stages do not fit together; see the message"});

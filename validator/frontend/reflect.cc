@@ -111,9 +111,10 @@ void flatten(const TType& t, const std::string& name, const Location& where, Sta
 }
 
 // glslang keeps no position for stage inputs and outputs in the linker objects: find the
-// declaration in the text ("in"/"out" ... name, on one line).
-Location find_io_declaration(const SourceFile& file, const std::string& name, bool input) {
-  const std::regex re(std::string(R"((^|[^\w])()") + (input ? "in" : "out") +
+// declaration in the text ("in"/"out"/"uniform" ... name, on one line, or "} name").
+Location find_declaration(const SourceFile& file, const std::string& name,
+                          const std::string& keyword) {
+  const std::regex re(std::string(R"((^|[^\w])()") + keyword +
                       R"()\b[^;=(){}]*?\b()" + name + R"()\b)");
   const std::regex block_end(R"(\}\s*()" + name + R"()\b)");
   int line = 0;
@@ -145,7 +146,7 @@ InterfaceVar interface_var(const glslang::TIntermSymbol& sym, const SourceFile& 
   v.flat = q.flat;
   v.location = q.hasLocation() ? static_cast<int>(q.layoutLocation) : -1;
   v.where = sym.getLoc().line > 0 ? loc_of(sym.getLoc(), file)
-                                   : find_io_declaration(file, v.name, input);
+                                   : find_declaration(file, v.name, input ? "in" : "out");
   return v;
 }
 
@@ -173,7 +174,11 @@ void reflect_stage(const glslang::TIntermediate& intermediate, Stage stage, cons
             flatten(*member.type, block + "." + member.type->getFieldName().c_str(),
                     loc_of(member.loc, file), stage, out, 1);
         } else {
-          flatten(type, name, loc_of(sym->getLoc(), file), stage, out, 0);
+          Location at = sym->getLoc().line > 0 ? loc_of(sym->getLoc(), file)
+                                               : find_declaration(file, name, "uniform");
+          const size_t first = out.uniforms.size();
+          flatten(type, name, at, stage, out, 0);
+          for (size_t i = first; i < out.uniforms.size(); ++i) out.uniforms[i].instance_where = at;
         }
       } else if (storage == glslang::EvqVaryingIn) {
         (stage == Stage::Vertex ? out.attributes : out.fragment_inputs)

@@ -25,7 +25,7 @@ int declared_array_extent(const frontend::Reflection& r, const std::string& base
     if (u.name.rfind(base + "[", 0) != 0) continue;
     int index = std::atoi(u.name.c_str() + base.size() + 1);
     if (index + 1 > extent) extent = index + 1;
-    if (at && !at->known()) *at = u.where;
+    if (at && !at->known()) *at = u.instance_where.known() ? u.instance_where : u.where;
   }
   return extent;
 }
@@ -125,8 +125,14 @@ class UniformRule : public Rule {
     const std::string root = root_name(e.name);
     if (root == e.name) return "";
     const auto& refl = in.compiled.reflection;
-    for (const auto& d : refl.uniforms)
-      if (root_name(d.name) == root || near_name(root, root_name(d.name))) return "";
+    std::set<std::string> expected_roots;
+    for (const auto& other : expected) expected_roots.insert(root_name(other.name));
+    for (const auto& d : refl.uniforms) {
+      const std::string droot = root_name(d.name);
+      if (droot == root) return "";
+      // A near name is this struct misspelled, unless it is another struct the spec expects.
+      if (!expected_roots.count(droot) && near_name(root, droot)) return "";
+    }
     // Report once: only for the first expected member of this struct.
     for (const auto& other : expected) {
       if (root_name(other.name) != root) continue;
@@ -192,7 +198,8 @@ class UniformRule : public Rule {
     if (dot != std::string::npos) {
       const std::string parent = name.substr(0, dot + 1);
       for (const auto& d : in.compiled.reflection.uniforms)
-        if (d.name.rfind(parent, 0) == 0) return d.where;
+        if (d.name.rfind(parent, 0) == 0)
+          return d.instance_where.known() ? d.instance_where : d.where;
     }
     const auto v = frontend::find_version(in.fragment);
     return v.number ? v.where : Location{in.fragment.path, 1, 1};

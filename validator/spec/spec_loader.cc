@@ -358,8 +358,14 @@ Expected<Spec> parse_spec(const std::string& path, const std::string& text) {
   try {
     root = json::parse(text);
   } catch (const json::parse_error& e) {
-    // e.byte is the 1-based offset of the last character read: the one that broke the syntax.
-    size_t offset = e.byte > 0 ? e.byte - 1 : 0;
+    // e.byte is the 1-based offset of the last character read. When that closes a string
+    // token, point at the token's opening quote instead: that is where the reader looks.
+    size_t offset = e.byte > 0 ? std::min<size_t>(e.byte - 1, text.size()) : 0;
+    if (offset < text.size() && text[offset] == '"' && offset > 0) {
+      size_t open = offset - 1;
+      while (open > 0 && !(text[open] == '"' && text[open - 1] != '\\')) --open;
+      if (text[open] == '"') offset = open;
+    }
     return make_error(ErrorKind::Input, syntax_message(e.what()),
                       location_of_offset(path, text, offset),
                       "fix the JSON syntax (a missing comma or quote is the usual cause)");

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# fiatlux lint from the command line: exit codes, formats and bad input.
+set -u
+bin=$1 src=$2
+source "$src/tests/e2e/expect.sh"
+ref="$src/shaders/reference"
+seed="$src/shaders/examples/seed-slides"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+
+expect 0 "0 errors, 0 warnings" -- "$bin" lint "$ref/shader.vert" "$ref/shader.frag"
+expect 0 "0 errors" -- "$bin" lint --spec "$src/specs/cse167.json" "$ref/shader.vert" "$ref/shader.frag"
+expect 1 "[varying-bool]" -- "$bin" lint "$seed/shader.vert" "$seed/shader.frag"
+expect 1 "shader.vert:16:14: error: vertex output 'fragDirLight' is a struct holding a bool" -- \
+  "$bin" lint "$seed/shader.vert" "$seed/shader.frag"
+expect 0 '"errors": 0' -- "$bin" lint --format json "$ref/shader.vert" "$ref/shader.frag"
+out=$("$bin" lint --format json "$seed/shader.vert" "$seed/shader.frag")
+echo "$out" | /usr/bin/python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+assert d["errors"] == sum(x["severity"] == "error" for x in d["diagnostics"]), d
+assert all(set(x) == {"severity","rule","file","line","column","message","hint"} for x in d["diagnostics"])
+assert any(x["rule"] == "varying-bool" and x["line"] == 16 for x in d["diagnostics"])
+' && passes=$((passes + 1)) || { echo "FAIL: lint JSON shape"; fails=$((fails + 1)); }
+
+# Bad usage and bad input: exit 2 with the file named, never a crash.
+expect 2 "" -- "$bin" lint "$ref/shader.vert"
+expect 2 "" -- "$bin" lint --format xml "$ref/shader.vert" "$ref/shader.frag"
+expect 2 "" -- "$bin"
+expect 2 "cannot read vertex shader '$tmp/missing.vert'" -- "$bin" lint "$tmp/missing.vert" "$ref/shader.frag"
+expect 2 "is a directory" -- "$bin" lint "$ref" "$ref/shader.frag"
+: >"$tmp/empty.frag"
+expect 2 "fragment shader '$tmp/empty.frag' is empty" -- "$bin" lint "$ref/shader.vert" "$tmp/empty.frag"
+printf 'void main() {}\0\n' >"$tmp/nul.frag"
+expect 2 "$tmp/nul.frag:1:15: error: fragment shader contains a NUL byte" -- "$bin" lint "$ref/shader.vert" "$tmp/nul.frag"
+printf '// \xff\xfe\n' >"$tmp/bad.frag"
+expect 2 "not valid UTF-8" -- "$bin" lint "$ref/shader.vert" "$tmp/bad.frag"
+head -c 1100000 /dev/zero | tr '\0' 'a' >"$tmp/big.frag"
+expect 2 "over the limit of 1048576 bytes" -- "$bin" lint "$ref/shader.vert" "$tmp/big.frag"
+printf '{"name": }' >"$tmp/bad.json"
+expect 2 "$tmp/bad.json:1:10: error: JSON syntax error" -- "$bin" lint --spec "$tmp/bad.json" "$ref/shader.vert" "$ref/shader.frag"
+# Garbage that is valid UTF-8 is the student's error (exit 1), not a crash.
+head -c 4000 /dev/urandom | base64 >"$tmp/garbage.frag"
+expect 1 "[compile-error]" -- "$bin" lint "$ref/shader.vert" "$tmp/garbage.frag"
+expect 0 "lint" -- "$bin" --help
+expect 0 "--format" -- "$bin" lint --help
+finish

@@ -1,0 +1,41 @@
+#!/usr/bin/python3
+"""Validates every bundled spec against specs/schema/fiatlux-spec.schema.json, and checks that the
+schema rejects what the loader rejects (so the two cannot drift apart silently)."""
+import json
+import pathlib
+import sys
+
+import jsonschema
+
+root = pathlib.Path(sys.argv[1])
+schema = json.loads((root / "specs/schema/fiatlux-spec.schema.json").read_text())
+jsonschema.Draft202012Validator.check_schema(schema)
+validator = jsonschema.Draft202012Validator(schema)
+
+failures = 0
+specs = sorted((root / "specs").glob("*.json"))
+assert specs, "no specs found"
+for path in specs:
+    errors = list(validator.iter_errors(json.loads(path.read_text())))
+    for e in errors:
+        print(f"{path}: {'/'.join(map(str, e.path))}: {e.message}")
+    failures += len(errors)
+
+base = json.loads((root / "specs/cse167.json").read_text())
+bad = [
+    ("unknown top-level key", lambda s: s.update({"convention": {}})),
+    ("wrong type", lambda s: s.update({"spec_version": "1"})),
+    ("missing member", lambda s: s["lights"]["point"]["members"].pop("on")),
+    ("bad GLSL type", lambda s: s["transforms"]["eye"].update({"type": "vec33"})),
+    ("member type the model cannot use", lambda s: s["material"]["members"]["shininess"].update({"type": "int"})),
+    ("unknown variant", lambda s: s["accepted_variants"].append("reflect_by_foot")),
+]
+for what, edit in bad:
+    spec = json.loads(json.dumps(base))
+    edit(spec)
+    if validator.is_valid(spec):
+        print(f"schema accepts a spec with a {what}")
+        failures += 1
+
+print(f"{len(specs)} specs checked, {len(bad)} bad specs rejected: {failures} failed")
+sys.exit(1 if failures else 0)

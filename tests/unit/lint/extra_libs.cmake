@@ -1,0 +1,1 @@
+target_link_libraries(unit_lint PRIVATE fiatlux_spec fiatlux_frontend)

@@ -1,0 +1,139 @@
+// Every class of bad spec, with the exact message and position it must get.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "spec/spec.h"
+
+namespace fiatlux::spec {
+namespace {
+
+const std::string kSource = FIATLUX_SOURCE_DIR;
+
+std::string default_text() {
+  std::ifstream in(kSource + "/specs/cse167.json");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Replaces the first occurrence of `from` in the default spec.
+std::string edited(const std::string& from, const std::string& to) {
+  auto text = default_text();
+  auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  return text;
+}
+
+std::string error_of(const std::string& text) {
+  auto r = parse_spec("specs/x.json", text);
+  EXPECT_FALSE(r.ok());
+  if (r.ok()) return "";
+  EXPECT_EQ(r.error().kind, ErrorKind::Input);
+  return r.error().where.str() + ": error: " + r.error().message;
+}
+
+TEST(SpecLoader, DefaultSpecMatchesTheModel) {
+  auto spec = load_spec(kSource + "/specs/cse167.json");
+  ASSERT_TRUE(spec.ok()) << spec.error().format();
+  EXPECT_EQ(spec->name, "cse167");
+  EXPECT_EQ(spec->lights.size(), 3u);
+  EXPECT_EQ(spec->light(LightKind::Directional)->uniform.name, "dirLight");
+  EXPECT_EQ(spec->light(LightKind::Directional)->uniform.member("direction")->name, "dir");
+  EXPECT_EQ(spec->light(LightKind::Spot)->uniform.member("cutoff")->type, GlslType::Float);
+  EXPECT_EQ(spec->attribute("normal")->location, 1);
+  EXPECT_EQ(spec->transform("eye")->type, GlslType::Vec3);
+  EXPECT_TRUE(spec->conventions.dir_light_dir_toward_scene);
+  EXPECT_TRUE(spec->conventions.cutoff_in_radians);
+  EXPECT_FALSE(spec->conventions.ambient_attenuated);
+  EXPECT_EQ(spec->accepted_variants.front(), "specular_gated_by_ndotl");
+  EXPECT_EQ(spec->material.member("shininess")->where.line, 24);
+}
+
+TEST(SpecLoader, SyntaxErrorPointsAtTheBadCharacter) {
+  EXPECT_EQ(error_of("{\n  \"name\": \"x\"\n  \"glsl\": {}\n}"),
+            "specs/x.json:3:3: error: JSON syntax error while parsing object - unexpected string "
+            "literal; expected '}'");
+}
+
+TEST(SpecLoader, UnknownKeySuggestsTheNearestKnownOne) {
+  EXPECT_EQ(error_of(edited("\"conventions\": {", "\"convention\": {")),
+            "specs/x.json:64:3: error: unknown key \"convention\"; did you mean \"conventions\"?");
+}
+
+TEST(SpecLoader, WrongTypePointsAtTheValue) {
+  EXPECT_EQ(error_of(edited("\"spec_version\": 1", "\"spec_version\": \"1\"")),
+            "specs/x.json:3:19: error: \"spec_version\" must be an integer, found a string");
+}
+
+TEST(SpecLoader, MissingFieldPointsAtItsObject) {
+  EXPECT_EQ(error_of(edited("\"on\":          { \"name\": \"on\",          \"type\": \"bool\" },",
+                            "")),
+            "specs/x.json:40:18: error: missing required key \"on\"");
+}
+
+TEST(SpecLoader, BadTypeNameListsTheChoices) {
+  EXPECT_EQ(error_of(edited("{ \"name\": \"eye\",        \"type\": \"vec3\" }",
+                            "{ \"name\": \"eye\",        \"type\": \"vec33\" }")),
+            "specs/x.json:16:51: error: \"type\" is \"vec33\", not one of \"bool\", \"int\", "
+            "\"float\", \"vec2\", \"vec3\", \"vec4\", \"mat3\", \"mat4\"; did you mean \"vec3\"?");
+}
+
+TEST(SpecLoader, MemberTypeMustFitTheModel) {
+  EXPECT_EQ(error_of(edited("\"shininess\": { \"name\": \"shininess\", \"type\": \"float\" }",
+                            "\"shininess\": { \"name\": \"shininess\", \"type\": \"int\" }")),
+            "specs/x.json:24:51: error: the model needs \"shininess\" to be a float, not a int");
+}
+
+TEST(SpecLoader, DuplicateKeyIsRejected) {
+  EXPECT_EQ(error_of("{\n  \"name\": \"a\",\n  \"name\": \"b\"\n}"),
+            "specs/x.json:3:3: error: duplicate key \"name\"");
+}
+
+TEST(SpecLoader, UnknownGlslVersion) {
+  EXPECT_EQ(error_of(edited("[330, 400", "[335, 400")),
+            "specs/x.json:6:26: error: not a desktop GLSL version: 335");
+}
+
+TEST(SpecLoader, NotAnIdentifier) {
+  EXPECT_EQ(error_of(edited("\"name\": \"dirLight\"", "\"name\": \"dir Light\"")),
+            "specs/x.json:29:15: error: \"dir Light\" is not a GLSL identifier");
+}
+
+TEST(SpecLoader, UnknownAcceptedVariant) {
+  auto msg = error_of(edited("\"reflect_by_hand\"", "\"reflect_by_foot\""));
+  EXPECT_EQ(msg.substr(0, msg.find(" \"")),
+            "specs/x.json:75:52: error: unknown accepted variant");
+}
+
+TEST(SpecLoader, SameUniformNameTwice) {
+  auto msg = error_of(edited("\"name\": \"pointLight\"", "\"name\": \"dirLight\""));
+  EXPECT_NE(msg.find("uniform name \"dirLight\" is used twice"), std::string::npos) << msg;
+}
+
+TEST(SpecLoader, UnreadableInputsNameTheFile) {
+  auto missing = load_spec("/nonexistent/spec.json");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().message,
+            "cannot read spec '/nonexistent/spec.json': No such file or directory");
+  auto dir = load_spec(kSource + "/specs");
+  ASSERT_FALSE(dir.ok());
+  EXPECT_NE(dir.error().message.find("is a directory"), std::string::npos);
+  auto empty = parse_spec("e.json", "");
+  ASSERT_FALSE(empty.ok());
+  EXPECT_EQ(empty.error().where.str(), "e.json:1:1");
+  auto top = parse_spec("t.json", "[1, 2]");
+  ASSERT_FALSE(top.ok());
+  EXPECT_EQ(top.error().message, "a spec must be a JSON object");
+}
+
+TEST(SpecLoader, EveryBundledSpecLoads) {
+  for (const auto& e : std::filesystem::directory_iterator(kSource + "/specs")) {
+    if (e.path().extension() != ".json") continue;
+    auto spec = load_spec(e.path().string());
+    EXPECT_TRUE(spec.ok()) << e.path() << ": " << (spec.ok() ? "" : spec.error().format());
+  }
+}
+
+}  // namespace
+}  // namespace fiatlux::spec
