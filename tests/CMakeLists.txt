@@ -21,7 +21,7 @@ foreach(dir ${seam_dirs})
   target_compile_definitions(unit_${seam} PRIVATE
     FIATLUX_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FIATLUX_BINARY_DIR="${PROJECT_BINARY_DIR}")
   fiatlux_compile_options(unit_${seam})
-  gtest_discover_tests(unit_${seam} TEST_PREFIX "${seam}." PROPERTIES LABELS "unit;${seam}"
+  gtest_discover_tests(unit_${seam} TEST_PREFIX "${seam}." PROPERTIES LABELS "${seam}"
                        DISCOVERY_TIMEOUT 30)
 endforeach()
 

@@ -1,0 +1,333 @@
+#include "model/tolerance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <limits>
+#include <numbers>
+
+namespace fiatlux::model {
+namespace {
+
+using D = Deviation;
+
+constexpr double kU = 0x1p-24;           // half an ULP of 1 in float32
+constexpr double kLog2Window = 0x1p-21;  // log2's absolute error inside [0.5, 2]
+constexpr double kFloatRange = 1e38;     // float32 overflows at 3.4e38
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Error of the float difference a − b of two world positions (see the header's "Inputs").
+double difference_error(const glm::dvec3& a, const glm::dvec3& b, const ToleranceConfig& cfg) {
+  return cfg.position_ulps * kU * (glm::length(a) + glm::length(b)) + kU * glm::length(a - b);
+}
+
+// Error of normalize(a − b): the perpendicular part of the difference's error over its length.
+// Infinite (degenerate) when a = b.
+double direction_error(const glm::dvec3& a, const glm::dvec3& b, const ToleranceConfig& cfg) {
+  const double m = glm::length(a - b);
+  if (!(m > 0.0)) return kInf;
+  return difference_error(a, b, cfg) / m + cfg.normalize_ulps * kU;
+}
+
+// Error of normalize(dir) for a direction given as a float uniform.
+double uniform_direction_error(const ToleranceConfig& cfg) {
+  return (1.0 + cfg.normalize_ulps) * kU;
+}
+
+// Relative error of the attenuation law at distance d whose vector is E off.
+double law_relative_error(double e, double d, const Variant& variant) {
+  if (!(d > 0.0)) return kInf;
+  return variant.has(D::kAttenuationLinear) ? e / d + 8.0 * kU : 2.0 * e / d + 9.0 * kU;
+}
+
+// How far acos moves when its argument moves by up to dc: the interval image, finite near ±1
+// where the derivative is not.
+double acos_interval(double c, double dc) {
+  const double a0 = std::acos(std::clamp(c, -1.0, 1.0));
+  const double lo = std::acos(std::clamp(c - dc, -1.0, 1.0));
+  const double hi = std::acos(std::clamp(c + dc, -1.0, 1.0));
+  return std::max(std::abs(lo - a0), std::abs(hi - a0));
+}
+
+struct PowError {
+  double abs = 0.0;
+  bool undefined = false;  // the base may be negative, or zero with y ≤ 0, within its error
+};
+
+// Error of the float pow(x, y) whose base is dx off; `clamped` when the shader applied
+// max(0, ·) to the base (so it cannot go negative). See the header's pow paragraph.
+PowError pow_error(double x, double dx, double y, bool clamped) {
+  PowError e;
+  if (std::isnan(x) || std::isnan(dx) || std::isnan(y)) {
+    e.undefined = true;
+    return e;
+  }
+  double lo = x - dx;
+  const double hi = x + dx;
+  if (lo < 0.0) {
+    if (!clamped) {
+      e.undefined = true;
+      return e;
+    }
+    lo = 0.0;
+  }
+  if (y <= 0.0 && lo <= 0.0) {
+    e.undefined = true;
+    return e;
+  }
+  const double g = glsl_pow(x, y);
+  const double g_lo = glsl_pow(lo, y);
+  const double g_hi = glsl_pow(hi, y);
+  const double from_base = std::max(std::abs(g_hi - g), std::abs(g - g_lo));
+  double own = 0.0;
+  if (x > 0.0) {
+    const double lg = std::log2(x);
+    const double t = y * lg;
+    const double err_log = (x >= 0.5 && x <= 2.0) ? kLog2Window : 3.0 * kU * std::abs(lg);
+    double rel = (3.0 + 2.0 * std::abs(t)) * kU +
+                 std::numbers::ln2 * (std::abs(y) * err_log + 2.0 * kU * std::abs(t));
+    rel = std::min(rel, 1.0);  // a bigger relative bound says nothing about a positive result
+    own = rel * std::max(g_lo, g_hi);
+  }
+  e.abs = from_base + own;
+  return e;
+}
+
+bool any_above(const glm::dvec3& value, const glm::dvec3& bound) {
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(value[i]) || value[i] > bound[i]) return true;
+  }
+  return false;
+}
+
+bool any_beyond_float(const glm::dvec3& value) {
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(value[i]) > kFloatRange) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string Tolerance::reasons() const {
+  std::string out;
+  auto add = [&out](bool flag, const char* name) {
+    if (!flag) return;
+    if (!out.empty()) out += '+';
+    out += name;
+  };
+  add(cone_edge, "cone_edge");
+  add(specular_gate_edge, "specular_gate_edge");
+  add(glsl_undefined, "glsl_undefined");
+  add(degenerate, "degenerate");
+  add(out_of_range, "out_of_range");
+  return out;
+}
+
+Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& shading,
+                    const Variant& variant, const ToleranceConfig& cfg) {
+  Tolerance out;
+  out.lights.resize(shading.lights.size());
+  const double safety = cfg.safety_factor;
+  const Material& m = scene.material;
+  const double dn = cfg.normal_ulps * kU;
+  const double dv = direction_error(scene.eye, surface.p, cfg);
+  if (!(dv <= cfg.degenerate_direction)) out.degenerate = true;
+
+  glm::dvec3 delta_total(0.0);
+  glm::dvec3 magnitude(0.0);  // Σ|term|, for the rounding of the sum
+  double term_count = 0.0;
+  std::vector<glm::dvec3> jumps;  // discontinuities within reach; judged against the final bound
+
+  for (std::size_t li = 0; li < shading.lights.size(); ++li) {
+    const LightTerms& t = shading.lights[li];
+    if (!t.contributes) continue;  // all three terms are exactly 0
+
+    // The light's colours and geometry.
+    glm::dvec3 l_a(0.0), l_d(0.0), l_s(0.0);
+    double dl = uniform_direction_error(cfg);
+    double rel_law = 0.0;
+    const SpotLight* spot = nullptr;
+    auto from_position = [&](const glm::dvec3& pos, double c) {
+      dl = direction_error(pos, surface.p, cfg);
+      rel_law = law_relative_error(difference_error(pos, surface.p, cfg), t.distance, variant) +
+                (c > 0.0 ? 0.0 : kInf);
+    };
+    if (t.kind == LightKind::kDirectional) {
+      const DirLight& light = scene.dir_lights[t.index];
+      l_a = light.ambient;
+      l_d = light.diffuse;
+      l_s = light.specular;
+    } else if (t.kind == LightKind::kPoint) {
+      const PointLight& light = scene.point_lights[t.index];
+      l_a = light.ambient;
+      l_d = light.diffuse;
+      l_s = light.specular;
+      from_position(light.pos, light.attenuation);
+    } else {
+      spot = &scene.spot_lights[t.index];
+      l_a = spot->ambient;
+      l_d = spot->diffuse;
+      l_s = spot->specular;
+      from_position(spot->pos, spot->attenuation);
+    }
+    if (!(dl <= cfg.degenerate_direction)) out.degenerate = true;
+    if (t.attenuation > kFloatRange || t.ambient_attenuation > kFloatRange) out.out_of_range = true;
+
+    const double dnl = dn + dl + 4.0 * kU;
+    double dx = 0.0;  // error of the specular base
+    if (variant.has(D::kBlinnPhong)) {
+      const double m_lv = glm::length(t.l + shading.v);
+      const double dh = m_lv > 0.0 ? (dl + dv + 2.0 * kU) / m_lv + cfg.normalize_ulps * kU : kInf;
+      if (!(dh <= cfg.degenerate_direction)) out.degenerate = true;
+      dx = dn + dh + 4.0 * kU;
+    } else {
+      dx = (3.0 * dl + 4.0 * dn + 16.0 * kU) + dv + 4.0 * kU;
+    }
+
+    // Attenuation factors and their absolute errors.
+    const double att = t.attenuation;
+    const double datt = (t.kind == LightKind::kDirectional || variant.has(D::kAttenuationMissing))
+                            ? 0.0
+                            : att * rel_law;
+    const double aatt = t.ambient_attenuation;
+    const double daatt =
+        (t.kind != LightKind::kDirectional && variant.has(D::kAttenuationOnAmbient))
+            ? aatt * rel_law
+            : 0.0;
+
+    // The spot factor, in and at the edge of the cone.
+    double sf_in = 1.0, dsf_in = 0.0;
+    bool near_edge = false;
+    if (spot) {
+      const double dcos = uniform_direction_error(cfg) + dl + 4.0 * kU;
+      const SpotCone& cone = t.cone;
+      if (variant.has(D::kCutoffCosine)) {
+        const double margin = safety * (dcos + kU * std::abs(cone.threshold));
+        near_edge = std::abs(cone.cos_angle - cone.threshold) <= margin;
+      } else {
+        const double dangle = acos_interval(cone.cos_angle, dcos);
+        const double margin =
+            safety * (dangle + 2.0 * kU * std::abs(cone.threshold)) + cfg.acos_floor;
+        near_edge = std::abs(cone.angle - cone.threshold) <= margin;
+      }
+      if (!variant.has(D::kSpotExponentMissing)) {
+        sf_in = glsl_pow(cone.cos_angle, spot->exponent);
+        const PowError pe = pow_error(cone.cos_angle, dcos, spot->exponent, false);
+        dsf_in = pe.abs;
+        if (pe.undefined && cone.in_cone) out.glsl_undefined = true;
+      }
+    }
+    const bool in_cone = t.cone.in_cone;
+
+    // Per-term values as the shader computes them, before the cone gate.
+    const glm::dvec3 c_a = m.ambient * l_a, c_d = m.diffuse * l_d, c_s = m.specular * l_s;
+    const double f = variant.has(D::kDiffuseUnclamped) ? t.n_dot_l : std::max(0.0, t.n_dot_l);
+    const bool spec_clamped = !variant.has(D::kSpecularUnclamped);
+    const double base = spec_clamped ? std::max(0.0, t.spec_cos) : t.spec_cos;
+    const bool gated_off = variant.has(D::kSpecularGatedByNdotl) && !(t.n_dot_l > 0.0);
+    const double g = glsl_pow(base, m.shininess);
+    const PowError ge = pow_error(base, dx, m.shininess, spec_clamped);
+    if (ge.undefined && in_cone && !gated_off) out.glsl_undefined = true;
+
+    const double scale = att * sf_in;
+    const double dscale = att * dsf_in + sf_in * datt;
+    TermBounds& tb = out.lights[li];
+    glm::dvec3 d_amb(0.0), d_diff(0.0), d_spec(0.0);
+    if (!variant.has(D::kAmbientMissing)) {
+      d_amb = glm::abs(t.ambient) * (4.0 * kU) + glm::abs(c_a) * daatt;
+    }
+    if (in_cone) {
+      d_diff = glm::abs(c_d) * (std::abs(scale) * dnl + std::abs(f) * dscale) +
+               glm::abs(t.diffuse) * (6.0 * kU);
+      if (!gated_off) {
+        d_spec = glm::abs(c_s) * (std::abs(scale) * ge.abs + std::abs(g) * dscale) +
+                 glm::abs(t.specular) * (6.0 * kU);
+      }
+    }
+    tb.ambient = safety * d_amb + cfg.absolute_floor;
+    tb.diffuse = safety * d_diff + cfg.absolute_floor;
+    tb.specular = safety * d_spec + cfg.absolute_floor;
+    delta_total += d_amb + d_diff + d_spec;
+    magnitude += glm::abs(t.ambient) + glm::abs(t.diffuse) + glm::abs(t.specular);
+    term_count += 3.0;
+    if (any_beyond_float(t.ambient) || any_beyond_float(t.diffuse) ||
+        any_beyond_float(t.specular)) {
+      out.out_of_range = true;
+    }
+
+    // Discontinuities: what appears or vanishes when the test flips.
+    const glm::dvec3 spec_ungated = c_s * g * scale;
+    if (spot && near_edge) {
+      jumps.push_back(glm::abs(c_d * f * scale + (gated_off ? glm::dvec3(0.0) : spec_ungated)));
+    }
+    if (variant.has(D::kSpecularGatedByNdotl) && in_cone && std::abs(t.n_dot_l) <= safety * dnl &&
+        any_above(glm::abs(spec_ungated), tb.specular)) {
+      out.specular_gate_edge = true;
+    }
+  }
+
+  delta_total += kU * term_count * magnitude;
+  out.bound = safety * delta_total + cfg.absolute_floor;
+  for (const glm::dvec3& jump : jumps) {
+    if (any_above(jump, out.bound)) out.cone_edge = true;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double v = shading.total[i];
+    if (std::isnan(v) && !out.degenerate) out.glsl_undefined = true;
+    if (std::isinf(v) || std::abs(v) > kFloatRange) out.out_of_range = true;
+  }
+  out.undecidable = out.cone_edge || out.specular_gate_edge || out.glsl_undefined ||
+                    out.degenerate || out.out_of_range;
+  return out;
+}
+
+Tolerance tolerance(const Scene& scene, const Surface& surface, const Variant& variant,
+                    const ToleranceConfig& config) {
+  return tolerance(scene, surface, shade(scene, surface, variant), variant, config);
+}
+
+namespace {
+
+// max_i error_i / bound_i, with 0/0 = 0 and x/0 = inf; NaN counts as inf.
+double worst_ratio(const glm::dvec3& error, const glm::dvec3& bound) {
+  double worst = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    double r = error[i] == 0.0 ? 0.0 : error[i] / bound[i];
+    if (std::isnan(r) || r < 0.0) r = kInf;
+    worst = std::max(worst, r);
+  }
+  return worst;
+}
+
+}  // namespace
+
+Comparison compare(const glm::dvec3& expected, const glm::dvec3& got, const glm::dvec3& bound,
+                   bool clamp_allowed) {
+  Comparison c;
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(got[i])) c.got_non_finite = true;
+    if (!std::isfinite(expected[i])) c.expected_non_finite = true;
+  }
+  c.error = glm::abs(got - expected);
+  if (c.got_non_finite || c.expected_non_finite) {
+    c.ratio = kInf;
+    return c;
+  }
+  c.ratio = worst_ratio(c.error, bound);
+  c.pass = c.ratio <= 1.0;
+  if (c.pass || !clamp_allowed) return c;
+
+  const glm::dvec3 clamped_error = glm::abs(got - glm::clamp(expected, 0.0, 1.0));
+  const double clamped_ratio = worst_ratio(clamped_error, bound);
+  if (clamped_ratio < c.ratio) {
+    c.error = clamped_error;
+    c.ratio = clamped_ratio;
+    c.pass = clamped_ratio <= 1.0;
+    c.clamped = c.pass;
+  }
+  return c;
+}
+
+}  // namespace fiatlux::model
