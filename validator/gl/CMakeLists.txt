@@ -1,0 +1,33 @@
+# The GL seam: headless GL contexts (EGL surfaceless, EGL device, OSMesa) and a stub, behind
+# gl/backend.h.
+#
+# GL entry points come from a glad 2 loader generated at build time in "mx" mode: every backend
+# owns a GladGLContext filled through its own GetProcAddress (eglGetProcAddress or
+# OSMesaGetProcAddress). Both libraries export GL symbols, so calling GL through per-backend
+# function tables is what keeps an EGL backend from silently using libOSMesa's functions.
+# libepoxy is not an option: under OSMesa it gets a NULL glGetString and aborts.
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_program(FIATLUX_GLAD_EXECUTABLE glad REQUIRED)
+
+# --reproducible: use the Khronos XML bundled with glad instead of fetching it from the network.
+# --extensions= (empty): no extensions, only core 4.5 entry points; glad loads what the context's
+# version offers, so a 3.3 context still loads.
+set(glad_dir ${CMAKE_CURRENT_BINARY_DIR}/glad)
+add_custom_command(
+  OUTPUT ${glad_dir}/src/gl.c ${glad_dir}/include/glad/gl.h ${glad_dir}/include/KHR/khrplatform.h
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${glad_dir}
+  COMMAND ${FIATLUX_GLAD_EXECUTABLE} --reproducible --quiet --out-path ${glad_dir}
+          --api gl:core=4.5 --extensions= c --mx
+  COMMENT "Generating the GL loader with glad"
+  VERBATIM)
+add_library(fiatlux_glad STATIC ${glad_dir}/src/gl.c)
+# SYSTEM: the generated header is not ours to keep warning-clean.
+target_include_directories(fiatlux_glad SYSTEM PUBLIC ${glad_dir}/include)
+
+fiatlux_library(gl
+  SOURCES backend.cc egl_backend.cc gl_backend.cc gl_draw.cc gl_program.cc osmesa_backend.cc
+          stub_backend.cc
+  DEPS fiatlux_common
+  PRIVATE_DEPS fiatlux_glad OpenGL::EGL PkgConfig::OSMESA)

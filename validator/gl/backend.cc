@@ -1,0 +1,101 @@
+// Names, value types and RenderBackend::create.
+#include "gl/backend.h"
+
+#include <cstdlib>
+#include <mutex>
+
+#include "gl/factories.h"
+#include "gl/stub_backend.h"
+
+namespace fiatlux::gl {
+namespace {
+
+// Mesa keeps compiled shaders in ~/.cache/mesa_shader_cache by default. With a warm cache the
+// first draw of a program costs ~3 ms instead of ~200 ms of llvmpipe JIT, so results (timings)
+// and behaviour would depend on the home directory: whether it exists, is writable, and what
+// earlier runs left there. Unless the user chose a cache policy, run without one. Done once,
+// before the first context, because Mesa reads the variables when it creates its screen.
+void prepare_mesa_environment() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    const char* chosen[] = {"MESA_SHADER_CACHE_DISABLE", "MESA_SHADER_CACHE_DIR",
+                            "MESA_GLSL_CACHE_DISABLE", "MESA_GLSL_CACHE_DIR"};  // old names
+    for (const char* name : chosen) {
+      if (std::getenv(name) != nullptr) return;
+    }
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
+  });
+}
+
+constexpr BackendKind kKinds[] = {BackendKind::Auto, BackendKind::Egl, BackendKind::EglDevice,
+                                  BackendKind::OSMesa, BackendKind::Stub};
+
+}  // namespace
+
+const char* backend_kind_name(BackendKind k) {
+  switch (k) {
+    case BackendKind::Auto: return "auto";
+    case BackendKind::Egl: return "egl";
+    case BackendKind::EglDevice: return "egl-device";
+    case BackendKind::OSMesa: return "osmesa";
+    case BackendKind::Stub: return "stub";
+  }
+  return "?";
+}
+
+Expected<BackendKind> parse_backend_kind(const std::string& s) {
+  std::string valid;
+  for (BackendKind k : kKinds) {
+    if (s == backend_kind_name(k)) return k;
+    valid += (valid.empty() ? "" : ", ") + std::string(backend_kind_name(k));
+  }
+  return make_error(ErrorKind::Usage, "unknown backend '" + s + "' (valid: " + valid + ")");
+}
+
+const char* value_type_glsl(ValueType t) {
+  switch (t) {
+    case ValueType::Bool: return "bool";
+    case ValueType::Int: return "int";
+    case ValueType::Float: return "float";
+    case ValueType::Vec2: return "vec2";
+    case ValueType::Vec3: return "vec3";
+    case ValueType::Vec4: return "vec4";
+    case ValueType::Mat3: return "mat3";
+    case ValueType::Mat4: return "mat4";
+  }
+  return "?";
+}
+
+int value_type_components(ValueType t) {
+  switch (t) {
+    case ValueType::Bool:
+    case ValueType::Int:
+    case ValueType::Float: return 1;
+    case ValueType::Vec2: return 2;
+    case ValueType::Vec3: return 3;
+    case ValueType::Vec4: return 4;
+    case ValueType::Mat3: return 9;
+    case ValueType::Mat4: return 16;
+  }
+  return 0;
+}
+
+Expected<std::unique_ptr<RenderBackend>> RenderBackend::create(BackendKind kind) {
+  switch (kind) {
+    case BackendKind::Stub: return make_stub_backend(stub_position_shader);
+    case BackendKind::Egl: prepare_mesa_environment(); return create_egl_surfaceless();
+    case BackendKind::EglDevice: prepare_mesa_environment(); return create_egl_device();
+    case BackendKind::OSMesa: prepare_mesa_environment(); return create_osmesa();
+    case BackendKind::Auto: break;
+  }
+  prepare_mesa_environment();
+  Expected<std::unique_ptr<RenderBackend>> egl = create_egl_surfaceless();
+  if (egl) return egl;
+  Expected<std::unique_ptr<RenderBackend>> osmesa = create_osmesa();
+  if (osmesa) return osmesa;
+  return make_error(ErrorKind::Unavailable, "no headless OpenGL 3.3 core context: " +
+                                                egl.error().message + "; " +
+                                                osmesa.error().message);
+}
+
+}  // namespace fiatlux::gl

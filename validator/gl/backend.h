@@ -1,0 +1,143 @@
+// The GL seam: one abstract RenderBackend, created by kind, with a stub for unit tests.
+//
+// Lifecycle (one backend = one GL context, owned by one thread):
+//   1. RenderBackend::create(kind) makes a headless desktop GL 3.3+ core context current, or fails
+//      with an Error saying why (no EGL display, no OSMesa, ...). BackendKind::Auto tries EGL
+//      surfaceless, then OSMesa, and info().backend says which it got.
+//   2. build_program() compiles and links a vertex + fragment pair through the driver. It always
+//      returns the driver's info logs; ProgramBuild::ok says whether linking succeeded. Several
+//      programs may live at once (the student's, and the toolkit's own capture shader).
+//   3. For each draw: set_uniform() any number of times on a program (values persist in the
+//      program between draws, as in GL), then draw() with the vertex data; it returns the RGBA32F
+//      colour of every pixel, unclamped, and, when asked, the transform-feedback capture.
+//   4. Destruction releases the program objects and the context.
+// No method throws; GL errors come back as Error values naming the call that failed.
+// Several backends may coexist in one thread (each call makes its own context current). create()
+// disables Mesa's on-disk shader cache unless MESA_SHADER_CACHE_DISABLE/_DIR is already set, so
+// behaviour and timings do not depend on the home directory. See gl/README.md for measurements.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/expected.h"
+
+namespace fiatlux::gl {
+
+enum class BackendKind { Auto, Egl, EglDevice, OSMesa, Stub };
+const char* backend_kind_name(BackendKind k);                  // "auto", "egl", ...
+Expected<BackendKind> parse_backend_kind(const std::string&);  // the --backend values
+
+struct RendererInfo {
+  std::string backend;  // "egl", "egl-device", "osmesa" or "stub"
+  std::string vendor;   // GL_VENDOR
+  std::string renderer; // GL_RENDERER
+  std::string version;  // GL_VERSION
+  std::string device;   // egl-device only: the DRM node, or "software"; empty otherwise
+};
+
+// The GLSL types fiatlux binds. Values are stored as floats or ints, column-major for matrices.
+enum class ValueType { Bool, Int, Float, Vec2, Vec3, Vec4, Mat3, Mat4 };
+const char* value_type_glsl(ValueType t);  // "bool", "vec3", ...
+int value_type_components(ValueType t);     // 1, 3, 16, ...
+
+struct UniformValue {
+  ValueType type = ValueType::Float;
+  std::vector<float> f;  // for float types (components × count)
+  std::vector<int> i;    // for bool and int (components × count)
+  int count = 1;         // > 1 for arrays set in one call
+};
+
+// A uniform as the driver reports it (glGetActiveUniform).
+struct ActiveUniform {
+  std::string name;  // e.g. "dirLight.on", "pointLights[0].pos", "weights[0]"
+  unsigned gl_type = 0;
+  int size = 1;      // array size as the driver trimmed it
+  int location = -1;
+};
+
+struct ActiveAttribute {
+  std::string name;
+  unsigned gl_type = 0;
+  int location = -1;
+};
+
+struct ProgramSource {
+  std::string vertex_path, vertex_text;      // paths only label the logs
+  std::string fragment_path, fragment_text;
+  // Vertex-shader outputs to capture by transform feedback (names as GLSL spells them, e.g.
+  // "gl_Position", "fragNormal"), interleaved in this order. Set before linking, as GL requires.
+  std::vector<std::string> feedback_varyings;
+};
+
+using ProgramId = int;
+
+struct ProgramBuild {
+  bool ok = false;            // linked
+  bool vertex_compiled = false;
+  bool fragment_compiled = false;
+  std::string vertex_log, fragment_log, link_log;  // the driver's text, unchanged
+  ProgramId id = -1;          // valid when ok
+  std::vector<ActiveUniform> uniforms;
+  std::vector<ActiveAttribute> attributes;
+  std::vector<int> feedback_components;  // floats per captured varying, in feedback_varyings order
+  // Linking with feedback_varyings failed (one is not a vertex output) but linking without them
+  // worked: the program is usable, cannot capture, and link_log says so. feedback_components is
+  // then empty.
+  bool feedback_dropped = false;
+};
+
+enum class Primitive { Points, Triangles };
+
+struct VertexInput {
+  int location = -1;          // attribute location in the program; -1: skip this input
+  int components = 3;         // floats per vertex
+  std::vector<float> data;    // components × vertex count
+};
+
+struct DrawCall {
+  ProgramId program = -1;
+  Primitive primitive = Primitive::Points;
+  int width = 0, height = 0;          // framebuffer size; colour is RGBA32F
+  std::vector<VertexInput> inputs;    // one per attribute
+  std::vector<uint32_t> indices;      // for Triangles; empty draws arrays
+  size_t vertex_count = 0;
+  bool capture_feedback = false;      // requires Points and no indices
+  int color_attachments = 1;          // >1 for the toolkit's own capture shader (MRT)
+  bool depth_test = false;            // on for meshes, off for points
+  // Every attachment is cleared to this before drawing. A pixel no fragment reached reads back
+  // exactly this value, so with the default 0 it cannot be told from a shader that wrote 0:
+  // checks that must know coverage use a sentinel here or an attachment the shader always
+  // writes (e.g. alpha = 1 in the capture shader).
+  std::array<float, 4> clear_color = {0.0f, 0.0f, 0.0f, 0.0f};
+};
+
+struct Readback {
+  int width = 0, height = 0;
+  // attachments[k] is width×height×4 floats, row 0 at the bottom (GL's order).
+  std::vector<std::vector<float>> attachments;
+  // vertex_count × sum(feedback_components), interleaved. Integer varyings arrive as their bit
+  // patterns (std::bit_cast<int32_t> them back).
+  std::vector<float> feedback;
+};
+
+class RenderBackend {
+ public:
+  virtual ~RenderBackend() = default;
+  static Expected<std::unique_ptr<RenderBackend>> create(BackendKind kind);
+
+  virtual const RendererInfo& info() const = 0;
+  virtual ProgramBuild build_program(const ProgramSource& source) = 0;
+  // False when the driver has no location for `name` (optimised out or never declared): the
+  // caller records it; it is not an error. Also false when the program id is unknown, the value
+  // holds fewer than components × count numbers, or the driver rejects the call (a type that does
+  // not match the declaration); then nothing was set.
+  virtual bool set_uniform(ProgramId program, const std::string& name,
+                           const UniformValue& value) = 0;
+  virtual Expected<Readback> draw(const DrawCall& call) = 0;
+};
+
+}  // namespace fiatlux::gl

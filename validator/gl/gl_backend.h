@@ -1,0 +1,106 @@
+// Internal to the GL seam: the GL code the EGL and OSMesa backends share. A derived class owns the
+// context (creates it, makes it current, destroys it); GlBackend owns everything inside it:
+// the loaded entry points, programs, framebuffers, buffers.
+//
+// Several backends may live in one thread (tests compare EGL and OSMesa; a caller may fall back).
+// libEGL_mesa and libOSMesa share libglapi's per-thread dispatch, so whichever context was made
+// current last receives every GL call, whoever makes it. Each public method therefore first makes
+// its own context current, releasing the previous owner's first (a full release, so neither
+// library can skip the switch as "already current").
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "gl/backend.h"
+
+struct GladGLContext;  // glad's table of GL entry points, one per context
+
+namespace fiatlux::gl {
+
+using GlProc = void (*)();
+using GlProcLoader = GlProc (*)(const char* name);  // eglGetProcAddress, OSMesaGetProcAddress
+
+class GlBackend : public RenderBackend {
+ public:
+  ~GlBackend() override;
+  GlBackend(const GlBackend&) = delete;
+  GlBackend& operator=(const GlBackend&) = delete;
+
+  const RendererInfo& info() const override { return info_; }
+  ProgramBuild build_program(const ProgramSource& source) override;
+  bool set_uniform(ProgramId program, const std::string& name,
+                   const UniformValue& value) override;
+  Expected<Readback> draw(const DrawCall& call) override;
+
+ protected:
+  GlBackend();
+  // Makes the context current, loads the entry points through `load` and reads the info strings.
+  // `base` carries backend and device; `what` prefixes error messages ("EGL", "OSMesa").
+  Status init_gl(RendererInfo base, const char* what, GlProcLoader load);
+  // Deletes every GL object and releases the context. Derived destructors call it while their
+  // context still exists, before destroying it.
+  void shutdown_gl();
+
+  virtual Status make_current() = 0;
+  virtual void release_current() = 0;
+
+ private:
+  struct Program {
+    unsigned name = 0;        // the GL program object
+    int feedback_floats = 0;  // per vertex; 0: linked without feedback varyings
+    std::unordered_map<std::string, int> locations;
+  };
+  // A framebuffer of one size; attachments and depth grow on demand and are reused.
+  struct Target {
+    int width = 0, height = 0;
+    unsigned fbo = 0;
+    std::vector<unsigned> colors;  // RGBA32F textures
+    unsigned depth = 0;            // DEPTH_COMPONENT32F renderbuffer, 0 until a draw needs it
+  };
+
+  Status ensure_current();
+  Status check(const char* call);  // glGetError after `call`; drains every pending error
+  void drain_errors();
+
+  // gl_program.cc
+  unsigned compile_shader(unsigned stage, const std::string& text, bool* compiled,
+                          std::string* log);
+  bool link_program(unsigned program, const std::vector<std::string>& feedback,
+                    std::string* log);
+  void reflect(unsigned program, bool feedback, ProgramBuild* out);
+
+  int uniform_location(Program& program, const std::string& name);
+  void use_program(unsigned name);
+
+  // gl_draw.cc
+  Status validate(const DrawCall& call, const Program& program) const;
+  Expected<Target*> target(int width, int height, int attachments, bool depth);
+  void destroy_target(Target& target);
+  Status bind_inputs(const DrawCall& call);
+  Expected<Readback> draw_current(const DrawCall& call, const Program& program);
+
+  std::unique_ptr<GladGLContext> gl_;
+  bool loaded_ = false;
+  RendererInfo info_;
+  std::map<ProgramId, Program> programs_;
+  ProgramId next_id_ = 1;
+  unsigned current_program_ = 0;
+
+  int max_size_ = 0;         // min of GL_MAX_TEXTURE_SIZE, GL_MAX_RENDERBUFFER_SIZE, viewport
+  int max_attachments_ = 0;  // min of GL_MAX_DRAW_BUFFERS, GL_MAX_COLOR_ATTACHMENTS
+  int max_attribs_ = 0;      // GL_MAX_VERTEX_ATTRIBS
+
+  std::vector<Target> targets_;  // a few sizes, oldest first
+  unsigned vao_ = 0;
+  std::vector<unsigned> vbos_;   // by attribute location, created on first use
+  std::vector<bool> enabled_;    // attribute arrays enabled in the VAO, by location
+  unsigned index_buffer_ = 0;
+  unsigned feedback_buffer_ = 0;
+  unsigned feedback_query_ = 0;  // GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN
+};
+
+}  // namespace fiatlux::gl
