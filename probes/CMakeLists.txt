@@ -1,3 +1,4 @@
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/sources.cmake)
-endif()
+# The probe catalogue: data plus one small generator per file.
+fiatlux_library(probes SOURCES probe.cc catalogue.cc diffuse.cc specular.cc attenuation.cc
+                               spot.cc scene.cc
+                DEPS fiatlux_model glm::glm)

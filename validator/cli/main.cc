@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "fiatlux " FIATLUX_VERSION);
   LintOptions lint;
   add_lint_command(app, lint);
+  CheckCommandOptions check;
+  add_check_command(app, check);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -21,6 +23,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand("lint")) return run_lint_command(lint);
+    if (app.got_subcommand("check")) return run_check_command(check);
   } catch (const std::exception& e) {
     std::cerr << "fiatlux: internal error: " << e.what()
               << "\n  this is a bug in fiatlux, not in the shaders; please report it with the "

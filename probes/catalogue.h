@@ -1,0 +1,35 @@
+// The probe catalogue: one generator per file (probes/*.cc), listed in catalogue.cc. Each probe
+// isolates one term by its light and material settings and sweeps that term's inputs across the
+// range where mistakes show.
+#pragma once
+
+#include <vector>
+
+#include "probes/probe.h"
+
+namespace fiatlux::probes {
+
+// The light kinds a spec's scene has; a probe needing another kind is not generated.
+struct Available {
+  bool directional = false, point = false, spot = false;
+};
+
+struct CatalogueOptions {
+  Available lights;
+  int grid = 32;  // samples per side of each probe's grid
+};
+
+std::vector<Probe> catalogue(const CatalogueOptions& options);
+
+// The generators (one file each). They return no probe when a light kind they need is missing.
+std::vector<Probe> diffuse_probes(const CatalogueOptions& o);
+std::vector<Probe> specular_probes(const CatalogueOptions& o);
+std::vector<Probe> attenuation_probes(const CatalogueOptions& o);
+std::vector<Probe> spot_probes(const CatalogueOptions& o);
+std::vector<Probe> scene_probes(const CatalogueOptions& o);  // ambient, on flags, transform, sum
+
+// Shared settings: distinct coloured k_a, k_d, k_s so that term mix-ups show.
+model::Material probe_material(double shininess);
+Camera probe_camera(int grid, double fov_y = 0.9);
+
+}  // namespace fiatlux::probes

@@ -1,0 +1,28 @@
+// diffuse: n·l from −1 to 1 under a directional light, specular off, ambient > 0 so that a
+// missing max(0, ·) shows even after the display clamps to [0, 1].
+#include "probes/catalogue.h"
+
+namespace fiatlux::probes {
+
+std::vector<Probe> diffuse_probes(const CatalogueOptions& o) {
+  if (!o.lights.directional) return {};
+  Probe p;
+  p.id = "diffuse.n_dot_l";
+  p.term = Term::Diffuse;
+  p.description = "directional light, n over the whole sphere: n.l from -1 to 1";
+  p.camera = probe_camera(o.grid);
+  p.scene.eye = p.camera.eye;
+  p.scene.material = probe_material(16.0);
+  p.scene.material.specular = glm::dvec3(0.0);
+  model::DirLight d;
+  d.dir = glm::normalize(glm::dvec3(-0.3, -0.5, -0.8));
+  d.ambient = {0.6, 0.5, 0.4};
+  d.diffuse = {0.9, 0.8, 1.0};
+  d.specular = {0.7, 0.7, 0.7};
+  p.scene.dir_lights = {d};
+  const int n = p.camera.pixels();
+  for (int i = 0; i < n; ++i) p.samples.push_back(sample_on_ray(p.camera, i, 5.0, sphere_direction(i, n)));
+  return {p};
+}
+
+}  // namespace fiatlux::probes

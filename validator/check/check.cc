@@ -1,0 +1,95 @@
+#include "check/check.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "check/diagnose.h"
+#include "harness/harness.h"
+
+namespace fiatlux::check {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
+                      const CheckOptions& options) {
+  const auto start = Clock::now();
+  CheckResult out;
+  auto t = Clock::now();
+  out.lint = lint::run_lint(spec, vertex, fragment);
+  out.timings.lint_ms = ms_since(t);
+  if (out.lint.errors() > 0) {
+    out.verdict = "fail";
+    out.notes.push_back("lint found errors: nothing was rendered");
+    out.timings.total_ms = ms_since(start);
+    return out;
+  }
+
+  t = Clock::now();
+  auto backend = gl::RenderBackend::create(options.backend);
+  out.timings.context_ms = ms_since(t);
+  if (!backend) {
+    out.verdict = "error";
+    out.error = backend.error().message;
+    out.timings.total_ms = ms_since(start);
+    return out;
+  }
+  out.renderer = (*backend)->info();
+
+  harness::Harness harness(**backend, spec);
+  t = Clock::now();
+  auto program = harness.build(vertex, fragment, out.driver);
+  out.timings.build_ms = ms_since(t);
+  if (!program.build.ok) {
+    out.verdict = "fail";
+    out.notes.push_back("glslang accepted the pair but the GL driver (" + out.renderer.renderer +
+                        ") rejects it: see its messages");
+    out.timings.total_ms = ms_since(start);
+    return out;
+  }
+  if (program.build.feedback_dropped)
+    out.notes.push_back("the driver could not capture gl_Position; landing is assumed, not checked");
+
+  probes::CatalogueOptions copt;
+  copt.lights = available_lights(spec);
+  copt.grid = options.grid;
+  const auto catalogue = probes::catalogue(copt);
+  std::vector<Observation> observations;
+  t = Clock::now();
+  for (const auto& probe : catalogue) {
+    auto r = harness.run(program, probe);
+    if (!r) {
+      out.verdict = "error";
+      out.error = "probe " + probe.id + ": " + r.error().message;
+      out.timings.total_ms = ms_since(start);
+      return out;
+    }
+    observations.push_back({&probe, std::move(*r)});
+  }
+  out.timings.draw_ms = ms_since(t);
+
+  t = Clock::now();
+  const auto settings = eval_settings(spec);
+  out.terms = score_terms(spec, observations, settings);
+  if (options.diagnose) diagnose_terms(spec, observations, settings, out.terms);
+  out.timings.evaluate_ms = ms_since(t);
+
+  bool failed = false;
+  for (const auto& term : out.terms) {
+    if (term.status == TermStatus::Fail) failed = true;
+    if (term.diagnosis)
+      for (const auto& m : term.diagnosis->mistakes)
+        if (std::find(out.mistakes.begin(), out.mistakes.end(), m) == out.mistakes.end())
+          out.mistakes.push_back(m);
+  }
+  out.verdict = failed ? "fail" : "pass";
+  out.timings.total_ms = ms_since(start);
+  return out;
+}
+
+}  // namespace fiatlux::check

@@ -1,0 +1,77 @@
+// `fiatlux check`: lint, then render every probe the spec's lights call for with the student's
+// own program, and decide term by term whether the output is the light model's.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "check/evaluate.h"
+#include "gl/backend.h"
+#include "lint/lint.h"
+#include "probes/catalogue.h"
+
+namespace fiatlux::check {
+
+enum class TermStatus { Pass, Fail, Skipped };
+const char* term_status_name(TermStatus s);
+
+// What the diagnosis concluded for a failing term (filled by diagnose.cc).
+struct Diagnosis {
+  std::vector<std::string> mistakes;  // ids that explain the output (equivalents together)
+  std::string explanation, hint;
+  double residual = 0.0;              // the best fit's worst error / bound (≤ 1 fits)
+  std::string closest;                // when unexplained: the closest entry
+  std::map<std::string, double> fitted;  // e.g. "attenuation_exponent": 1.0
+  bool explained() const { return !mistakes.empty(); }
+};
+
+struct TermResult {
+  std::string id;  // "diffuse", "specular", ..., "position"
+  TermStatus status = TermStatus::Skipped;
+  std::vector<std::string> probes;  // probe ids that scored this term
+  Fit fit;                          // against the hypothesis that decided the status
+  int misplaced = 0;
+  std::vector<std::string> notes;   // accepted variant matched, ...
+  std::string skipped_reason;
+  std::optional<Diagnosis> diagnosis;
+};
+
+struct Timings {
+  double lint_ms = 0, context_ms = 0, build_ms = 0, draw_ms = 0, evaluate_ms = 0, total_ms = 0;
+};
+
+struct CheckOptions {
+  gl::BackendKind backend = gl::BackendKind::Auto;
+  int grid = 32;
+  bool diagnose = true;
+};
+
+struct CheckResult {
+  std::string verdict = "error";  // "pass" | "fail" | "error"
+  lint::LintResult lint;
+  DiagnosticSink driver;          // the GL driver's own compile and link messages
+  std::vector<TermResult> terms;
+  std::vector<std::string> notes;
+  std::vector<std::string> mistakes;  // every id the diagnosis named
+  gl::RendererInfo renderer;
+  Timings timings;
+  std::string error;  // when verdict is "error": what went wrong (not the student's fault)
+};
+
+CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
+                      const CheckOptions& options);
+
+// The scoring step on its own, for tests with a stub backend or synthetic observations.
+struct Observation {
+  const probes::Probe* probe;
+  harness::ProbeResult result;
+};
+std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
+                                    const EvalSettings& settings);
+
+probes::Available available_lights(const spec::Spec& spec);
+EvalSettings eval_settings(const spec::Spec& spec);
+
+}  // namespace fiatlux::check

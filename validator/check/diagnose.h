@@ -1,0 +1,23 @@
+// The diagnosis: when a term fails, evaluate the catalogue of known mistakes on the same samples
+// with the same tolerance and name the entry that explains the output at every decidable sample;
+// try pairs where no single entry does; otherwise report "unexplained" with the closest entry.
+// Never name an entry that does not fit within tolerance.
+#pragma once
+
+#include "check/check.h"
+#include "check/mistakes.h"
+
+namespace fiatlux::check {
+
+void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
+                    const EvalSettings& settings, std::vector<TermResult>& terms);
+
+// Fitted quantities, exposed for tests.
+// The log-log slope of the measured falloff of diffuse + specular with distance (−2 for the
+// model); nullopt when too few samples carry signal.
+std::optional<double> fitted_attenuation_exponent(const std::vector<const Observation*>& obs);
+// The angle (radians) where the measured cone ends: the midpoint between the widest lit sample
+// and the narrowest unlit one; nullopt when the probes show no edge.
+std::optional<double> fitted_cone_edge(const std::vector<const Observation*>& obs);
+
+}  // namespace fiatlux::check

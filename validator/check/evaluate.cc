@@ -1,0 +1,103 @@
+#include "check/evaluate.h"
+
+#include <cmath>
+
+#include "model/reference.h"
+
+namespace fiatlux::check {
+
+const char* input_deviation_id(InputDeviation d) {
+  switch (d) {
+    case InputDeviation::None: return "";
+    case InputDeviation::NormalMatrixMissing: return "normal_matrix_missing";
+    case InputDeviation::NoNormalizeNormal: return "no_normalize_normal";
+  }
+  return "";
+}
+
+std::string Hypothesis::str() const {
+  std::string s = input_deviation_id(input);
+  if (!variant.exact()) s += (s.empty() ? "" : "+") + variant.to_string();
+  return s.empty() ? "exact" : s;
+}
+
+glm::dvec3 shaded_normal(const probes::Probe& probe, const probes::Sample& s, InputDeviation input) {
+  if (input == InputDeviation::None) return s.n;
+  // What the harness fed: n_obj = normalize(transpose(M3)·n)·scale.
+  const glm::dmat3 m3(probe.model_matrix);
+  const glm::dvec3 n_obj = glm::normalize(glm::transpose(m3) * s.n) * probe.normal_scale;
+  if (input == InputDeviation::NormalMatrixMissing) return glm::normalize(m3 * n_obj);
+  return glm::inverse(glm::transpose(m3)) * n_obj;  // the right direction, the wrong length
+}
+
+Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, const Hypothesis& h,
+             const EvalSettings& settings) {
+  Fit fit;
+  for (size_t i = 0; i < probe.samples.size() && i < result.color.size(); ++i) {
+    if (!result.landed[i]) continue;
+    const auto& s = probe.samples[i];
+    const glm::dvec3 got(result.color[i]);
+    ++fit.samples;
+    for (int k = 0; k < 3; ++k) {
+      if (std::isnan(got[k])) ++fit.nan;
+      else if (std::isinf(got[k])) ++fit.inf;
+    }
+    model::Surface surface{s.p, shaded_normal(probe, s, h.input)};
+    const auto shading = model::shade(probe.scene, surface, h.variant);
+    SampleEval e;
+    e.probe = probe.id;
+    e.index = static_cast<int>(i);
+    e.pixel = s.pixel;
+    e.p = s.p;
+    e.n = s.n;
+    e.expected = shading.total;
+    e.got = got;
+    // A hypothesis that predicts NaN (pow of a negative base) is matched by NaN and by nothing
+    // else; that is evidence, not noise.
+    const bool expect_nan = std::isnan(e.expected.x) || std::isnan(e.expected.y) ||
+                            std::isnan(e.expected.z);
+    if (expect_nan) {
+      const bool got_nan = std::isnan(got.x) || std::isnan(got.y) || std::isnan(got.z);
+      e.pass = got_nan;
+      e.ratio = got_nan ? 0.0 : INFINITY;
+    } else {
+      const auto tol = model::tolerance(probe.scene, surface, shading, h.variant, settings.tolerance);
+      e.bound = tol.bound;
+      if (tol.undecidable) {
+        e.decidable = false;
+        ++fit.undecidable;
+        continue;
+      }
+      const auto cmp = model::compare(e.expected, got, tol.bound, settings.clamp_allowed);
+      e.pass = cmp.pass;
+      e.ratio = cmp.got_non_finite ? INFINITY : cmp.ratio;
+      for (int k = 0; k < 3; ++k) {
+        const double err = std::abs(got[k] - e.expected[k]);
+        if (!std::isfinite(err)) continue;
+        fit.max_abs_error = std::max(fit.max_abs_error, cmp.pass ? cmp.error[k] : err);
+        const double scale = std::max(std::abs(e.expected[k]), 1e-3);
+        fit.max_rel_error = std::max(fit.max_rel_error, (cmp.pass ? cmp.error[k] : err) / scale);
+      }
+    }
+    ++fit.decidable;
+    if (!e.pass) ++fit.failed;
+    if (!fit.worst || e.ratio > fit.worst->ratio) fit.worst = e;
+    fit.max_ratio = std::max(fit.max_ratio, e.ratio);
+  }
+  return fit;
+}
+
+void merge(Fit& a, const Fit& b) {
+  a.samples += b.samples;
+  a.decidable += b.decidable;
+  a.failed += b.failed;
+  a.undecidable += b.undecidable;
+  a.nan += b.nan;
+  a.inf += b.inf;
+  a.max_abs_error = std::max(a.max_abs_error, b.max_abs_error);
+  a.max_rel_error = std::max(a.max_rel_error, b.max_rel_error);
+  a.max_ratio = std::max(a.max_ratio, b.max_ratio);
+  if (b.worst && (!a.worst || b.worst->ratio > a.worst->ratio)) a.worst = b.worst;
+}
+
+}  // namespace fiatlux::check

@@ -1,0 +1,73 @@
+// Compares one probe's measured colours with a hypothesis about what the shader computes: the
+// exact model, an accepted variant, or (for the diagnosis) a known mistake. Pure: no GL.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/harness.h"
+#include "model/tolerance.h"
+#include "model/variant.h"
+#include "probes/probe.h"
+
+namespace fiatlux::check {
+
+// Mistakes that change the model's inputs rather than its formula.
+enum class InputDeviation {
+  None,
+  NormalMatrixMissing,  // n = normalize(mat3(M)·n_obj): the model matrix, not its inverse transpose
+  NoNormalizeNormal,    // n = inverse-transpose(M)·n_obj, never renormalised
+};
+const char* input_deviation_id(InputDeviation d);  // "", "normal_matrix_missing", ...
+
+struct Hypothesis {
+  model::Variant variant;
+  InputDeviation input = InputDeviation::None;
+  std::string str() const;  // "exact", "blinn_phong", "normal_matrix_missing+diffuse_unclamped"
+};
+
+struct EvalSettings {
+  model::ToleranceConfig tolerance;
+  bool clamp_allowed = true;
+};
+
+// One sample's comparison.
+struct SampleEval {
+  std::string probe;  // the probe's id
+  int index = 0;  // into probe.samples
+  int pixel = 0;
+  glm::dvec3 p{0.0}, n{0.0};  // the sample's world position and normal
+  bool decidable = true;
+  bool pass = true;
+  glm::dvec3 expected{0.0}, got{0.0}, bound{0.0};
+  double ratio = 0.0;  // max over components of error / bound
+};
+
+struct Fit {
+  int samples = 0;      // landed samples considered
+  int decidable = 0;
+  int failed = 0;
+  int undecidable = 0;
+  int nan = 0, inf = 0;  // in the measured colours
+  double max_abs_error = 0.0;  // over decidable samples
+  double max_rel_error = 0.0;
+  double max_ratio = 0.0;      // worst error / bound; ≤ 1 everywhere means the hypothesis fits
+  std::optional<SampleEval> worst;
+  bool fits() const { return failed == 0 && decidable > 0; }
+};
+
+// The world normal a shader with `input` would light the sample with.
+glm::dvec3 shaded_normal(const probes::Probe& probe, const probes::Sample& s, InputDeviation input);
+
+// Evaluates every landed sample of `result` against `h`. Samples that did not land are skipped
+// (the position term reports them).
+Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, const Hypothesis& h,
+             const EvalSettings& settings);
+
+// Adds b into a (counts, maxima, the worse of the two worst samples).
+void merge(Fit& a, const Fit& b);
+
+}  // namespace fiatlux::check

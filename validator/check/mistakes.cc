@@ -1,0 +1,95 @@
+#include "check/mistakes.h"
+
+namespace fiatlux::check {
+namespace {
+
+using model::Deviation;
+using model::Variant;
+
+MistakeEntry formula(const char* id, Deviation d, const char* explanation, const char* hint,
+                     std::vector<std::string> equivalent = {}) {
+  return MistakeEntry{id, Hypothesis{Variant::of(d), InputDeviation::None}, explanation, hint,
+                      model::deviation_is_accepted(d), std::move(equivalent), false};
+}
+
+MistakeEntry input(const char* id, InputDeviation d, const char* explanation, const char* hint) {
+  return MistakeEntry{id, Hypothesis{Variant{}, d}, explanation, hint, false, {}, false};
+}
+
+}  // namespace
+
+const std::vector<MistakeEntry>& mistake_catalogue() {
+  static const std::vector<MistakeEntry> entries = {
+      formula("diffuse_unclamped", Deviation::kDiffuseUnclamped,
+              "your diffuse term goes negative where the light is behind the surface: n.l is "
+              "used without max(0, n.l)",
+              "write max(0.0, dot(n, l)) in the diffuse term"),
+      formula("specular_unclamped", Deviation::kSpecularUnclamped,
+              "your specular term is NaN where r.v < 0: pow() of a negative base is undefined",
+              "write pow(max(0.0, dot(r, v)), shininess)"),
+      formula("reflect_wrong_sign", Deviation::kReflectWrongSign,
+              "your output matches reflect(l, n) where the model uses reflect(-l, n)",
+              "reflect() takes the incident direction, pointing toward the surface: "
+              "r = reflect(-l, n)",
+              {"view_vector_reversed"}),
+      formula("view_vector_reversed", Deviation::kViewVectorReversed,
+              "your output matches v = p - e where the model uses v = normalize(e - p)",
+              "the view vector points from the surface to the eye: v = normalize(eye - fragPos)",
+              {"reflect_wrong_sign"}),
+      formula("blinn_phong", Deviation::kBlinnPhong,
+              "your specular matches Blinn-Phong, max(0, n.h)^shininess with h = normalize(l + v), "
+              "where the model asks for Phong's max(0, r.v)^shininess",
+              "compute r = reflect(-l, n) and use dot(r, v), not the half vector"),
+      formula("light_dir_sign", Deviation::kLightDirSign,
+              "your directional light comes from the opposite side: l = +dir where the model uses "
+              "l = -normalize(dir)",
+              "dirLight.dir is the direction the light travels: l = normalize(-dirLight.dir)"),
+      formula("attenuation_missing", Deviation::kAttenuationMissing,
+              "your point and spot lights do not fall off with distance: 1/(c d^2) is missing",
+              "divide diffuse + specular by (attenuation * d * d), d = length(lightPos - fragPos)"),
+      formula("attenuation_linear", Deviation::kAttenuationLinear,
+              "your light falls off as 1/(c d), the model's as 1/(c d^2)",
+              "divide by attenuation * d * d, not attenuation * d"),
+      formula("attenuation_on_ambient", Deviation::kAttenuationOnAmbient,
+              "your ambient term is attenuated too; the model adds k_a L_a unattenuated",
+              "add material.ambient * light.ambient outside the division by (c d^2)"),
+      formula("cutoff_cosine", Deviation::kCutoffCosine,
+              "your cone test compares the cosine dot(s, -l) with the cutoff angle itself",
+              "compare angles, acos(dot(s, -l)) <= cutoff, or cosines, dot(s, -l) >= cos(cutoff)"),
+      formula("cutoff_degrees", Deviation::kCutoffDegrees,
+              "your cone treats the cutoff as degrees (it is already in radians)",
+              "use spotLight.cutoff as given; do not call radians() on it"),
+      formula("spot_exponent_missing", Deviation::kSpotExponentMissing,
+              "your spot light has no (s.(-l))^exponent falloff inside the cone",
+              "multiply diffuse + specular by pow(dot(s, -l), spotLight.exponent)"),
+      formula("spot_dir_sign", Deviation::kSpotDirSign,
+              "your spot uses s.l where the model uses s.(-l): the cone points back at the light",
+              "-l points from the light to the surface: use dot(normalize(spotLight.dir), -l)"),
+      formula("light_on_ignored", Deviation::kLightOnIgnored,
+              "a light whose 'on' is false still lights the surface",
+              "wrap each light's contribution in if (light.on) { ... }"),
+      formula("ambient_missing", Deviation::kAmbientMissing,
+              "your output has no ambient term k_a L_a",
+              "add material.ambient * light.ambient for every light that is on"),
+      formula("specular_gated_by_ndotl", Deviation::kSpecularGatedByNdotl,
+              "specular only where n.l > 0 (the textbook form)", "", {}),
+      input("normal_matrix_missing", InputDeviation::NormalMatrixMissing,
+            "your normals are transformed by the model matrix, not its inverse transpose: under "
+            "non-uniform scale they are no longer perpendicular to the surface",
+            "fragNormal = mat3(transpose(inverse(model))) * normal"),
+      input("no_normalize_normal", InputDeviation::NoNormalizeNormal,
+            "your normal is not renormalised after the transform (or interpolation)",
+            "vec3 n = normalize(fragNormal); in the fragment shader"),
+      MistakeEntry{"gouraud", Hypothesis{}, "your lighting is evaluated per vertex and interpolated",
+                   "compute the lighting in the fragment shader, per pixel", false, {}, true},
+  };
+  return entries;
+}
+
+const MistakeEntry* find_mistake(const std::string& id) {
+  for (const auto& e : mistake_catalogue())
+    if (e.id == id) return &e;
+  return nullptr;
+}
+
+}  // namespace fiatlux::check

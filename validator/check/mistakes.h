@@ -1,0 +1,30 @@
+// The catalogue of known mistakes (shared/MODEL.md's table), each a variant of the reference
+// model: the same pure functions with one change, a stable id, an explanation and a fix hint
+// pointing at the GLSL a student would have written. Accepted variants live here too, marked.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "check/evaluate.h"
+
+namespace fiatlux::check {
+
+struct MistakeEntry {
+  std::string id;
+  Hypothesis hypothesis;
+  std::string explanation;  // what the output shows, in plain language
+  std::string hint;         // the GLSL to look for and what to write instead
+  bool accepted = false;    // an accepted variant: a note, not a failure
+  // Ids that are the same function of the inputs: no probe can separate them, so they are named
+  // together (tests/unit/check proves each equivalence rather than assuming it).
+  std::vector<std::string> equivalent;
+  // Needs mesh probes (interpolation across a triangle) to show; point probes cannot.
+  bool needs_mesh = false;
+};
+
+// The registry: adding a mistake is adding one entry in mistakes.cc.
+const std::vector<MistakeEntry>& mistake_catalogue();
+const MistakeEntry* find_mistake(const std::string& id);
+
+}  // namespace fiatlux::check

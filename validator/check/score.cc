@@ -1,0 +1,126 @@
+// Term by term: the exact model first, then each accepted variant the spec lists.
+#include <algorithm>
+
+#include "check/check.h"
+
+namespace fiatlux::check {
+
+const char* term_status_name(TermStatus s) {
+  switch (s) {
+    case TermStatus::Pass: return "pass";
+    case TermStatus::Fail: return "fail";
+    case TermStatus::Skipped: return "skipped";
+  }
+  return "skipped";
+}
+
+probes::Available available_lights(const spec::Spec& spec) {
+  probes::Available a;
+  a.directional = spec.light(spec::LightKind::Directional) != nullptr;
+  a.point = spec.light(spec::LightKind::Point) != nullptr;
+  a.spot = spec.light(spec::LightKind::Spot) != nullptr;
+  return a;
+}
+
+EvalSettings eval_settings(const spec::Spec& spec) {
+  EvalSettings s;
+  s.tolerance.safety_factor = spec.tolerance.safety_factor;
+  s.tolerance.absolute_floor = spec.tolerance.absolute_floor;
+  s.tolerance.acos_floor = spec.tolerance.acos_floor_rad;
+  s.clamp_allowed = spec.conventions.final_clamp_allowed;
+  return s;
+}
+
+namespace {
+
+const std::vector<probes::Term>& all_terms() {
+  static const std::vector<probes::Term> t = {
+      probes::Term::Ambient,     probes::Term::Diffuse, probes::Term::Specular,
+      probes::Term::Attenuation, probes::Term::Spot,    probes::Term::OnFlags,
+      probes::Term::NormalTransform, probes::Term::Sum};
+  return t;
+}
+
+std::string skip_reason(probes::Term t) {
+  switch (t) {
+    case probes::Term::Attenuation: return "the spec has no point light";
+    case probes::Term::Spot: return "the spec has no spot light";
+    default: return "no probe of the spec's lights exercises this term";
+  }
+}
+
+Fit fit_all(const std::vector<const Observation*>& obs, const Hypothesis& h,
+            const EvalSettings& settings) {
+  Fit total;
+  for (const auto* o : obs) merge(total, evaluate(*o->probe, o->result, h, settings));
+  return total;
+}
+
+}  // namespace
+
+std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
+                                    const EvalSettings& settings) {
+  std::vector<TermResult> out;
+  std::vector<model::Deviation> accepted;
+  for (const auto& id : spec.accepted_variants)
+    if (auto d = model::deviation_from_id(id); d && model::deviation_is_accepted(*d))
+      accepted.push_back(*d);
+
+  for (auto term : all_terms()) {
+    TermResult r;
+    r.id = probes::term_id(term);
+    std::vector<const Observation*> mine;
+    for (const auto& o : obs)
+      if (o.probe->term == term) {
+        mine.push_back(&o);
+        r.probes.push_back(o.probe->id);
+        r.misplaced += o.result.misplaced;
+      }
+    if (mine.empty()) {
+      r.status = TermStatus::Skipped;
+      r.skipped_reason = skip_reason(term);
+      out.push_back(std::move(r));
+      continue;
+    }
+    r.fit = fit_all(mine, Hypothesis{}, settings);
+    r.status = r.fit.fits() ? TermStatus::Pass : TermStatus::Fail;
+    if (r.status == TermStatus::Fail) {
+      for (auto d : accepted) {
+        Fit f = fit_all(mine, Hypothesis{model::Variant::of(d), InputDeviation::None}, settings);
+        if (f.fits()) {
+          r.status = TermStatus::Pass;
+          r.fit = f;
+          r.notes.push_back(std::string("matches the accepted variant '") + model::deviation_id(d) +
+                            "' (" + model::deviation_summary(d) + ")");
+          break;
+        }
+      }
+    }
+    if (r.fit.decidable == 0 && r.status == TermStatus::Fail)
+      r.notes.push_back("no sample could be decided: none landed on its pixel, or every one was "
+                        "at a discontinuity");
+    out.push_back(std::move(r));
+  }
+
+  // The vertex stage: every sample's point must land on its own pixel.
+  TermResult pos;
+  pos.id = "position";
+  for (const auto& o : obs) {
+    pos.probes.push_back(o.probe->id);
+    pos.fit.samples += static_cast<int>(o.result.landed.size());
+    pos.fit.decidable += static_cast<int>(o.result.landed.size());
+    pos.misplaced += o.result.misplaced;
+  }
+  pos.fit.failed = pos.misplaced;
+  pos.status = obs.empty() ? TermStatus::Skipped
+               : pos.misplaced == 0 ? TermStatus::Pass
+                                    : TermStatus::Fail;
+  if (pos.misplaced > 0)
+    pos.notes.push_back(std::to_string(pos.misplaced) +
+                        " samples did not land on their pixel: gl_Position is not "
+                        "projection * view * model * position");
+  out.push_back(std::move(pos));
+  return out;
+}
+
+}  // namespace fiatlux::check

@@ -1,0 +1,2 @@
+fiatlux_library(harness SOURCES harness.cc uniforms.cc
+                DEPS fiatlux_gl fiatlux_spec fiatlux_probes fiatlux_frontend glm::glm)

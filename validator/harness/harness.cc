@@ -1,0 +1,123 @@
+#include "harness/harness.h"
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+#include <set>
+
+#include "common/strings.h"
+#include "frontend/info_log.h"
+
+namespace fiatlux::harness {
+
+void remap_driver_log(const std::string& log, const SourceFile& file, const std::string& rule,
+                      DiagnosticSink& sink) {
+  // Mesa: "0:12(5): error: `foo' undeclared"; other drivers: "0(12) : error C1008: ...".
+  static const std::regex mesa(R"(^(\d+):(\d+)\((\d+)\): (error|warning): (.*)$)");
+  static const std::regex nvidia(R"(^(\d+)\((\d+)\) : (error|warning) ([^:]*): (.*)$)");
+  for (const auto& line : split_lines(log)) {
+    std::smatch m;
+    if (std::regex_match(line, m, mesa)) {
+      sink.report({m[4] == "error" ? Severity::Error : Severity::Warning, rule,
+                   Location{file.path, std::stoi(m[2]), std::stoi(m[3])}, m[5],
+                   "the GL driver rejects this line"});
+    } else if (std::regex_match(line, m, nvidia)) {
+      const int l = std::stoi(m[2]);
+      sink.report({m[3] == "error" ? Severity::Error : Severity::Warning, rule,
+                   Location{file.path, l, frontend::column_of_token(file.text, l, "")}, m[5],
+                   "the GL driver rejects this line"});
+    } else if (!line.empty() && line.find_first_not_of(" \t") != std::string::npos) {
+      sink.report({Severity::Error, rule, Location{file.path}, line, ""});
+    }
+  }
+}
+
+DriverProgram Harness::build(const SourceFile& vertex, const SourceFile& fragment,
+                             DiagnosticSink& sink) {
+  DriverProgram out;
+  gl::ProgramSource src{vertex.path, vertex.text, fragment.path, fragment.text, {"gl_Position"}};
+  out.build = backend_.build_program(src);
+  if (!out.build.vertex_compiled) remap_driver_log(out.build.vertex_log, vertex, "driver-compile-error", sink);
+  if (!out.build.fragment_compiled)
+    remap_driver_log(out.build.fragment_log, fragment, "driver-compile-error", sink);
+  if (out.build.vertex_compiled && out.build.fragment_compiled && !out.build.ok)
+    remap_driver_log(out.build.link_log, fragment, "driver-link-error", sink);
+  if (!out.build.ok) return out;
+  // Which spec uniforms the driver exposes: a name it lacks is optimised out (lint reports it).
+  std::set<std::string> active;
+  for (const auto& u : out.build.uniforms) {
+    active.insert(u.name);
+    auto b = u.name.rfind("[0]");
+    if (b != std::string::npos && b + 3 == u.name.size()) active.insert(u.name.substr(0, b));
+  }
+  probes::Probe any;
+  for (const auto& [name, value] : uniforms_for(spec_, any))
+    if (!active.count(name)) out.spec_uniforms_absent.push_back(name);
+  return out;
+}
+
+Expected<ProbeResult> Harness::run(const DriverProgram& program, const probes::Probe& probe) {
+  ProbeResult result;
+  if (!program.build.ok)
+    return make_error(ErrorKind::Internal, "probe run on a program that did not link");
+  const int id = program.build.id;
+  for (const auto& [name, value] : uniforms_for(spec_, probe))
+    if (!backend_.set_uniform(id, name, value)) result.unset.push_back(name);
+
+  // Object-space inputs: p_obj = M⁻¹·p; the shader maps normals by inverse(transpose(mat3(M))),
+  // so n_obj = transpose(mat3(M))·n reproduces n (up to length, which normal_scale sets).
+  const glm::dmat4 inv = glm::inverse(probe.model_matrix);
+  const glm::dmat3 normal_back = glm::transpose(glm::dmat3(probe.model_matrix));
+  gl::VertexInput pos, nrm;
+  const auto* pa = spec_.attribute("position");
+  const auto* na = spec_.attribute("normal");
+  pos.location = -1;
+  nrm.location = -1;
+  for (const auto& a : program.build.attributes) {
+    if (pa && a.name == pa->name) pos.location = a.location;
+    if (na && a.name == na->name) nrm.location = a.location;
+  }
+  for (const auto& s : probe.samples) {
+    const glm::dvec3 po = glm::dvec3(inv * glm::dvec4(s.p, 1.0));
+    const glm::dvec3 no = glm::normalize(normal_back * s.n) * probe.normal_scale;
+    for (int k = 0; k < 3; ++k) {
+      pos.data.push_back(static_cast<float>(po[k]));
+      nrm.data.push_back(static_cast<float>(no[k]));
+    }
+  }
+  gl::DrawCall call;
+  call.program = id;
+  call.primitive = gl::Primitive::Points;
+  call.width = probe.camera.width;
+  call.height = probe.camera.height;
+  call.inputs = {pos, nrm};
+  call.vertex_count = probe.samples.size();
+  call.capture_feedback = !program.build.feedback_components.empty();
+  auto rb = backend_.draw(call);
+  if (!rb) return rb.error();
+  const auto& image = rb->attachments.at(0);
+  const int stride = program.build.feedback_components.empty() ? 0 : program.build.feedback_components[0];
+  for (size_t i = 0; i < probe.samples.size(); ++i) {
+    const auto& s = probe.samples[i];
+    bool landed = true;
+    if (stride >= 4 && rb->feedback.size() >= (i + 1) * static_cast<size_t>(stride)) {
+      const float* c = &rb->feedback[i * static_cast<size_t>(stride)];
+      const double w = c[3];
+      if (!(w > 0.0) || !std::isfinite(c[0]) || !std::isfinite(c[1])) {
+        landed = false;
+      } else {
+        const int px = static_cast<int>(std::floor((c[0] / w * 0.5 + 0.5) * call.width));
+        const int py = static_cast<int>(std::floor((c[1] / w * 0.5 + 0.5) * call.height));
+        const double z = c[2] / w;
+        landed = px + py * call.width == s.pixel && z >= -1.0 && z <= 1.0;
+      }
+    }
+    result.landed.push_back(landed);
+    if (!landed) ++result.misplaced;
+    const size_t at = static_cast<size_t>(s.pixel) * 4;
+    result.color.emplace_back(image[at], image[at + 1], image[at + 2], image[at + 3]);
+  }
+  return result;
+}
+
+}  // namespace fiatlux::harness

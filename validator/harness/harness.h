@@ -1,0 +1,58 @@
+// The probe harness: runs the student's own program in a real GL driver, one draw per probe, and
+// returns each sample's raw float colour. It binds every uniform by the spec's names from the
+// probe's scene, feeds object-space inputs derived through the inverse model matrix (so any model
+// matrix yields the intended world-space sample), and captures gl_Position by transform feedback
+// so that a sample whose point does not land on its pixel is reported, never compared against
+// another pixel's colour.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/diagnostics.h"
+#include "common/source.h"
+#include "gl/backend.h"
+#include "probes/probe.h"
+#include "spec/spec.h"
+
+namespace fiatlux::harness {
+
+// The values the host would set for a probe, by the spec's uniform names.
+std::vector<std::pair<std::string, gl::UniformValue>> uniforms_for(const spec::Spec& spec,
+                                                                   const probes::Probe& probe);
+
+struct DriverProgram {
+  gl::ProgramBuild build;
+  std::vector<std::string> spec_uniforms_absent;  // spec names the driver does not expose
+};
+
+struct ProbeResult {
+  std::vector<glm::vec4> color;  // per sample, as the fragment shader wrote it
+  std::vector<bool> landed;      // per sample: its point reached its own pixel
+  int misplaced = 0;
+  std::vector<std::string> unset;  // uniforms whose glUniform call found no location
+};
+
+class Harness {
+ public:
+  Harness(gl::RenderBackend& backend, const spec::Spec& spec) : backend_(backend), spec_(spec) {}
+
+  // Compiles and links the pair through the driver; its info logs go to `sink`, remapped to the
+  // user's files (rule "driver-compile-error" / "driver-link-error").
+  DriverProgram build(const SourceFile& vertex, const SourceFile& fragment, DiagnosticSink& sink);
+
+  Expected<ProbeResult> run(const DriverProgram& program, const probes::Probe& probe);
+
+ private:
+  gl::RenderBackend& backend_;
+  const spec::Spec& spec_;
+};
+
+// Mesa writes "0:12(5): error: ..." (string:line(column)); turns each message into a diagnostic.
+void remap_driver_log(const std::string& log, const SourceFile& file, const std::string& rule,
+                      DiagnosticSink& sink);
+
+}  // namespace fiatlux::harness

@@ -1,0 +1,147 @@
+#include "report/check_report.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "common/strings.h"
+
+namespace fiatlux::report {
+namespace {
+
+nlohmann::json num(double v) {
+  if (std::isfinite(v)) return v;
+  return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");  // JSON has no NaN or Inf
+}
+
+nlohmann::json vec_json(const glm::dvec3& v) { return {num(v.x), num(v.y), num(v.z)}; }
+
+std::string short_num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string vec_str(const glm::dvec3& v) {
+  return "(" + format_double(v.x) + ", " + format_double(v.y) + ", " + format_double(v.z) + ")";
+}
+
+nlohmann::json check_json(const check::CheckResult& r) {
+  nlohmann::json terms = nlohmann::json::array();
+  for (const auto& t : r.terms) {
+    nlohmann::json j = {{"id", t.id},
+                        {"status", check::term_status_name(t.status)},
+                        {"samples", t.fit.samples},
+                        {"decidable", t.fit.decidable},
+                        {"failed", t.fit.failed},
+                        {"undecidable", t.fit.undecidable},
+                        {"misplaced", t.misplaced},
+                        {"nan", t.fit.nan},
+                        {"inf", t.fit.inf},
+                        {"max_abs_error", num(t.fit.max_abs_error)},
+                        {"max_rel_error", num(t.fit.max_rel_error)},
+                        {"probes", t.probes},
+                        {"notes", t.notes}};
+    if (!t.skipped_reason.empty()) j["skipped_reason"] = t.skipped_reason;
+    if (t.fit.worst) {
+      const auto& w = *t.fit.worst;
+      j["worst"] = {{"probe", w.probe},   {"pixel", w.pixel},
+                    {"position", vec_json(w.p)}, {"normal", vec_json(w.n)},
+                    {"expected", vec_json(w.expected)}, {"got", vec_json(w.got)},
+                    {"bound", vec_json(w.bound)}, {"error_over_bound", num(w.ratio)}};
+    } else {
+      j["worst"] = nullptr;
+    }
+    if (t.diagnosis) {
+      const auto& d = *t.diagnosis;
+      nlohmann::json fitted = nlohmann::json::object();
+      for (const auto& [k, v] : d.fitted) fitted[k] = num(v);
+      j["diagnosis"] = {{"mistake", d.explained() ? d.mistakes.front() : "unexplained"},
+                        {"mistakes", d.mistakes},
+                        {"residual", num(d.residual)},
+                        {"explanation", d.explanation},
+                        {"hint", d.hint},
+                        {"fitted", fitted}};
+      if (!d.closest.empty()) j["diagnosis"]["closest"] = d.closest;
+    }
+    terms.push_back(std::move(j));
+  }
+  nlohmann::json out = {
+      {"verdict", r.verdict},
+      {"lint", lint_json(r.lint.diagnostics)},
+      {"driver", lint_json(r.driver)},
+      {"terms", terms},
+      {"mistakes", r.mistakes},
+      {"notes", r.notes},
+      {"renderer",
+       {{"backend", r.renderer.backend},
+        {"vendor", r.renderer.vendor},
+        {"renderer", r.renderer.renderer},
+        {"version", r.renderer.version}}},
+      {"timings",
+       {{"lint_ms", r.timings.lint_ms},
+        {"context_ms", r.timings.context_ms},
+        {"build_ms", r.timings.build_ms},
+        {"draw_ms", r.timings.draw_ms},
+        {"evaluate_ms", r.timings.evaluate_ms},
+        {"total_ms", r.timings.total_ms}}}};
+  if (!r.error.empty()) out["error"] = r.error;
+  return out;
+}
+
+std::string check_text(const check::CheckResult& r, const TextStyle& style) {
+  std::string s;
+  if (!r.lint.diagnostics.items().empty()) s += lint_text(r.lint.diagnostics, style);
+  for (const auto& d : r.driver.items()) s += diagnostic_line(d, style);
+  if (!r.renderer.renderer.empty())
+    s += "renderer: " + r.renderer.renderer + " (" + r.renderer.backend + ", " +
+         r.renderer.version + ")\n";
+  const char* red = style.color ? "\033[1;31m" : "";
+  const char* green = style.color ? "\033[1;32m" : "";
+  const char* reset = style.color ? "\033[0m" : "";
+  int pass = 0, fail = 0;
+  for (const auto& t : r.terms) {
+    char name[24];
+    std::snprintf(name, sizeof name, "%-17s", t.id.c_str());
+    if (t.status == check::TermStatus::Skipped) {
+      s += "  skip  " + std::string(name) + t.skipped_reason + "\n";
+      continue;
+    }
+    const bool ok = t.status == check::TermStatus::Pass;
+    (ok ? pass : fail)++;
+    s += std::string("  ") + (ok ? green : red) + (ok ? "pass" : "FAIL") + reset + "  " + name;
+    if (t.id == "position") {
+      s += std::to_string(t.fit.samples) + " samples, " + std::to_string(t.misplaced) +
+           " off their pixel\n";
+    } else {
+      s += std::to_string(t.fit.failed) + " of " + std::to_string(t.fit.decidable) +
+           " samples failed";
+      if (t.fit.undecidable) s += ", " + std::to_string(t.fit.undecidable) + " undecidable";
+      if (t.fit.nan) s += ", " + std::to_string(t.fit.nan) + " NaN";
+      if (t.fit.inf) s += ", " + std::to_string(t.fit.inf) + " Inf";
+      s += "; max error " + short_num(t.fit.max_abs_error) + "\n";
+    }
+    for (const auto& n : t.notes) s += "        note: " + n + "\n";
+    if (!ok && t.fit.worst) {
+      const auto& w = *t.fit.worst;
+      s += "        worst: probe " + w.probe + " pixel " + std::to_string(w.pixel) + ", p " +
+           vec_str(w.p) + " n " + vec_str(w.n) + "\n          expected " + vec_str(w.expected) +
+           "\n          got      " + vec_str(w.got) + "\n          bound    " + vec_str(w.bound) +
+           "\n";
+    }
+    if (t.diagnosis) {
+      const auto& d = *t.diagnosis;
+      s += "        " +
+           (d.explained() ? "mistake " + d.mistakes.front() : std::string("unexplained")) + ": " +
+           d.explanation + "\n";
+      if (!d.hint.empty()) s += "        hint: " + d.hint + "\n";
+    }
+  }
+  for (const auto& n : r.notes) s += "note: " + n + "\n";
+  if (r.verdict == "error") s += "error: " + r.error + "\n";
+  s += "Summary: " + std::to_string(pass) + " terms pass, " + std::to_string(fail) + " fail\n";
+  return s;
+}
+
+}  // namespace fiatlux::report
