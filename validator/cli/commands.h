@@ -37,3 +37,17 @@ void add_lint_command(CLI::App& app, LintOptions& opts);
 int run_lint_command(const LintOptions& opts);
 
 }  // namespace fiatlux::cli
+
+namespace fiatlux::cli {
+
+struct CheckCommandOptions {
+  PairOptions pair;
+  std::string json_file;  // --json FILE ("-" for stdout)
+  std::string backend = "auto";
+  int grid = 32;
+  bool no_diagnose = false;
+};
+void add_check_command(CLI::App& app, CheckCommandOptions& opts);
+int run_check_command(const CheckCommandOptions& opts);
+
+}  // namespace fiatlux::cli
