@@ -66,9 +66,13 @@ std::vector<Probe> scene_probes(const CatalogueOptions& o) {
   const Available& a = o.lights;
   {
     Probe p = base(o, "ambient.far_and_outside", Term::Ambient,
-                   "every light's ambient term, samples far from the lights and mostly outside "
-                   "the spot cone");
-    const Lights l = standard_lights(p.camera);
+                   "every light's ambient term alone (diffuse and specular off), samples far "
+                   "from the lights and mostly outside the spot cone");
+    Lights l = standard_lights(p.camera);
+    // Ambient only: diffuse and specular off, so no other term's mistake shows here.
+    for (glm::dvec3* c : {&l.dir.diffuse, &l.dir.specular, &l.point.diffuse, &l.point.specular,
+                          &l.spot.diffuse, &l.spot.specular})
+      *c = glm::dvec3(0.0);
     add_lights(p, a, l);
     fill_sphere(p, 30.0);
     out.push_back(std::move(p));

@@ -46,6 +46,36 @@ std::vector<Probe> spot_probes(const CatalogueOptions& o) {
     }
     out.push_back(std::move(p));
   }
+  {
+    // The light in mid-scene, its axis pointing away from the camera: the samples between the
+    // camera and the light are behind it. A reversed spot direction lights them; a cutoff read as
+    // degrees lights nothing, so the two mistakes (alike when the cone misses every sample) part.
+    Probe p;
+    p.id = "spot.behind_the_light";
+    p.term = Term::Spot;
+    p.description = "spot light mid-scene pointing away: samples in front of and behind it";
+    p.camera = probe_camera(o.grid, 0.5);
+    p.scene.eye = p.camera.eye;
+    p.scene.material = probe_material(16.0);
+    model::SpotLight s;
+    s.pos = {0.0, 0.0, 0.0};
+    s.dir = {0.0, 0.0, -1.0};
+    s.cutoff = 0.6;
+    s.exponent = 2.0;
+    s.ambient = {0.1, 0.15, 0.1};
+    s.diffuse = {0.9, 0.8, 0.9};
+    s.specular = {0.5, 0.5, 0.6};
+    s.attenuation = 0.5;
+    p.scene.spot_lights = {s};
+    const int n = p.camera.pixels();
+    for (int i = 0; i < n; ++i) {
+      const double t = i % 2 ? 2.5 + 2.0 * sphere_direction(i, n).z : 7.5 + 2.0 * sphere_direction(i, n).z;
+      const glm::dvec3 point = p.camera.eye + t * p.camera.ray(i);
+      const glm::dvec3 normal = glm::normalize(glm::normalize(s.pos - point) + 0.4 * sphere_direction(i, n));
+      p.samples.push_back(sample_on_ray(p.camera, i, t, normal));
+    }
+    out.push_back(std::move(p));
+  }
   return out;
 }
 

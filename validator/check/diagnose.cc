@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "common/strings.h"
@@ -40,15 +43,25 @@ std::string fmt(double v, int digits = 3) {
   return s.str();
 }
 
+bool relevant_to(const std::vector<std::string>& ids, const char* prefix);
+
 void add_fitted(probes::Term term, const spec::Spec& spec,
-                const std::vector<const Observation*>& mine, Diagnosis& d) {
-  if (term == probes::Term::Attenuation) {
+                const std::vector<const Observation*>& mine_all, Diagnosis& d) {
+  // The cone edge is fitted on one probe, so that one cutoff is in question.
+  std::vector<const Observation*> mine;
+  for (const auto* o : mine_all)
+    if (term != probes::Term::Spot || o->probe->id == mine_all.front()->probe->id)
+      mine.push_back(o);
+  if (term == probes::Term::Attenuation && relevant_to(d.mistakes, "attenuation")) {
     if (auto k = fitted_attenuation_exponent(mine)) {
       d.fitted["attenuation_exponent"] = *k;
-      d.explanation += "; your light falls off as d^" + fmt(*k) + ", the model says d^-2";
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2f", *k + 0.0);
+      d.explanation += "; your light falls off as d^" + std::string(buf) + ", the model says d^-2";
     }
   }
-  if (term == probes::Term::Spot && !mine.empty()) {
+  if (term == probes::Term::Spot && !mine.empty() &&
+      (relevant_to(d.mistakes, "cutoff") || relevant_to(d.mistakes, "spot"))) {
     if (auto edge = fitted_cone_edge(mine)) {
       d.fitted["cone_edge_rad"] = *edge;
       const auto& spots = mine.front()->probe->scene.spot_lights;
@@ -125,84 +138,148 @@ std::optional<double> fitted_cone_edge(const std::vector<const Observation*>& ob
   return 0.5 * (widest_lit + std::min(narrowest_dark, widest_lit + 0.05));
 }
 
+namespace {
+
+struct Candidate {
+  explicit Candidate(const MistakeEntry* e = nullptr, const MistakeEntry* pair = nullptr,
+                     Scope sc = Scope::AllLights)
+      : entry(e), second(pair), scope(sc) {}
+  const MistakeEntry* entry;
+  const MistakeEntry* second;  // a pair
+  Scope scope;
+  Fit fit;
+};
+
+std::string scoped(const std::string& explanation, Scope scope) {
+  if (scope == Scope::AllLights) return explanation;
+  return explanation + " (in the " + scope_name(scope) + " light only)";
+}
+
+// The candidates that explain `mine`: single entries, then single entries in one light kind,
+// then pairs. Empty when nothing fits; `closest` is then the best near miss.
+std::vector<Candidate> explain(const std::vector<const Observation*>& mine,
+                               const EvalSettings& settings, Candidate& closest) {
+  const auto& catalogue = mistake_catalogue();
+  std::vector<Candidate> found;
+  bool have_closest = false;
+  auto consider = [&](Candidate c, const Hypothesis& h) {
+    c.fit = fit_all(mine, h, settings);
+    if (c.fit.fits()) {
+      found.push_back(c);
+    } else if (!have_closest || closer(c.fit, closest.fit)) {
+      closest = c;
+      have_closest = true;
+    }
+  };
+  for (const auto& e : catalogue)
+    if (!e.accepted && !e.needs_mesh) consider(Candidate(&e), e.hypothesis);
+  if (!found.empty()) return found;
+  for (const auto& e : catalogue) {
+    if (e.accepted || e.needs_mesh || e.hypothesis.input != InputDeviation::None) continue;
+    for (Scope sc : {Scope::Directional, Scope::Point, Scope::Spot}) {
+      Hypothesis h = e.hypothesis;
+      h.scope = sc;
+      consider(Candidate(&e, nullptr, sc), h);
+    }
+  }
+  if (!found.empty()) return found;
+  for (size_t i = 0; i < catalogue.size() && found.empty(); ++i) {
+    const auto& a = catalogue[i];
+    if (a.needs_mesh) continue;
+    for (size_t j = i + 1; j < catalogue.size(); ++j) {
+      const auto& b = catalogue[j];
+      if (b.needs_mesh || (a.accepted && b.accepted)) continue;
+      if (a.hypothesis.input != InputDeviation::None && b.hypothesis.input != InputDeviation::None)
+        continue;
+      Candidate c(&a, &b);
+      c.fit = fit_all(mine, combine(a.hypothesis, b.hypothesis), settings);
+      if (c.fit.fits()) found.push_back(c);
+    }
+  }
+  return found;
+}
+
+bool relevant_to(const std::vector<std::string>& ids, const char* prefix) {
+  if (ids.empty()) return true;  // unexplained: the fitted value is the best clue left
+  for (const auto& id : ids)
+    if (id.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+}  // namespace
+
 void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
                     const EvalSettings& settings, std::vector<TermResult>& terms) {
-  const auto& catalogue = mistake_catalogue();
+  std::map<TermResult*, std::vector<Candidate>> found;
+  std::map<std::string, int> explains;  // mistake id → how many failing terms it explains
+  std::map<TermResult*, std::vector<const Observation*>> observed;
+  std::map<TermResult*, probes::Term> kinds;
+  std::map<TermResult*, Candidate> nearest;
   for (auto& term : terms) {
     if (term.status != TermStatus::Fail || term.id == "position") continue;
-    std::vector<const Observation*> mine;
-    probes::Term kind = probes::Term::Sum;
     for (const auto& o : obs)
       if (probes::term_id(o.probe->term) == term.id) {
-        mine.push_back(&o);
-        kind = o.probe->term;
+        observed[&term].push_back(&o);
+        kinds[&term] = o.probe->term;
       }
-    if (mine.empty()) continue;
-
-    Diagnosis d;
-    std::vector<const MistakeEntry*> singles;
-    std::vector<Fit> fits;
-    const MistakeEntry* closest = nullptr;
-    Fit closest_fit;
-    for (const auto& e : catalogue) {
-      if (e.accepted || e.needs_mesh) continue;
-      Fit f = fit_all(mine, e.hypothesis, settings);
-      if (f.fits()) {
-        singles.push_back(&e);
-        fits.push_back(f);
-      } else if (!closest || closer(f, closest_fit)) {
-        closest = &e;
-        closest_fit = f;
-      }
+    if (observed[&term].empty()) continue;
+    Candidate closest;
+    found[&term] = explain(observed[&term], settings, closest);
+    nearest[&term] = closest;
+    std::set<std::string> ids;
+    for (const auto& c : found[&term]) {
+      ids.insert(c.entry->id);
+      if (c.second) ids.insert(c.second->id);
     }
-    if (!singles.empty()) {
-      double residual = 0;
-      for (size_t i = 0; i < singles.size(); ++i) {
-        d.mistakes.push_back(singles[i]->id);
-        residual = std::max(residual, fits[i].max_ratio);
+    for (const auto& id : ids) ++explains[id];
+  }
+
+  for (auto& [term, candidates] : found) {
+    Diagnosis d;
+    // One consistent story across terms: keep the candidates that explain the most failing
+    // terms. Those left are the same function of every probe's inputs: named together.
+    int best = 0;
+    for (const auto& c : candidates) best = std::max(best, explains[c.entry->id]);
+    std::vector<Candidate> kept;
+    for (const auto& c : candidates)
+      if (explains[c.entry->id] == best || c.second) kept.push_back(c);
+    if (!kept.empty()) {
+      const auto& first = kept.front();
+      for (const auto& c : kept) {
+        for (const auto* e : {c.entry, c.second}) {
+          if (!e || e->accepted) continue;
+          if (std::find(d.mistakes.begin(), d.mistakes.end(), e->id) == d.mistakes.end())
+            d.mistakes.push_back(e->id);
+        }
+        d.residual = std::max(d.residual, c.fit.max_ratio);
       }
-      d.residual = residual;
-      d.explanation = singles[0]->explanation;
-      d.hint = singles[0]->hint;
-      if (singles.size() > 1) {
-        d.explanation += " (equivalent here:";
-        for (size_t i = 1; i < singles.size(); ++i) d.explanation += " " + singles[i]->id;
+      d.explanation = scoped(first.entry->explanation, first.scope);
+      d.hint = first.entry->hint;
+      if (first.second) {
+        d.explanation += "; and " + first.second->explanation;
+        if (!first.second->hint.empty())
+          d.hint += (d.hint.empty() ? "" : "; ") + first.second->hint;
+      }
+      if (d.mistakes.size() > 1 && !first.second) {
+        d.explanation += " (equivalent on these probes:";
+        for (size_t i = 1; i < d.mistakes.size(); ++i) d.explanation += " " + d.mistakes[i];
         d.explanation += ")";
       }
-      d.explanation += ", to within " + fmt(residual, 2) + " of the tolerance at every sample";
+      d.explanation += ", to within " + fmt(d.residual, 2) + " of the tolerance at every sample";
     } else {
-      // Two mistakes at once (an accepted variant may be one of them).
-      for (size_t i = 0; i < catalogue.size() && d.mistakes.empty(); ++i) {
-        if (catalogue[i].needs_mesh) continue;
-        for (size_t j = i + 1; j < catalogue.size(); ++j) {
-          const auto &a = catalogue[i], &b = catalogue[j];
-          if (b.needs_mesh || (a.accepted && b.accepted)) continue;
-          if (a.hypothesis.input != InputDeviation::None && b.hypothesis.input != InputDeviation::None)
-            continue;
-          Fit f = fit_all(mine, combine(a.hypothesis, b.hypothesis), settings);
-          if (!f.fits()) continue;
-          for (const auto* e : {&a, &b})
-            if (!e->accepted) d.mistakes.push_back(e->id);
-          d.residual = f.max_ratio;
-          d.explanation = a.explanation + "; and " + b.explanation;
-          d.hint = a.hint + (a.hint.empty() || b.hint.empty() ? "" : "; ") + b.hint;
-          break;
-        }
+      d.explanation = "the output matches no known mistake";
+      const auto& c = nearest[term];
+      if (c.entry) {
+        d.closest = c.entry->id;
+        d.residual = c.fit.max_ratio;
+        d.explanation += "; the closest is " + scoped(c.entry->id, c.scope) + " (" +
+                         std::to_string(c.fit.failed) + " of " +
+                         std::to_string(c.fit.decidable) + " samples off)";
       }
-      if (d.mistakes.empty()) {
-        d.explanation = "the output matches no known mistake";
-        if (closest) {
-          d.closest = closest->id;
-          d.residual = closest_fit.max_ratio;
-          d.explanation += "; the closest is " + closest->id + " (" +
-                           std::to_string(closest_fit.failed) + " of " +
-                           std::to_string(closest_fit.decidable) + " samples off)";
-        }
-        d.hint = "compare this term's code with the formula in the assignment";
-      }
+      d.hint = "compare this term's code with the formula in the assignment";
     }
-    add_fitted(kind, spec, mine, d);
-    term.diagnosis = std::move(d);
+    add_fitted(kinds[term], spec, observed[term], d);
+    term->diagnosis = std::move(d);
   }
 }
 

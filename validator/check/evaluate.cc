@@ -15,11 +15,64 @@ const char* input_deviation_id(InputDeviation d) {
   return "";
 }
 
+const char* scope_name(Scope s) {
+  switch (s) {
+    case Scope::AllLights: return "";
+    case Scope::Directional: return "directional";
+    case Scope::Point: return "point";
+    case Scope::Spot: return "spot";
+  }
+  return "";
+}
+
 std::string Hypothesis::str() const {
   std::string s = input_deviation_id(input);
   if (!variant.exact()) s += (s.empty() ? "" : "+") + variant.to_string();
+  if (scope != Scope::AllLights) s += std::string(" (") + scope_name(scope) + " light only)";
   return s.empty() ? "exact" : s;
 }
+
+namespace {
+
+struct Predicted {
+  glm::dvec3 total{0.0}, bound{0.0};
+  bool undecidable = false;
+};
+
+Predicted predict(const model::Scene& scene, const model::Surface& surface,
+                  const model::Variant& variant, const model::ToleranceConfig& config) {
+  const auto shading = model::shade(scene, surface, variant);
+  Predicted p;
+  p.total = shading.total;
+  const bool nan = std::isnan(p.total.x) || std::isnan(p.total.y) || std::isnan(p.total.z);
+  if (nan) return p;
+  const auto tol = model::tolerance(scene, surface, shading, variant, config);
+  p.bound = tol.bound;
+  p.undecidable = tol.undecidable;
+  return p;
+}
+
+// A mistake in one kind of light only: that kind's lights under the variant, the others exact.
+// The two parts' bounds add (each part's rounding is independent).
+Predicted predict_scoped(const model::Scene& scene, const model::Surface& surface,
+                         const Hypothesis& h, const model::ToleranceConfig& config) {
+  if (h.scope == Scope::AllLights) return predict(scene, surface, h.variant, config);
+  model::Scene mine = scene, rest = scene;
+  mine.dir_lights.clear();
+  mine.point_lights.clear();
+  mine.spot_lights.clear();
+  switch (h.scope) {
+    case Scope::Directional: mine.dir_lights = scene.dir_lights; rest.dir_lights.clear(); break;
+    case Scope::Point: mine.point_lights = scene.point_lights; rest.point_lights.clear(); break;
+    case Scope::Spot: mine.spot_lights = scene.spot_lights; rest.spot_lights.clear(); break;
+    case Scope::AllLights: break;
+  }
+  const auto a = predict(mine, surface, h.variant, config);
+  const auto b = predict(rest, surface, model::Variant{}, config);
+  return {a.total + b.total, a.bound + b.bound, a.undecidable || b.undecidable};
+}
+
+}  // namespace
 
 glm::dvec3 shaded_normal(const probes::Probe& probe, const probes::Sample& s, InputDeviation input) {
   if (input == InputDeviation::None) return s.n;
@@ -43,14 +96,14 @@ Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, con
       else if (std::isinf(got[k])) ++fit.inf;
     }
     model::Surface surface{s.p, shaded_normal(probe, s, h.input)};
-    const auto shading = model::shade(probe.scene, surface, h.variant);
+    const auto predicted = predict_scoped(probe.scene, surface, h, settings.tolerance);
     SampleEval e;
     e.probe = probe.id;
     e.index = static_cast<int>(i);
     e.pixel = s.pixel;
     e.p = s.p;
     e.n = s.n;
-    e.expected = shading.total;
+    e.expected = predicted.total;
     e.got = got;
     // A hypothesis that predicts NaN (pow of a negative base) is matched by NaN and by nothing
     // else; that is evidence, not noise.
@@ -61,14 +114,13 @@ Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, con
       e.pass = got_nan;
       e.ratio = got_nan ? 0.0 : INFINITY;
     } else {
-      const auto tol = model::tolerance(probe.scene, surface, shading, h.variant, settings.tolerance);
-      e.bound = tol.bound;
-      if (tol.undecidable) {
+      e.bound = predicted.bound;
+      if (predicted.undecidable) {
         e.decidable = false;
         ++fit.undecidable;
         continue;
       }
-      const auto cmp = model::compare(e.expected, got, tol.bound, settings.clamp_allowed);
+      const auto cmp = model::compare(e.expected, got, e.bound, settings.clamp_allowed);
       e.pass = cmp.pass;
       e.ratio = cmp.got_non_finite ? INFINITY : cmp.ratio;
       for (int k = 0; k < 3; ++k) {

@@ -23,9 +23,14 @@ enum class InputDeviation {
 };
 const char* input_deviation_id(InputDeviation d);  // "", "normal_matrix_missing", ...
 
+// Which lights a formula mistake applies to: students often get one light's function wrong.
+enum class Scope { AllLights, Directional, Point, Spot };
+const char* scope_name(Scope s);  // "", "directional", "point", "spot"
+
 struct Hypothesis {
   model::Variant variant;
   InputDeviation input = InputDeviation::None;
+  Scope scope = Scope::AllLights;
   std::string str() const;  // "exact", "blinn_phong", "normal_matrix_missing+diffuse_unclamped"
 };
 

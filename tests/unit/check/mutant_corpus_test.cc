@@ -1,0 +1,169 @@
+// Runs every pair of tests/mutants (found by glob; see tests/mutants/README.md) through the full
+// check on a real GL driver, and prints the corpus summary.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+
+#include "check/check.h"
+#include "check/mistakes.h"
+
+namespace fiatlux::check {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kCorpus = fs::path(FIATLUX_SOURCE_DIR) / "tests/mutants";
+
+struct Case {
+  std::string name;
+  bool correct = false;
+  std::string term, mistake, variant;
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  static const std::regex mutant(R"(// fiatlux-mutant: term=(\w+) mistake=(\w+))");
+  static const std::regex correct(R"(// fiatlux-correct: .*?(variant=(\w+))?\s*$)");
+  for (const auto& e : fs::directory_iterator(kCorpus)) {
+    if (!e.is_directory() || !fs::exists(e.path() / "shader.frag")) continue;
+    std::ifstream in(e.path() / "shader.frag");
+    std::string line;
+    std::getline(in, line);
+    std::getline(in, line);
+    Case c;
+    c.name = e.path().filename().string();
+    std::smatch m;
+    if (std::regex_search(line, m, mutant)) {
+      c.term = m[1];
+      c.mistake = m[2];
+    } else if (std::regex_search(line, m, correct)) {
+      c.correct = true;
+      c.variant = m[2];
+    } else {
+      continue;  // base/ and anything without a header
+    }
+    out.push_back(c);
+  }
+  std::sort(out.begin(), out.end(), [](const Case& a, const Case& b) { return a.name < b.name; });
+  return out;
+}
+
+struct Tally {
+  int mutants = 0, detected = 0, named = 0, correct = 0, correct_pass = 0;
+};
+Tally tally;
+
+class CorpusSummary : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (tally.mutants + tally.correct == 0) return;
+    std::printf("mutant corpus: %d/%d mutants detected, %d/%d named right, %d/%d correct variant "
+                "runs passing\n",
+                tally.detected, tally.mutants, tally.named, tally.mutants, tally.correct_pass,
+                tally.correct);
+  }
+};
+const auto* const kEnv = ::testing::AddGlobalTestEnvironment(new CorpusSummary);
+
+SourceFile load(const fs::path& p) {
+  auto f = load_text_file(p.string(), "shader");
+  return f.ok() ? *f : SourceFile{p.string(), ""};
+}
+
+CheckResult run(const Case& c, gl::BackendKind backend) {
+  auto spec = spec::load_spec(std::string(FIATLUX_SOURCE_DIR) + "/specs/cse167.json");
+  EXPECT_TRUE(spec.ok());
+  CheckOptions options;
+  options.backend = backend;
+  return run_check(*spec, load(kCorpus / c.name / "shader.vert"),
+                   load(kCorpus / c.name / "shader.frag"), options);
+}
+
+class Mutants : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Mutants, FailsTheStatedTermWithTheStatedMistake) {
+  const Case& c = GetParam();
+  auto r = run(c, gl::BackendKind::Auto);
+  if (r.verdict == "error") GTEST_SKIP() << "no GL driver: " << r.error;
+  ++tally.mutants;
+  ASSERT_EQ(r.lint.errors(), 0) << "a mutant must get past lint to reach its term";
+  EXPECT_EQ(r.verdict, "fail");
+  const TermResult* term = nullptr;
+  for (const auto& t : r.terms)
+    if (t.id == c.term) term = &t;
+  ASSERT_NE(term, nullptr) << "no term " << c.term;
+  ASSERT_EQ(term->status, TermStatus::Fail) << c.term << " passed";
+  ++tally.detected;
+  ASSERT_TRUE(term->diagnosis.has_value());
+  const auto& named = term->diagnosis->mistakes;
+  const bool right = std::find(named.begin(), named.end(), c.mistake) != named.end();
+  EXPECT_TRUE(right) << c.term << " diagnosed as " << term->diagnosis->explanation;
+  if (right) ++tally.named;
+  for (const auto& t : r.terms) {
+    if (t.status != TermStatus::Fail || !t.diagnosis || !t.diagnosis->explained()) continue;
+    const auto& m = t.diagnosis->mistakes;
+    EXPECT_NE(std::find(m.begin(), m.end(), c.mistake), m.end())
+        << "term " << t.id << " blames another mistake: " << t.diagnosis->explanation;
+  }
+}
+
+class CorrectVariants
+    : public ::testing::TestWithParam<std::tuple<Case, gl::BackendKind>> {};
+
+TEST_P(CorrectVariants, PassEveryTerm) {
+  const auto& [c, backend] = GetParam();
+  auto r = run(c, backend);
+  if (r.verdict == "error") GTEST_SKIP() << "backend unavailable: " << r.error;
+  ++tally.correct;
+  for (const auto& t : r.terms)
+    EXPECT_NE(t.status, TermStatus::Fail)
+        << t.id << ": " << t.fit.failed << " samples failed"
+        << (t.diagnosis ? "; " + t.diagnosis->explanation : "");
+  EXPECT_EQ(r.verdict, "pass");
+  if (!c.variant.empty()) {
+    bool noted = false;
+    for (const auto& t : r.terms)
+      for (const auto& n : t.notes) noted |= n.find(c.variant) != std::string::npos;
+    EXPECT_TRUE(noted) << "the accepted variant " << c.variant << " was not reported";
+  }
+  if (r.verdict == "pass") ++tally.correct_pass;
+}
+
+std::vector<Case> mutant_cases() {
+  auto all = cases();
+  all.erase(std::remove_if(all.begin(), all.end(), [](const Case& c) { return c.correct; }),
+            all.end());
+  return all;
+}
+std::vector<Case> correct_cases() {
+  auto all = cases();
+  all.erase(std::remove_if(all.begin(), all.end(), [](const Case& c) { return !c.correct; }),
+            all.end());
+  return all;
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, Mutants, ::testing::ValuesIn(mutant_cases()),
+                         [](const auto& p) { return p.param.name; });
+INSTANTIATE_TEST_SUITE_P(
+    Corpus, CorrectVariants,
+    ::testing::Combine(::testing::ValuesIn(correct_cases()),
+                       ::testing::Values(gl::BackendKind::Egl, gl::BackendKind::OSMesa)),
+    [](const auto& p) {
+      return std::get<0>(p.param).name + "_" +
+             gl::backend_kind_name(std::get<1>(p.param));
+    });
+
+TEST(Corpus, EveryCatalogueEntryHasAMutant) {
+  std::set<std::string> covered;
+  for (const auto& c : mutant_cases()) covered.insert(c.mistake);
+  for (const auto& e : mistake_catalogue()) {
+    if (e.accepted || e.needs_mesh) continue;
+    EXPECT_TRUE(covered.count(e.id)) << "no mutant for " << e.id;
+  }
+}
+
+}  // namespace
+}  // namespace fiatlux::check
