@@ -17,8 +17,11 @@ build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
 # The main job on the bundled example submission.
+# The reference solution passes; the bundled student submission fails one term and is diagnosed;
+# the slides' own example stops at lint.
 demo: build
-	$(BUILD)/fiatlux lint $(EXAMPLE)/shader.vert $(EXAMPLE)/shader.frag
+	$(BUILD)/fiatlux check $(EXAMPLE)/shader.vert $(EXAMPLE)/shader.frag
+	-$(BUILD)/fiatlux check shaders/examples/student/shader.vert shaders/examples/student/shader.frag
 	-$(BUILD)/fiatlux lint shaders/examples/seed-slides/shader.vert shaders/examples/seed-slides/shader.frag
 
 test: build

@@ -71,8 +71,10 @@ Expected<ProbeResult> Harness::run(const DriverProgram& program, const probes::P
   gl::VertexInput pos, nrm;
   const auto* pa = spec_.attribute("position");
   const auto* na = spec_.attribute("normal");
-  pos.location = -1;
-  nrm.location = -1;
+  // The driver's location for each attribute; the spec's fixed one when the driver lists none
+  // (the stub backend, or a driver that reports nothing for an unused input).
+  pos.location = pa && pa->location ? *pa->location : -1;
+  nrm.location = na && na->location ? *na->location : -1;
   for (const auto& a : program.build.attributes) {
     if (pa && a.name == pa->name) pos.location = a.location;
     if (na && a.name == na->name) nrm.location = a.location;

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# fiatlux check from the command line: exit codes, the text summary, the JSON shape.
+set -u
+bin=$1 src=$2
+source "$src/tests/e2e/expect.sh"
+ref="$src/shaders/reference"
+mut="$src/tests/mutants"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+
+if ! "$bin" check "$ref/shader.vert" "$ref/shader.frag" >"$tmp/probe.txt" 2>&1 && grep -q "needs a GL driver" "$tmp/probe.txt"; then
+  echo "SKIPPED: no GL driver on this machine"; exit 0
+fi
+expect 0 "Summary: 9 terms pass, 0 fail" -- "$bin" check "$ref/shader.vert" "$ref/shader.frag"
+expect 0 "Summary: 9 terms pass" -- "$bin" check --backend osmesa "$ref/shader.vert" "$ref/shader.frag"
+expect 1 "mistake diffuse_unclamped" -- "$bin" check "$mut/diffuse_unclamped/shader.vert" "$mut/diffuse_unclamped/shader.frag"
+expect 1 "your light falls off as d^-1.00, the model says d^-2" -- \
+  "$bin" check "$mut/attenuation_linear/shader.vert" "$mut/attenuation_linear/shader.frag"
+# Lint errors end the check before anything is rendered.
+expect 1 "[varying-bool]" -- "$bin" check "$src/shaders/examples/seed-slides/shader.vert" "$src/shaders/examples/seed-slides/shader.frag"
+expect 2 "" -- "$bin" check --backend vulkan "$ref/shader.vert" "$ref/shader.frag"
+expect 2 "cannot read fragment shader" -- "$bin" check "$ref/shader.vert" "$tmp/none.frag"
+
+"$bin" check --json "$tmp/r.json" "$mut/blinn_phong/shader.vert" "$mut/blinn_phong/shader.frag" >/dev/null
+/usr/bin/python3 - "$tmp/r.json" <<'PY' && passes=$((passes + 1)) || { echo "FAIL: check JSON"; fails=$((fails + 1)); }
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["verdict"] == "fail", d["verdict"]
+assert set(d) >= {"verdict", "lint", "terms", "mistakes", "notes", "renderer", "timings"}
+assert "blinn_phong" in d["mistakes"], d["mistakes"]
+spec = next(t for t in d["terms"] if t["id"] == "specular")
+assert spec["status"] == "fail" and spec["failed"] > 0
+for key in ("samples", "failed", "undecidable", "max_abs_error", "worst", "diagnosis"):
+    assert key in spec, key
+assert spec["diagnosis"]["mistake"] == "blinn_phong"
+assert len(spec["worst"]["expected"]) == 3
+assert d["renderer"]["renderer"], d["renderer"]
+PY
+"$bin" check --json - "$ref/shader.vert" "$ref/shader.frag" >"$tmp/p.json"
+/usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["verdict"]=="pass" and d["mistakes"]==[]' "$tmp/p.json" \
+  && passes=$((passes + 1)) || { echo "FAIL: --json -"; fails=$((fails + 1)); }
+finish

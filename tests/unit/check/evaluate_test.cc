@@ -1,0 +1,223 @@
+// The check's scoring and diagnosis without GL: synthetic observations, the stub backend, and
+// proofs about the catalogue (which entries coincide, and that the probes separate the rest).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "check/check.h"
+#include "check/diagnose.h"
+#include "check/mistakes.h"
+#include "gl/stub_backend.h"
+#include "model/reference.h"
+
+namespace fiatlux::check {
+namespace {
+
+spec::Spec default_spec() {
+  auto s = spec::load_spec(std::string(FIATLUX_SOURCE_DIR) + "/specs/cse167.json");
+  EXPECT_TRUE(s.ok());
+  return *s;
+}
+
+std::vector<probes::Probe> all_probes(int grid = 16) {
+  probes::CatalogueOptions o;
+  o.lights = {true, true, true};
+  o.grid = grid;
+  return probes::catalogue(o);
+}
+
+// What a float32 shader computing `h` would output: the model rounded to float.
+harness::ProbeResult synthesize(const probes::Probe& p, const Hypothesis& h) {
+  harness::ProbeResult r;
+  for (const auto& s : p.samples) {
+    const auto n = shaded_normal(p, s, h.input);
+    const auto c = model::shade(p.scene, {s.p, n}, h.variant).total;
+    r.color.emplace_back(static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(c.z),
+                         1.0f);
+    r.landed.push_back(true);
+  }
+  return r;
+}
+
+TEST(Evaluate, TheExactModelRoundedToFloatFits) {
+  for (const auto& p : all_probes()) {
+    auto fit = evaluate(p, synthesize(p, {}), {}, {});
+    EXPECT_TRUE(fit.fits()) << p.id << ": " << fit.failed << " failed, ratio " << fit.max_ratio;
+    EXPECT_GT(fit.decidable, fit.samples / 2) << p.id;
+  }
+}
+
+TEST(Evaluate, OneWrongSampleFailsExactlyOnce) {
+  const auto p = all_probes().front();
+  auto r = synthesize(p, {});
+  r.color[7].y += 1e-3f;
+  auto fit = evaluate(p, r, {}, {});
+  EXPECT_EQ(fit.failed, 1);
+  ASSERT_TRUE(fit.worst.has_value());
+  EXPECT_EQ(fit.worst->index, 7);
+  EXPECT_EQ(fit.worst->probe, p.id);
+  r.color[9].x = NAN;
+  fit = evaluate(p, r, {}, {});
+  EXPECT_EQ(fit.failed, 2);
+  EXPECT_EQ(fit.nan, 1);
+}
+
+TEST(Evaluate, SamplesThatDidNotLandAreNotCompared) {
+  const auto p = all_probes().front();
+  auto r = synthesize(p, {});
+  r.color[3] = glm::vec4(99.0f);
+  r.landed[3] = false;
+  auto fit = evaluate(p, r, {}, {});
+  EXPECT_TRUE(fit.fits());
+  EXPECT_EQ(fit.samples, static_cast<int>(p.samples.size()) - 1);
+}
+
+TEST(Evaluate, FinalClampIsAcceptedOnlyWhenTheSpecAllowsIt) {
+  for (const auto& p : all_probes()) {
+    if (p.term != probes::Term::Attenuation) continue;  // values far above 1 near the light
+    auto r = synthesize(p, {});
+    for (auto& c : r.color) c = glm::clamp(c, 0.0f, 1.0f);
+    EvalSettings allowed, forbidden;
+    forbidden.clamp_allowed = false;
+    EXPECT_TRUE(evaluate(p, r, {}, allowed).fits()) << p.id;
+    EXPECT_FALSE(evaluate(p, r, {}, forbidden).fits()) << p.id;
+  }
+}
+
+// reflect(l, n)·v = reflect(−l, n)·(−v) for every input: no probe can tell the two apart. Proved
+// on every sample of every probe, not assumed.
+TEST(Catalogue, ReflectSignAndViewSignAreTheSameFunction) {
+  const auto* a = find_mistake("reflect_wrong_sign");
+  const auto* b = find_mistake("view_vector_reversed");
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->equivalent, std::vector<std::string>{"view_vector_reversed"});
+  EXPECT_EQ(b->equivalent, std::vector<std::string>{"reflect_wrong_sign"});
+  for (const auto& p : all_probes()) {
+    for (const auto& s : p.samples) {
+      const auto ca = model::shade(p.scene, {s.p, s.n}, a->hypothesis.variant).total;
+      const auto cb = model::shade(p.scene, {s.p, s.n}, b->hypothesis.variant).total;
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(ca[k], cb[k], 1e-12 * (1 + std::abs(ca[k])));
+    }
+  }
+}
+
+// Every other pair of entries is told apart by some probe: entry B's output does not fit entry A
+// (and so the diagnosis can never name A for B's mistake).
+TEST(Catalogue, TheProbesSeparateEveryPairThatIsNotEquivalent) {
+  const auto probes = all_probes();
+  std::vector<const MistakeEntry*> entries;
+  for (const auto& e : mistake_catalogue())
+    if (!e.accepted && !e.needs_mesh) entries.push_back(&e);
+  for (const auto* a : entries) {
+    for (const auto* b : entries) {
+      if (a == b) continue;
+      if (std::find(a->equivalent.begin(), a->equivalent.end(), b->id) != a->equivalent.end())
+        continue;
+      bool separated = false;
+      for (const auto& p : probes) {
+        auto fit = evaluate(p, synthesize(p, b->hypothesis), a->hypothesis, {});
+        if (fit.failed > 0) {
+          separated = true;
+          break;
+        }
+      }
+      EXPECT_TRUE(separated) << "no probe tells " << a->id << " from " << b->id;
+    }
+  }
+}
+
+TEST(Catalogue, CoversEveryIdOfTheModel) {
+  for (const char* id :
+       {"diffuse_unclamped", "specular_unclamped", "reflect_wrong_sign", "view_vector_reversed",
+        "blinn_phong", "light_dir_sign", "attenuation_missing", "attenuation_linear",
+        "attenuation_on_ambient", "cutoff_cosine", "cutoff_degrees", "spot_exponent_missing",
+        "spot_dir_sign", "normal_matrix_missing", "no_normalize_normal", "gouraud",
+        "light_on_ignored", "ambient_missing"}) {
+    const auto* e = find_mistake(id);
+    ASSERT_NE(e, nullptr) << id;
+    EXPECT_FALSE(e->explanation.empty());
+    EXPECT_FALSE(e->hint.empty());
+  }
+  EXPECT_TRUE(find_mistake("specular_gated_by_ndotl")->accepted);
+}
+
+std::vector<Observation> observe(const std::vector<probes::Probe>& probes, const Hypothesis& h) {
+  std::vector<Observation> obs;
+  for (const auto& p : probes) obs.push_back({&p, synthesize(p, h)});
+  return obs;
+}
+
+TEST(Score, AcceptedVariantPassesWithANote) {
+  const auto spec = default_spec();
+  const auto probes = all_probes();
+  auto terms = score_terms(spec, observe(probes, {model::Variant::of(
+                                                     model::Deviation::kSpecularGatedByNdotl)}),
+                           eval_settings(spec));
+  bool noted = false;
+  for (const auto& t : terms) {
+    EXPECT_NE(t.status, TermStatus::Fail) << t.id;
+    for (const auto& n : t.notes) noted |= n.find("specular_gated_by_ndotl") != std::string::npos;
+  }
+  EXPECT_TRUE(noted);
+}
+
+TEST(Diagnose, NamesEachMistakeOnSyntheticOutput) {
+  const auto spec = default_spec();
+  const auto probes = all_probes();
+  for (const auto& e : mistake_catalogue()) {
+    if (e.accepted || e.needs_mesh) continue;
+    auto obs = observe(probes, e.hypothesis);
+    const auto settings = eval_settings(spec);
+    auto terms = score_terms(spec, obs, settings);
+    diagnose_terms(spec, obs, settings, terms);
+    int failing = 0;
+    for (const auto& t : terms) {
+      if (t.status != TermStatus::Fail) continue;
+      ++failing;
+      ASSERT_TRUE(t.diagnosis.has_value()) << e.id << " " << t.id;
+      const auto& m = t.diagnosis->mistakes;
+      EXPECT_NE(std::find(m.begin(), m.end(), e.id), m.end())
+          << e.id << " on term " << t.id << ": " << t.diagnosis->explanation;
+    }
+    EXPECT_GT(failing, 0) << e.id << " fails no term";
+  }
+}
+
+TEST(Diagnose, FitsTheAttenuationExponent) {
+  const auto probes = all_probes();
+  for (auto [d, want] : {std::pair{model::Deviation::kAttenuationLinear, -1.0},
+                         std::pair{model::Deviation::kCount, -2.0}}) {
+    Hypothesis h;
+    if (d != model::Deviation::kCount) h.variant = model::Variant::of(d);
+    auto obs = observe(probes, h);
+    std::vector<const Observation*> att;
+    for (const auto& o : obs)
+      if (o.probe->term == probes::Term::Attenuation) att.push_back(&o);
+    auto k = fitted_attenuation_exponent(att);
+    ASSERT_TRUE(k.has_value());
+    EXPECT_NEAR(*k, want, 0.05);
+  }
+}
+
+TEST(Diagnose, UnexplainedWhenNothingFits) {
+  const auto spec = default_spec();
+  const auto probes = all_probes();
+  auto obs = observe(probes, {});
+  for (auto& o : obs)
+    if (o.probe->term == probes::Term::Diffuse)
+      for (auto& c : o.result.color) c *= 1.5f;  // no catalogue entry scales the output
+  const auto settings = eval_settings(spec);
+  auto terms = score_terms(spec, obs, settings);
+  diagnose_terms(spec, obs, settings, terms);
+  for (const auto& t : terms) {
+    if (t.id != "diffuse") continue;
+    ASSERT_EQ(t.status, TermStatus::Fail);
+    ASSERT_TRUE(t.diagnosis.has_value());
+    EXPECT_FALSE(t.diagnosis->explained());
+    EXPECT_FALSE(t.diagnosis->closest.empty());
+    EXPECT_GT(t.diagnosis->residual, 1.0);
+  }
+}
+
+}  // namespace
+}  // namespace fiatlux::check
