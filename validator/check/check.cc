@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
 
 #include "check/diagnose.h"
 #include "harness/harness.h"
@@ -12,6 +13,23 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Every term the spec's lights call for, failed with `why`: a pair that never rendered scores 0.
+std::vector<TermResult> unrendered_terms(const spec::Spec& spec, const std::string& why) {
+  auto terms = score_terms(spec, {}, {});
+  probes::CatalogueOptions copt;
+  copt.lights = available_lights(spec);
+  copt.grid = 2;
+  std::set<std::string> present = {"position"};
+  for (const auto& p : probes::catalogue(copt)) present.insert(probes::term_id(p.term));
+  for (auto& t : terms) {
+    if (!present.count(t.id)) continue;
+    t.status = TermStatus::Fail;
+    t.skipped_reason.clear();
+    t.notes = {why};
+  }
+  return terms;
 }
 
 }  // namespace
@@ -26,6 +44,7 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   if (out.lint.errors() > 0) {
     out.verdict = "fail";
     out.notes.push_back("lint found errors: nothing was rendered");
+    out.terms = unrendered_terms(spec, "not rendered: the shaders have lint errors");
     out.timings.total_ms = ms_since(start);
     return out;
   }
@@ -49,6 +68,7 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     out.verdict = "fail";
     out.notes.push_back("glslang accepted the pair but the GL driver (" + out.renderer.renderer +
                         ") rejects it: see its messages");
+    out.terms = unrendered_terms(spec, "not rendered: the GL driver rejects the shaders");
     out.timings.total_ms = ms_since(start);
     return out;
   }

@@ -111,6 +111,10 @@ std::string check_text(const check::CheckResult& r, const TextStyle& style) {
     const bool ok = t.status == check::TermStatus::Pass;
     (ok ? pass : fail)++;
     s += std::string("  ") + (ok ? green : red) + (ok ? "pass" : "FAIL") + reset + "  " + name;
+    if (t.fit.samples == 0 && !t.notes.empty()) {  // never rendered
+      s += t.notes.front() + "\n";
+      continue;
+    }
     if (t.id == "position") {
       s += std::to_string(t.fit.samples) + " samples, " + std::to_string(t.misplaced) +
            " off their pixel\n";

@@ -18,16 +18,6 @@ Score score_check(const check::CheckResult& result,
     auto it = default_term_points().find(id);
     return it == default_term_points().end() ? 1.0 : it->second;
   };
-  if (result.terms.empty()) {
-    // Stopped before rendering (lint, driver) or an error: every term the default weights name
-    // is lost. The caller knows which lights the spec has; without terms we score against all.
-    for (const auto& [id, w] : default_term_points()) {
-      const double pts = weight(id);
-      s.items.push_back({id, 0, pts, false});
-      s.max_points += pts;
-    }
-    return s;
-  }
   for (const auto& t : result.terms) {
     if (t.status == check::TermStatus::Skipped) continue;
     const double w = weight(t.id);

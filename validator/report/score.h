@@ -27,8 +27,9 @@ struct Score {
 // The default weight of each term (a spec's "points" may override them).
 const std::map<std::string, double>& default_term_points();
 
-// Skipped terms are not scored. A result that stopped at lint, or at the driver, scores 0 on
-// every term the spec's lights call for. `overrides` replaces default weights by term id.
+// Skipped terms are not scored. A result that stopped at lint, or at the driver, carries every
+// term the spec's lights call for as failed (run_check fills them), so it scores 0 of the full
+// total. `overrides` replaces default weights by term id.
 Score score_check(const check::CheckResult& result,
                   const std::map<std::string, double>& overrides = {});
 
