@@ -32,6 +32,7 @@ const char* term_id(Term t) {
     case Term::OnFlags: return "on_flags";
     case Term::NormalTransform: return "normal_transform";
     case Term::Sum: return "sum";
+    case Term::Interpolation: return "interpolation";
   }
   return "?";
 }

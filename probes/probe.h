@@ -36,7 +36,9 @@ struct Sample {
 };
 
 // Which term a probe isolates (the check scores per term).
-enum class Term { Ambient, Diffuse, Specular, Attenuation, Spot, OnFlags, NormalTransform, Sum };
+enum class Term {
+  Ambient, Diffuse, Specular, Attenuation, Spot, OnFlags, NormalTransform, Sum, Interpolation
+};
 const char* term_id(Term t);  // "ambient", "diffuse", ...
 
 struct Probe {

@@ -10,8 +10,8 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 if ! "$bin" check "$ref/shader.vert" "$ref/shader.frag" >"$tmp/probe.txt" 2>&1 && grep -q "needs a GL driver" "$tmp/probe.txt"; then
   echo "SKIPPED: no GL driver on this machine"; exit 0
 fi
-expect 0 "Summary: 9 terms pass, 0 fail" -- "$bin" check "$ref/shader.vert" "$ref/shader.frag"
-expect 0 "Summary: 9 terms pass" -- "$bin" check --backend osmesa "$ref/shader.vert" "$ref/shader.frag"
+expect 0 " terms pass, 0 fail" -- "$bin" check "$ref/shader.vert" "$ref/shader.frag"
+expect 0 " terms pass, 0 fail" -- "$bin" check --backend osmesa "$ref/shader.vert" "$ref/shader.frag"
 expect 1 "mistake diffuse_unclamped" -- "$bin" check "$mut/diffuse_unclamped/shader.vert" "$mut/diffuse_unclamped/shader.frag"
 expect 1 "your light falls off as d^-1.00, the model says d^-2" -- \
   "$bin" check "$mut/attenuation_linear/shader.vert" "$mut/attenuation_linear/shader.frag"

@@ -89,7 +89,24 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
       out.timings.total_ms = ms_since(start);
       return out;
     }
-    observations.push_back({&probe, std::move(*r)});
+    Observation o;
+    o.probe = &probe;
+    o.result = std::move(*r);
+    observations.push_back(std::move(o));
+  }
+  const auto meshes = options.mesh_probes ? probes::mesh_probes(copt) : std::vector<probes::MeshProbe>{};
+  for (const auto& probe : meshes) {
+    auto r = harness.run_mesh(program, probe);
+    if (!r) {
+      out.verdict = "error";
+      out.error = "probe " + probe.id + ": " + r.error().message;
+      out.timings.total_ms = ms_since(start);
+      return out;
+    }
+    Observation o;
+    o.mesh = &probe;
+    o.mesh_result = std::move(*r);
+    observations.push_back(std::move(o));
   }
   out.timings.draw_ms = ms_since(t);
 

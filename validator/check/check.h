@@ -46,6 +46,7 @@ struct CheckOptions {
   gl::BackendKind backend = gl::BackendKind::Auto;
   int grid = 32;
   bool diagnose = true;
+  bool mesh_probes = true;
 };
 
 struct CheckResult {
@@ -65,9 +66,21 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
 
 // The scoring step on its own, for tests with a stub backend or synthetic observations.
 struct Observation {
-  const probes::Probe* probe;
+  const probes::Probe* probe = nullptr;  // a point probe and its result, or
   harness::ProbeResult result;
+  const probes::MeshProbe* mesh = nullptr;  // a mesh probe and its result
+  harness::MeshResult mesh_result;
+
+  probes::Term term() const { return probe ? probe->term : mesh->term; }
+  const std::string& id() const { return probe ? probe->id : mesh->id; }
+  int misplaced() const { return probe ? result.misplaced : mesh_result.misplaced; }
+  size_t samples() const { return probe ? result.landed.size() : mesh_result.pixels.size(); }
 };
+
+// Evaluates whichever kind of probe the observation holds (evaluate.cc, evaluate_mesh.cc).
+Fit evaluate(const Observation& o, const Hypothesis& h, const EvalSettings& settings);
+Fit evaluate_mesh(const probes::MeshProbe& probe, const harness::MeshResult& result,
+                  const Hypothesis& h, const EvalSettings& settings);
 std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
                                     const EvalSettings& settings);
 

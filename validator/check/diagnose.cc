@@ -16,7 +16,7 @@ namespace {
 Fit fit_all(const std::vector<const Observation*>& obs, const Hypothesis& h,
             const EvalSettings& settings) {
   Fit total;
-  for (const auto* o : obs) merge(total, evaluate(*o->probe, o->result, h, settings));
+  for (const auto* o : obs) merge(total, evaluate(*o, h, settings));
   return total;
 }
 
@@ -50,7 +50,7 @@ void add_fitted(probes::Term term, const spec::Spec& spec,
   // The cone edge is fitted on one probe, so that one cutoff is in question.
   std::vector<const Observation*> mine;
   for (const auto* o : mine_all)
-    if (term != probes::Term::Spot || o->probe->id == mine_all.front()->probe->id)
+    if (term != probes::Term::Spot || o->id() == mine_all.front()->id())
       mine.push_back(o);
   if (term == probes::Term::Attenuation && relevant_to(d.mistakes, "attenuation")) {
     if (auto k = fitted_attenuation_exponent(mine)) {
@@ -84,8 +84,8 @@ std::optional<double> fitted_attenuation_exponent(const std::vector<const Observ
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
   for (const auto* o : obs) {
+    if (!o->probe || o->probe->scene.point_lights.empty()) continue;
     const auto& probe = *o->probe;
-    if (probe.scene.point_lights.empty()) continue;
     const auto& light = probe.scene.point_lights.front();
     for (size_t i = 0; i < probe.samples.size() && i < o->result.color.size(); ++i) {
       if (!o->result.landed[i]) continue;
@@ -116,8 +116,8 @@ std::optional<double> fitted_attenuation_exponent(const std::vector<const Observ
 std::optional<double> fitted_cone_edge(const std::vector<const Observation*>& obs) {
   double widest_lit = -1, narrowest_dark = 10;
   for (const auto* o : obs) {
+    if (!o->probe || o->probe->scene.spot_lights.empty()) continue;
     const auto& probe = *o->probe;
-    if (probe.scene.spot_lights.empty()) continue;
     const auto& spot = probe.scene.spot_lights.front();
     for (size_t i = 0; i < probe.samples.size() && i < o->result.color.size(); ++i) {
       if (!o->result.landed[i]) continue;
@@ -160,6 +160,9 @@ std::string scoped(const std::string& explanation, Scope scope) {
 std::vector<Candidate> explain(const std::vector<const Observation*>& mine,
                                const EvalSettings& settings, Candidate& closest) {
   const auto& catalogue = mistake_catalogue();
+  // Interpolation mistakes only show, and can only be told from the exact model, on meshes.
+  const bool meshes = std::any_of(mine.begin(), mine.end(), [](auto* o) { return o->mesh; });
+  auto usable = [&](const MistakeEntry& e) { return !e.accepted && (meshes || !e.needs_mesh); };
   std::vector<Candidate> found;
   bool have_closest = false;
   auto consider = [&](Candidate c, const Hypothesis& h) {
@@ -172,10 +175,10 @@ std::vector<Candidate> explain(const std::vector<const Observation*>& mine,
     }
   };
   for (const auto& e : catalogue)
-    if (!e.accepted && !e.needs_mesh) consider(Candidate(&e), e.hypothesis);
+    if (usable(e)) consider(Candidate(&e), e.hypothesis);
   if (!found.empty()) return found;
   for (const auto& e : catalogue) {
-    if (e.accepted || e.needs_mesh || e.hypothesis.input != InputDeviation::None) continue;
+    if (!usable(e) || e.hypothesis.input != InputDeviation::None) continue;
     for (Scope sc : {Scope::Directional, Scope::Point, Scope::Spot}) {
       Hypothesis h = e.hypothesis;
       h.scope = sc;
@@ -185,10 +188,10 @@ std::vector<Candidate> explain(const std::vector<const Observation*>& mine,
   if (!found.empty()) return found;
   for (size_t i = 0; i < catalogue.size() && found.empty(); ++i) {
     const auto& a = catalogue[i];
-    if (a.needs_mesh) continue;
+    if (a.needs_mesh && !meshes) continue;
     for (size_t j = i + 1; j < catalogue.size(); ++j) {
       const auto& b = catalogue[j];
-      if (b.needs_mesh || (a.accepted && b.accepted)) continue;
+      if ((b.needs_mesh && !meshes) || (a.accepted && b.accepted)) continue;
       if (a.hypothesis.input != InputDeviation::None && b.hypothesis.input != InputDeviation::None)
         continue;
       Candidate c(&a, &b);
@@ -218,9 +221,9 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
   for (auto& term : terms) {
     if (term.status != TermStatus::Fail || term.id == "position") continue;
     for (const auto& o : obs)
-      if (probes::term_id(o.probe->term) == term.id) {
+      if (probes::term_id(o.term()) == term.id) {
         observed[&term].push_back(&o);
-        kinds[&term] = o.probe->term;
+        kinds[&term] = o.term();
       }
     if (observed[&term].empty()) continue;
     Candidate closest;

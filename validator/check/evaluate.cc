@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "check/check.h"
 #include "model/reference.h"
 
 namespace fiatlux::check {
@@ -11,6 +12,7 @@ const char* input_deviation_id(InputDeviation d) {
     case InputDeviation::None: return "";
     case InputDeviation::NormalMatrixMissing: return "normal_matrix_missing";
     case InputDeviation::NoNormalizeNormal: return "no_normalize_normal";
+    case InputDeviation::PerVertex: return "gouraud";
   }
   return "";
 }
@@ -34,15 +36,10 @@ std::string Hypothesis::str() const {
 
 namespace {
 
-struct Predicted {
-  glm::dvec3 total{0.0}, bound{0.0};
-  bool undecidable = false;
-};
-
-Predicted predict(const model::Scene& scene, const model::Surface& surface,
-                  const model::Variant& variant, const model::ToleranceConfig& config) {
+Prediction predict_variant(const model::Scene& scene, const model::Surface& surface,
+                           const model::Variant& variant, const model::ToleranceConfig& config) {
   const auto shading = model::shade(scene, surface, variant);
-  Predicted p;
+  Prediction p;
   p.total = shading.total;
   const bool nan = std::isnan(p.total.x) || std::isnan(p.total.y) || std::isnan(p.total.z);
   if (nan) return p;
@@ -54,9 +51,11 @@ Predicted predict(const model::Scene& scene, const model::Surface& surface,
 
 // A mistake in one kind of light only: that kind's lights under the variant, the others exact.
 // The two parts' bounds add (each part's rounding is independent).
-Predicted predict_scoped(const model::Scene& scene, const model::Surface& surface,
-                         const Hypothesis& h, const model::ToleranceConfig& config) {
-  if (h.scope == Scope::AllLights) return predict(scene, surface, h.variant, config);
+}  // namespace
+
+Prediction predict(const model::Scene& scene, const model::Surface& surface, const Hypothesis& h,
+                   const model::ToleranceConfig& config) {
+  if (h.scope == Scope::AllLights) return predict_variant(scene, surface, h.variant, config);
   model::Scene mine = scene, rest = scene;
   mine.dir_lights.clear();
   mine.point_lights.clear();
@@ -67,20 +66,59 @@ Predicted predict_scoped(const model::Scene& scene, const model::Surface& surfac
     case Scope::Spot: mine.spot_lights = scene.spot_lights; rest.spot_lights.clear(); break;
     case Scope::AllLights: break;
   }
-  const auto a = predict(mine, surface, h.variant, config);
-  const auto b = predict(rest, surface, model::Variant{}, config);
+  const auto a = predict_variant(mine, surface, h.variant, config);
+  const auto b = predict_variant(rest, surface, model::Variant{}, config);
   return {a.total + b.total, a.bound + b.bound, a.undecidable || b.undecidable};
 }
 
-}  // namespace
-
 glm::dvec3 shaded_normal(const probes::Probe& probe, const probes::Sample& s, InputDeviation input) {
-  if (input == InputDeviation::None) return s.n;
+  // Per-vertex lighting of a single point is per-pixel lighting: points cannot show it.
+  if (input == InputDeviation::None || input == InputDeviation::PerVertex) return s.n;
   // What the harness fed: n_obj = normalize(transpose(M3)·n)·scale.
   const glm::dmat3 m3(probe.model_matrix);
   const glm::dvec3 n_obj = glm::normalize(glm::transpose(m3) * s.n) * probe.normal_scale;
   if (input == InputDeviation::NormalMatrixMissing) return glm::normalize(m3 * n_obj);
   return glm::inverse(glm::transpose(m3)) * n_obj;  // the right direction, the wrong length
+}
+
+void score_sample(SampleEval e, const Prediction& predicted, const EvalSettings& settings,
+                  Fit& fit) {
+  const glm::dvec3 got = e.got;
+  ++fit.samples;
+  for (int k = 0; k < 3; ++k) {
+    if (std::isnan(got[k])) ++fit.nan;
+    else if (std::isinf(got[k])) ++fit.inf;
+  }
+  e.expected = predicted.total;
+  // A hypothesis that predicts NaN (pow of a negative base) is matched by NaN and by nothing
+  // else; that is evidence, not noise.
+  const bool expect_nan = std::isnan(e.expected.x) || std::isnan(e.expected.y) ||
+                          std::isnan(e.expected.z);
+  if (expect_nan) {
+    const bool got_nan = std::isnan(got.x) || std::isnan(got.y) || std::isnan(got.z);
+    e.pass = got_nan;
+    e.ratio = got_nan ? 0.0 : INFINITY;
+  } else {
+    e.bound = predicted.bound;
+    if (predicted.undecidable) {
+      ++fit.undecidable;
+      return;
+    }
+    const auto cmp = model::compare(e.expected, got, e.bound, settings.clamp_allowed);
+    e.pass = cmp.pass;
+    e.ratio = cmp.got_non_finite ? INFINITY : cmp.ratio;
+    for (int k = 0; k < 3; ++k) {
+      const double err = std::abs(got[k] - e.expected[k]);
+      if (!std::isfinite(err)) continue;
+      fit.max_abs_error = std::max(fit.max_abs_error, cmp.pass ? cmp.error[k] : err);
+      const double scale = std::max(std::abs(e.expected[k]), 1e-3);
+      fit.max_rel_error = std::max(fit.max_rel_error, (cmp.pass ? cmp.error[k] : err) / scale);
+    }
+  }
+  ++fit.decidable;
+  if (!e.pass) ++fit.failed;
+  fit.max_ratio = std::max(fit.max_ratio, e.ratio);
+  if (!fit.worst || e.ratio > fit.worst->ratio) fit.worst = std::move(e);
 }
 
 Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, const Hypothesis& h,
@@ -89,54 +127,22 @@ Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, con
   for (size_t i = 0; i < probe.samples.size() && i < result.color.size(); ++i) {
     if (!result.landed[i]) continue;
     const auto& s = probe.samples[i];
-    const glm::dvec3 got(result.color[i]);
-    ++fit.samples;
-    for (int k = 0; k < 3; ++k) {
-      if (std::isnan(got[k])) ++fit.nan;
-      else if (std::isinf(got[k])) ++fit.inf;
-    }
     model::Surface surface{s.p, shaded_normal(probe, s, h.input)};
-    const auto predicted = predict_scoped(probe.scene, surface, h, settings.tolerance);
     SampleEval e;
     e.probe = probe.id;
     e.index = static_cast<int>(i);
     e.pixel = s.pixel;
     e.p = s.p;
     e.n = s.n;
-    e.expected = predicted.total;
-    e.got = got;
-    // A hypothesis that predicts NaN (pow of a negative base) is matched by NaN and by nothing
-    // else; that is evidence, not noise.
-    const bool expect_nan = std::isnan(e.expected.x) || std::isnan(e.expected.y) ||
-                            std::isnan(e.expected.z);
-    if (expect_nan) {
-      const bool got_nan = std::isnan(got.x) || std::isnan(got.y) || std::isnan(got.z);
-      e.pass = got_nan;
-      e.ratio = got_nan ? 0.0 : INFINITY;
-    } else {
-      e.bound = predicted.bound;
-      if (predicted.undecidable) {
-        e.decidable = false;
-        ++fit.undecidable;
-        continue;
-      }
-      const auto cmp = model::compare(e.expected, got, e.bound, settings.clamp_allowed);
-      e.pass = cmp.pass;
-      e.ratio = cmp.got_non_finite ? INFINITY : cmp.ratio;
-      for (int k = 0; k < 3; ++k) {
-        const double err = std::abs(got[k] - e.expected[k]);
-        if (!std::isfinite(err)) continue;
-        fit.max_abs_error = std::max(fit.max_abs_error, cmp.pass ? cmp.error[k] : err);
-        const double scale = std::max(std::abs(e.expected[k]), 1e-3);
-        fit.max_rel_error = std::max(fit.max_rel_error, (cmp.pass ? cmp.error[k] : err) / scale);
-      }
-    }
-    ++fit.decidable;
-    if (!e.pass) ++fit.failed;
-    if (!fit.worst || e.ratio > fit.worst->ratio) fit.worst = e;
-    fit.max_ratio = std::max(fit.max_ratio, e.ratio);
+    e.got = glm::dvec3(result.color[i]);
+    score_sample(std::move(e), predict(probe.scene, surface, h, settings.tolerance), settings, fit);
   }
   return fit;
+}
+
+Fit evaluate(const Observation& o, const Hypothesis& h, const EvalSettings& settings) {
+  if (o.mesh) return evaluate_mesh(*o.mesh, o.mesh_result, h, settings);
+  return evaluate(*o.probe, o.result, h, settings);
 }
 
 void merge(Fit& a, const Fit& b) {

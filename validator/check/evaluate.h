@@ -20,6 +20,7 @@ enum class InputDeviation {
   None,
   NormalMatrixMissing,  // n = normalize(mat3(M)·n_obj): the model matrix, not its inverse transpose
   NoNormalizeNormal,    // n = inverse-transpose(M)·n_obj, never renormalised
+  PerVertex,            // lighting evaluated per vertex and interpolated (Gouraud)
 };
 const char* input_deviation_id(InputDeviation d);  // "", "normal_matrix_missing", ...
 
@@ -63,6 +64,19 @@ struct Fit {
   std::optional<SampleEval> worst;
   bool fits() const { return failed == 0 && decidable > 0; }
 };
+
+// What a hypothesis predicts at one surface point: the colour, its bound, and whether float32
+// can decide it there (see model/tolerance.h).
+struct Prediction {
+  glm::dvec3 total{0.0}, bound{0.0};
+  bool undecidable = false;
+};
+Prediction predict(const model::Scene& scene, const model::Surface& surface, const Hypothesis& h,
+                   const model::ToleranceConfig& config);
+
+// Compares e.got with the prediction and adds the outcome to `fit`.
+void score_sample(SampleEval e, const Prediction& predicted, const EvalSettings& settings,
+                  Fit& fit);
 
 // The world normal a shader with `input` would light the sample with.
 glm::dvec3 shaded_normal(const probes::Probe& probe, const probes::Sample& s, InputDeviation input);

@@ -80,7 +80,8 @@ const std::vector<MistakeEntry>& mistake_catalogue() {
       input("no_normalize_normal", InputDeviation::NoNormalizeNormal,
             "your normal is not renormalised after the transform (or interpolation)",
             "vec3 n = normalize(fragNormal); in the fragment shader"),
-      MistakeEntry{"gouraud", Hypothesis{}, "your lighting is evaluated per vertex and interpolated",
+      MistakeEntry{"gouraud", Hypothesis{Variant{}, InputDeviation::PerVertex},
+                   "your lighting is evaluated per vertex and interpolated across each triangle",
                    "compute the lighting in the fragment shader, per pixel", false, {}, true},
   };
   return entries;

@@ -37,7 +37,7 @@ const std::vector<probes::Term>& all_terms() {
   static const std::vector<probes::Term> t = {
       probes::Term::Ambient,     probes::Term::Diffuse, probes::Term::Specular,
       probes::Term::Attenuation, probes::Term::Spot,    probes::Term::OnFlags,
-      probes::Term::NormalTransform, probes::Term::Sum};
+      probes::Term::NormalTransform, probes::Term::Sum, probes::Term::Interpolation};
   return t;
 }
 
@@ -52,7 +52,7 @@ std::string skip_reason(probes::Term t) {
 Fit fit_all(const std::vector<const Observation*>& obs, const Hypothesis& h,
             const EvalSettings& settings) {
   Fit total;
-  for (const auto* o : obs) merge(total, evaluate(*o->probe, o->result, h, settings));
+  for (const auto* o : obs) merge(total, evaluate(*o, h, settings));
   return total;
 }
 
@@ -71,10 +71,10 @@ std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Ob
     r.id = probes::term_id(term);
     std::vector<const Observation*> mine;
     for (const auto& o : obs)
-      if (o.probe->term == term) {
+      if (o.term() == term) {
         mine.push_back(&o);
-        r.probes.push_back(o.probe->id);
-        r.misplaced += o.result.misplaced;
+        r.probes.push_back(o.id());
+        r.misplaced += o.misplaced();
       }
     if (mine.empty()) {
       r.status = TermStatus::Skipped;
@@ -106,10 +106,10 @@ std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Ob
   TermResult pos;
   pos.id = "position";
   for (const auto& o : obs) {
-    pos.probes.push_back(o.probe->id);
-    pos.fit.samples += static_cast<int>(o.result.landed.size());
-    pos.fit.decidable += static_cast<int>(o.result.landed.size());
-    pos.misplaced += o.result.misplaced;
+    pos.probes.push_back(o.id());
+    pos.fit.samples += static_cast<int>(o.samples());
+    pos.fit.decidable += static_cast<int>(o.samples());
+    pos.misplaced += o.misplaced();
   }
   pos.fit.failed = pos.misplaced;
   pos.status = obs.empty() ? TermStatus::Skipped

@@ -15,6 +15,7 @@
 #include "common/diagnostics.h"
 #include "common/source.h"
 #include "gl/backend.h"
+#include "probes/mesh.h"
 #include "probes/probe.h"
 #include "spec/spec.h"
 
@@ -36,6 +37,21 @@ struct ProbeResult {
   std::vector<std::string> unset;  // uniforms whose glUniform call found no location
 };
 
+// One pixel of a mesh probe: what the capture shader saw there and what the student's wrote.
+struct MeshPixel {
+  int pixel = 0;
+  int triangle = 0;          // index into the mesh's triangles
+  glm::dvec3 bary{0.0};      // perspective-correct barycentrics of the triangle's corners
+  glm::dvec3 p{0.0};         // interpolated world position (the capture shader's float value)
+  glm::vec4 got{0.0f};       // the student's colour
+  bool interior = false;     // every neighbour covered too: no coverage ambiguity at an edge
+};
+
+struct MeshResult {
+  std::vector<MeshPixel> pixels;  // covered by the capture draw
+  int misplaced = 0;  // covered by one draw but not the other, away from the silhouette
+};
+
 class Harness {
  public:
   Harness(gl::RenderBackend& backend, const spec::Spec& spec) : backend_(backend), spec_(spec) {}
@@ -46,7 +62,12 @@ class Harness {
 
   Expected<ProbeResult> run(const DriverProgram& program, const probes::Probe& probe);
 
+  // Renders the mesh with the toolkit's capture shader, then with the student's program.
+  Expected<MeshResult> run_mesh(const DriverProgram& program, const probes::MeshProbe& probe);
+
  private:
+  Expected<gl::ProgramId> capture_program();
+  int capture_ = -1;
   gl::RenderBackend& backend_;
   const spec::Spec& spec_;
 };

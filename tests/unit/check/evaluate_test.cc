@@ -143,7 +143,12 @@ TEST(Catalogue, CoversEveryIdOfTheModel) {
 
 std::vector<Observation> observe(const std::vector<probes::Probe>& probes, const Hypothesis& h) {
   std::vector<Observation> obs;
-  for (const auto& p : probes) obs.push_back({&p, synthesize(p, h)});
+  for (const auto& p : probes) {
+    Observation o;
+    o.probe = &p;
+    o.result = synthesize(p, h);
+    obs.push_back(std::move(o));
+  }
   return obs;
 }
 

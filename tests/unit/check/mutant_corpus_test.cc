@@ -160,7 +160,7 @@ TEST(Corpus, EveryCatalogueEntryHasAMutant) {
   std::set<std::string> covered;
   for (const auto& c : mutant_cases()) covered.insert(c.mistake);
   for (const auto& e : mistake_catalogue()) {
-    if (e.accepted || e.needs_mesh) continue;
+    if (e.accepted) continue;
     EXPECT_TRUE(covered.count(e.id)) << "no mutant for " << e.id;
   }
 }

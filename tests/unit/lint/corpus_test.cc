@@ -85,7 +85,7 @@ TEST_P(LintCorpus, ReportsExactlyTheExpectedDiagnostics) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, LintCorpus, ::testing::ValuesIn(case_names()),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& p) { return p.param; });
 
 TEST(LintCorpus, EveryRuleInTheCatalogueHasACase) {
   std::set<std::string> covered;
