@@ -26,6 +26,7 @@ set(FIATLUX_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(validator)
 add_subdirectory(probes)
+add_subdirectory(bench)
 
 if(FIATLUX_BUILD_TESTS)
   enable_testing()

@@ -25,6 +25,10 @@ std::vector<Probe> catalogue(const CatalogueOptions& options) {
     auto probes = gen(options);
     all.insert(all.end(), probes.begin(), probes.end());
   }
+  if (options.extremes) {
+    auto probes = extreme_probes(options);
+    all.insert(all.end(), probes.begin(), probes.end());
+  }
   return all;
 }
 

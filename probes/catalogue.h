@@ -17,6 +17,7 @@ struct Available {
 struct CatalogueOptions {
   Available lights;
   int grid = 32;  // samples per side of each probe's grid
+  bool extremes = false;  // add the extreme probes (probes/extremes.cc)
 };
 
 std::vector<Probe> catalogue(const CatalogueOptions& options);
@@ -27,6 +28,7 @@ std::vector<Probe> specular_probes(const CatalogueOptions& o);
 std::vector<Probe> attenuation_probes(const CatalogueOptions& o);
 std::vector<Probe> spot_probes(const CatalogueOptions& o);
 std::vector<Probe> scene_probes(const CatalogueOptions& o);  // ambient, on flags, transform, sum
+std::vector<Probe> extreme_probes(const CatalogueOptions& o);  // only with options.extremes
 
 // Shared settings: distinct coloured k_a, k_d, k_s so that term mix-ups show.
 model::Material probe_material(double shininess);

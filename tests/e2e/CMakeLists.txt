@@ -4,3 +4,6 @@ set_tests_properties(e2e.lint_cli PROPERTIES LABELS "e2e;lint" ENVIRONMENT "NO_C
 add_test(NAME e2e.check_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.sh
                                     $<TARGET_FILE:fiatlux> ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.check_cli PROPERTIES LABELS "e2e;gl" ENVIRONMENT "NO_COLOR=1")
+add_test(NAME e2e.jit_levels COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/jit_levels.sh
+                                     $<TARGET_FILE:fiatlux> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.jit_levels PROPERTIES LABELS "e2e;gl" ENVIRONMENT "NO_COLOR=1")

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <set>
 
 #include "check/diagnose.h"
@@ -32,12 +33,38 @@ std::vector<TermResult> unrendered_terms(const spec::Spec& spec, const std::stri
   return terms;
 }
 
+// Lower JIT optimisation for this process unless the user chose otherwise. gallivm reads the
+// variable once, when the first llvmpipe context is made, so the first check in a process fixes it.
+std::string choose_jit() {
+  const char* keep = std::getenv("FIATLUX_JIT_OPT");
+  if (!(keep && std::string(keep) == "1")) setenv("GALLIVM_PERF", "nopt", /*overwrite=*/0);
+  const char* perf = std::getenv("GALLIVM_PERF");
+  return perf && *perf ? perf : "default";
+}
+
 }  // namespace
+
+const char* quality_name(Quality q) {
+  switch (q) {
+    case Quality::Quick: return "quick";
+    case Quality::Standard: return "standard";
+    case Quality::Thorough: return "thorough";
+  }
+  return "standard";
+}
+
+Expected<Quality> parse_quality(const std::string& s) {
+  for (auto q : {Quality::Quick, Quality::Standard, Quality::Thorough})
+    if (s == quality_name(q)) return q;
+  return make_error(ErrorKind::Usage, "unknown quality '" + s + "'",
+                    {}, "use quick, standard or thorough");
+}
 
 CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
                       const CheckOptions& options) {
   const auto start = Clock::now();
   CheckResult out;
+  out.quality = quality_name(options.quality);
   auto t = Clock::now();
   out.lint = lint::run_lint(spec, vertex, fragment);
   out.timings.lint_ms = ms_since(t);
@@ -50,6 +77,7 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   }
 
   t = Clock::now();
+  out.jit = choose_jit();
   auto backend = gl::RenderBackend::create(options.backend);
   out.timings.context_ms = ms_since(t);
   if (!backend) {
@@ -77,7 +105,11 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
 
   probes::CatalogueOptions copt;
   copt.lights = available_lights(spec);
-  copt.grid = options.grid;
+  copt.grid = options.grid > 0 ? options.grid
+              : options.quality == Quality::Quick ? 16
+              : options.quality == Quality::Thorough ? 64
+                                                     : 32;
+  copt.extremes = options.quality == Quality::Thorough;
   const auto catalogue = probes::catalogue(copt);
   std::vector<Observation> observations;
   t = Clock::now();
@@ -94,7 +126,8 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     o.result = std::move(*r);
     observations.push_back(std::move(o));
   }
-  const auto meshes = options.mesh_probes ? probes::mesh_probes(copt) : std::vector<probes::MeshProbe>{};
+  const auto meshes = options.quality == Quality::Quick ? std::vector<probes::MeshProbe>{}
+                                                        : probes::mesh_probes(copt);
   for (const auto& probe : meshes) {
     auto r = harness.run_mesh(program, probe);
     if (!r) {
@@ -113,8 +146,16 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   t = Clock::now();
   const auto settings = eval_settings(spec);
   out.terms = score_terms(spec, observations, settings);
-  if (options.diagnose) diagnose_terms(spec, observations, settings, out.terms);
+  if (options.diagnose)
+    diagnose_terms(spec, observations, settings, out.terms,
+                   /*pairs=*/options.quality != Quality::Quick);
   out.timings.evaluate_ms = ms_since(t);
+  if (options.keep_samples) {  // pictures for the HTML and PrairieLearn reports (samples.h)
+    out.series = plot_series(spec, observations, settings);
+    const auto scene = render_probe(copt.lights, 240, 180);
+    if (auto r = harness.run_mesh(program, scene))
+      out.renders.push_back(render_image(scene, *r, settings));
+  }
 
   bool failed = false;
   for (const auto& term : out.terms) {

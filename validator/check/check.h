@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "check/evaluate.h"
+#include "check/samples.h"
 #include "gl/backend.h"
 #include "lint/lint.h"
 #include "probes/catalogue.h"
@@ -42,11 +43,23 @@ struct Timings {
   double lint_ms = 0, context_ms = 0, build_ms = 0, draw_ms = 0, evaluate_ms = 0, total_ms = 0;
 };
 
+// What a check spends to reach its verdict (docs/QUALITY.md has the measured trade):
+//   quick     point probes only on a 16×16 grid, single-mistake diagnosis
+//   standard  every probe on a 32×32 grid, mesh probes, pairs in the diagnosis (the default)
+//   thorough  a 64×64 grid, mesh probes at twice the resolution, the extreme probes
+// Every level compiles with llvmpipe's JIT optimisation off (GALLIVM_PERF=nopt), which halves
+// the compile cost and changes no sample beyond its tolerance (tests/unit/check proves it on
+// the corpus); set FIATLUX_JIT_OPT=1 to keep the driver's default.
+enum class Quality { Quick, Standard, Thorough };
+const char* quality_name(Quality q);
+Expected<Quality> parse_quality(const std::string& s);
+
 struct CheckOptions {
   gl::BackendKind backend = gl::BackendKind::Auto;
-  int grid = 32;
+  Quality quality = Quality::Standard;
+  int grid = 0;  // 0: the quality level's grid
   bool diagnose = true;
-  bool mesh_probes = true;
+  bool keep_samples = false;  // fill CheckResult::series and ::renders (samples.h), for pictures
 };
 
 struct CheckResult {
@@ -57,8 +70,12 @@ struct CheckResult {
   std::vector<std::string> notes;
   std::vector<std::string> mistakes;  // every id the diagnosis named
   gl::RendererInfo renderer;
+  std::string quality;                // "quick" | "standard" | "thorough"
+  std::string jit;                    // the llvmpipe JIT setting in effect ("nopt", "default")
   Timings timings;
   std::string error;  // when verdict is "error": what went wrong (not the student's fault)
+  std::vector<PlotSeries> series;    // with keep_samples: every probe's samples, for plots
+  std::vector<RenderImage> renders;  // with keep_samples: the lit sphere on a plane
 };
 
 CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,

@@ -158,7 +158,7 @@ std::string scoped(const std::string& explanation, Scope scope) {
 // The candidates that explain `mine`: single entries, then single entries in one light kind,
 // then pairs. Empty when nothing fits; `closest` is then the best near miss.
 std::vector<Candidate> explain(const std::vector<const Observation*>& mine,
-                               const EvalSettings& settings, Candidate& closest) {
+                               const EvalSettings& settings, Candidate& closest, bool pairs) {
   const auto& catalogue = mistake_catalogue();
   // Interpolation mistakes only show, and can only be told from the exact model, on meshes.
   const bool meshes = std::any_of(mine.begin(), mine.end(), [](auto* o) { return o->mesh; });
@@ -185,7 +185,7 @@ std::vector<Candidate> explain(const std::vector<const Observation*>& mine,
       consider(Candidate(&e, nullptr, sc), h);
     }
   }
-  if (!found.empty()) return found;
+  if (!found.empty() || !pairs) return found;
   for (size_t i = 0; i < catalogue.size() && found.empty(); ++i) {
     const auto& a = catalogue[i];
     if (a.needs_mesh && !meshes) continue;
@@ -212,7 +212,7 @@ bool relevant_to(const std::vector<std::string>& ids, const char* prefix) {
 }  // namespace
 
 void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
-                    const EvalSettings& settings, std::vector<TermResult>& terms) {
+                    const EvalSettings& settings, std::vector<TermResult>& terms, bool pairs) {
   std::map<TermResult*, std::vector<Candidate>> found;
   std::map<std::string, int> explains;  // mistake id → how many failing terms it explains
   std::map<TermResult*, std::vector<const Observation*>> observed;
@@ -227,7 +227,7 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
       }
     if (observed[&term].empty()) continue;
     Candidate closest;
-    found[&term] = explain(observed[&term], settings, closest);
+    found[&term] = explain(observed[&term], settings, closest, pairs);
     nearest[&term] = closest;
     std::set<std::string> ids;
     for (const auto& c : found[&term]) {

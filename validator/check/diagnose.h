@@ -9,8 +9,10 @@
 
 namespace fiatlux::check {
 
+// `pairs`: also try two mistakes at once where no single one explains a term.
 void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
-                    const EvalSettings& settings, std::vector<TermResult>& terms);
+                    const EvalSettings& settings, std::vector<TermResult>& terms,
+                    bool pairs = true);
 
 // Fitted quantities, exposed for tests.
 // The log-log slope of the measured falloff of diffuse + specular with distance (−2 for the

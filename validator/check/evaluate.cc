@@ -90,14 +90,30 @@ void score_sample(SampleEval e, const Prediction& predicted, const EvalSettings&
     else if (std::isinf(got[k])) ++fit.inf;
   }
   e.expected = predicted.total;
-  // A hypothesis that predicts NaN (pow of a negative base) is matched by NaN and by nothing
-  // else; that is evidence, not noise.
-  const bool expect_nan = std::isnan(e.expected.x) || std::isnan(e.expected.y) ||
-                          std::isnan(e.expected.z);
-  if (expect_nan) {
-    const bool got_nan = std::isnan(got.x) || std::isnan(got.y) || std::isnan(got.z);
-    e.pass = got_nan;
-    e.ratio = got_nan ? 0.0 : INFINITY;
+  // A hypothesis that predicts a value float32 cannot hold (NaN from pow of a negative base, or
+  // an overflow past FLT_MAX) is matched by the same non-finite value and by nothing else: that
+  // is evidence, not noise.
+  constexpr double kFloatMax = 3.4028234663852886e38;
+  bool non_finite = false, near_overflow = false;
+  for (int k = 0; k < 3; ++k) {
+    non_finite |= std::isnan(e.expected[k]) || std::abs(e.expected[k]) > kFloatMax;
+    // Within a few orders of FLT_MAX a float32 evaluation may or may not overflow: undecidable.
+    near_overflow |= std::abs(e.expected[k]) > 1e-4 * kFloatMax;
+  }
+  if (near_overflow && !std::isnan(e.expected.x + e.expected.y + e.expected.z)) {
+    ++fit.undecidable;
+    return;
+  }
+  if (non_finite) {
+    bool match = true;
+    for (int k = 0; k < 3; ++k) {
+      const double x = e.expected[k], g = got[k];
+      if (std::isnan(x)) match &= std::isnan(g);
+      else if (std::abs(x) > kFloatMax) match &= std::isinf(g) && std::signbit(g) == std::signbit(x);
+      else match &= std::isfinite(g) && std::abs(g - x) <= 1e-3 * std::max(1.0, std::abs(x));
+    }
+    e.pass = match;
+    e.ratio = match ? 0.0 : INFINITY;
   } else {
     e.bound = predicted.bound;
     if (predicted.undecidable) {
@@ -128,6 +144,10 @@ Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, con
     if (!result.landed[i]) continue;
     const auto& s = probe.samples[i];
     model::Surface surface{s.p, shaded_normal(probe, s, h.input)};
+    // The bound assumes a unit normal (its error normal_ulps·u absolute); an unnormalised one is
+    // off by as much relative to its length.
+    model::ToleranceConfig config = settings.tolerance;
+    config.normal_ulps *= std::max(1.0, glm::length(surface.n));
     SampleEval e;
     e.probe = probe.id;
     e.index = static_cast<int>(i);
@@ -135,7 +155,7 @@ Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, con
     e.p = s.p;
     e.n = s.n;
     e.got = glm::dvec3(result.color[i]);
-    score_sample(std::move(e), predict(probe.scene, surface, h, settings.tolerance), settings, fit);
+    score_sample(std::move(e), predict(probe.scene, surface, h, config), settings, fit);
   }
   return fit;
 }

@@ -45,6 +45,8 @@ std::string skip_reason(probes::Term t) {
   switch (t) {
     case probes::Term::Attenuation: return "the spec has no point light";
     case probes::Term::Spot: return "the spec has no spot light";
+    case probes::Term::Interpolation:
+      return "mesh probes run at standard and thorough quality, with a directional or point light";
     default: return "no probe of the spec's lights exercises this term";
   }
 }

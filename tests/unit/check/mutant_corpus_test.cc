@@ -73,11 +73,12 @@ SourceFile load(const fs::path& p) {
   return f.ok() ? *f : SourceFile{p.string(), ""};
 }
 
-CheckResult run(const Case& c, gl::BackendKind backend) {
+CheckResult run(const Case& c, gl::BackendKind backend, Quality quality = Quality::Standard) {
   auto spec = spec::load_spec(std::string(FIATLUX_SOURCE_DIR) + "/specs/cse167.json");
   EXPECT_TRUE(spec.ok());
   CheckOptions options;
   options.backend = backend;
+  options.quality = quality;
   return run_check(*spec, load(kCorpus / c.name / "shader.vert"),
                    load(kCorpus / c.name / "shader.frag"), options);
 }
@@ -111,11 +112,13 @@ TEST_P(Mutants, FailsTheStatedTermWithTheStatedMistake) {
 }
 
 class CorrectVariants
-    : public ::testing::TestWithParam<std::tuple<Case, gl::BackendKind>> {};
+    : public ::testing::TestWithParam<std::tuple<Case, gl::BackendKind, Quality>> {};
 
+// A false failure of a correct shader is the worst bug an autograder can have: every correct
+// variant at every quality level on both backends.
 TEST_P(CorrectVariants, PassEveryTerm) {
-  const auto& [c, backend] = GetParam();
-  auto r = run(c, backend);
+  const auto& [c, backend, quality] = GetParam();
+  auto r = run(c, backend, quality);
   if (r.verdict == "error") GTEST_SKIP() << "backend unavailable: " << r.error;
   ++tally.correct;
   for (const auto& t : r.terms)
@@ -150,11 +153,30 @@ INSTANTIATE_TEST_SUITE_P(Corpus, Mutants, ::testing::ValuesIn(mutant_cases()),
 INSTANTIATE_TEST_SUITE_P(
     Corpus, CorrectVariants,
     ::testing::Combine(::testing::ValuesIn(correct_cases()),
-                       ::testing::Values(gl::BackendKind::Egl, gl::BackendKind::OSMesa)),
+                       ::testing::Values(gl::BackendKind::Egl, gl::BackendKind::OSMesa),
+                       ::testing::Values(Quality::Quick, Quality::Standard, Quality::Thorough)),
     [](const auto& p) {
-      return std::get<0>(p.param).name + "_" +
-             gl::backend_kind_name(std::get<1>(p.param));
+      return std::get<0>(p.param).name + "_" + gl::backend_kind_name(std::get<1>(p.param)) +
+             "_" + quality_name(std::get<2>(p.param));
     });
+
+class ThoroughMutants : public ::testing::TestWithParam<Case> {};
+
+// The extreme probes must not cost the diagnosis anything.
+TEST_P(ThoroughMutants, StillNamedAtThoroughQuality) {
+  const Case& c = GetParam();
+  auto r = run(c, gl::BackendKind::Auto, Quality::Thorough);
+  if (r.verdict == "error") GTEST_SKIP() << "no GL driver: " << r.error;
+  for (const auto& t : r.terms) {
+    if (t.id != c.term) continue;
+    ASSERT_EQ(t.status, TermStatus::Fail);
+    ASSERT_TRUE(t.diagnosis.has_value());
+    const auto& m = t.diagnosis->mistakes;
+    EXPECT_NE(std::find(m.begin(), m.end(), c.mistake), m.end()) << t.diagnosis->explanation;
+  }
+}
+INSTANTIATE_TEST_SUITE_P(Corpus, ThoroughMutants, ::testing::ValuesIn(mutant_cases()),
+                         [](const auto& p) { return p.param.name; });
 
 TEST(Corpus, EveryCatalogueEntryHasAMutant) {
   std::set<std::string> covered;
