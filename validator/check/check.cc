@@ -90,7 +90,15 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
 
   harness::Harness harness(**backend, spec);
   t = Clock::now();
-  auto program = harness.build(vertex, fragment, out.driver);
+  // Capture every float-vector vertex output besides gl_Position (the vertex stage on its own).
+  std::vector<std::string> outputs;
+  for (const auto& v : out.lint.compiled.reflection.vertex_outputs) {
+    const auto& ty = v.type;
+    if (ty.is_struct || ty.array_size != 0 || ty.is_integer || ty.has_bool || ty.is_double) continue;
+    if (ty.name == "vec2" || ty.name == "vec3" || ty.name == "vec4" || ty.name == "float")
+      outputs.push_back(v.name);
+  }
+  auto program = harness.build(vertex, fragment, out.driver, outputs);
   out.timings.build_ms = ms_since(t);
   if (!program.build.ok) {
     out.verdict = "fail";
@@ -144,6 +152,11 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   out.timings.draw_ms = ms_since(t);
 
   t = Clock::now();
+  out.vertex_outputs = match_vertex_outputs(observations, program.captured_outputs);
+  for (const auto& v : out.vertex_outputs)
+    if (v.normal_matrix_missing)
+      out.notes.push_back("vertex output '" + v.name + "' holds " + v.matches +
+                          ": use mat3(transpose(inverse(model))) * normal");
   const auto settings = eval_settings(spec);
   out.terms = score_terms(spec, observations, settings);
   if (options.diagnose)

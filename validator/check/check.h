@@ -39,6 +39,13 @@ struct TermResult {
   std::optional<Diagnosis> diagnosis;
 };
 
+// A vertex-shader output captured by transform feedback, and what it was found to hold.
+struct VertexOutput {
+  std::string name;
+  std::string matches;  // e.g. "the world-space position (model * position)"; "" if nothing fits
+  bool normal_matrix_missing = false;
+};
+
 struct Timings {
   double lint_ms = 0, context_ms = 0, build_ms = 0, draw_ms = 0, evaluate_ms = 0, total_ms = 0;
 };
@@ -70,6 +77,7 @@ struct CheckResult {
   std::vector<std::string> notes;
   std::vector<std::string> mistakes;  // every id the diagnosis named
   gl::RendererInfo renderer;
+  std::vector<VertexOutput> vertex_outputs;
   std::string quality;                // "quick" | "standard" | "thorough"
   std::string jit;                    // the llvmpipe JIT setting in effect ("nopt", "default")
   Timings timings;
@@ -102,6 +110,10 @@ std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Ob
                                     const EvalSettings& settings);
 
 probes::Available available_lights(const spec::Spec& spec);
+
+// What each captured vertex output holds, judged on the probe with a non-uniform model matrix.
+std::vector<VertexOutput> match_vertex_outputs(const std::vector<Observation>& obs,
+                                               const std::vector<std::string>& names);
 EvalSettings eval_settings(const spec::Spec& spec);
 
 }  // namespace fiatlux::check

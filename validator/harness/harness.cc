@@ -33,10 +33,17 @@ void remap_driver_log(const std::string& log, const SourceFile& file, const std:
 }
 
 DriverProgram Harness::build(const SourceFile& vertex, const SourceFile& fragment,
-                             DiagnosticSink& sink) {
+                             DiagnosticSink& sink, const std::vector<std::string>& outputs) {
   DriverProgram out;
   gl::ProgramSource src{vertex.path, vertex.text, fragment.path, fragment.text, {"gl_Position"}};
+  for (const auto& o : outputs) src.feedback_varyings.push_back(o);
   out.build = backend_.build_program(src);
+  if (out.build.ok && !out.build.feedback_dropped) out.captured_outputs = outputs;
+  if (out.build.feedback_dropped && !outputs.empty()) {
+    // One of the outputs could not be captured: keep at least gl_Position.
+    src.feedback_varyings = {"gl_Position"};
+    out.build = backend_.build_program(src);
+  }
   if (!out.build.vertex_compiled) remap_driver_log(out.build.vertex_log, vertex, "driver-compile-error", sink);
   if (!out.build.fragment_compiled)
     remap_driver_log(out.build.fragment_log, fragment, "driver-compile-error", sink);
@@ -98,12 +105,23 @@ Expected<ProbeResult> Harness::run(const DriverProgram& program, const probes::P
   auto rb = backend_.draw(call);
   if (!rb) return rb.error();
   const auto& image = rb->attachments.at(0);
-  const int stride = program.build.feedback_components.empty() ? 0 : program.build.feedback_components[0];
+  const auto& comps = program.build.feedback_components;
+  int stride = 0;
+  for (int c : comps) stride += c;
+  result.outputs.assign(program.captured_outputs.size(), {});
   for (size_t i = 0; i < probe.samples.size(); ++i) {
     const auto& s = probe.samples[i];
     bool landed = true;
-    if (stride >= 4 && rb->feedback.size() >= (i + 1) * static_cast<size_t>(stride)) {
+    if (!comps.empty() && comps[0] >= 4 &&
+        rb->feedback.size() >= (i + 1) * static_cast<size_t>(stride)) {
       const float* c = &rb->feedback[i * static_cast<size_t>(stride)];
+      int offset = comps[0];
+      for (size_t k = 0; k < result.outputs.size() && k + 1 < comps.size(); ++k) {
+        glm::vec4 v(0.0f);
+        for (int j = 0; j < comps[k + 1] && j < 4; ++j) v[j] = c[offset + j];
+        result.outputs[k].push_back(v);
+        offset += comps[k + 1];
+      }
       const double w = c[3];
       if (!(w > 0.0) || !std::isfinite(c[0]) || !std::isfinite(c[1])) {
         landed = false;

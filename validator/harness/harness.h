@@ -27,6 +27,9 @@ std::vector<std::pair<std::string, gl::UniformValue>> uniforms_for(const spec::S
 
 struct DriverProgram {
   gl::ProgramBuild build;
+  // What transform feedback captures per vertex: gl_Position, then these vertex outputs (float
+  // vectors the front end found), each feedback_components[k] floats, interleaved.
+  std::vector<std::string> captured_outputs;
   std::vector<std::string> spec_uniforms_absent;  // spec names the driver does not expose
 };
 
@@ -35,6 +38,8 @@ struct ProbeResult {
   std::vector<bool> landed;      // per sample: its point reached its own pixel
   int misplaced = 0;
   std::vector<std::string> unset;  // uniforms whose glUniform call found no location
+  // Per captured vertex output (DriverProgram::captured_outputs order), per sample: its value.
+  std::vector<std::vector<glm::vec4>> outputs;
 };
 
 // One pixel of a mesh probe: what the capture shader saw there and what the student's wrote.
@@ -58,7 +63,9 @@ class Harness {
 
   // Compiles and links the pair through the driver; its info logs go to `sink`, remapped to the
   // user's files (rule "driver-compile-error" / "driver-link-error").
-  DriverProgram build(const SourceFile& vertex, const SourceFile& fragment, DiagnosticSink& sink);
+  // `outputs`: vertex outputs to capture besides gl_Position (names of float vector varyings).
+  DriverProgram build(const SourceFile& vertex, const SourceFile& fragment, DiagnosticSink& sink,
+                      const std::vector<std::string>& outputs = {});
 
   Expected<ProbeResult> run(const DriverProgram& program, const probes::Probe& probe);
 
