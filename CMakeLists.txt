@@ -12,6 +12,8 @@ endif()
 
 option(FIATLUX_BUILD_TESTS "Build the test suite" ON)
 option(FIATLUX_WERROR "Treat compiler warnings as errors" OFF)
+option(FIATLUX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FIATLUX_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies the sanitizers)" OFF)
 
 include(cmake/FiatluxOptions.cmake)
 
@@ -27,8 +29,12 @@ set(FIATLUX_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(validator)
 add_subdirectory(probes)
 add_subdirectory(bench)
+if(FIATLUX_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(FIATLUX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(tests/regressions)
 endif()

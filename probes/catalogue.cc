@@ -21,7 +21,7 @@ Camera probe_camera(int grid, double fov_y) {
 std::vector<Probe> catalogue(const CatalogueOptions& options) {
   std::vector<Probe> all;
   for (auto* gen : {diffuse_probes, specular_probes, attenuation_probes, spot_probes,
-                    scene_probes}) {
+                    scene_probes, element_probes}) {
     auto probes = gen(options);
     all.insert(all.end(), probes.begin(), probes.end());
   }

@@ -12,6 +12,8 @@ namespace fiatlux::probes {
 // The light kinds a spec's scene has; a probe needing another kind is not generated.
 struct Available {
   bool directional = false, point = false, spot = false;
+  // Lights of each kind in use: more than one for an array of lights (probes/elements.cc).
+  int directional_count = 1, point_count = 1, spot_count = 1;
 };
 
 struct CatalogueOptions {
@@ -29,6 +31,7 @@ std::vector<Probe> attenuation_probes(const CatalogueOptions& o);
 std::vector<Probe> spot_probes(const CatalogueOptions& o);
 std::vector<Probe> scene_probes(const CatalogueOptions& o);  // ambient, on flags, transform, sum
 std::vector<Probe> extreme_probes(const CatalogueOptions& o);  // only with options.extremes
+std::vector<Probe> element_probes(const CatalogueOptions& o);  // arrays of lights
 
 // Shared settings: distinct coloured k_a, k_d, k_s so that term mix-ups show.
 model::Material probe_material(double shininess);

@@ -33,6 +33,7 @@ const char* term_id(Term t) {
     case Term::NormalTransform: return "normal_transform";
     case Term::Sum: return "sum";
     case Term::Interpolation: return "interpolation";
+    case Term::Elements: return "elements";
   }
   return "?";
 }

@@ -37,7 +37,8 @@ struct Sample {
 
 // Which term a probe isolates (the check scores per term).
 enum class Term {
-  Ambient, Diffuse, Specular, Attenuation, Spot, OnFlags, NormalTransform, Sum, Interpolation
+  Ambient, Diffuse, Specular, Attenuation, Spot, OnFlags, NormalTransform, Sum, Interpolation,
+  Elements  // each element of an array of lights, and their sum
 };
 const char* term_id(Term t);  // "ambient", "diffuse", ...
 

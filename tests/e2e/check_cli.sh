@@ -38,4 +38,9 @@ PY
 "$bin" check --json - "$ref/shader.vert" "$ref/shader.frag" >"$tmp/p.json"
 /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["verdict"]=="pass" and d["mistakes"]==[]' "$tmp/p.json" \
   && passes=$((passes + 1)) || { echo "FAIL: --json -"; fails=$((fails + 1)); }
+# Scenes: the part-1 solution passes part 1 and is told what part 2 needs.
+p1="$src/shaders/reference-part1"
+expect 0 "scene: part1" -- "$bin" check --scene part1 "$p1/shader.vert" "$p1/shader.frag"
+expect 1 "scene 'part2' needs uniform struct 'pointLight'" -- "$bin" check --scene part2 "$p1/shader.vert" "$p1/shader.frag"
+expect 2 "no scene 'final'" -- "$bin" check --scene final "$p1/shader.vert" "$p1/shader.frag"
 finish

@@ -41,6 +41,29 @@ expect 2 "$tmp/bad.json:1:10: error: JSON syntax error" -- "$bin" lint --spec "$
 # Garbage that is valid UTF-8 is the student's error (exit 1), not a crash.
 head -c 4000 /dev/urandom | base64 >"$tmp/garbage.frag"
 expect 1 "[compile-error]" -- "$bin" lint "$ref/shader.vert" "$tmp/garbage.frag"
+# --host: the C++ side's uniform and attribute lookups against the shaders and the spec.
+hl="$src/tests/hostlint"
+expect 0 "0 errors, 0 warnings" -- "$bin" lint "$ref/shader.vert" "$ref/shader.frag" --host "$hl/complete"
+expect 0 "[host-uniform-never-set]" -- \
+  "$bin" lint "$ref/shader.vert" "$ref/shader.frag" --host "$hl/slides/DirectionalLight.cpp"
+expect 1 "DirectionalLight.cpp:11:5: error: the shaders declare no uniform 'dirLight.direction'" -- \
+  "$bin" lint --host "$hl/slides_misspelt/DirectionalLight.cpp" "$ref/shader.vert" "$ref/shader.frag"
+expect 1 "[host-uniform-type]" -- "$bin" lint --spec "$hl/specs/arrays.json" \
+  "$hl/shaders/arrays.vert" "$hl/shaders/arrays.frag" --host "$hl/rules/types.cpp" "$hl/rules/loops.cpp"
+out=$("$bin" lint --format json "$ref/shader.vert" "$ref/shader.frag" --host "$hl/slides_misspelt")
+echo "$out" | /usr/bin/python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+host = [x for x in d["diagnostics"] if x["rule"].startswith("host-")]
+assert d["errors"] == 2 == sum(x["severity"] == "error" for x in host), d
+assert {(x["rule"], x["line"], x["column"]) for x in host if x["severity"] == "error"} == \
+  {("host-name-undeclared", 8, 5), ("host-name-undeclared", 11, 5)}, host
+' && passes=$((passes + 1)) || { echo "FAIL: lint --host JSON"; fails=$((fails + 1)); }
+expect 2 "cannot read host source '$tmp/missing.cpp'" -- \
+  "$bin" lint "$ref/shader.vert" "$ref/shader.frag" --host "$tmp/missing.cpp"
+expect 2 "holds no C++ sources" -- "$bin" lint "$ref/shader.vert" "$ref/shader.frag" --host "$hl/shaders"
+printf '// \xff\n' >"$tmp/latin1.cpp"
+expect 2 "$tmp/latin1.cpp" -- "$bin" lint "$ref/shader.vert" "$ref/shader.frag" --host "$tmp/latin1.cpp"
 expect 0 "lint" -- "$bin" --help
 expect 0 "--format" -- "$bin" lint --help
 finish

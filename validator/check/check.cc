@@ -24,6 +24,7 @@ std::vector<TermResult> unrendered_terms(const spec::Spec& spec, const std::stri
   copt.grid = 2;
   std::set<std::string> present = {"position"};
   for (const auto& p : probes::catalogue(copt)) present.insert(probes::term_id(p.term));
+  for (const auto& p : probes::mesh_probes(copt)) present.insert(probes::term_id(p.term));
   for (auto& t : terms) {
     if (!present.count(t.id)) continue;
     t.status = TermStatus::Fail;
@@ -65,6 +66,7 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   const auto start = Clock::now();
   CheckResult out;
   out.quality = quality_name(options.quality);
+  out.scene = spec.scene;
   auto t = Clock::now();
   out.lint = lint::run_lint(spec, vertex, fragment);
   out.timings.lint_ms = ms_since(t);
@@ -159,6 +161,15 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
                           ": use mat3(transpose(inverse(model))) * normal");
   const auto settings = eval_settings(spec);
   out.terms = score_terms(spec, observations, settings);
+  // A scene that lists its terms scores only those.
+  if (!spec.scene_terms.empty())
+    for (auto& term : out.terms)
+      if (std::find(spec.scene_terms.begin(), spec.scene_terms.end(), term.id) ==
+          spec.scene_terms.end()) {
+        term.status = TermStatus::Skipped;
+        term.skipped_reason = "not part of scene '" + spec.scene + "'";
+        term.diagnosis.reset();
+      }
   if (options.diagnose)
     diagnose_terms(spec, observations, settings, out.terms,
                    /*pairs=*/options.quality != Quality::Quick);

@@ -78,6 +78,7 @@ struct CheckResult {
   std::vector<std::string> mistakes;  // every id the diagnosis named
   gl::RendererInfo renderer;
   std::vector<VertexOutput> vertex_outputs;
+  std::string scene;                  // the spec's scene in force, if one was selected
   std::string quality;                // "quick" | "standard" | "thorough"
   std::string jit;                    // the llvmpipe JIT setting in effect ("nopt", "default")
   Timings timings;

@@ -31,6 +31,7 @@ std::string Hypothesis::str() const {
   std::string s = input_deviation_id(input);
   if (!variant.exact()) s += (s.empty() ? "" : "+") + variant.to_string();
   if (scope != Scope::AllLights) s += std::string(" (") + scope_name(scope) + " light only)";
+  if (first_element_only) s += (s.empty() ? "" : "+") + std::string("first_element_only");
   return s.empty() ? "exact" : s;
 }
 
@@ -53,8 +54,16 @@ Prediction predict_variant(const model::Scene& scene, const model::Surface& surf
 // The two parts' bounds add (each part's rounding is independent).
 }  // namespace
 
-Prediction predict(const model::Scene& scene, const model::Surface& surface, const Hypothesis& h,
-                   const model::ToleranceConfig& config) {
+Prediction predict(const model::Scene& scene_in, const model::Surface& surface,
+                   const Hypothesis& h, const model::ToleranceConfig& config) {
+  model::Scene truncated;
+  if (h.first_element_only) {
+    truncated = scene_in;
+    if (truncated.dir_lights.size() > 1) truncated.dir_lights.resize(1);
+    if (truncated.point_lights.size() > 1) truncated.point_lights.resize(1);
+    if (truncated.spot_lights.size() > 1) truncated.spot_lights.resize(1);
+  }
+  const model::Scene& scene = h.first_element_only ? truncated : scene_in;
   if (h.scope == Scope::AllLights) return predict_variant(scene, surface, h.variant, config);
   model::Scene mine = scene, rest = scene;
   mine.dir_lights.clear();

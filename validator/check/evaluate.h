@@ -32,6 +32,7 @@ struct Hypothesis {
   model::Variant variant;
   InputDeviation input = InputDeviation::None;
   Scope scope = Scope::AllLights;
+  bool first_element_only = false;  // only element 0 of each light array ever contributes
   std::string str() const;  // "exact", "blinn_phong", "normal_matrix_missing+diffuse_unclamped"
 };
 

@@ -80,6 +80,13 @@ const std::vector<MistakeEntry>& mistake_catalogue() {
       input("no_normalize_normal", InputDeviation::NoNormalizeNormal,
             "your normal is not renormalised after the transform (or interpolation)",
             "vec3 n = normalize(fragNormal); in the fragment shader"),
+      MistakeEntry{"first_element_only",
+                   Hypothesis{Variant{}, InputDeviation::None, Scope::AllLights, true},
+                   "only element 0 of your light array lights the surface: the other elements "
+                   "(and the count) are ignored",
+                   "loop over the array: for (int i = 0; i < numLights; ++i) "
+                   "result += calcLight(lights[i], ...)",
+                   false, {}, false, true},
       MistakeEntry{"gouraud", Hypothesis{Variant{}, InputDeviation::PerVertex},
                    "your lighting is evaluated per vertex and interpolated across each triangle",
                    "compute the lighting in the fragment shader, per pixel", false, {}, true},

@@ -21,6 +21,8 @@ struct MistakeEntry {
   std::vector<std::string> equivalent;
   // Needs mesh probes (interpolation across a triangle) to show; point probes cannot.
   bool needs_mesh = false;
+  // Needs an array of lights to show (tests/arrays covers it; the default spec has none).
+  bool needs_arrays = false;
 };
 
 // The registry: adding a mistake is adding one entry in mistakes.cc.

@@ -159,8 +159,8 @@ probes::MeshProbe render_probe(const probes::Available& lights, int width, int h
   p.id = "render.sphere_on_plane";
   p.term = probes::Term::Sum;
   p.description = "a unit sphere resting on a plane, every light of the spec on";
-  p.camera.eye = {0.0, 1.5, 4.6};
-  p.camera.target = {0.0, -0.35, 0.0};
+  p.camera.eye = {0.0, 2.4, 4.6};  // looking down: the plane fills the frame, no horizon
+  p.camera.target = {0.0, -0.6, 0.0};
   p.camera.fov_y = 0.75;
   p.camera.width = width;
   p.camera.height = height;
@@ -200,8 +200,8 @@ probes::MeshProbe render_probe(const probes::Available& lights, int width, int h
   }
   // One mesh: the sphere (normals from its centre) and the plane y = −1 beneath it.
   p.mesh = probes::uv_sphere(40, 24, 1.0);
-  const int cells = 20;
-  const double half = 10.0;
+  const int cells = 24;
+  const double half = 24.0;
   auto at = [&](int i, int j) {
     return glm::dvec3(-half + 2.0 * half * i / cells, -1.0, -half + 2.0 * half * j / cells);
   };

@@ -49,7 +49,7 @@ struct RenderImage {
   enum Pixel : std::uint8_t { kBackground, kDecided, kUndecidable };
   std::string id, description;
   int width = 0, height = 0;
-  std::vector<std::uint8_t> state;     // Pixel, per pixel
+  std::vector<std::uint8_t> state;       // Pixel, per pixel
   std::vector<glm::vec3> expected, got;  // per pixel (zero on the background)
   std::vector<float> ratio;  // max over channels of |got − expected| / bound (decided pixels)
   std::vector<std::uint8_t> failed;  // per pixel: outside the bound

@@ -19,6 +19,13 @@ probes::Available available_lights(const spec::Spec& spec) {
   a.directional = spec.light(spec::LightKind::Directional) != nullptr;
   a.point = spec.light(spec::LightKind::Point) != nullptr;
   a.spot = spec.light(spec::LightKind::Spot) != nullptr;
+  auto count = [&](spec::LightKind k) {
+    const auto* l = spec.light(k);
+    return l ? l->uniform.active.value_or(l->uniform.array_size.value_or(1)) : 0;
+  };
+  a.directional_count = count(spec::LightKind::Directional);
+  a.point_count = count(spec::LightKind::Point);
+  a.spot_count = count(spec::LightKind::Spot);
   return a;
 }
 
@@ -37,14 +44,17 @@ const std::vector<probes::Term>& all_terms() {
   static const std::vector<probes::Term> t = {
       probes::Term::Ambient,     probes::Term::Diffuse, probes::Term::Specular,
       probes::Term::Attenuation, probes::Term::Spot,    probes::Term::OnFlags,
-      probes::Term::NormalTransform, probes::Term::Sum, probes::Term::Interpolation};
+      probes::Term::NormalTransform, probes::Term::Sum, probes::Term::Interpolation,
+      probes::Term::Elements};
   return t;
 }
 
-std::string skip_reason(probes::Term t) {
+std::string skip_reason(probes::Term t, const spec::Spec& spec) {
+  const std::string who = spec.scene.empty() ? "the spec" : "scene '" + spec.scene + "'";
   switch (t) {
-    case probes::Term::Attenuation: return "the spec has no point light";
-    case probes::Term::Spot: return "the spec has no spot light";
+    case probes::Term::Attenuation: return who + " has no point light";
+    case probes::Term::Spot: return who + " has no spot light";
+    case probes::Term::Elements: return who + " has no array of lights";
     case probes::Term::Interpolation:
       return "mesh probes run at standard and thorough quality, with a directional or point light";
     default: return "no probe of the spec's lights exercises this term";
@@ -80,7 +90,7 @@ std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Ob
       }
     if (mine.empty()) {
       r.status = TermStatus::Skipped;
-      r.skipped_reason = skip_reason(term);
+      r.skipped_reason = skip_reason(term, spec);
       out.push_back(std::move(r));
       continue;
     }

@@ -1,6 +1,6 @@
-set(cli_sources main.cc common.cc lint_command.cc check_command.cc)
+set(cli_sources main.cc common.cc lint_command.cc check_command.cc grade_command.cc)
 add_executable(fiatlux ${cli_sources})
-target_link_libraries(fiatlux PRIVATE fiatlux_lint fiatlux_report fiatlux_spec fiatlux_check CLI11::CLI11)
+target_link_libraries(fiatlux PRIVATE fiatlux_lint fiatlux_hostlint fiatlux_report fiatlux_spec fiatlux_check fiatlux_grade CLI11::CLI11)
 target_include_directories(fiatlux PRIVATE ${PROJECT_SOURCE_DIR}/validator)
 target_compile_definitions(fiatlux PRIVATE
   FIATLUX_DEFAULT_SPEC_DIR="${PROJECT_SOURCE_DIR}/specs" FIATLUX_VERSION="${PROJECT_VERSION}")

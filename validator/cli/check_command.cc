@@ -1,11 +1,17 @@
 #include <CLI/CLI.hpp>
 
-#include <fstream>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 #include "check/check.h"
 #include "cli/commands.h"
+#include "report/atomic_write.h"
 #include "report/check_report.h"
+#include "report/gradescope.h"
+#include "report/html_report.h"
+#include "report/junit.h"
+#include "report/prairielearn.h"
 
 namespace fiatlux::cli {
 
@@ -17,10 +23,23 @@ void add_check_command(CLI::App& app, CheckCommandOptions& opts) {
       "fails.");
   add_pair_options(*cmd, opts.pair);
   cmd->add_option("--json", opts.json_file, "Also write the result as JSON to FILE (- for stdout)");
+  cmd->add_option("--gradescope", opts.gradescope_file,
+                  "Also write Gradescope's results.json to FILE: a test per term, points from the "
+                  "spec's \"points\"");
+  cmd->add_option("--prairielearn", opts.prairielearn_file,
+                  "Also write PrairieLearn's external-grader results.json to FILE (with renders)");
+  cmd->add_option("--junit", opts.junit_file,
+                  "Also write JUnit XML to FILE: a testcase per term, for CI test reports");
+  cmd->add_option("--html", opts.html_file,
+                  "Also write a self-contained HTML report to FILE: terms, renders, plots, lint");
   cmd->add_option("--backend", opts.backend,
                   "GL backend: auto (EGL, then OSMesa), egl, egl-device (a GPU), osmesa")
       ->check(CLI::IsMember({"auto", "egl", "egl-device", "osmesa"}));
-  cmd->add_option("--grid", opts.grid, "Samples per side of each probe (default 32)")
+  cmd->add_option("--quality", opts.quality,
+                  "quick (point probes, 16x16), standard (default: every probe, 32x32, mesh "
+                  "probes) or thorough (64x64, the extreme probes)")
+      ->check(CLI::IsMember({"quick", "standard", "thorough"}));
+  cmd->add_option("--grid", opts.grid, "Samples per side of each probe (default: the quality's)")
       ->check(CLI::Range(4, 256));
   cmd->add_flag("--no-diagnose", opts.no_diagnose, "Do not try to name the mistake");
   cmd->footer(
@@ -29,7 +48,7 @@ void add_check_command(CLI::App& app, CheckCommandOptions& opts) {
 }
 
 int run_check_command(const CheckCommandOptions& opts) {
-  auto spec = spec::load_spec(opts.pair.spec.empty() ? default_spec_path() : opts.pair.spec);
+  auto spec = load_pair_spec(opts.pair);
   if (!spec) return report_error(spec.error());
   auto vs = load_text_file(opts.pair.vertex, "vertex shader");
   if (!vs) return report_error(vs.error());
@@ -41,22 +60,44 @@ int run_check_command(const CheckCommandOptions& opts) {
   check::CheckOptions copt;
   copt.backend = *kind;
   copt.grid = opts.grid;
+  copt.quality = *check::parse_quality(opts.quality);
   copt.diagnose = !opts.no_diagnose;
-  auto result = check::run_check(*spec, *vs, *fs, copt);
+  copt.keep_samples = !opts.html_file.empty() || !opts.prairielearn_file.empty();
 
-  const bool json_to_stdout = opts.json_file == "-";
-  if (!json_to_stdout) std::cout << report::check_text(result, {stdout_is_terminal()});
-  if (!opts.json_file.empty()) {
-    const std::string text = report::check_json(result).dump(2) + "\n";
-    if (json_to_stdout) {
-      std::cout << text;
-    } else {
-      std::ofstream out(opts.json_file);
-      if (!out || !(out << text)) {
-        std::cerr << "fiatlux: error: cannot write '" << opts.json_file << "'\n";
-        return kExitUsage;
-      }
-    }
+  // Every output FILE; at most one may be "-" (stdout), and then the text summary is not printed.
+  const std::vector<std::pair<std::string, const std::string*>> outputs = {
+      {"--json", &opts.json_file},
+      {"--gradescope", &opts.gradescope_file},
+      {"--prairielearn", &opts.prairielearn_file},
+      {"--junit", &opts.junit_file},
+      {"--html", &opts.html_file}};
+  int to_stdout = 0;
+  for (const auto& [flag, file] : outputs) to_stdout += *file == "-";
+  if (to_stdout > 1)
+    return report_error(make_error(ErrorKind::Usage, "only one output can go to stdout ('-')", {},
+                                   "give the others a file name"));
+
+  auto result = check::run_check(*spec, *vs, *fs, copt);
+  if (to_stdout == 0) std::cout << report::check_text(result, {stdout_is_terminal()});
+
+  report::ReportContext context;
+  context.spec_name = spec->name;
+  context.vertex_path = vs->path;
+  context.fragment_path = fs->path;
+  context.vertex = &*vs;
+  context.fragment = &*fs;
+  context.points = spec->points;
+  context.version = FIATLUX_VERSION;
+  for (const auto& [flag, file] : outputs) {
+    if (file->empty()) continue;
+    std::string text;
+    if (flag == "--json") text = report::check_json(result).dump(2) + "\n";
+    if (flag == "--gradescope") text = report::gradescope_json(result, context).dump(2) + "\n";
+    if (flag == "--prairielearn") text = report::prairielearn_json(result, context).dump() + "\n";
+    if (flag == "--junit") text = report::junit_xml(result, context);
+    if (flag == "--html") text = report::html_report(result, context);
+    if (auto written = report::write_file_atomic(*file, text); !written)
+      return report_error(written.error());
   }
   if (result.verdict == "error") {
     std::cerr << "fiatlux: error: " << result.error

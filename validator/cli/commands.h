@@ -4,8 +4,10 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "common/expected.h"
+#include "spec/spec.h"
 
 namespace CLI {
 class App;
@@ -18,11 +20,14 @@ enum ExitCode { kExitPass = 0, kExitFail = 1, kExitUsage = 2, kExitInternal = 3 
 // Options shared by the subcommands that read a shader pair.
 struct PairOptions {
   std::string spec;  // defaults to the bundled specs/cse167.json
+  std::string scene;  // a scene of the spec (spec/scenes.h); empty: the whole spec
   std::string vertex;
   std::string fragment;
 };
 
 void add_pair_options(CLI::App& cmd, PairOptions& opts);
+// The spec the options name (the bundled default when none), restricted to --scene if given.
+Expected<spec::Spec> load_pair_spec(const PairOptions& opts);
 std::string default_spec_path();
 
 // Prints an Error to stderr and returns the exit code its kind calls for.
@@ -32,6 +37,7 @@ bool stdout_is_terminal();
 struct LintOptions {
   PairOptions pair;
   std::string format = "text";
+  std::vector<std::string> host;  // --host: C++ files or folders to cross-check (lint --host)
 };
 void add_lint_command(CLI::App& app, LintOptions& opts);
 int run_lint_command(const LintOptions& opts);
@@ -43,11 +49,37 @@ namespace fiatlux::cli {
 struct CheckCommandOptions {
   PairOptions pair;
   std::string json_file;  // --json FILE ("-" for stdout)
+  // Report files (report/): --gradescope, --prairielearn, --junit, --html ("-" for stdout).
+  std::string gradescope_file, prairielearn_file, junit_file, html_file;
   std::string backend = "auto";
-  int grid = 32;
+  std::string quality = "standard";
+  int grid = 0;
   bool no_diagnose = false;
 };
 void add_check_command(CLI::App& app, CheckCommandOptions& opts);
 int run_check_command(const CheckCommandOptions& opts);
+
+// `grade`, `merge` and the hidden `grade-one` (grade_command.cc; validator/grade does the work).
+struct GradeCommandOptions {
+  std::string spec, submissions, out, shard, backend = "auto", quality = "standard";
+  int jobs = 0, memory_mb = 2048;
+  double timeout_s = 10;
+  std::vector<std::string> formats;
+  bool force = false, retry_errors = false, quiet = false;
+};
+void add_grade_command(CLI::App& app, GradeCommandOptions& opts);
+int run_grade_command(const GradeCommandOptions& opts);
+struct GradeOneCommandOptions {
+  std::string spec, submission, backend = "auto", quality = "standard", version;
+  std::vector<std::string> formats;
+};
+void add_grade_one_command(CLI::App& app, GradeOneCommandOptions& opts);
+int run_grade_one_command(const GradeOneCommandOptions& opts);
+struct MergeCommandOptions {
+  std::vector<std::string> inputs;
+  std::string out;
+};
+void add_merge_command(CLI::App& app, MergeCommandOptions& opts);
+int run_merge_command(const MergeCommandOptions& opts);
 
 }  // namespace fiatlux::cli

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "spec/scenes.h"
 
 namespace fiatlux::cli {
 
@@ -17,8 +18,16 @@ std::string default_spec_path() {
 void add_pair_options(CLI::App& cmd, PairOptions& opts) {
   cmd.add_option("--spec", opts.spec,
                  "The light-model spec (JSON). Default: the bundled cse167.json");
+  cmd.add_option("--scene", opts.scene,
+                 "A scene of the spec (a stage of the assignment): only its lights and terms");
   cmd.add_option("vertex", opts.vertex, "The vertex shader")->required();
   cmd.add_option("fragment", opts.fragment, "The fragment shader")->required();
+}
+
+Expected<spec::Spec> load_pair_spec(const PairOptions& opts) {
+  auto spec = spec::load_spec(opts.spec.empty() ? default_spec_path() : opts.spec);
+  if (!spec || opts.scene.empty()) return spec;
+  return spec::select_scene(*spec, opts.scene);
 }
 
 int report_error(const Error& e) {

@@ -15,6 +15,12 @@ int main(int argc, char** argv) {
   add_lint_command(app, lint);
   CheckCommandOptions check;
   add_check_command(app, check);
+  GradeCommandOptions grade;
+  add_grade_command(app, grade);
+  GradeOneCommandOptions grade_one;
+  add_grade_one_command(app, grade_one);
+  MergeCommandOptions merge;
+  add_merge_command(app, merge);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -24,6 +30,9 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("lint")) return run_lint_command(lint);
     if (app.got_subcommand("check")) return run_check_command(check);
+    if (app.got_subcommand("grade")) return run_grade_command(grade);
+    if (app.got_subcommand("grade-one")) return run_grade_one_command(grade_one);
+    if (app.got_subcommand("merge")) return run_merge_command(merge);
   } catch (const std::exception& e) {
     std::cerr << "fiatlux: internal error: " << e.what()
               << "\n  this is a bug in fiatlux, not in the shaders; please report it with the "

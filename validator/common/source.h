@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/expected.h"
+#include "common/limits.h"
 
 namespace fiatlux {
 
@@ -15,7 +16,7 @@ struct SourceFile {
 };
 
 struct SourceLimits {
-  size_t max_bytes = 1u << 20;  // 1 MiB
+  size_t max_bytes = limits::kMaxShaderBytes;  // 1 MiB (common/limits.h)
   bool allow_empty = false;
 };
 

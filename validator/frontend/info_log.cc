@@ -2,6 +2,7 @@
 
 #include <regex>
 
+#include "common/source.h"
 #include "common/strings.h"
 
 namespace fiatlux::frontend {
@@ -18,8 +19,13 @@ int column_of_token(const std::string& text, int line, const std::string& token)
   return first == std::string::npos ? 1 : static_cast<int>(first) + 1;
 }
 
-void remap_info_log(const std::string& log, const SourceFile& file, const std::string& rule_prefix,
-                    DiagnosticSink& sink) {
+void remap_info_log(const std::string& raw_log, const SourceFile& file,
+                    const std::string& rule_prefix, DiagnosticSink& sink) {
+  // glslang quotes a lone byte of a multi-byte character ("'\xdd' : unexpected token"): each byte
+  // that is not UTF-8 becomes U+FFFD, or the JSON writers refuse the message (found by fuzz_lint).
+  std::string log = raw_log;
+  for (size_t bad; (bad = first_invalid_utf8(log)) != std::string::npos;)
+    log.replace(bad, 1, "\xEF\xBF\xBD");
   // "ERROR: 0:12: 'token' : message" or "WARNING: 0:3: message".
   // glslang names the string (our file path) or its number: "ERROR: path:12: ..." / "0:12:".
   static const std::regex located(R"(^(ERROR|WARNING): (.+?):(\d+): (.*)$)");

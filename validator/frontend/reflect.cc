@@ -8,6 +8,8 @@
 #include <regex>
 #include <set>
 
+#include "common/limits.h"
+
 namespace fiatlux::frontend {
 namespace {
 
@@ -84,7 +86,7 @@ void add_uniform(Reflection& out, DeclaredUniform u, Stage stage) {
 // hostile `uniform S s[100000];` cannot blow up the report.
 void flatten(const TType& t, const std::string& name, const Location& where, Stage stage,
              Reflection& out, int depth) {
-  constexpr int kMaxExpandedElements = 64;
+  constexpr int kMaxExpandedElements = limits::kMaxExpandedArrayElements;  // common/limits.h
   if (depth > 8) return;
   if (t.isStruct() && t.isArray()) {
     const int n = t.isSizedArray() ? std::min(t.getOuterArraySize(), kMaxExpandedElements) : 1;

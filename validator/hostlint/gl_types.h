@@ -15,8 +15,8 @@ namespace fiatlux::hostlint {
 struct GlSetter {
   enum class Base { Float, Int, Uint, Double };
   Base base = Base::Float;
-  int components = 1;  // 1 to 4; for a matrix, its columns
-  int rows = 0;        // matrices only: 2 to 4; 0 for scalars and vectors
+  int components = 1;        // 1 to 4; for a matrix, its columns
+  int rows = 0;              // matrices only: 2 to 4; 0 for scalars and vectors
   bool takes_count = false;  // the ...v forms and matrices: (location, count, values)
 };
 
@@ -26,9 +26,8 @@ std::optional<GlSetter> parse_gl_uniform(std::string_view call);
 // after "set"); nothing when the name says no type (setUniform).
 std::optional<GlSetter> parse_typed_setter(std::string_view call);
 
-// Why `s` cannot set a uniform of type `t` ("glUniform1f sets a float"), or "" when it can, or
-// when fiatlux does not know the type (a struct, an atomic counter).
-std::string setter_mismatch(const GlSetter& s, const frontend::TypeInfo& t);
+// Whether `s` can set a uniform of type `t` (true, too, when fiatlux does not know the type).
+bool setter_fits(const GlSetter& s, const frontend::TypeInfo& t);
 std::string describe(const GlSetter& s);  // "a float", "a vec3", "an int", "a mat4"
 // The calls that set a uniform of this GLSL type: "glUniform3fv (or glUniform3f)".
 std::string gl_call_for(const std::string& glsl_type);

@@ -13,16 +13,14 @@ bool is_ident_start(char c) {
          static_cast<unsigned char>(c) >= 0x80;  // UTF-8: C++ allows non-ASCII identifiers
 }
 bool is_ident_char(char c) { return is_ident_start(c) || is_digit(c); }
-bool is_hex(char c) {
-  return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
-}
+bool is_hex(char c) { return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); }
 int hex_value(char c) {
   if (is_digit(c)) return c - '0';
   return (c >= 'a' ? c - 'a' : c - 'A') + 10;
 }
 
 bool is_encoding_prefix(std::string_view id) {
-  static const std::array<std::string_view, 10> prefixes = {"L",  "u",  "U",  "u8", "R",
+  static const std::array<std::string_view, 10> prefixes = {"L",  "u",  "U",  "u8",  "R",
                                                             "LR", "uR", "UR", "u8R", ""};
   return !id.empty() && std::find(prefixes.begin(), prefixes.end(), id) != prefixes.end();
 }
@@ -227,13 +225,27 @@ class Lexer {
     if (at_end() || peek() == '\n') return;
     const char e = get();
     switch (e) {
-      case 'n': out += '\n'; return;
-      case 't': out += '\t'; return;
-      case 'r': out += '\r'; return;
-      case 'a': out += '\a'; return;
-      case 'b': out += '\b'; return;
-      case 'f': out += '\f'; return;
-      case 'v': out += '\v'; return;
+      case 'n':
+        out += '\n';
+        return;
+      case 't':
+        out += '\t';
+        return;
+      case 'r':
+        out += '\r';
+        return;
+      case 'a':
+        out += '\a';
+        return;
+      case 'b':
+        out += '\b';
+        return;
+      case 'f':
+        out += '\f';
+        return;
+      case 'v':
+        out += '\v';
+        return;
       case 'x': {
         uint32_t v = 0;
         while (!at_end() && is_hex(peek())) v = (v << 4) | static_cast<uint32_t>(hex_value(get()));

@@ -18,10 +18,10 @@ struct Token {
   // Identifiers, numbers, punctuators: the spelling, splices removed. Strings and characters: the
   // value between the quotes, escapes decoded (raw strings: as written).
   std::string text;
-  std::string prefix;  // a literal's encoding prefix, R included: "", "L", "u8", "R", "u8R"
-  std::string suffix;  // a literal's user-defined suffix: "s" in "abc"s
-  int line = 0;        // of the first byte, from 1
-  int column = 0;      // bytes, from 1
+  std::string prefix;        // a literal's encoding prefix, R included: "", "L", "u8", "R", "u8R"
+  std::string suffix;        // a literal's user-defined suffix: "s" in "abc"s
+  int line = 0;              // of the first byte, from 1
+  int column = 0;            // bytes, from 1
   int logical_line = 0;      // lines after splicing, from 0: a directive's tokens share one
   bool starts_line = false;  // the first token of its logical line (a '#' there is a directive)
 

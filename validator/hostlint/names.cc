@@ -13,8 +13,8 @@ bool one_of(const std::string& s, const std::array<std::string_view, N>& list) {
 
 // Calls that hand back the string they are given (constructors, views, conversions).
 constexpr std::array<std::string_view, 9> kStringCtors = {
-    "string",  "string_view",    "basic_string", "QString",   "QStringLiteral",
-    "QLatin1String", "QByteArray", "u8string",   "wstring"};
+    "string",        "string_view", "basic_string", "QString", "QStringLiteral",
+    "QLatin1String", "QByteArray",  "u8string",     "wstring"};
 // Methods that give the same characters (`.c_str()`).
 constexpr std::array<std::string_view, 8> kStringViews = {
     "c_str", "data", "str", "toStdString", "toUtf8", "toLatin1", "constData", "toLocal8Bit"};
@@ -80,13 +80,22 @@ class Evaluator {
   }
 
  private:
+  // Untrusted input: a name nested a thousand parentheses deep is not read, not a stack overflow.
   StrValue operand(size_t b, size_t e) const {
+    if (depth_ > 64) return unknown("an expression nested too deep");
+    ++depth_;
+    StrValue v = operand_at_depth(b, e);
+    --depth_;
+    return v;
+  }
+
+  StrValue operand_at_depth(size_t b, size_t e) const {
     if (ts_.punct(b, "(") && ts_.partner(b) == e - 1) return expression(b + 1, e - 1, "+");
     bool all_strings = true;
     std::string joined;
     for (size_t k = b; k < e && all_strings; ++k) {
-      all_strings = ts_.at(k).kind == TokenKind::String ||
-                    (ts_.at(k).kind == TokenKind::Char && e - b == 1);
+      all_strings =
+          ts_.at(k).kind == TokenKind::String || (ts_.at(k).kind == TokenKind::Char && e - b == 1);
       joined += ts_.at(k).text;
     }
     if (all_strings) return literal(joined);
@@ -148,6 +157,7 @@ class Evaluator {
 
   const TokenStream& ts_;
   const NameEnv& env_;
+  mutable int depth_ = 0;
 };
 
 }  // namespace
@@ -174,8 +184,8 @@ HostName classify(const StrValue& v) {
   n.state = HostName::State::Resolved;
   for (size_t i = 0; i < n.pattern.size(); ++i) {
     if (n.pattern[i] != kWild) continue;
-    const bool index = i > 0 && n.pattern[i - 1] == '[' && i + 1 < n.pattern.size() &&
-                       n.pattern[i + 1] == ']';
+    const bool index =
+        i > 0 && n.pattern[i - 1] == '[' && i + 1 < n.pattern.size() && n.pattern[i + 1] == ']';
     if (!index) n.state = HostName::State::Unresolved;
   }
   return n;

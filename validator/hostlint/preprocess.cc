@@ -105,7 +105,7 @@ class Preprocessor {
     groups_.push_back(g);
   }
 
-  void elif(std::optional<bool> cond) {
+  void elif (std::optional<bool> cond) {
     if (groups_.empty()) return;
     Group& g = groups_.back();
     if (!g.parent_active) return;
@@ -130,9 +130,9 @@ class Preprocessor {
       if (name == "ifndef" && defined) defined = false;
       return open(defined);
     }
-    if (name == "elif") return elif(evaluate(b + 1, e));
-    if (name == "elifdef" || name == "elifndef") return elif(std::nullopt);
-    if (name == "else") return elif(std::optional<bool>(true));
+    if (name == "elif") return elif (evaluate(b + 1, e));
+    if (name == "elifdef" || name == "elifndef") return elif (std::nullopt);
+    if (name == "else") return elif (std::optional<bool>(true));
     if (name == "endif") {
       if (!groups_.empty()) groups_.pop_back();
       return;
@@ -148,9 +148,8 @@ class Preprocessor {
       if (function_like) {
         macros_.erase(macro.text);  // not expanded; an earlier object-like one no longer applies
       } else {
-        macros_[macro.text] =
-            std::vector<Token>(in_.begin() + static_cast<std::ptrdiff_t>(b + 2),
-                               in_.begin() + static_cast<std::ptrdiff_t>(e));
+        macros_[macro.text] = std::vector<Token>(in_.begin() + static_cast<std::ptrdiff_t>(b + 2),
+                                                 in_.begin() + static_cast<std::ptrdiff_t>(e));
       }
     }
   }

@@ -55,8 +55,7 @@ size_t TokenStream::expr_end(size_t b) const {
       k = partner(k) + 1;
       continue;
     }
-    if (punct(k, ";") || punct(k, ",") || punct(k, ")") || punct(k, "]") || punct(k, "}"))
-      return k;
+    if (punct(k, ";") || punct(k, ",") || punct(k, ")") || punct(k, "]") || punct(k, "}")) return k;
     ++k;
   }
   return k;
@@ -66,8 +65,7 @@ std::string TokenStream::text(size_t b, size_t e) const {
   std::string s;
   for (size_t k = b; k < e && k < t_.size(); ++k) {
     const Token& t = t_[k];
-    if (!s.empty() && t.kind != TokenKind::Punct && (t_[k - 1].kind != TokenKind::Punct))
-      s += ' ';
+    if (!s.empty() && t.kind != TokenKind::Punct && (t_[k - 1].kind != TokenKind::Punct)) s += ' ';
     if (t.kind == TokenKind::String) {
       s += t.prefix + "\"" + t.text + "\"" + t.suffix;
     } else {

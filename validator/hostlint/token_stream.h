@@ -26,9 +26,7 @@ class TokenStream {
   bool ident(size_t i, std::string_view s) const { return at(i).is_ident(s); }
   // For ( [ {: the index of the matching closer, and the reverse; size() when unmatched.
   size_t partner(size_t i) const { return i < match_.size() ? match_[i] : t_.size(); }
-  bool is_open(size_t i) const {
-    return punct(i, "(") || punct(i, "[") || punct(i, "{");
-  }
+  bool is_open(size_t i) const { return punct(i, "(") || punct(i, "[") || punct(i, "{"); }
   Location where(size_t i) const;
   const std::string& file() const { return file_; }
 

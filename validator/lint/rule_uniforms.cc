@@ -72,7 +72,8 @@ class UniformRule : public Rule {
         continue;
       }
       sink.error("uniform-missing", where_missing(in, e.name),
-                 "the spec requires uniform '" + std::string(glsl_name(e.type)) + " " + e.name +
+                 (in.spec.scene.empty() ? "the spec requires" : "scene '" + in.spec.scene + "' needs") +
+                     " uniform '" + std::string(glsl_name(e.type)) + " " + e.name +
                      "' (" + e.role + "), which the shaders do not declare",
                  "declare it in the shader that computes the lighting; the host sets it by this "
                  "exact name");
@@ -81,6 +82,9 @@ class UniformRule : public Rule {
     for (const auto& d : refl.uniforms) {
       if (accounted.count(d.name) || skip.count(d.name) || !d.live) continue;
       if (expected_names.count(d.name)) continue;
+      // A uniform of a light the selected scene leaves out belongs to another stage: not unknown.
+      const auto& later = in.spec.out_of_scene;
+      if (std::find(later.begin(), later.end(), root_name(d.name)) != later.end()) continue;
       std::vector<std::string> all(expected_names.begin(), expected_names.end());
       std::string hint = "set it from the host, or make it a constant or a local variable";
       for (const auto& e : all) {
@@ -148,8 +152,10 @@ class UniformRule : public Rule {
     }
     auto role = e.role.substr(0, e.role.rfind(' '));  // "the point light's"
     if (role.size() > 2 && role.substr(role.size() - 2) == "'s") role.resize(role.size() - 2);
+    const std::string who = in.spec.scene.empty() ? "the spec requires"
+                                                  : "scene '" + in.spec.scene + "' needs";
     sink.error("uniform-missing", where_missing(in, e.name),
-               "the spec requires uniform struct '" + root + "' (" + role +
+               who + " uniform struct '" + root + "' (" + role +
                    "), which the shaders do not declare",
                "declare 'uniform struct { " + members + "; } " + root +
                    ";' with exactly these member names");

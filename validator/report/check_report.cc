@@ -74,6 +74,15 @@ nlohmann::json check_json(const check::CheckResult& r) {
       {"terms", terms},
       {"mistakes", r.mistakes},
       {"notes", r.notes},
+      {"quality", r.quality},
+      {"scene", r.scene},
+      {"vertex_outputs",
+       [&] {
+         nlohmann::json v = nlohmann::json::array();
+         for (const auto& o : r.vertex_outputs) v.push_back({{"name", o.name}, {"holds", o.matches}});
+         return v;
+       }()},
+      {"jit", r.jit},
       {"renderer",
        {{"backend", r.renderer.backend},
         {"vendor", r.renderer.vendor},
@@ -94,9 +103,10 @@ std::string check_text(const check::CheckResult& r, const TextStyle& style) {
   std::string s;
   if (!r.lint.diagnostics.items().empty()) s += lint_text(r.lint.diagnostics, style);
   for (const auto& d : r.driver.items()) s += diagnostic_line(d, style);
+  if (!r.scene.empty()) s += "scene: " + r.scene + "\n";
   if (!r.renderer.renderer.empty())
     s += "renderer: " + r.renderer.renderer + " (" + r.renderer.backend + ", " +
-         r.renderer.version + ")\n";
+         r.renderer.version + "); quality " + r.quality + ", JIT " + r.jit + "\n";
   const char* red = style.color ? "\033[1;31m" : "";
   const char* green = style.color ? "\033[1;32m" : "";
   const char* reset = style.color ? "\033[0m" : "";

@@ -6,7 +6,8 @@ const std::map<std::string, double>& default_term_points() {
   static const std::map<std::string, double> points = {
       {"ambient", 1},  {"diffuse", 2},          {"specular", 2}, {"attenuation", 1},
       {"spot", 2},     {"on_flags", 1},         {"normal_transform", 1},
-      {"sum", 1},      {"position", 1}};
+      {"sum", 1},      {"interpolation", 1},   {"elements", 1},
+      {"position", 1}};
   return points;
 }
 

@@ -4,6 +4,7 @@
 // that later stages can point at the spec.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,7 @@ struct StructUniform {
   std::vector<Field> members;     // by semantic
   std::optional<int> array_size;  // set when the uniform is an array of structs
   std::optional<Field> count;     // optional count uniform for arrays ("numPointLights")
+  std::optional<int> active;      // a scene's number of lights in use (≤ array_size)
   Location where;
 
   const Field* member(const std::string& semantic) const;
@@ -64,6 +66,24 @@ struct Tolerance {
   double acos_floor_rad = 2e-4; // acos has no precision guarantee: measured llvmpipe figure, doubled
 };
 
+// How the host program names its uniforms (`fiatlux lint --host`): the wrapper functions that take
+// a uniform's name as their first string argument, besides glGetUniformLocation itself.
+struct HostConventions {
+  std::vector<std::string> uniform_setters = {
+      "setBool", "setInt",  "setUInt", "setFloat", "setVec2",       "setVec3",
+      "setVec4", "setMat2", "setMat3", "setMat4",  "setUniform",    "setUniformValue",
+      "getUniformLocation", "uniformLocation"};
+};
+
+// A stage of the assignment: the lights it uses (kind, how many) and, optionally, its terms.
+struct Scene {
+  std::string name;
+  std::string description;
+  std::vector<std::pair<LightKind, int>> lights;
+  std::vector<std::string> terms;  // empty: every term its lights call for
+  Location where;
+};
+
 struct Spec {
   std::string path;  // the file it was loaded from
   std::string name;
@@ -79,7 +99,15 @@ struct Spec {
   Conventions conventions;
   Tolerance tolerance;
   std::vector<std::string> accepted_variants;
+  HostConventions host;
+  // "points": a term id → its weight in the graders' formats (report/score.h's overrides).
+  std::map<std::string, double> points;
   Location versions_where;
+  std::vector<Scene> scenes;
+  // Set by select_scene (spec/scenes.h): the scene in force, its terms, the lights it leaves out.
+  std::string scene;
+  std::vector<std::string> scene_terms;
+  std::vector<std::string> out_of_scene;
 
   const Field* attribute(const std::string& semantic) const;
   const Field* transform(const std::string& semantic) const;
@@ -93,6 +121,9 @@ struct RequiredMember {
 };
 const std::vector<RequiredMember>& required_members(LightKind kind);
 const std::vector<RequiredMember>& required_material_members();
+
+// The term ids a spec's "points" may weigh: every term `fiatlux check` scores.
+const std::vector<std::string>& scored_term_ids();
 
 // Loads and validates a spec. A bad spec (unreadable, a JSON syntax error, an unknown key, a wrong
 // type, a missing field, a bad value) is an Error of kind Input whose `where` points into the JSON.

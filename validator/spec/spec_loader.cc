@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <regex>
 
+#include "common/limits.h"
 #include "common/source.h"
 #include "spec/spec.h"
+#include "spec/scenes.h"
 #include "spec/spec_reader.h"
 
 namespace fiatlux::spec {
@@ -32,7 +34,7 @@ class Loader {
     if (auto s = r_.check_keys(root, "",
                                {"$schema", "spec_version", "name", "description", "glsl", "files",
                                 "attributes", "transforms", "material", "lights", "conventions",
-                                "tolerance", "accepted_variants"},
+                                "tolerance", "accepted_variants", "host", "points", "scenes"},
                                {"spec_version", "name", "glsl", "attributes", "transforms",
                                 "material", "lights"});
         !s)
@@ -72,6 +74,12 @@ class Loader {
     }
     if (root.contains("accepted_variants")) {
       if (auto s = variants(root.at("accepted_variants"), "/accepted_variants"); !s) return s;
+    }
+    if (auto s = root.contains("host") ? host(root.at("host"), "/host") : ok_status(); !s) return s;
+    if (auto s = root.contains("points") ? points(root.at("points"), "/points") : ok_status(); !s)
+      return s;
+    if (root.contains("scenes")) {
+      if (auto s = load_scenes(r_, root.at("scenes"), spec_); !s) return s;
     }
     return unique_names();
   }
@@ -317,6 +325,35 @@ class Loader {
     return ok_status();
   }
 
+  // "host": {"uniform_setters": ["setVec3", ...]}: the wrappers `lint --host` reads names from.
+  Status host(const json& j, const std::string& ptr) {
+    if (auto s = r_.check_keys(j, ptr, {"uniform_setters"}, {}); !s) return s;
+    if (!j.contains("uniform_setters")) return ok_status();
+    const std::string sp = SpecReader::child(ptr, "uniform_setters");
+    const auto& list = j.at("uniform_setters");
+    if (!list.is_array()) return r_.error_at(sp, "\"uniform_setters\" must be an array of names");
+    spec_.host.uniform_setters.clear();
+    for (size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].is_string() || !is_identifier(list[i].get<std::string>()))
+        return r_.error_at(sp + "/" + std::to_string(i), "a uniform setter is a C++ function name",
+                           "for example \"setVec3\" (no class, no parentheses)");
+      spec_.host.uniform_setters.push_back(list[i].get<std::string>());
+    }
+    return ok_status();
+  }
+
+  // "points": {"diffuse": 2, ...}: a weight ≥ 0 per term id, for the graders' formats.
+  Status points(const json& j, const std::string& ptr) {
+    if (auto s = r_.check_keys(j, ptr, scored_term_ids(), {}); !s) return s;
+    for (const auto& id : scored_term_ids()) {
+      if (!j.contains(id)) continue;
+      auto v = r_.get_number(j, ptr, id, 0.0, 1000.0);
+      if (!v) return v.error();
+      spec_.points[id] = *v;
+    }
+    return ok_status();
+  }
+
   // Two semantics mapped to the same top-level uniform name would make the check ambiguous.
   Status unique_names() {
     std::vector<std::pair<std::string, Location>> names;
@@ -353,7 +390,19 @@ std::string syntax_message(const std::string& what) {
 
 }  // namespace
 
+const std::vector<std::string>& scored_term_ids() {
+  static const std::vector<std::string> ids = {
+      "ambient", "diffuse", "specular", "attenuation", "spot", "on_flags", "normal_transform",
+      "sum",     "interpolation", "elements", "position"};
+  return ids;
+}
+
 Expected<Spec> parse_spec(const std::string& path, const std::string& text) {
+  if (auto deep = limits::json_depth_exceeded(text, limits::kMaxJsonDepth))
+    return make_error(ErrorKind::Input,
+                      "JSON nested more than " + std::to_string(limits::kMaxJsonDepth) +
+                          " levels deep (arrays and objects)",
+                      location_of_offset(path, text, *deep), "a spec needs only a few levels");
   json root;
   try {
     root = json::parse(text);
@@ -369,6 +418,14 @@ Expected<Spec> parse_spec(const std::string& path, const std::string& text) {
     return make_error(ErrorKind::Input, syntax_message(e.what()),
                       location_of_offset(path, text, offset),
                       "fix the JSON syntax (a missing comma or quote is the usual cause)");
+  } catch (const json::out_of_range& e) {  // 406, a number beyond a double: "1e309" (fuzz-found)
+    const std::string what = e.what();
+    const size_t q1 = what.find('\''), q2 = what.rfind('\'');
+    const std::string number = q1 < q2 ? what.substr(q1 + 1, q2 - q1 - 1) : "";
+    const size_t at = number.empty() ? std::string::npos : text.find(number);
+    return make_error(ErrorKind::Input, "number '" + number + "' is out of range (beyond a double)",
+                      at == std::string::npos ? Location{path} : location_of_offset(path, text, at),
+                      "write a number a double can hold");
   }
   auto positions = index_json_positions(path, text);
   if (!positions) return positions.error();
@@ -382,7 +439,7 @@ Expected<Spec> parse_spec(const std::string& path, const std::string& text) {
 }
 
 Expected<Spec> load_spec(const std::string& path) {
-  auto file = load_text_file(path, "spec", SourceLimits{4u << 20, false});
+  auto file = load_text_file(path, "spec", SourceLimits{limits::kMaxSpecBytes, false});
   if (!file) return file.error();
   return parse_spec(path, file->text);
 }

@@ -107,7 +107,7 @@ TEST(Catalogue, TheProbesSeparateEveryPairThatIsNotEquivalent) {
   const auto probes = all_probes();
   std::vector<const MistakeEntry*> entries;
   for (const auto& e : mistake_catalogue())
-    if (!e.accepted && !e.needs_mesh) entries.push_back(&e);
+    if (!e.accepted && !e.needs_mesh && !e.needs_arrays) entries.push_back(&e);
   for (const auto* a : entries) {
     for (const auto* b : entries) {
       if (a == b) continue;
@@ -170,7 +170,7 @@ TEST(Diagnose, NamesEachMistakeOnSyntheticOutput) {
   const auto spec = default_spec();
   const auto probes = all_probes();
   for (const auto& e : mistake_catalogue()) {
-    if (e.accepted || e.needs_mesh) continue;
+    if (e.accepted || e.needs_mesh || e.needs_arrays) continue;
     auto obs = observe(probes, e.hypothesis);
     const auto settings = eval_settings(spec);
     auto terms = score_terms(spec, obs, settings);

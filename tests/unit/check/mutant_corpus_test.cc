@@ -182,7 +182,7 @@ TEST(Corpus, EveryCatalogueEntryHasAMutant) {
   std::set<std::string> covered;
   for (const auto& c : mutant_cases()) covered.insert(c.mistake);
   for (const auto& e : mistake_catalogue()) {
-    if (e.accepted) continue;
+    if (e.accepted || e.needs_arrays) continue;  // arrays: tests/unit/check/arrays_test.cc
     EXPECT_TRUE(covered.count(e.id)) << "no mutant for " << e.id;
   }
 }

@@ -1,0 +1,48 @@
+#version 330 core
+// fiatlux reference solution for part 1 of CSE 167 "Fiat Lux" (scene part1): one directional
+// light, Phong lighting per pixel.
+in vec3 fragPos;
+in vec3 fragNormal;
+
+uniform vec3 eye;
+
+uniform struct Material {
+    vec3 ambient;
+    vec3 diffuse;
+    vec3 specular;
+    float shininess;
+} material;
+
+uniform struct DirLight {
+    bool on;
+    vec3 dir;        // the direction the light travels
+    vec3 ambient;
+    vec3 diffuse;
+    vec3 specular;
+} dirLight;
+
+out vec4 color;
+
+// k_d L_d max(0, n.l) + k_s L_s max(0, r.v)^alpha, with r = reflect(-l, n)
+vec3 diffuseSpecular(vec3 n, vec3 l, vec3 v, vec3 Ld, vec3 Ls)
+{
+    vec3 r = reflect(-l, n);
+    vec3 diffuse = material.diffuse * Ld * max(0.0, dot(n, l));
+    vec3 specular = material.specular * Ls * pow(max(0.0, dot(r, v)), material.shininess);
+    return diffuse + specular;
+}
+
+void main()
+{
+    vec3 n = normalize(fragNormal);
+    vec3 v = normalize(eye - fragPos);
+    vec3 result = vec3(0.0);
+
+    if (dirLight.on) {
+        vec3 l = normalize(-dirLight.dir);
+        result += material.ambient * dirLight.ambient;
+        result += diffuseSpecular(n, l, v, dirLight.diffuse, dirLight.specular);
+    }
+
+    color = vec4(result, 1.0);
+}

@@ -1,0 +1,166 @@
+// How a child's end becomes the submission's result, without running one: fabricated ends.
+#include "grade/outcome.h"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include "grade/result.h"
+#include "report/lint_report.h"
+#include "spec/spec.h"
+
+namespace fiatlux::grade {
+namespace {
+
+int signaled(int sig) { return sig; }                // wait status of a death by signal
+int exited(int code) { return (code & 0xff) << 8; }  // wait status of an exit
+
+const std::string kLint =
+    R"({"record":"lint","lint":{"diagnostics":[{"severity":"warning","rule":"uniform-unused",)"
+    R"("file":"shader.frag","line":3,"column":7,"message":"m","hint":"h"}],"errors":0,"warnings":1}})"
+    "\n";
+
+GradeSettings settings() {
+  GradeSettings s;
+  s.timeout_s = 10;
+  s.memory_mb = 2048;
+  s.cpu_cap_s = 21;
+  return s;
+}
+
+TEST(Records, ParsedLineByLineATornLastLineIgnored) {
+  auto rec = parse_records(kLint + R"({"record":"file","name":"report.txt","content":"x\ny"})"
+                                   "\n"
+                                   "not json\n"
+                                   R"({"record":"report","report":{"verdict":"pass"}})"
+                                   "\n"
+                                   R"({"record":"done"})"
+                                   "\n"
+                                   R"({"record":"repo)");
+  ASSERT_TRUE(rec.lint);
+  EXPECT_EQ((*rec.lint)["warnings"], 1);
+  EXPECT_EQ(rec.files.at("report.txt"), "x\ny");
+  ASSERT_TRUE(rec.report);
+  EXPECT_TRUE(rec.done);
+  EXPECT_FALSE(rec.oom);
+}
+
+TEST(Failure, EachWayAChildCanEnd) {
+  const auto s = settings();
+  ChildEnd e;
+  e.wait_status = exited(0);
+  e.out = R"({"record":"report","report":{}})"
+          "\n"
+          R"({"record":"done"})"
+          "\n";
+  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason, "");
+  e.out = R"({"record":"report","report":{}})"
+          "\n";  // no done: it died before the end
+  e.wait_status = signaled(SIGSEGV);
+  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason, "the compiler crashed (SIGSEGV)");
+  e.out = kLint;
+  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason, "the GL driver crashed (SIGSEGV)");
+  e.timed_out = true;
+  e.wait_status = signaled(SIGKILL);
+  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason, "timed out after 10 s");
+  e.timed_out = false;
+  e.out = kLint + R"({"record":"oom"})"
+                  "\n";
+  e.wait_status = exited(4);
+  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason, "over the 2048 MB memory cap");
+  e.out = kLint;
+  e.wait_status = signaled(SIGABRT);
+  e.stderr_tail = "LLVM ERROR: out of memory\n";
+  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason, "over the 2048 MB memory cap");
+  e.stderr_tail.clear();
+  e.peak_as_kb = 2000L * 1024;  // a crash right at the cap
+  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason, "over the 2048 MB memory cap");
+  e.peak_as_kb = 300L * 1024;
+  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason, "the GL driver crashed (SIGABRT)");
+  e.wait_status = signaled(SIGXCPU);
+  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason, "over the 21 s CPU-time cap");
+  e.wait_status = exited(3);
+  e.stderr_tail = "fiatlux: internal error: boom\n  this is a bug\n";
+  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason,
+            "the grader stopped with exit status 3: this is a bug");
+  e.spawn_error = "cannot fork: Resource temporarily unavailable";
+  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason,
+            "cannot start the grader: cannot fork: Resource temporarily unavailable");
+  EXPECT_TRUE(failure_reason(e, parse_records(e.out), s).ours);
+  e.spawn_error.clear();
+  e.timed_out = true;
+  EXPECT_FALSE(failure_reason(e, parse_records(e.out), s).ours);
+}
+
+TEST(Decide, AnErrorKeepsWhatLintFoundAndScoresZeroOfTheFullTotal) {
+  check::CheckResult tmpl;
+  tmpl.terms.resize(2);
+  tmpl.terms[0].id = "diffuse";
+  tmpl.terms[0].status = check::TermStatus::Fail;
+  tmpl.terms[1].id = "ambient";
+  tmpl.terms[1].status = check::TermStatus::Fail;
+  ChildEnd e;
+  e.out = kLint;
+  e.timed_out = true;
+  e.wait_status = signaled(SIGKILL);
+  auto d = decide(e, settings(), tmpl, {"text"}, {});
+  EXPECT_FALSE(d.from_child);
+  EXPECT_EQ(d.error, "timed out after 10 s");
+  EXPECT_EQ(d.report["verdict"], "error");
+  EXPECT_EQ(d.report["error"], "timed out after 10 s");
+  // The writers see a failed submission, not a broken grader ("tell the course staff").
+  EXPECT_EQ(d.result.verdict, "fail");
+  EXPECT_EQ(d.report["error_stage"], "render");
+  EXPECT_EQ(d.report["score"], 0.0);
+  EXPECT_EQ(d.report["max_score"], 3.0);  // diffuse 2 + ambient 1
+  EXPECT_EQ(d.report["lint"]["warnings"], 1);
+  EXPECT_EQ(d.report["lint"]["diagnostics"][0]["rule"], "uniform-unused");
+  ASSERT_TRUE(d.files.count("report.txt"));
+  EXPECT_NE(d.files["report.txt"].find("shader.frag:3:7: warning: m [uniform-unused]"),
+            std::string::npos);
+  EXPECT_NE(d.files["report.txt"].find("error: timed out after 10 s"), std::string::npos);
+}
+
+TEST(Decide, ACompleteChildReportIsKeptAsItIs) {
+  ChildEnd e;
+  e.out = R"({"record":"file","name":"report.txt","content":"T"})"
+          "\n"
+          R"({"record":"report","report":{"verdict":"fail","score":3}})"
+          "\n"
+          R"({"record":"done"})"
+          "\n";
+  auto d = decide(e, settings(), {}, {"text"}, {});
+  EXPECT_TRUE(d.from_child);
+  EXPECT_EQ(d.error, "");
+  EXPECT_EQ(d.report["score"], 3);
+  EXPECT_EQ(d.files["report.txt"], "T");
+}
+
+TEST(Result, DiagnosticsSurviveTheirJson) {
+  DiagnosticSink sink;
+  sink.error("uniform-missing", Location{"shader.frag", 4, 2}, "no 'eye'", "declare it");
+  sink.warning("uniform-unused", Location{"shader.vert", 1, 1}, "unused");
+  const auto j = report::lint_json(sink);
+  EXPECT_EQ(report::lint_json(diagnostics_from_json(j)), j);
+  EXPECT_TRUE(diagnostics_from_json(nlohmann::json::array()).items().empty());
+}
+
+TEST(Result, TheFullTotalIsWhatALintFailureScoresOutOf) {
+  auto spec = spec::load_spec(FIATLUX_SOURCE_DIR "/specs/cse167.json");
+  ASSERT_TRUE(spec) << spec.error().format();
+  const auto tmpl = unrendered_template(*spec);
+  ASSERT_FALSE(tmpl.terms.empty());
+  // A student pair that stops at lint: run_check never reaches GL.
+  auto vs = load_text_file(FIATLUX_SOURCE_DIR "/shaders/examples/seed-slides/shader.vert", "v");
+  auto fs = load_text_file(FIATLUX_SOURCE_DIR "/shaders/examples/seed-slides/shader.frag", "f");
+  ASSERT_TRUE(vs && fs);
+  const auto student = check::run_check(*spec, *vs, *fs, {});
+  ASSERT_EQ(student.verdict, "fail");
+  const auto a = make_report(error_result(tmpl, "timed out after 1 s", {}), spec->points);
+  const auto b = make_report(student, spec->points);
+  EXPECT_EQ(a["max_score"], b["max_score"]);
+  EXPECT_EQ(a["score"], 0.0);
+  EXPECT_EQ(a["score_items"].size(), b["score_items"].size());
+}
+
+}  // namespace
+}  // namespace fiatlux::grade

@@ -1,0 +1,60 @@
+// The spec's optional "points": weights by term id, checked with positions like every other key.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "spec/spec.h"
+
+namespace fiatlux::spec {
+namespace {
+
+std::string bundled() {
+  std::ifstream in(std::string(FIATLUX_SOURCE_DIR) + "/specs/cse167.json");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The bundled spec with `"points": ...` added as its first key.
+Expected<Spec> with_points(const std::string& points) {
+  std::string text = bundled();
+  text.insert(text.find('{') + 1, "\n  \"points\": " + points + ",");
+  return parse_spec("test.json", text);
+}
+
+TEST(SpecPoints, AbsentMeansTheDefaults) {
+  auto s = parse_spec("test.json", bundled());
+  ASSERT_TRUE(s.ok()) << s.error().format();
+  EXPECT_TRUE(s->points.empty());
+}
+
+TEST(SpecPoints, WeightsByTermId) {
+  auto s = with_points(R"({"diffuse": 3, "specular": 0.5, "position": 0})");
+  ASSERT_TRUE(s.ok()) << s.error().format();
+  EXPECT_EQ(s->points,
+            (std::map<std::string, double>{{"diffuse", 3}, {"specular", 0.5}, {"position", 0}}));
+}
+
+TEST(SpecPoints, AnUnknownTermIsAnErrorAtItsKeyWithASuggestion) {
+  auto s = with_points(R"({"diffuse": 3, "difuse": 1})");
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().kind, ErrorKind::Input);
+  EXPECT_EQ(s.error().where.file, "test.json");
+  EXPECT_EQ(s.error().where.line, 2);
+  EXPECT_EQ(s.error().where.column, 28);  // the key "difuse"
+  EXPECT_NE(s.error().message.find("\"difuse\""), std::string::npos) << s.error().message;
+  EXPECT_NE(s.error().message.find("did you mean \"diffuse\""), std::string::npos);
+}
+
+TEST(SpecPoints, NegativeOrNonNumericWeightsAreRejectedWithAPosition) {
+  for (const char* bad : {R"({"diffuse": -1})", R"({"diffuse": "2"})", R"([1, 2])"}) {
+    auto s = with_points(bad);
+    ASSERT_FALSE(s.ok()) << bad;
+    EXPECT_EQ(s.error().where.line, 2) << bad << ": " << s.error().format();
+    EXPECT_GT(s.error().where.column, 0) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace fiatlux::spec

@@ -1,0 +1,168 @@
+#include "grade/result.h"
+
+#include "grade/grade.h"
+#include "grade/json_get.h"
+#include "report/check_report.h"
+#include "report/gradescope.h"
+#include "report/html_report.h"
+#include "report/junit.h"
+#include "report/prairielearn.h"
+#include "report/score.h"
+
+namespace fiatlux::grade {
+namespace {
+
+// A pair that compiles but declares none of the spec's uniforms: lint rejects it, so run_check
+// returns the unrendered terms without creating a GL context.
+constexpr const char* kBlankVertex =
+    "#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n";
+constexpr const char* kBlankFragment =
+    "#version 330 core\nout vec4 fiatluxBlank;\nvoid main() { fiatluxBlank = vec4(0.0); }\n";
+
+Severity severity_from(const std::string& s) {
+  if (s == "error") return Severity::Error;
+  if (s == "warning") return Severity::Warning;
+  return Severity::Note;
+}
+
+// What a student can do about a submission that could not be graded.
+const char* hint_for(const std::string& error) {
+  auto has = [&](const char* s) { return error.find(s) != std::string::npos; };
+  if (has("timed out") || has("CPU-time"))
+    return "hint: the shaders ran past the time limit: look for a loop whose condition never "
+           "turns false, or one that runs millions of times per pixel";
+  if (has("memory cap"))
+    return "hint: compiling or running the shaders took too much memory: look for a huge array "
+           "or a macro that expands without end";
+  if (has("crashed"))
+    return "hint: the compiler crashed on these shaders (its bug, but your code triggers it): "
+           "simplify the code you changed last";
+  return nullptr;
+}
+
+}  // namespace
+
+check::CheckResult unrendered_template(const spec::Spec& spec) {
+  const SourceFile vs{spec.vertex_file, kBlankVertex}, fs{spec.fragment_file, kBlankFragment};
+  auto lint = lint::run_lint(spec, vs, fs);
+  check::CheckResult tmpl;
+  if (lint.errors() > 0) {
+    tmpl = check::run_check(spec, vs, fs, {});
+  } else {  // not expected; every scored term, failed
+    tmpl.terms = check::score_terms(spec, {}, {});
+    for (auto& t : tmpl.terms) t.status = check::TermStatus::Fail;
+  }
+  check::CheckResult out;
+  out.terms = std::move(tmpl.terms);
+  return out;
+}
+
+check::CheckResult error_result(const check::CheckResult& tmpl, const std::string& error,
+                                const DiagnosticSink& lint, bool ours) {
+  check::CheckResult r;
+  r.verdict = ours ? "error" : "fail";
+  r.error = error;
+  r.lint.diagnostics = lint;
+  r.terms = tmpl.terms;
+  for (auto& t : r.terms) {
+    if (t.status != check::TermStatus::Fail) continue;
+    t.notes = {"not graded: " + error};
+  }
+  r.notes.push_back("not graded: " + error);
+  if (const char* hint = hint_for(error)) r.notes.push_back(hint);
+  return r;
+}
+
+nlohmann::json make_report(const check::CheckResult& result,
+                           const std::map<std::string, double>& points) {
+  nlohmann::json j = report::check_json(result);
+  const auto score = report::score_check(result, points);
+  nlohmann::json items = nlohmann::json::array();
+  for (const auto& it : score.items)
+    items.push_back({{"id", it.id},
+                     {"points", it.points},
+                     {"max_points", it.max_points},
+                     {"passed", it.passed}});
+  if (!result.error.empty()) {
+    j["verdict"] = "error";
+    j["error"] = result.error;
+  }
+  j["score"] = score.points;
+  j["max_score"] = score.max_points;
+  j["score_items"] = std::move(items);
+  return j;
+}
+
+DiagnosticSink diagnostics_from_json(const nlohmann::json& lint) {
+  DiagnosticSink sink;
+  if (!lint.is_object() || !lint.contains("diagnostics") || !lint["diagnostics"].is_array())
+    return sink;
+  for (const auto& d : lint["diagnostics"]) {
+    if (!d.is_object()) continue;
+    Diagnostic diag;
+    diag.severity = severity_from(get_string(d, "severity", "error"));
+    diag.rule = get_string(d, "rule");
+    diag.where.file = get_string(d, "file");
+    diag.where.line = get_int(d, "line");
+    diag.where.column = get_int(d, "column");
+    diag.message = get_string(d, "message");
+    diag.hint = get_string(d, "hint");
+    sink.report(std::move(diag));
+  }
+  return sink;
+}
+
+std::vector<std::string> format_names() {
+  return {"text", "gradescope", "prairielearn", "junit", "html"};
+}
+
+std::string format_file(const std::string& format) {
+  if (format == "text") return "report.txt";
+  if (format == "gradescope") return "gradescope.json";
+  if (format == "prairielearn") return "prairielearn.json";
+  if (format == "junit") return "junit.xml";
+  if (format == "html") return "report.html";
+  return "report." + format;
+}
+
+bool formats_need_samples(const std::vector<std::string>& formats) {
+  for (const auto& f : formats)
+    if (f == "html" || f == "prairielearn") return true;
+  return false;
+}
+
+report::ReportContext report_context(const spec::Spec& spec, const SourceFile* vertex,
+                                     const SourceFile* fragment, const std::string& version) {
+  report::ReportContext c;
+  c.spec_name = spec.name;
+  c.vertex_path = spec.vertex_file;
+  c.fragment_path = spec.fragment_file;
+  c.vertex = vertex;
+  c.fragment = fragment;
+  c.points = spec.points;
+  c.version = version;
+  return c;
+}
+
+std::vector<std::pair<std::string, std::string>> render_formats(
+    const check::CheckResult& result, const std::vector<std::string>& formats,
+    const report::ReportContext& context) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& f : formats) {
+    std::string text;
+    if (f == "text") {
+      text = report::check_text(result, {false});
+      // check_text prints the error of a grader's failure; a submission's failure leads with it.
+      if (!result.error.empty() && result.verdict != "error")
+        text = "error: " + result.error + "\n" + text;
+    }
+    if (f == "gradescope") text = report::gradescope_json(result, context).dump(2) + "\n";
+    if (f == "prairielearn") text = report::prairielearn_json(result, context).dump() + "\n";
+    if (f == "junit") text = report::junit_xml(result, context);
+    if (f == "html") text = report::html_report(result, context);
+    out.emplace_back(format_file(f), std::move(text));
+  }
+  return out;
+}
+
+}  // namespace fiatlux::grade

@@ -1,0 +1,41 @@
+// The class's table: one row per student (name, score, max, verdict, failed terms, mistakes named,
+// error) and, across the class, per-term pass rates and the most frequent mistakes and errors.
+// Built from the report.json files alone, so a grade run, a resumed run and a merge of shards
+// write the same summary for the same results. No timings: two runs compare equal.
+#pragma once
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/expected.h"
+
+namespace fiatlux::grade {
+
+struct StudentRow {
+  std::string name;
+  double score = 0, max_score = 0;
+  std::string verdict;                              // pass | fail | error
+  std::vector<std::pair<std::string, bool>> terms;  // scored terms in order: id, passed
+  std::vector<std::string> mistakes;
+  std::string error;
+};
+
+// The row of one report.json (the names and numbers the summary needs, nothing else).
+StudentRow row_from_report(const std::string& name, const nlohmann::json& report);
+
+// `rows` by name; `pending` the selected submissions without a result yet (an interrupted run).
+nlohmann::json summary_json(const std::map<std::string, StudentRow>& rows,
+                            const std::vector<std::string>& pending);
+std::string summary_csv(const std::map<std::string, StudentRow>& rows);
+
+// The few lines a TA reads on the terminal when the run ends.
+std::string summary_text(const nlohmann::json& summary);
+
+// OUT/summary.json and OUT/summary.csv, atomically.
+Status write_summary(const std::string& out_dir, const std::map<std::string, StudentRow>& rows,
+                     const std::vector<std::string>& pending);
+
+}  // namespace fiatlux::grade

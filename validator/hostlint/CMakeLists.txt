@@ -1,0 +1,4 @@
+fiatlux_library(hostlint SOURCES lexer.cc preprocess.cc token_stream.cc names.cc gl_types.cc
+                                 scanner.cc scanner_calls.cc match.cc check.cc check_never_set.cc
+                                 catalog.cc sources.cc
+                DEPS fiatlux_lint fiatlux_spec fiatlux_frontend fiatlux_common)

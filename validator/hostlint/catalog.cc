@@ -1,0 +1,42 @@
+#include "hostlint/hostlint.h"
+
+namespace fiatlux::hostlint {
+
+const std::vector<lint::RuleInfo>& rule_catalog() {
+  static const std::vector<lint::RuleInfo> rules = {
+      {"host-name-undeclared", Severity::Error,
+       "The host looks up a name the shaders do not declare",
+       "glGetUniformLocation (or glGetAttribLocation, or a wrapper such as setVec3) returns -1 for "
+       "a name the shaders do not declare, and every glUniform call with that location silently "
+       "does nothing: the light stays black. Usually a misspelt member or a missing array index. "
+       "A name like nothing the shaders or the spec declare is a warning: probably another "
+       "shader program's."},
+      {"host-name-inactive", Severity::Warning,
+       "The host looks up a uniform the driver optimises out",
+       "The shaders declare the uniform but never use it in the output, so the linker drops it: "
+       "the "
+       "lookup returns -1 and the value the host sets goes nowhere."},
+      {"host-uniform-never-set", Severity::Warning, "A uniform the spec requires is never set",
+       "No host code looks this uniform up, so it is never set and reads as zero (a light that is "
+       "off, a black colour, a zero matrix)."},
+      {"host-uniform-type", Severity::Error, "A glUniform call of the wrong size or type",
+       "The glUniform* variant (or a typed wrapper such as setFloat) does not fit the uniform's "
+       "GLSL type, or its count is larger than the array: the call fails with "
+       "GL_INVALID_OPERATION (or drops values) and the uniform keeps its old value."},
+      {"host-name-unresolved", Severity::Note, "A looked-up name is built at run time",
+       "fiatlux cannot read a name built from values only known when the program runs, so it "
+       "cannot check it."},
+      {"host-lookup-per-frame", Severity::Note, "Locations looked up every frame",
+       "glGetUniformLocation is a string search in the driver; the slides' advice is to look each "
+       "location up once after linking and only call glUniform* per frame."},
+  };
+  return rules;
+}
+
+const lint::RuleInfo* find_rule(const std::string& id) {
+  for (const auto& r : rule_catalog())
+    if (id == r.id) return &r;
+  return nullptr;
+}
+
+}  // namespace fiatlux::hostlint

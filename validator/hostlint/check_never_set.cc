@@ -1,0 +1,114 @@
+// host-uniform-never-set, and run_host_lint, which runs every host rule.
+#include <map>
+#include <set>
+
+#include "hostlint/check.h"
+#include "hostlint/hostlint.h"
+#include "hostlint/match.h"
+
+namespace fiatlux::hostlint {
+namespace {
+
+bool looked_up(const std::string& name, const std::vector<HostScan>& scans) {
+  for (const auto& scan : scans) {
+    for (const auto& l : scan.lookups) {
+      if (l.kind != LookupKind::Uniform) continue;
+      if (l.name.state == HostName::State::Resolved && index_glob(l.name.pattern, name))
+        return true;
+      // A name partly built at run time ("*.pos") may be this one: no warning on a guess.
+      if (l.name.state == HostName::State::Unresolved &&
+          l.name.pattern.find_first_not_of(kWild) != std::string::npos &&
+          loose_glob(l.name.pattern, name))
+        return true;
+    }
+  }
+  return false;
+}
+
+// How to set it: glUniform3fv(glGetUniformLocation(program, "dirLight.dir"), 1, &v[0]).
+std::string example(const lint::ExpectedUniform& e) {
+  std::string call = gl_call_for(spec::glsl_type_name(e.type));
+  call = call.substr(0, call.find(' '));
+  const std::string loc = "glGetUniformLocation(program, \"" + e.name + "\")";
+  if (call.rfind("glUniformMatrix", 0) == 0) return call + "(" + loc + ", 1, GL_FALSE, &m[0][0])";
+  if (!call.empty() && call.back() == 'v') return call + "(" + loc + ", 1, &v[0])";
+  return call + "(" + loc + ", value)";
+}
+
+// "the point light's on" → "the point light".
+std::string owner(const std::string& role) { return role.substr(0, role.find("'s ")); }
+
+}  // namespace
+
+void check_never_set(const std::vector<lint::ExpectedUniform>& expected,
+                     const frontend::CompileResult& compiled, const std::vector<HostScan>& scans,
+                     DiagnosticSink& sink) {
+  int unreadable = 0;
+  for (const auto& scan : scans)
+    for (const auto& l : scan.lookups)
+      if (l.kind == LookupKind::Uniform && l.name.state == HostName::State::Unresolved)
+        ++unreadable;
+  const std::string caveat =
+      unreadable == 0 ? ""
+                      : "; " + std::to_string(unreadable) + (unreadable == 1 ? " name" : " names") +
+                            " in the host code could not be read (see host-name-unresolved): if "
+                            "one of them is this, ignore this warning";
+
+  // Group: a light none of whose members is set is one finding, not six.
+  auto instance = [](const std::string& n) { return n.substr(0, n.find('.')); };
+  auto root = [](const std::string& n) { return n.substr(0, n.find_first_of(".[")); };
+  std::map<std::string, int> total, unset;
+  std::vector<const lint::ExpectedUniform*> missing;
+  for (const auto& e : expected) {
+    const bool set = looked_up(e.name, scans);
+    for (const auto& key : std::set<std::string>{instance(e.name), root(e.name)}) {
+      ++total[key];
+      if (!set) ++unset[key];
+    }
+    if (!set) missing.push_back(&e);
+  }
+  auto where = [&](const lint::ExpectedUniform& e, bool whole) {
+    const auto* d = compiled.reflection.uniform(e.name);
+    if (d && whole && d->instance_where.known()) return d->instance_where;
+    if (d && d->where.known()) return d->where;
+    return e.spec_where;
+  };
+  std::set<std::string> reported;
+  for (const auto* e : missing) {
+    std::string group = root(e->name);
+    const char* what = "element";
+    if (group == instance(e->name) || unset[group] != total[group]) {
+      group = instance(e->name);
+      what = "member";
+    }
+    if (group != e->name && unset[group] == total[group] && total[group] > 1) {
+      if (!reported.insert(group).second) continue;
+      sink.warning("host-uniform-never-set", where(*e, true),
+                   "no host code sets any " + std::string(what) + " of '" + group + "' (" +
+                       owner(e->role) + "): its " + std::to_string(total[group]) +
+                       " uniforms read as zero",
+                   "set them after linking, for example " + example(*e) +
+                       ", or pass the file that does to --host" + caveat);
+      continue;
+    }
+    sink.warning("host-uniform-never-set", where(*e, false),
+                 "no host code sets '" + e->name + "' (" + e->role + "): it reads as zero",
+                 "set it after linking, for example " + example(*e) +
+                     ", or pass the file that does to --host" + caveat);
+  }
+}
+
+void run_host_lint(const spec::Spec& spec, const frontend::CompileResult& compiled,
+                   const std::vector<SourceFile>& host, DiagnosticSink& sink) {
+  const ScanOptions options{spec.host.uniform_setters};
+  const auto expected = lint::expected_uniforms(spec);
+  FileChecker checker(compiled, expected, sink);
+  std::vector<HostScan> scans;
+  for (const auto& file : host) {
+    scans.push_back(scan_host(file, options));
+    checker.run(scans.back());
+  }
+  check_never_set(expected, compiled, scans, sink);
+}
+
+}  // namespace fiatlux::hostlint

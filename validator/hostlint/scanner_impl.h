@@ -1,0 +1,103 @@
+// The scanner's class, shared by scanner.cc (structure: functions, scopes, loops) and
+// scanner_calls.cc (calls, lookups, assignments). Internal to the hostlint library.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hostlint/preprocess.h"
+#include "hostlint/scanner.h"
+
+namespace fiatlux::hostlint::detail {
+
+constexpr size_t npos = static_cast<size_t>(-1);
+
+template <size_t N>
+bool one_of(const std::string& s, const std::array<std::string_view, N>& list) {
+  return std::find(list.begin(), list.end(), s) != list.end();
+}
+
+struct Function {
+  std::string name;
+  std::set<std::string> params;
+  std::map<std::string, StrValue> strings;  // string variables
+  std::map<std::string, int> locations;     // location variables → Lookup
+  std::set<std::string> assigned;           // every variable assigned here, to anything
+  int frame = -1;
+};
+
+struct Scope {
+  bool function_body = false;
+  int frame = -1;
+  std::string class_name;  // a class or struct body
+};
+
+struct LookupSpec {
+  LookupKind kind;
+  int arg;  // the name's argument; -1: the first string argument (wrappers)
+  bool gl;
+};
+class Scanner : public NameEnv {
+ public:
+  Scanner(const SourceFile& f, const ScanOptions& o)
+      : ts_(f.path, preprocess(tokenize(f.text))), opts_(o) {}
+
+  HostScan run();
+  const StrValue* string_var(const std::string& key) const override {
+    if (fn_) {
+      if (auto it = fn_->strings.find(key); it != fn_->strings.end()) return &it->second;
+      if (fn_->params.count(key)) return nullptr;
+    }
+    auto it = file_strings_.find(key);
+    return it == file_strings_.end() ? nullptr : &it->second;
+  }
+  bool is_param(const std::string& key) const override { return fn_ && fn_->params.count(key); }
+
+ private:
+  std::map<std::string, StrValue>& strings() { return fn_ ? fn_->strings : file_strings_; }
+  std::map<std::string, int>& locations() { return fn_ ? fn_->locations : file_locations_; }
+  int current_frame() const { return scopes_.empty() ? -1 : scopes_.back().frame; }
+
+  size_t step(size_t i);
+  void identifier(size_t i);
+  void store_string(const std::string& key, const StrValue& v);
+  // Where the body of a function defined at i begins, or npos when i does not define one.
+  size_t function_body(size_t i) const;
+  void add_params(size_t open, Function& f) const;
+  void enter_function(size_t i);
+  void open_brace(size_t i);
+  // A call in the braces at `open` that draws or ends a frame, or "".
+  std::string frame_call_in(size_t open) const;
+  bool is_call_site(size_t i) const;
+  std::optional<LookupSpec> lookup_spec(const std::string& id) const;
+  // The Lookup made by the call at i (made once), or -1 when i is not a lookup call.
+  int lookup_for(size_t i);
+  // A lookup call whose value is the whole of r (casts and parentheses aside), or npos.
+  size_t lookup_call_in(Range r) const;
+  void call(size_t i);
+  void gl_set(size_t i, const GlSetter& g, bool program_form);
+  // snprintf(buf, n, "pointLights[%d].pos", i), strcpy(buf, "..."), strcat(buf, "..."): a string
+  // variable filled by a C call.
+  void copy_into(size_t i);
+  void assignment(size_t i);
+  TokenStream ts_;
+  const ScanOptions& opts_;
+  HostScan out_;
+  std::optional<Function> fn_;
+  std::vector<Scope> scopes_;
+  size_t body_ = npos;                    // the { of the function being entered
+  std::map<size_t, size_t> loop_bodies_;  // a loop body's { → its for / while / do
+  std::map<size_t, int> lookup_at_;       // a lookup call's token → its Lookup
+  std::map<std::string, StrValue> file_strings_;
+  std::map<std::string, int> file_locations_;
+  std::map<std::string, std::vector<int>> all_locations_;  // every function's, for members
+  std::vector<std::pair<size_t, std::string>> pending_;    // sets whose location is a member
+};
+
+}  // namespace fiatlux::hostlint::detail

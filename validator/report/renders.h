@@ -1,0 +1,33 @@
+// The render pictures: the reference and the student's colours (clamped to [0, 1], sRGB-encoded for
+// the screen) and an error heatmap of |got − expected| / bound on a log scale, one colour ramp for
+// "within tolerance" (≤ 1) and another for "outside" (> 1), grey where the pixel cannot decide.
+#pragma once
+
+#include <string>
+
+#include "check/samples.h"
+#include "report/png.h"
+
+namespace fiatlux::report {
+
+enum class RenderView { Reference, Student, Error };
+Rgb8Image render_view(const check::RenderImage& image, RenderView view);
+
+struct Rgb8 {
+  std::uint8_t r = 0, g = 0, b = 0;
+};
+// The heatmap's colour for error / bound (log scale, 0.01 … 100; ≤ 1 is within tolerance).
+Rgb8 heat_colour(double ratio);
+Rgb8 undecidable_colour();
+Rgb8 background_colour();
+std::string css_hex(Rgb8 c);  // "#1f3b73"
+
+struct RenderStats {
+  int pixels = 0;  // covered by the object
+  int decided = 0;
+  int failed = 0;  // outside the bound
+  double max_ratio = 0.0;
+};
+RenderStats render_stats(const check::RenderImage& image);
+
+}  // namespace fiatlux::report

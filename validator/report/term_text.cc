@@ -1,0 +1,196 @@
+#include "report/term_text.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "report/lint_report.h"
+
+namespace fiatlux::report {
+namespace {
+
+struct TermWords {
+  const char* title;
+  const char* what;
+};
+
+const std::map<std::string, TermWords>& words() {
+  static const std::map<std::string, TermWords> w = {
+      {"ambient",
+       {"Ambient", "k_a·L_a from every light, not attenuated and not cut by the spot cone"}},
+      {"diffuse", {"Diffuse", "k_d·L_d·max(0, n·l) under a directional light, n·l from -1 to 1"}},
+      {"specular",
+       {"Specular", "k_s·L_s·max(0, r·v)^α with r = reflect(-l, n), for shininess 1 to 1000"}},
+      {"attenuation",
+       {"Attenuation", "1/(c·d²) on a point light's diffuse and specular, d from 0.1 to 100"}},
+      {"spot",
+       {"Spot cone", "in the cone when acos(ŝ·(-l)) ≤ cutoff, then scaled by (ŝ·(-l))^exponent"}},
+      {"on_flags",
+       {"Light on flags", "a light whose 'on' is false adds nothing, ambient included"}},
+      {"normal_transform",
+       {"Normal transform",
+        "normals mapped by the inverse transpose of the model matrix, then renormalised"}},
+      {"sum", {"Sum of the lights", "every light on at once: the lights' terms add up"}},
+      {"interpolation",
+       {"Per-pixel lighting",
+        "lighting evaluated per pixel on real triangles, the interpolated normal renormalised"}},
+      {"elements",
+       {"Arrays of lights",
+        "each element of an array of lights alone (the count uniform "
+        "honoured), then all of them at once"}},
+      {"position",
+       {"Vertex position",
+        "gl_Position = projection·view·model·position: each sample lands on its "
+        "own pixel"}},
+  };
+  return w;
+}
+
+std::string count_str(int n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+bool never_rendered(const check::TermResult& t) { return t.fit.samples == 0 && !t.notes.empty(); }
+
+// The parts of a term's details, for either markup.
+struct Details {
+  std::string summary;
+  std::vector<std::string> notes;
+  std::string worst;  // three aligned lines
+  std::string worst_where;
+  std::string mistake, explanation, hint;
+};
+
+Details details(const check::TermResult& t) {
+  Details d;
+  d.summary = term_summary(t);
+  const bool rendered = !never_rendered(t);
+  if (rendered) d.notes = t.notes;
+  if (t.status == check::TermStatus::Fail && t.fit.worst && t.id != "position") {
+    const auto& w = *t.fit.worst;
+    d.worst_where = "probe " + w.probe + ", pixel " + std::to_string(w.pixel);
+    d.worst = "expected " + short_vec(w.expected) + "\ngot      " + short_vec(w.got) +
+              "\nbound    " + short_vec(w.bound);
+  }
+  if (t.diagnosis) {
+    d.mistake = t.diagnosis->explained() ? t.diagnosis->mistakes.front() : "unexplained";
+    d.explanation = t.diagnosis->explanation;
+    d.hint = t.diagnosis->hint;
+  }
+  return d;
+}
+
+}  // namespace
+
+std::string term_title(const std::string& id) {
+  auto it = words().find(id);
+  return it == words().end() ? id : it->second.title;
+}
+
+std::string term_what(const std::string& id) {
+  auto it = words().find(id);
+  return it == words().end() ? "" : it->second.what;
+}
+
+std::string short_num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string short_vec(const glm::dvec3& v) {
+  return "(" + short_num(v.x) + ", " + short_num(v.y) + ", " + short_num(v.z) + ")";
+}
+
+std::string points_str(double p) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", p);
+  return buf;
+}
+
+std::string term_summary(const check::TermResult& t, bool with_max_error) {
+  if (t.status == check::TermStatus::Skipped) return "skipped: " + t.skipped_reason;
+  if (never_rendered(t)) return t.notes.front();
+  if (t.id == "position")
+    return count_str(t.fit.samples, "sample", "samples") + ", " + std::to_string(t.misplaced) +
+           " off their pixel";
+  std::string s = std::to_string(t.fit.failed) + " of " +
+                  count_str(t.fit.decidable, "sample", "samples") + " failed";
+  if (t.fit.undecidable) s += ", " + std::to_string(t.fit.undecidable) + " undecidable";
+  if (t.fit.nan) s += ", " + std::to_string(t.fit.nan) + " NaN";
+  if (t.fit.inf) s += ", " + std::to_string(t.fit.inf) + " Inf";
+  if (!with_max_error) return s;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", t.fit.max_abs_error);
+  return s + "; max error " + buf;
+}
+
+std::string term_mistake(const check::TermResult& t) {
+  if (!t.diagnosis) return "";
+  return t.diagnosis->explained() ? t.diagnosis->mistakes.front() : "unexplained";
+}
+
+std::string term_markdown(const check::TermResult& t) {
+  const Details d = details(t);
+  std::string s = d.summary + "\n";
+  for (const auto& n : d.notes) s += "\n- " + n;
+  if (!d.notes.empty()) s += "\n";
+  if (!d.mistake.empty()) {
+    s += "\n**" +
+         (d.mistake == "unexplained" ? std::string("No known mistake fits")
+                                     : "Mistake `" + d.mistake + "`") +
+         "**: " + d.explanation + "\n";
+    if (!d.hint.empty()) s += "\n**Hint:** " + d.hint + "\n";
+  }
+  if (!d.worst.empty())
+    s += "\nWorst sample (" + d.worst_where + "):\n\n```\n" + d.worst + "\n```\n";
+  return s;
+}
+
+std::string term_plain(const check::TermResult& t) {
+  const Details d = details(t);
+  std::string s = d.summary + "\n";
+  for (const auto& n : d.notes) s += "note: " + n + "\n";
+  if (!d.mistake.empty()) {
+    s += (d.mistake == "unexplained" ? std::string("no known mistake fits")
+                                     : "mistake " + d.mistake) +
+         ": " + d.explanation + "\n";
+    if (!d.hint.empty()) s += "hint: " + d.hint + "\n";
+  }
+  if (!d.worst.empty()) s += "worst sample (" + d.worst_where + "):\n" + d.worst + "\n";
+  return s;
+}
+
+std::vector<Diagnostic> compile_errors(const check::CheckResult& r) {
+  std::vector<Diagnostic> out;
+  for (const auto* sink : {&r.lint.diagnostics, &r.driver})
+    for (const auto& d : sink->items())
+      if (d.severity == Severity::Error &&
+          (d.rule == "compile-error" || d.rule == "link-error" ||
+           d.rule == "driver-compile-error" || d.rule == "driver-link-error"))
+        out.push_back(d);
+  return out;
+}
+
+std::string findings_text(const check::CheckResult& r) {
+  std::string s;
+  for (const auto* sink : {&r.lint.diagnostics, &r.driver})
+    for (const auto& d : sink->items()) s += diagnostic_line(d, {});
+  return s;
+}
+
+std::string verdict_line(const check::CheckResult& r, const Score& s) {
+  const std::string pts = points_str(s.points) + " of " + points_str(s.max_points) + " points";
+  if (r.verdict == "error") return "the check could not run: " + r.error;
+  if (!compile_errors(r).empty()) return "the shaders do not compile: " + pts;
+  if (r.lint.errors() > 0) return "lint found errors, nothing was rendered: " + pts;
+  int pass = 0, scored = 0;
+  for (const auto& t : r.terms) {
+    if (t.status == check::TermStatus::Skipped) continue;
+    ++scored;
+    if (t.status == check::TermStatus::Pass) ++pass;
+  }
+  return std::to_string(pass) + " of " + count_str(scored, "term", "terms") + " pass: " + pts;
+}
+
+}  // namespace fiatlux::report
