@@ -43,6 +43,37 @@ std::string choose_jit() {
   return perf && *perf ? perf : "default";
 }
 
+// The driver's active uniforms against glslang's live set. Mesa keeps a whole struct active when
+// any member is used and trims arrays to the highest index used, so the two differ legitimately;
+// the notes say which way, because a host's glUniform call on an inactive name does nothing.
+void note_uniform_differences(const frontend::Reflection& refl, const harness::DriverProgram& p,
+                              std::vector<std::string>& notes) {
+  std::set<std::string> driver, front;
+  for (const auto& u : p.build.uniforms) {
+    std::string n = u.name;
+    if (n.size() > 3 && n.compare(n.size() - 3, 3, "[0]") == 0 && u.size > 1) n.resize(n.size() - 3);
+    driver.insert(n);
+  }
+  for (const auto& u : refl.uniforms)
+    if (u.live) front.insert(u.name);
+  std::string kept, dropped;
+  for (const auto& n : driver)
+    if (!front.count(n) && n.rfind("gl_", 0) != 0) kept += (kept.empty() ? "" : ", ") + n;
+  for (const auto& n : front)
+    if (!driver.count(n)) dropped += (dropped.empty() ? "" : ", ") + n;
+  if (!kept.empty())
+    notes.push_back("the GL driver keeps active what glslang finds unused (their glUniform calls "
+                    "still take effect): " + kept);
+  if (!dropped.empty())
+    notes.push_back("the GL driver optimised out what glslang finds used (glGetUniformLocation "
+                    "returns -1 for them): " + dropped);
+  if (!p.spec_uniforms_absent.empty()) {
+    std::string names;
+    for (const auto& n : p.spec_uniforms_absent) names += (names.empty() ? "" : ", ") + n;
+    notes.push_back("spec uniforms the driver does not expose (the host cannot set them): " + names);
+  }
+}
+
 }  // namespace
 
 const char* quality_name(Quality q) {
@@ -110,6 +141,7 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     out.timings.total_ms = ms_since(start);
     return out;
   }
+  note_uniform_differences(out.lint.compiled.reflection, program, out.notes);
   if (program.build.feedback_dropped)
     out.notes.push_back("the driver could not capture gl_Position; landing is assumed, not checked");
 

@@ -52,6 +52,17 @@ void add_fitted(probes::Term term, const spec::Spec& spec,
   for (const auto* o : mine_all)
     if (term != probes::Term::Spot || o->id() == mine_all.front()->id())
       mine.push_back(o);
+  if (term == probes::Term::Specular && (d.mistakes.empty() || relevant_to(d.mistakes, "blinn"))) {
+    // The shininess the measured highlight fits, per probe: "your highlight fits shininess 16".
+    for (const auto* o : mine) {
+      auto a = fitted_shininess(*o);
+      if (!a) continue;
+      const double want = o->probe->scene.material.shininess;
+      d.fitted["shininess_" + fmt(want)] = *a;
+      if (std::abs(*a - want) > 0.05 * want)
+        d.explanation += "; at shininess " + fmt(want) + " your highlight fits shininess " + fmt(*a);
+    }
+  }
   if (term == probes::Term::Attenuation && relevant_to(d.mistakes, "attenuation")) {
     if (auto k = fitted_attenuation_exponent(mine)) {
       d.fitted["attenuation_exponent"] = *k;
@@ -111,6 +122,33 @@ std::optional<double> fitted_attenuation_exponent(const std::vector<const Observ
   const double denom = n * sxx - sx * sx;
   if (std::abs(denom) < 1e-12) return std::nullopt;
   return (n * sxy - sx * sy) / denom;
+}
+
+std::optional<double> fitted_shininess(const Observation& o) {
+  if (!o.probe || o.probe->scene.dir_lights.size() != 1 || !o.probe->scene.point_lights.empty() ||
+      !o.probe->scene.spot_lights.empty())
+    return std::nullopt;
+  const auto& probe = *o.probe;
+  const auto& light = probe.scene.dir_lights.front();
+  const glm::dvec3 ks_ls = probe.scene.material.specular * light.specular;
+  const double c = ks_ls.x + ks_ls.y + ks_ls.z;
+  if (!(c > 0)) return std::nullopt;
+  std::vector<double> alphas;
+  for (size_t i = 0; i < probe.samples.size() && i < o.result.color.size(); ++i) {
+    if (!o.result.landed[i]) continue;
+    const auto& s = probe.samples[i];
+    const auto exact = model::shade(probe.scene, model::Surface{s.p, s.n});
+    if (exact.lights.empty()) continue;
+    const double x = exact.lights.front().spec_cos;
+    const glm::dvec3 got(o.result.color[i]);
+    const glm::dvec3 rest = exact.ambient + exact.diffuse;
+    const double spec = (got.x + got.y + got.z - rest.x - rest.y - rest.z) / c;
+    if (!(x > 0.05 && x < 0.9995) || !(spec > 1e-9 && spec < 1.0)) continue;
+    alphas.push_back(std::log(spec) / std::log(x));
+  }
+  if (alphas.size() < 8) return std::nullopt;
+  std::nth_element(alphas.begin(), alphas.begin() + static_cast<long>(alphas.size() / 2), alphas.end());
+  return alphas[alphas.size() / 2];
 }
 
 std::optional<double> fitted_cone_edge(const std::vector<const Observation*>& obs) {

@@ -18,6 +18,9 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
 // The log-log slope of the measured falloff of diffuse + specular with distance (−2 for the
 // model); nullopt when too few samples carry signal.
 std::optional<double> fitted_attenuation_exponent(const std::vector<const Observation*>& obs);
+// The shininess a directional-light probe's measured highlight fits (median over samples of
+// log(specular / k_s L_s) / log(r·v)); nullopt for other probes or too little signal.
+std::optional<double> fitted_shininess(const Observation& o);
 // The angle (radians) where the measured cone ends: the midpoint between the widest lit sample
 // and the narrowest unlit one; nullopt when the probes show no edge.
 std::optional<double> fitted_cone_edge(const std::vector<const Observation*>& obs);

@@ -204,6 +204,18 @@ TEST(Diagnose, FitsTheAttenuationExponent) {
   }
 }
 
+TEST(Diagnose, FitsTheEffectiveShininess) {
+  for (const auto& p : all_probes()) {
+    if (p.term != probes::Term::Specular) continue;
+    Observation o;
+    o.probe = &p;
+    o.result = synthesize(p, {});
+    auto a = fitted_shininess(o);
+    ASSERT_TRUE(a.has_value()) << p.id;
+    EXPECT_NEAR(*a, p.scene.material.shininess, 0.02 * p.scene.material.shininess) << p.id;
+  }
+}
+
 TEST(Diagnose, UnexplainedWhenNothingFits) {
   const auto spec = default_spec();
   const auto probes = all_probes();
