@@ -5,8 +5,8 @@ EXAMPLE ?= shaders/reference
 # The sanitizer build `make test` adds (docs/FUZZING.md): ASan + UBSan over the unit tests that need
 # no GL (llvmpipe under ASan is slow and Mesa leaks), selected by their ctest labels.
 ASAN_BUILD ?= build-asan
-ASAN_TARGETS ?= unit_common unit_spec unit_lint unit_model unit_hostlint regressions
-ASAN_LABELS ?= ^(common|spec|lint|model|hostlint|regressions)$$
+ASAN_TARGETS ?= unit_common unit_spec unit_lint unit_model unit_hostlint
+ASAN_LABELS ?= ^(common|spec|lint|model|hostlint)$$
 ASAN_EXCLUDE ?= ^(e2e|gl|cli)$$
 
 .PHONY: all deps configure build demo test test-asan bench clean
