@@ -43,6 +43,19 @@ std::string choose_jit() {
   return perf && *perf ? perf : "default";
 }
 
+Observation hold(const probes::Probe& probe, harness::ProbeResult result) {
+  Observation o;
+  o.probe = &probe;
+  o.result = std::move(result);
+  return o;
+}
+Observation hold(const probes::MeshProbe& probe, harness::MeshResult result) {
+  Observation o;
+  o.mesh = &probe;
+  o.mesh_result = std::move(result);
+  return o;
+}
+
 // The driver's active uniforms against glslang's live set. Mesa keeps a whole struct active when
 // any member is used and trims arrays to the highest index used, so the two differ legitimately;
 // the notes say which way, because a host's glUniform call on an inactive name does nothing.
@@ -155,34 +168,27 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   const auto catalogue = probes::catalogue(copt);
   std::vector<Observation> observations;
   t = Clock::now();
-  for (const auto& probe : catalogue) {
-    auto r = harness.run(program, probe);
-    if (!r) {
-      out.verdict = "error";
-      out.error = "probe " + probe.id + ": " + r.error().message;
-      out.timings.total_ms = ms_since(start);
-      return out;
+  // Draws each probe; the first that cannot be drawn ends the check with verdict "error" (not the
+  // student's fault: the driver failed).
+  auto observe = [&](const auto& probes, auto&& draw) {
+    for (const auto& probe : probes) {
+      auto r = draw(probe);
+      if (!r) {
+        out.verdict = "error";
+        out.error = "probe " + probe.id + ": " + r.error().message;
+        out.timings.total_ms = ms_since(start);
+        return false;
+      }
+      observations.push_back(hold(probe, std::move(*r)));
     }
-    Observation o;
-    o.probe = &probe;
-    o.result = std::move(*r);
-    observations.push_back(std::move(o));
-  }
+    return true;
+  };
+  if (!observe(catalogue, [&](const probes::Probe& p) { return harness.run(program, p); }))
+    return out;
   const auto meshes = options.quality == Quality::Quick ? std::vector<probes::MeshProbe>{}
                                                         : probes::mesh_probes(copt);
-  for (const auto& probe : meshes) {
-    auto r = harness.run_mesh(program, probe);
-    if (!r) {
-      out.verdict = "error";
-      out.error = "probe " + probe.id + ": " + r.error().message;
-      out.timings.total_ms = ms_since(start);
-      return out;
-    }
-    Observation o;
-    o.mesh = &probe;
-    o.mesh_result = std::move(*r);
-    observations.push_back(std::move(o));
-  }
+  if (!observe(meshes, [&](const probes::MeshProbe& p) { return harness.run_mesh(program, p); }))
+    return out;
   out.timings.draw_ms = ms_since(t);
 
   t = Clock::now();

@@ -48,12 +48,11 @@ void add_check_command(CLI::App& app, CheckCommandOptions& opts) {
 }
 
 int run_check_command(const CheckCommandOptions& opts) {
-  auto spec = load_pair_spec(opts.pair);
-  if (!spec) return report_error(spec.error());
-  auto vs = load_text_file(opts.pair.vertex, "vertex shader");
-  if (!vs) return report_error(vs.error());
-  auto fs = load_text_file(opts.pair.fragment, "fragment shader");
-  if (!fs) return report_error(fs.error());
+  auto pair = load_pair(opts.pair);
+  if (!pair) return report_error(pair.error());
+  const auto* spec = &pair->spec;
+  const auto* vs = &pair->vertex;
+  const auto* fs = &pair->fragment;
   auto kind = gl::parse_backend_kind(opts.backend);
   if (!kind) return report_error(kind.error());
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/expected.h"
+#include "common/source.h"
 #include "spec/spec.h"
 
 namespace CLI {
@@ -28,6 +29,13 @@ struct PairOptions {
 void add_pair_options(CLI::App& cmd, PairOptions& opts);
 // The spec the options name (the bundled default when none), restricted to --scene if given.
 Expected<spec::Spec> load_pair_spec(const PairOptions& opts);
+
+// The spec and both shaders, each read safely (common/source.h); the first failure is returned.
+struct LoadedPair {
+  spec::Spec spec;
+  SourceFile vertex, fragment;
+};
+Expected<LoadedPair> load_pair(const PairOptions& opts);
 std::string default_spec_path();
 
 // Prints an Error to stderr and returns the exit code its kind calls for.

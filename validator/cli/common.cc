@@ -30,6 +30,16 @@ Expected<spec::Spec> load_pair_spec(const PairOptions& opts) {
   return spec::select_scene(*spec, opts.scene);
 }
 
+Expected<LoadedPair> load_pair(const PairOptions& opts) {
+  auto spec = load_pair_spec(opts);
+  if (!spec) return spec.error();
+  auto vs = load_text_file(opts.vertex, "vertex shader");
+  if (!vs) return vs.error();
+  auto fs = load_text_file(opts.fragment, "fragment shader");
+  if (!fs) return fs.error();
+  return LoadedPair{std::move(*spec), std::move(*vs), std::move(*fs)};
+}
+
 int report_error(const Error& e) {
   std::cerr << "fiatlux: " << e.format() << "\n";
   switch (e.kind) {

@@ -31,12 +31,11 @@ void add_lint_command(CLI::App& app, LintOptions& opts) {
 }
 
 int run_lint_command(const LintOptions& opts) {
-  auto spec = load_pair_spec(opts.pair);
-  if (!spec) return report_error(spec.error());
-  auto vs = load_text_file(opts.pair.vertex, "vertex shader");
-  if (!vs) return report_error(vs.error());
-  auto fs = load_text_file(opts.pair.fragment, "fragment shader");
-  if (!fs) return report_error(fs.error());
+  auto pair = load_pair(opts.pair);
+  if (!pair) return report_error(pair.error());
+  const auto* spec = &pair->spec;
+  const auto* vs = &pair->vertex;
+  const auto* fs = &pair->fragment;
 
   std::vector<SourceFile> host;
   if (!opts.host.empty()) {
