@@ -66,4 +66,21 @@ PY
 "$bin" "${args[@]}" --out "$work/c" 2>/dev/null >/dev/null
 /usr/bin/python3 "$here/compare.py" same-summary "$work/a" "$work/c"
 /usr/bin/python3 "$here/compare.py" same-reports "$work/a" "$work/c"
+
+# SIGTERM while a child hangs (timeout 60 s): the run stops at once (exit 143), the hung child is
+# killed, nothing is written for it.
+mkdir -p "$work/hang"; cp -r "$work/class/hostile_infinite_loop" "$work/hang/"
+"$bin" grade --submissions "$work/hang" --out "$work/d" --timeout 60 2>/dev/null >/dev/null &
+pid=$!
+for _ in $(seq 100); do pgrep -f "grade-one .*$work/hang" >/dev/null && break; sleep 0.1; done
+sleep 0.5
+t0=$(date +%s.%N)
+kill -TERM $pid
+rc=0; wait $pid || rc=$?
+took=$(echo "$(date +%s.%N) - $t0" | bc)
+(( rc == 143 )) || { echo "FAIL: SIGTERM exit status $rc, expected 143"; exit 1; }
+(( $(echo "$took < 3" | bc) )) || { echo "FAIL: SIGTERM took ${took}s"; exit 1; }
+if pgrep -f "grade-one .*$work/hang" >/dev/null; then echo "FAIL: SIGTERM left the hung child"; exit 1; fi
+[[ ! -e $work/d/hostile_infinite_loop/report.json ]] || { echo "FAIL: a result for a killed child"; exit 1; }
+echo "ok: SIGTERM stopped the run in ${took}s, the hung child killed"
 echo "PASS"
