@@ -8,6 +8,7 @@
 #include "common/source.h"
 #include "spec/spec.h"
 #include "spec/scenes.h"
+#include "spec/spec_sections.h"
 #include "spec/spec_reader.h"
 
 namespace fiatlux::spec {
@@ -15,11 +16,6 @@ namespace {
 
 using nlohmann::json;
 
-const std::vector<std::string> kAcceptedVariantIds = {
-    "specular_gated_by_ndotl",  // specular only where n·l > 0 (the textbook form)
-    "reflect_by_hand",          // r = 2(n·l)n − l instead of reflect(−l, n): the same function
-    "cone_test_on_cosines",     // cos(angle) ≥ cos(cutoff) instead of acos: the same test
-};
 
 bool is_identifier(const std::string& s) {
   static const std::regex re("[A-Za-z_][A-Za-z0-9_]*");
@@ -67,16 +63,21 @@ class Loader {
       return s;
     if (auto s = lights(root.at("lights"), "/lights"); !s) return s;
     if (root.contains("conventions")) {
-      if (auto s = conventions(root.at("conventions"), "/conventions"); !s) return s;
+      if (auto s = load_conventions(r_, root.at("conventions"), "/conventions", spec_); !s) return s;
     }
     if (root.contains("tolerance")) {
-      if (auto s = tolerance(root.at("tolerance"), "/tolerance"); !s) return s;
+      if (auto s = load_tolerance(r_, root.at("tolerance"), "/tolerance", spec_); !s) return s;
     }
     if (root.contains("accepted_variants")) {
-      if (auto s = variants(root.at("accepted_variants"), "/accepted_variants"); !s) return s;
+      if (auto s = load_variants(r_, root.at("accepted_variants"), "/accepted_variants", spec_); !s)
+        return s;
     }
-    if (auto s = root.contains("host") ? host(root.at("host"), "/host") : ok_status(); !s) return s;
-    if (auto s = root.contains("points") ? points(root.at("points"), "/points") : ok_status(); !s)
+    if (root.contains("host")) {
+      if (auto s = load_host(r_, root.at("host"), "/host", spec_); !s) return s;
+    }
+    if (auto s = root.contains("points") ? load_points(r_, root.at("points"), "/points", spec_)
+                                         : ok_status();
+        !s)
       return s;
     if (root.contains("scenes")) {
       if (auto s = load_scenes(r_, root.at("scenes"), spec_); !s) return s;
@@ -243,113 +244,6 @@ class Loader {
           !s)
         return s;
       spec_.lights.push_back(std::move(light));
-    }
-    return ok_status();
-  }
-
-  Status conventions(const json& j, const std::string& ptr) {
-    if (auto s = r_.check_keys(j, ptr,
-                               {"directional_dir", "spot_dir", "cutoff_units", "cutoff",
-                                "attenuation", "ambient_attenuated", "ambient_cut_by_cone",
-                                "final_clamp"},
-                               {});
-        !s)
-      return s;
-    auto& c = spec_.conventions;
-    auto choice = [&](const char* key, std::vector<std::string> choices,
-                      auto&& apply) -> Status {
-      if (!j.contains(key)) return ok_status();
-      auto v = r_.get_choice(j, ptr, key, choices);
-      if (!v) return v.error();
-      apply(*v);
-      return ok_status();
-    };
-    if (auto s = choice("directional_dir", {"toward_scene", "toward_light"},
-                        [&](const std::string& v) { c.dir_light_dir_toward_scene = v == "toward_scene"; });
-        !s)
-      return s;
-    if (auto s = choice("spot_dir", {"away_from_light"}, [&](const std::string&) {}); !s) return s;
-    if (auto s = choice("cutoff_units", {"radians", "degrees"},
-                        [&](const std::string& v) { c.cutoff_in_radians = v == "radians"; });
-        !s)
-      return s;
-    if (auto s = choice("cutoff", {"half_angle"}, [&](const std::string&) {}); !s) return s;
-    if (auto s = choice("attenuation", {"inverse_c_d2"},
-                        [&](const std::string& v) { c.attenuation = v; });
-        !s)
-      return s;
-    if (auto s = choice("final_clamp", {"allowed", "forbidden"},
-                        [&](const std::string& v) { c.final_clamp_allowed = v == "allowed"; });
-        !s)
-      return s;
-    for (auto [key, dest] : {std::pair{"ambient_attenuated", &c.ambient_attenuated},
-                             std::pair{"ambient_cut_by_cone", &c.ambient_cut_by_cone}}) {
-      if (!j.contains(key)) continue;
-      auto b = r_.get_bool(j, ptr, key);
-      if (!b) return b.error();
-      *dest = *b;
-    }
-    return ok_status();
-  }
-
-  Status tolerance(const json& j, const std::string& ptr) {
-    if (auto s = r_.check_keys(j, ptr, {"safety_factor", "absolute_floor", "acos_floor_rad"}, {});
-        !s)
-      return s;
-    auto& t = spec_.tolerance;
-    for (auto [key, dest, lo, hi] :
-         {std::tuple{"safety_factor", &t.safety_factor, 1.0, 1000.0},
-          std::tuple{"absolute_floor", &t.absolute_floor, 0.0, 0.1},
-          std::tuple{"acos_floor_rad", &t.acos_floor_rad, 0.0, 0.1}}) {
-      if (!j.contains(key)) continue;
-      auto v = r_.get_number(j, ptr, key, lo, hi);
-      if (!v) return v.error();
-      *dest = *v;
-    }
-    return ok_status();
-  }
-
-  Status variants(const json& j, const std::string& ptr) {
-    if (!j.is_array()) return r_.error_at(ptr, "\"accepted_variants\" must be an array of ids");
-    for (size_t i = 0; i < j.size(); ++i) {
-      const std::string ip = ptr + "/" + std::to_string(i);
-      if (!j[i].is_string() ||
-          std::find(kAcceptedVariantIds.begin(), kAcceptedVariantIds.end(), j[i]) ==
-              kAcceptedVariantIds.end()) {
-        std::string list;
-        for (const auto& v : kAcceptedVariantIds) list += (list.empty() ? "" : ", ") + v;
-        return r_.error_at(ip, "unknown accepted variant " + j[i].dump(), "known: " + list);
-      }
-      spec_.accepted_variants.push_back(j[i].get<std::string>());
-    }
-    return ok_status();
-  }
-
-  // "host": {"uniform_setters": ["setVec3", ...]}: the wrappers `lint --host` reads names from.
-  Status host(const json& j, const std::string& ptr) {
-    if (auto s = r_.check_keys(j, ptr, {"uniform_setters"}, {}); !s) return s;
-    if (!j.contains("uniform_setters")) return ok_status();
-    const std::string sp = SpecReader::child(ptr, "uniform_setters");
-    const auto& list = j.at("uniform_setters");
-    if (!list.is_array()) return r_.error_at(sp, "\"uniform_setters\" must be an array of names");
-    spec_.host.uniform_setters.clear();
-    for (size_t i = 0; i < list.size(); ++i) {
-      if (!list[i].is_string() || !is_identifier(list[i].get<std::string>()))
-        return r_.error_at(sp + "/" + std::to_string(i), "a uniform setter is a C++ function name",
-                           "for example \"setVec3\" (no class, no parentheses)");
-      spec_.host.uniform_setters.push_back(list[i].get<std::string>());
-    }
-    return ok_status();
-  }
-
-  // "points": {"diffuse": 2, ...}: a weight ≥ 0 per term id, for the graders' formats.
-  Status points(const json& j, const std::string& ptr) {
-    if (auto s = r_.check_keys(j, ptr, scored_term_ids(), {}); !s) return s;
-    for (const auto& id : scored_term_ids()) {
-      if (!j.contains(id)) continue;
-      auto v = r_.get_number(j, ptr, id, 0.0, 1000.0);
-      if (!v) return v.error();
-      spec_.points[id] = *v;
     }
     return ok_status();
   }

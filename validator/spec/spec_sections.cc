@@ -1,0 +1,134 @@
+// The spec's optional sections — conventions, tolerance, accepted variants, host, points — each
+// read by one function with the same positions and messages as the rest of the loader.
+#include "spec/spec_sections.h"
+
+#include <algorithm>
+#include <regex>
+#include <tuple>
+
+namespace fiatlux::spec {
+namespace {
+
+using nlohmann::json;
+
+const std::vector<std::string> kAcceptedVariantIds = {
+    "specular_gated_by_ndotl",  // specular only where n·l > 0 (the textbook form)
+    "reflect_by_hand",          // r = 2(n·l)n − l instead of reflect(−l, n): the same function
+    "cone_test_on_cosines",     // cos(angle) ≥ cos(cutoff) instead of acos: the same test
+};
+
+bool is_c_identifier(const std::string& s) {
+  static const std::regex re("[A-Za-z_][A-Za-z0-9_]*");
+  return std::regex_match(s, re);
+}
+
+}  // namespace
+
+Status load_conventions(const SpecReader& r, const json& j, const std::string& ptr, Spec& spec) {
+  if (auto s = r.check_keys(j, ptr,
+                             {"directional_dir", "spot_dir", "cutoff_units", "cutoff",
+                              "attenuation", "ambient_attenuated", "ambient_cut_by_cone",
+                              "final_clamp"},
+                             {});
+      !s)
+    return s;
+  auto& c = spec.conventions;
+  auto choice = [&](const char* key, std::vector<std::string> choices,
+                    auto&& apply) -> Status {
+    if (!j.contains(key)) return ok_status();
+    auto v = r.get_choice(j, ptr, key, choices);
+    if (!v) return v.error();
+    apply(*v);
+    return ok_status();
+  };
+  if (auto s = choice("directional_dir", {"toward_scene", "toward_light"},
+                      [&](const std::string& v) { c.dir_light_dir_toward_scene = v == "toward_scene"; });
+      !s)
+    return s;
+  if (auto s = choice("spot_dir", {"away_from_light"}, [&](const std::string&) {}); !s) return s;
+  if (auto s = choice("cutoff_units", {"radians", "degrees"},
+                      [&](const std::string& v) { c.cutoff_in_radians = v == "radians"; });
+      !s)
+    return s;
+  if (auto s = choice("cutoff", {"half_angle"}, [&](const std::string&) {}); !s) return s;
+  if (auto s = choice("attenuation", {"inverse_c_d2"},
+                      [&](const std::string& v) { c.attenuation = v; });
+      !s)
+    return s;
+  if (auto s = choice("final_clamp", {"allowed", "forbidden"},
+                      [&](const std::string& v) { c.final_clamp_allowed = v == "allowed"; });
+      !s)
+    return s;
+  for (auto [key, dest] : {std::pair{"ambient_attenuated", &c.ambient_attenuated},
+                           std::pair{"ambient_cut_by_cone", &c.ambient_cut_by_cone}}) {
+    if (!j.contains(key)) continue;
+    auto b = r.get_bool(j, ptr, key);
+    if (!b) return b.error();
+    *dest = *b;
+  }
+  return ok_status();
+}
+
+Status load_tolerance(const SpecReader& r, const json& j, const std::string& ptr, Spec& spec) {
+  if (auto s = r.check_keys(j, ptr, {"safety_factor", "absolute_floor", "acos_floor_rad"}, {});
+      !s)
+    return s;
+  auto& t = spec.tolerance;
+  for (auto [key, dest, lo, hi] :
+       {std::tuple{"safety_factor", &t.safety_factor, 1.0, 1000.0},
+        std::tuple{"absolute_floor", &t.absolute_floor, 0.0, 0.1},
+        std::tuple{"acos_floor_rad", &t.acos_floor_rad, 0.0, 0.1}}) {
+    if (!j.contains(key)) continue;
+    auto v = r.get_number(j, ptr, key, lo, hi);
+    if (!v) return v.error();
+    *dest = *v;
+  }
+  return ok_status();
+}
+
+Status load_variants(const SpecReader& r, const json& j, const std::string& ptr, Spec& spec) {
+  if (!j.is_array()) return r.error_at(ptr, "\"accepted_variants\" must be an array of ids");
+  for (size_t i = 0; i < j.size(); ++i) {
+    const std::string ip = ptr + "/" + std::to_string(i);
+    if (!j[i].is_string() ||
+        std::find(kAcceptedVariantIds.begin(), kAcceptedVariantIds.end(), j[i]) ==
+            kAcceptedVariantIds.end()) {
+      std::string list;
+      for (const auto& v : kAcceptedVariantIds) list += (list.empty() ? "" : ", ") + v;
+      return r.error_at(ip, "unknown accepted variant " + j[i].dump(), "known: " + list);
+    }
+    spec.accepted_variants.push_back(j[i].get<std::string>());
+  }
+  return ok_status();
+}
+
+// "host": {"uniform_setters": ["setVec3", ...]}: the wrappers `lint --host` reads names from.
+Status load_host(const SpecReader& r, const json& j, const std::string& ptr, Spec& spec) {
+  if (auto s = r.check_keys(j, ptr, {"uniform_setters"}, {}); !s) return s;
+  if (!j.contains("uniform_setters")) return ok_status();
+  const std::string sp = SpecReader::child(ptr, "uniform_setters");
+  const auto& list = j.at("uniform_setters");
+  if (!list.is_array()) return r.error_at(sp, "\"uniform_setters\" must be an array of names");
+  spec.host.uniform_setters.clear();
+  for (size_t i = 0; i < list.size(); ++i) {
+    if (!list[i].is_string() || !is_c_identifier(list[i].get<std::string>()))
+      return r.error_at(sp + "/" + std::to_string(i), "a uniform setter is a C++ function name",
+                         "for example \"setVec3\" (no class, no parentheses)");
+    spec.host.uniform_setters.push_back(list[i].get<std::string>());
+  }
+  return ok_status();
+}
+
+// "points": {"diffuse": 2, ...}: a weight ≥ 0 per term id, for the graders' formats.
+Status load_points(const SpecReader& r, const json& j, const std::string& ptr, Spec& spec) {
+  if (auto s = r.check_keys(j, ptr, scored_term_ids(), {}); !s) return s;
+  for (const auto& id : scored_term_ids()) {
+    if (!j.contains(id)) continue;
+    auto v = r.get_number(j, ptr, id, 0.0, 1000.0);
+    if (!v) return v.error();
+    spec.points[id] = *v;
+  }
+  return ok_status();
+}
+
+}  // namespace fiatlux::spec
