@@ -5,7 +5,8 @@
 set -euo pipefail
 bin=$1 src=$2 work=$3
 here=$src/tests/grade
-rm -rf "$work"; mkdir -p "$work/class"
+rm -rf "$work"; mkdir -p "$work/class" "$work/tmp"
+export TMPDIR=$work/tmp  # the children's folders, to see what a kill -9 leaves
 if ! "$bin" check "$src/shaders/reference/shader.vert" "$src/shaders/reference/shader.frag" >"$work/probe.txt" 2>&1 \
    && grep -q "needs a GL driver" "$work/probe.txt"; then
   echo "SKIPPED: no GL driver on this machine"; exit 0
@@ -39,7 +40,9 @@ no_children "kill -9"  # PR_SET_PDEATHSIG took the children with it
 /usr/bin/python3 "$here/compare.py" whole "$work/b"
 done_before=$(reports "$work/b")
 (( done_before < total )) || { echo "FAIL: the run ended before the kill"; exit 1; }
+ls -d "$TMPDIR/fiatlux-grade.$pid."* >/dev/null || { echo "FAIL: no temporary folder of the killed run"; exit 1; }
 "$bin" "${args[@]}" --out "$work/b" 2>"$work/b.progress" >/dev/null
+if ls -d "$TMPDIR/fiatlux-grade.$pid."* >/dev/null 2>&1; then echo "FAIL: the killed run's folder stayed"; exit 1; fi
 grep -q "$done_before already graded" "$work/b.progress" || { cat "$work/b.progress"; echo "FAIL: rerun did not resume"; exit 1; }
 /usr/bin/python3 "$here/compare.py" same-summary "$work/a" "$work/b"
 /usr/bin/python3 "$here/compare.py" same-reports "$work/a" "$work/b"

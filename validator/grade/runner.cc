@@ -1,10 +1,12 @@
 // `fiatlux grade`: select, skip what is done, grade the rest in children, write each result
 // atomically as it ends, keep the summary current.
 #include <sched.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -57,6 +59,26 @@ std::vector<std::string> child_argv(const GradeOptions& o, const std::string& sp
     argv.push_back(f);
   }
   return argv;
+}
+
+constexpr const char* kTempRootPrefix = "fiatlux-grade.";
+
+// The children's folders of a run that was killed (kill -9: no chance to clean up) are removed by
+// the next run: fiatlux-grade.PID.XXXXXX whose PID is no longer a process.
+void remove_abandoned_temp_roots(const std::string& base) {
+  std::error_code ec;
+  const std::string prefix = kTempRootPrefix;
+  for (fs::directory_iterator it(base, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    const size_t dot = rest.find('.');
+    if (dot == std::string::npos || dot == 0 || dot > 9 ||
+        rest.find_first_not_of("0123456789") != dot)
+      continue;
+    const auto pid = static_cast<pid_t>(std::stol(rest.substr(0, dot)));
+    if (::kill(pid, 0) != 0 && errno == ESRCH) remove_tree(it->path().string());
+  }
 }
 
 std::vector<std::string> child_env() {
@@ -148,8 +170,10 @@ int run_grade(const GradeOptions& o) {
   settings.memory_mb = memory_mb;
   settings.cpu_cap_s = static_cast<int>(std::ceil(2 * o.timeout_s)) + 1;
 
-  std::string temp_root = (std::getenv("TMPDIR") ? std::string(std::getenv("TMPDIR")) : "/tmp") +
-                          "/fiatlux-grade.XXXXXX";
+  const std::string temp_base = std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp";
+  remove_abandoned_temp_roots(temp_base);
+  std::string temp_root =
+      temp_base + "/" + kTempRootPrefix + std::to_string(::getpid()) + ".XXXXXX";
   if (!::mkdtemp(temp_root.data())) return usage("cannot create a temporary folder");
 
   SchedulerConfig cfg;
