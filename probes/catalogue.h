@@ -3,6 +3,7 @@
 // range where mistakes show.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "probes/probe.h"
@@ -32,6 +33,11 @@ std::vector<Probe> spot_probes(const CatalogueOptions& o);
 std::vector<Probe> scene_probes(const CatalogueOptions& o);  // ambient, on flags, transform, sum
 std::vector<Probe> extreme_probes(const CatalogueOptions& o);  // only with options.extremes
 std::vector<Probe> element_probes(const CatalogueOptions& o);  // arrays of lights
+
+// A spot light at the camera, its axis along the view: each pixel's angle to the axis is its
+// ray's, so the grid sweeps angles up to about twice the cutoff (spot.cc, extremes.cc).
+Probe spot_at_eye_probe(const CatalogueOptions& o, const std::string& id, double cutoff,
+                        double exponent);
 
 // Shared settings: distinct coloured k_a, k_d, k_s so that term mix-ups show.
 model::Material probe_material(double shininess);

@@ -120,24 +120,7 @@ std::vector<Probe> extreme_probes(const CatalogueOptions& o) {
     for (const Case& k : {Case{"spot.extreme_cutoff_0.01", 0.01, 1.0},
                           Case{"spot.extreme_exponent_0", 0.3, 0.0},
                           Case{"spot.extreme_exponent_1000", 0.3, 1000.0}}) {
-      const double fov = 2.0 * std::atan(std::tan(2.0 * k.cutoff) / std::sqrt(2.0));
-      Probe p = base(o, k.id, Term::Spot, "spot light at the eye, edge cases", fov);
-      model::SpotLight s;
-      s.pos = p.camera.eye;
-      s.dir = glm::normalize(p.camera.target - p.camera.eye);
-      s.cutoff = k.cutoff;
-      s.exponent = k.exponent;
-      s.ambient = {0.15, 0.1, 0.2};
-      s.diffuse = {0.9, 0.9, 0.7};
-      s.specular = {0.6, 0.5, 0.7};
-      s.attenuation = 0.05;
-      p.scene.spot_lights = {s};
-      const int n = p.camera.pixels();
-      for (int i = 0; i < n; ++i) {
-        const glm::dvec3 normal = glm::normalize(-p.camera.ray(i) + 0.5 * sphere_direction(i, n));
-        p.samples.push_back(sample_on_ray(p.camera, i, 4.0, normal));
-      }
-      out.push_back(std::move(p));
+      out.push_back(spot_at_eye_probe(o, k.id, k.cutoff, k.exponent));
     }
     // A cutoff near π/2: the light mid-scene, samples close to the plane through it.
     Probe p = base(o, "spot.extreme_cutoff_1.55", Term::Spot, "cutoff 1.55 rad, near pi/2", 0.5);

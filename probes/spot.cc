@@ -7,6 +7,38 @@
 
 namespace fiatlux::probes {
 
+Probe spot_at_eye_probe(const CatalogueOptions& o, const std::string& id, double cutoff,
+                        double exponent) {
+  Probe p;
+  p.id = id;
+  p.term = Term::Spot;
+  p.description = "spot light at the eye: angles 0 to 2x the cutoff " +
+                  std::to_string(cutoff).substr(0, 4) + " rad, exponent " +
+                  std::to_string(static_cast<int>(exponent));
+  // Corner rays reach atan(tan(fov/2)·√2); aim them at about twice the cutoff.
+  const double fov = 2.0 * std::atan(std::tan(2.0 * cutoff) / std::sqrt(2.0));
+  p.camera = probe_camera(o.grid, fov);
+  p.scene.eye = p.camera.eye;
+  p.scene.material = probe_material(16.0);
+  model::SpotLight s;
+  s.pos = p.camera.eye;
+  s.dir = glm::normalize(p.camera.target - p.camera.eye);
+  s.cutoff = cutoff;
+  s.exponent = exponent;
+  s.ambient = {0.15, 0.1, 0.2};
+  s.diffuse = {0.9, 0.9, 0.7};
+  s.specular = {0.6, 0.5, 0.7};
+  s.attenuation = 0.05;
+  p.scene.spot_lights = {s};
+  const int n = p.camera.pixels();
+  for (int i = 0; i < n; ++i) {
+    const glm::dvec3 to_light = -p.camera.ray(i);
+    const glm::dvec3 normal = glm::normalize(to_light + 0.5 * sphere_direction(i, n));
+    p.samples.push_back(sample_on_ray(p.camera, i, 4.0 + 0.5 * sphere_direction(i, n).x, normal));
+  }
+  return p;
+}
+
 std::vector<Probe> spot_probes(const CatalogueOptions& o) {
   if (!o.lights.spot) return {};
   struct Case {
@@ -17,34 +49,7 @@ std::vector<Probe> spot_probes(const CatalogueOptions& o) {
   for (const Case& k : {Case{"spot.cutoff_0.3_exp_1", 0.3, 1.0},
                         Case{"spot.cutoff_0.5_exp_8", 0.5, 8.0},
                         Case{"spot.cutoff_0.15_exp_30", 0.15, 30.0}}) {
-    Probe p;
-    p.id = k.id;
-    p.term = Term::Spot;
-    p.description = "spot light at the eye: angles 0 to 2x the cutoff " +
-                    std::to_string(k.cutoff).substr(0, 4) + " rad, exponent " +
-                    std::to_string(static_cast<int>(k.exponent));
-    // Corner rays reach atan(tan(fov/2)·√2); aim them at about twice the cutoff.
-    const double fov = 2.0 * std::atan(std::tan(2.0 * k.cutoff) / std::sqrt(2.0));
-    p.camera = probe_camera(o.grid, fov);
-    p.scene.eye = p.camera.eye;
-    p.scene.material = probe_material(16.0);
-    model::SpotLight s;
-    s.pos = p.camera.eye;
-    s.dir = glm::normalize(p.camera.target - p.camera.eye);
-    s.cutoff = k.cutoff;
-    s.exponent = k.exponent;
-    s.ambient = {0.15, 0.1, 0.2};
-    s.diffuse = {0.9, 0.9, 0.7};
-    s.specular = {0.6, 0.5, 0.7};
-    s.attenuation = 0.05;
-    p.scene.spot_lights = {s};
-    const int n = p.camera.pixels();
-    for (int i = 0; i < n; ++i) {
-      const glm::dvec3 to_light = -p.camera.ray(i);
-      const glm::dvec3 normal = glm::normalize(to_light + 0.5 * sphere_direction(i, n));
-      p.samples.push_back(sample_on_ray(p.camera, i, 4.0 + 0.5 * sphere_direction(i, n).x, normal));
-    }
-    out.push_back(std::move(p));
+    out.push_back(spot_at_eye_probe(o, k.id, k.cutoff, k.exponent));
   }
   {
     // The light in mid-scene, its axis pointing away from the camera: the samples between the
