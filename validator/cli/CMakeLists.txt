@@ -2,8 +2,13 @@ set(cli_sources main.cc common.cc lint_command.cc check_command.cc grade_command
 add_executable(fiatlux ${cli_sources})
 target_link_libraries(fiatlux PRIVATE fiatlux_lint fiatlux_hostlint fiatlux_report fiatlux_spec fiatlux_check fiatlux_grade CLI11::CLI11)
 target_include_directories(fiatlux PRIVATE ${PROJECT_SOURCE_DIR}/validator)
+# The installed specs' folder relative to the installed binary (../share/fiatlux/specs), looked up
+# first; the source tree's specs/ is the fallback for a build-tree binary.
+file(RELATIVE_PATH fiatlux_installed_spec_dir ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/fiatlux/specs)
 target_compile_definitions(fiatlux PRIVATE
-  FIATLUX_DEFAULT_SPEC_DIR="${PROJECT_SOURCE_DIR}/specs" FIATLUX_VERSION="${PROJECT_VERSION}")
+  FIATLUX_DEFAULT_SPEC_DIR="${PROJECT_SOURCE_DIR}/specs" FIATLUX_VERSION="${PROJECT_VERSION}"
+  FIATLUX_INSTALLED_SPEC_DIR="${fiatlux_installed_spec_dir}")
 # build/fiatlux, where the README says it is.
 set_target_properties(fiatlux PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 fiatlux_compile_options(fiatlux)

@@ -3,15 +3,26 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <system_error>
 
 #include "cli/commands.h"
 #include "spec/scenes.h"
 
 namespace fiatlux::cli {
 
+// The bundled spec: $FIATLUX_SPEC_DIR if set; else the installed copy, found relative to the
+// executable (<prefix>/bin/fiatlux -> <prefix>/share/fiatlux/specs), so an installed or unpacked
+// tree works wherever it lies; else the source tree's specs/ (a build-tree binary).
 std::string default_spec_path() {
   if (const char* env = std::getenv("FIATLUX_SPEC_DIR")) return std::string(env) + "/cse167.json";
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed = exe.parent_path() / FIATLUX_INSTALLED_SPEC_DIR / "cse167.json";
+    if (std::filesystem::is_regular_file(installed, ec)) return installed.lexically_normal().string();
+  }
   return FIATLUX_DEFAULT_SPEC_DIR "/cse167.json";
 }
 
