@@ -25,6 +25,7 @@ find_package(Threads REQUIRED)
 
 # Where the binary finds the bundled specs when run from the build tree.
 set(FIATLUX_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+include(GNUInstallDirs)  # before validator/: the CLI finds the installed specs relative to bin/
 
 add_subdirectory(validator)
 add_subdirectory(probes)
@@ -32,6 +33,8 @@ add_subdirectory(bench)
 if(FIATLUX_FUZZ)
   add_subdirectory(fuzz)
 endif()
+# cmake --install, the CMake package (find_package(fiatlux)) and the Debian package (cpack).
+include(cmake/FiatluxInstall.cmake)
 
 if(FIATLUX_BUILD_TESTS)
   enable_testing()
