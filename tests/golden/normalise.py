@@ -3,7 +3,8 @@
 the report on stdin, the normalised text on stdout.
 
 Kept out, because they vary between runs or machines and say nothing about the report:
-  - the source folder (replaced by <src>), the fiatlux version, timings (zeroed);
+  - the source folder (replaced by <src>), the fiatlux version, timings (zeroed), the shader's
+    measured cost (its times zeroed, whether the driver's time query answered or not);
   - the GL renderer's strings (<renderer>);
   - rounding noise: the max error of a term that passes (every sample within tolerance; its size
     is the driver's float rounding) becomes <noise>, and every other float keeps 4 significant
@@ -16,9 +17,10 @@ import re
 import sys
 
 FORMAT, SRC = sys.argv[1], sys.argv[2].rstrip("/")
-TIME_KEYS = {"lint_ms", "context_ms", "build_ms", "draw_ms", "evaluate_ms", "total_ms",
+TIME_KEYS = {"lint_ms", "context_ms", "build_ms", "draw_ms", "evaluate_ms", "cost_ms", "total_ms",
              "execution_time"}
 NOISE_KEYS = {"max_abs_error", "max_rel_error"}
+COST_TIME_KEYS = {"wall_ms_per_mpixel", "query_ms_per_mpixel"}
 
 FLOAT = re.compile(r"(?<![\w.])-?\d+\.\d{5,}(?:e[-+]?\d+)?|(?<![\w.])-?\d+(?:\.\d+)?e[-+]?\d+")
 
@@ -30,6 +32,7 @@ def round_float(v):
 def text(s):
     s = s.replace(SRC + "/", "<src>/").replace(SRC, "<src>")
     s = re.sub(r"renderer: [^\n]*", "renderer: <renderer>", s)
+    s = re.sub(r"fragment [0-9.]+ ms per million", "fragment <time> ms per million", s)
     s = re.sub(r"(\b0 of [\d]+ samples failed[^;\n\"<]*); max error [-+0-9.e]+",
                r"\1; max error <noise>", s)
     return FLOAT.sub(lambda m: f"{round_float(float(m.group(0))):.4g}", s)
@@ -40,7 +43,7 @@ def walk(v, key=None, passing=False):
         passing = passing or v.get("status") in ("pass", "passed") and "id" in v
         out = {}
         for k, x in v.items():
-            if k in TIME_KEYS and isinstance(x, (int, float)):
+            if k in TIME_KEYS and isinstance(x, (int, float)) or k in COST_TIME_KEYS:
                 out[k] = 0
             elif passing and (k in NOISE_KEYS or k == "worst"):
                 out[k] = "<noise>"

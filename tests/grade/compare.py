@@ -16,9 +16,13 @@ def load(path):
         return json.load(f)
 
 
+# The check's timings and the shader's measured cost (informative, never scored) vary by run.
+TIMED = {"timings", "wall_ms_per_mpixel", "query_ms_per_mpixel"}
+
+
 def drop_timings(x):
     if isinstance(x, dict):
-        return {k: drop_timings(v) for k, v in x.items() if k != "timings"}
+        return {k: drop_timings(v) for k, v in x.items() if k not in TIMED}
     if isinstance(x, list):
         return [drop_timings(v) for v in x]
     return x
@@ -43,7 +47,9 @@ def same_reports(a, b):
             keys = [k for k in set(ra) | set(rb) if ra.get(k) != rb.get(k)]
             fail(f"{s}: report.json differs in {keys}")
         ta, tb = (os.path.join(d, s, "report.txt") for d in (a, b))
-        if os.path.exists(ta) and open(ta).read() != open(tb).read():
+        untimed = lambda p: re.sub(r"fragment [0-9.]+ ms per million", "fragment ms per million",
+                                   open(p).read())
+        if os.path.exists(ta) and untimed(ta) != untimed(tb):
             fail(f"{s}: report.txt differs")
     print(f"ok: {len(sa)} reports agree, timings aside")
 

@@ -123,6 +123,9 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   }
 
   t = Clock::now();
+  if (options.cost) count_spirv(vertex, fragment, out.cost);
+  out.timings.cost_ms = ms_since(t);
+  t = Clock::now();
   out.jit = choose_jit();
   auto backend = gl::RenderBackend::create(options.backend);
   out.timings.context_ms = ms_since(t);
@@ -218,6 +221,11 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     if (auto r = harness.run_mesh(program, scene))
       out.renders.push_back(render_image(scene, *r, settings));
   }
+
+  t = Clock::now();
+  if (options.cost && !meshes.empty()) time_fragment(harness, program, copt.lights, out.cost);
+  else out.cost.not_timed = meshes.empty() ? "quick quality draws no mesh" : "not asked";
+  out.timings.cost_ms += ms_since(t);
 
   bool failed = false;
   for (const auto& term : out.terms) {

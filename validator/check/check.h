@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "check/cost.h"
 #include "check/evaluate.h"
 #include "check/samples.h"
 #include "gl/backend.h"
@@ -48,6 +49,7 @@ struct VertexOutput {
 
 struct Timings {
   double lint_ms = 0, context_ms = 0, build_ms = 0, draw_ms = 0, evaluate_ms = 0, total_ms = 0;
+  double cost_ms = 0;  // the informative cost (SPIR-V counts, timed draws), within total_ms
 };
 
 // What a check spends to reach its verdict (docs/QUALITY.md has the measured trade):
@@ -67,6 +69,7 @@ struct CheckOptions {
   int grid = 0;  // 0: the quality level's grid
   bool diagnose = true;
   bool keep_samples = false;  // fill CheckResult::series and ::renders (samples.h), for pictures
+  bool cost = true;           // measure CheckResult::cost (not at quick: no mesh draw to time)
 };
 
 struct CheckResult {
@@ -82,6 +85,7 @@ struct CheckResult {
   std::string quality;                // "quick" | "standard" | "thorough"
   std::string jit;                    // the llvmpipe JIT setting in effect ("nopt", "default")
   Timings timings;
+  ShaderCost cost;  // informative only (cost.h): never scored, never in a golden
   std::string error;  // when verdict is "error": what went wrong (not the student's fault)
   std::vector<PlotSeries> series;    // with keep_samples: every probe's samples, for plots
   std::vector<RenderImage> renders;  // with keep_samples: the lit sphere on a plane

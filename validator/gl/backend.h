@@ -113,6 +113,16 @@ struct DrawCall {
   // checks that must know coverage use a sentinel here or an attachment the shader always
   // writes (e.g. alpha = 1 in the capture shader).
   std::array<float, 4> clear_color = {0.0f, 0.0f, 0.0f, 0.0f};
+  // After the draw and its readback, this many more identical draws, each timed on its own
+  // (Readback::timing; gl_timing.cc). They change nothing the readback holds. The stub ignores it.
+  int timed_repeats = 0;
+};
+
+// What DrawCall::timed_repeats measured: medians over the repeats of one draw's cost.
+struct DrawTiming {
+  int repeats = 0;         // 0: not measured
+  double wall_ms = 0.0;    // glFinish, clear + draw, glFinish: the caller's wall-clock time
+  double query_ms = -1.0;  // GL_TIME_ELAPSED around the draw; -1 when the driver gave none
 };
 
 struct Readback {
@@ -122,6 +132,7 @@ struct Readback {
   // vertex_count × sum(feedback_components), interleaved. Integer varyings arrive as their bit
   // patterns (std::bit_cast<int32_t> them back).
   std::vector<float> feedback;
+  DrawTiming timing;  // with DrawCall::timed_repeats
 };
 
 class RenderBackend {

@@ -82,6 +82,10 @@ class GlBackend : public RenderBackend {
   void destroy_target(Target& target);
   Status bind_inputs(const DrawCall& call);
   Expected<Readback> draw_current(const DrawCall& call, const Program& program);
+  void issue_draw(const DrawCall& call);  // the glDraw* call alone, inputs already bound
+
+  // gl_timing.cc: DrawCall::timed_repeats, after draw_current left its state bound.
+  DrawTiming time_draws(const DrawCall& call);
 
   std::unique_ptr<GladGLContext> gl_;
   bool loaded_ = false;

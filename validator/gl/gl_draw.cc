@@ -233,17 +233,7 @@ Expected<Readback> GlBackend::draw_current(const DrawCall& call, const Program& 
       return s.error();
     }
   }
-  const GLsizei count = static_cast<GLsizei>(call.vertex_count);
-  if (empty) {
-    // nothing
-  } else if (call.primitive == Primitive::Points) {
-    gl_->DrawArrays(GL_POINTS, 0, count);
-  } else if (call.indices.empty()) {
-    gl_->DrawArrays(GL_TRIANGLES, 0, count);
-  } else {
-    gl_->DrawElements(GL_TRIANGLES, static_cast<GLsizei>(call.indices.size()), GL_UNSIGNED_INT,
-                      nullptr);
-  }
+  if (!empty) issue_draw(call);
   Status drawn = check(call.indices.empty() ? "glDrawArrays" : "glDrawElements");
   if (capture) {
     gl_->EndTransformFeedback();
@@ -280,7 +270,20 @@ Expected<Readback> GlBackend::draw_current(const DrawCall& call, const Program& 
                           out.feedback.data());
     if (Status s = check("glGetBufferSubData (transform feedback)"); !s) return s.error();
   }
+  if (call.timed_repeats > 0 && !empty) out.timing = time_draws(call);
   return out;
+}
+
+void GlBackend::issue_draw(const DrawCall& call) {
+  const GLsizei count = static_cast<GLsizei>(call.vertex_count);
+  if (call.primitive == Primitive::Points) {
+    gl_->DrawArrays(GL_POINTS, 0, count);
+  } else if (call.indices.empty()) {
+    gl_->DrawArrays(GL_TRIANGLES, 0, count);
+  } else {
+    gl_->DrawElements(GL_TRIANGLES, static_cast<GLsizei>(call.indices.size()), GL_UNSIGNED_INT,
+                      nullptr);
+  }
 }
 
 }  // namespace fiatlux::gl

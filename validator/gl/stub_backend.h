@@ -15,7 +15,8 @@
 //     in feedback_varyings order, the clip position for "gl_Position" and the colour for any other
 //     name. Every vertex is captured, clipped or not (as GL captures before clipping). Capture
 //     from a program built without feedback_varyings is an Internal error, as with GL.
-//   - draw() of Triangles returns an Error of kind Unavailable.
+//   - draw() of Triangles returns an Error of kind Unavailable. DrawCall::timed_repeats is
+//     ignored: Readback::timing stays unmeasured (repeats 0).
 //   - info(): backend "stub", vendor "fiatlux", renderer "stub rasteriser", version "none".
 #pragma once
 

@@ -72,6 +72,12 @@ class Harness {
   // Renders the mesh with the toolkit's capture shader, then with the student's program.
   Expected<MeshResult> run_mesh(const DriverProgram& program, const probes::MeshProbe& probe);
 
+  // cost.cc: draws the mesh with the student's program once (for the JIT), then `repeats` more
+  // times, each timed; what the shader costs, never part of a verdict. `*covered`: the pixels
+  // the draw wrote.
+  Expected<gl::DrawTiming> time_mesh(const DriverProgram& program, const probes::MeshProbe& probe,
+                                     int repeats, uint64_t* covered);
+
  private:
   Expected<gl::ProgramId> capture_program();
   int capture_ = -1;

@@ -1,5 +1,5 @@
 find_package(PNG REQUIRED)
-fiatlux_library(report SOURCES lint_report.cc check_report.cc score.cc
+fiatlux_library(report SOURCES lint_report.cc check_report.cc cost_report.cc score.cc
                                atomic_write.cc xml.cc term_text.cc png.cc renders.cc plots.cc
                                gradescope.cc prairielearn.cc junit.cc sarif.cc
                                html_report.cc html_sections.cc html_style.cc

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "common/strings.h"
+#include "report/cost_report.h"
 
 namespace fiatlux::report {
 namespace {
@@ -94,8 +95,10 @@ nlohmann::json check_json(const check::CheckResult& r) {
         {"build_ms", r.timings.build_ms},
         {"draw_ms", r.timings.draw_ms},
         {"evaluate_ms", r.timings.evaluate_ms},
+        {"cost_ms", r.timings.cost_ms},
         {"total_ms", r.timings.total_ms}}}};
   if (!r.error.empty()) out["error"] = r.error;
+  if (auto c = cost_json(r.cost); !c.is_null()) out["cost"] = std::move(c);
   return out;
 }
 
@@ -153,6 +156,7 @@ std::string check_text(const check::CheckResult& r, const TextStyle& style) {
     }
   }
   for (const auto& n : r.notes) s += "note: " + n + "\n";
+  s += cost_text(r.cost);
   if (r.verdict == "error") s += "error: " + r.error + "\n";
   s += "Summary: " + std::to_string(pass) + " terms pass, " + std::to_string(fail) + " fail\n";
   return s;
