@@ -2,7 +2,9 @@
 // arithmetic is most strained. Shininess 0.5 … 10⁴ with r·v near 1; distances 10⁻³ … 10⁴ (an
 // attenuation from 10⁶ down to 10⁻⁸) for very small and very large c; grazing light, n·l ≈ 0;
 // cutoffs near 0 and near π/2; spot exponents 0 and 1000; input normals of length 10⁻⁴ and 10⁴.
-// Samples float32 cannot decide are excluded by the tolerance model and counted, not dropped.
+// Float32's own edges: denormal inputs and factors (flushed to zero by llvmpipe) and values near
+// 3.4e38 (float_edge_probes). Samples float32 cannot decide are excluded by the tolerance model
+// and counted, not dropped.
 #include <cmath>
 
 #include "probes/catalogue.h"
@@ -29,6 +31,72 @@ model::DirLight side_light() {
   d.diffuse = {0.8, 0.8, 0.8};
   d.specular = {1.0, 0.9, 0.8};
   return d;
+}
+
+// Float32's own edges. llvmpipe flushes denormals (|x| < 2^-126 ≈ 1.18e-38) to zero, inputs
+// and results alike, and overflows past 3.4e38. A material colour of 1e-39 under a light of 1e38
+// is a term of 0.1 that a correct shader computes as 0; an attenuation 1/(c·d²) of 1e-38 is
+// denormal when a shader computes it on its own, normal when it divides the lit colour by c·d².
+// The tolerance covers both (model/float_range.h, docs/TOLERANCE.md): a term whose factors or any
+// partial product of them may flush gets a bound of the term's own size; one whose partial
+// product may overflow is out_of_range (undecidable, counted).
+void float_edge_probes(const CatalogueOptions& o, std::vector<Probe>& out) {
+  const auto& a = o.lights;
+  if (a.directional) {
+    Probe p = base(o, "diffuse.denormal_material", Term::Diffuse,
+                   "material diffuse 1e-40 to 5e-39 (denormal) under a light of 1e38");
+    p.scene.material.ambient = glm::dvec3(0.0);
+    p.scene.material.specular = glm::dvec3(0.0);
+    p.scene.material.diffuse = {1e-39, 5e-39, 1e-40};
+    model::DirLight d = side_light();
+    d.ambient = glm::dvec3(0.0);
+    d.specular = glm::dvec3(0.0);
+    d.diffuse = {1e38, 1e38, 1e38};
+    p.scene.dir_lights = {d};
+    const int n = p.camera.pixels();
+    for (int i = 0; i < n; ++i) p.samples.push_back(sample_on_ray(p.camera, i, 5.0, sphere_direction(i, n)));
+    Probe q = p;
+    q.id = "diffuse.overflow_light";
+    q.description = "light diffuse 3e38, 1e38, 1e37: terms up to 2.7e38, near float32's overflow";
+    q.scene.material.diffuse = {0.9, 0.5, 0.1};
+    q.scene.dir_lights[0].diffuse = {3e38, 1e38, 1e37};
+    out.push_back(std::move(p));
+    out.push_back(std::move(q));
+  }
+  if (a.point) {
+    // As the extreme distances: a narrow camera, every ray within 5e-4 of the light; distances
+    // 1 to 20, so 1/(c·d²) runs from 1e-36 through the denormal range (d > 9.2) and c·d² past
+    // 3.4e38 (d > 18.4), while the lit colour 2.7e38·(n·l) / (c·d²) stays between 0.6 and 270.
+    Probe p = base(o, "attenuation.denormal_factor", Term::Attenuation,
+                   "c = 1e36, light 3e38, distances 1 to 20: 1/(c d^2) denormal beyond d = 9.2",
+                   1e-4);
+    p.camera.far_plane = 1e3;
+    p.camera.near_plane = 1e-2;
+    p.scene.material.ambient = glm::dvec3(0.0);
+    p.scene.material.specular = glm::dvec3(0.0);
+    p.scene.material.diffuse = {0.9, 0.6, 0.3};
+    model::PointLight pl;
+    pl.pos = p.camera.eye + 5.0 * glm::normalize(p.camera.target - p.camera.eye);
+    pl.ambient = glm::dvec3(0.0);
+    pl.specular = glm::dvec3(0.0);
+    pl.diffuse = {3e38, 3e38, 3e38};
+    pl.attenuation = 1e36;
+    p.scene.point_lights = {pl};
+    const int n = p.camera.pixels();
+    const glm::dvec3 to = pl.pos - p.camera.eye;
+    for (int i = 0; i < n; ++i) {
+      const glm::dvec3 dir = p.camera.ray(i);
+      const double dist = std::pow(20.0, static_cast<double>(i) / (n - 1));
+      const double along = glm::dot(to, dir);
+      const double miss2 = glm::dot(to, to) - along * along;
+      if (dist * dist <= miss2) continue;
+      const double t = along + std::sqrt(dist * dist - miss2) * (i % 2 && dist < 4.0 ? -1.0 : 1.0);
+      const glm::dvec3 point = p.camera.eye + t * dir;
+      const glm::dvec3 normal = glm::normalize(glm::normalize(pl.pos - point) + 0.5 * sphere_direction(i, n));
+      p.samples.push_back(sample_on_ray(p.camera, i, t, normal));
+    }
+    out.push_back(std::move(p));
+  }
 }
 
 }  // namespace
@@ -112,6 +180,7 @@ std::vector<Probe> extreme_probes(const CatalogueOptions& o) {
       out.push_back(std::move(p));
     }
   }
+  float_edge_probes(o, out);
   if (a.spot) {
     struct Case {
       const char* id;

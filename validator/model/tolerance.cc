@@ -1,5 +1,7 @@
 #include "model/tolerance.h"
 
+#include "model/float_range.h"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/common.hpp>
@@ -246,6 +248,10 @@ Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& s
                  glm::abs(t.specular) * (6.0 * kU);
       }
     }
+    // Float32's range (float_range.h): a flush may zero a term; a partial product may overflow.
+    const FloatRangeEffect fr = float_range(scene, t, f, gated_off ? 0.0 : g, sf_in, in_cone);
+    d_amb += fr.flush_ambient, d_diff += fr.flush_diffuse, d_spec += fr.flush_specular;
+    if (fr.overflow) out.out_of_range = true;
     tb.ambient = safety * d_amb + cfg.absolute_floor;
     tb.diffuse = safety * d_diff + cfg.absolute_floor;
     tb.specular = safety * d_spec + cfg.absolute_floor;

@@ -46,8 +46,11 @@
 // sum of the terms' bounds plus u·(number of terms)·Σ|term| for the additions.
 //
 // Floors. absolute_floor (default 1e−6) absorbs denormal flushing (PLATFORM.md: denormals flush to
-// zero) and exact-zero terms. acos has no guaranteed precision (GLSL table); llvmpipe is up to
-// 1.6e−4 rad off near ±1, so acos_floor defaults to 2e−4 rad.
+// zero) and exact-zero terms. Where a flush or an overflow can change a term by more than that (a
+// denormal factor beside a huge one, a partial product past FLT_MAX), model/float_range.h widens
+// the term's bound to its own size or marks the sample out_of_range (docs/TOLERANCE.md). acos has
+// no guaranteed precision (GLSL table); llvmpipe is up to 1.6e−4 rad off near ±1, so acos_floor
+// defaults to 2e−4 rad.
 //
 // How tight. Checked (when this rule was written) against llvmpipe through OSMesa with a plain
 // world-space Phong shader: 40 random scenes × 4096 samples, a third aimed at a highlight, α up to
