@@ -31,4 +31,7 @@ fiatlux_library(gl
           osmesa_backend.cc
           stub_backend.cc
   DEPS fiatlux_common
-  PRIVATE_DEPS fiatlux_glad OpenGL::EGL PkgConfig::OSMESA)
+  # libOSMesa is not linked but opened on first use (osmesa_backend.cc): it brings libLLVM, which
+  # costs every process ~17 ms at start. Its header is still needed.
+  PRIVATE_DEPS fiatlux_glad OpenGL::EGL ${CMAKE_DL_LIBS})
+target_include_directories(fiatlux_gl SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
