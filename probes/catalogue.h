@@ -15,7 +15,24 @@ struct Available {
   bool directional = false, point = false, spot = false;
   // Lights of each kind in use: more than one for an array of lights (probes/elements.cc).
   int directional_count = 1, point_count = 1, spot_count = 1;
+  // What the spec's interface can express, for fit_scene(): the model's conventions, whether each
+  // kind has an `on` flag, whether the spot light has an exponent.
+  model::Conventions conventions;
+  bool directional_on = true, point_on = true, spot_on = true;
+  bool spot_exponent = true;
+  // Probes that switch a light off need `on` flags on every kind they use.
+  bool on_flags() const {
+    return (!directional || directional_on) && (!point || point_on) && (!spot || spot_on);
+  }
 };
+
+// Fits a probe's scene to what the spec can express (fit.cc): the spec's conventions; under the
+// quadratic law k_c = 0.25, k_l = 0.5·c, k_q = c from the probe's c, so that all three matter and
+// the law still falls off like 1/(c·d²) far away; a smooth cone's outer cutoff 40 % beyond the
+// probe's cutoff (at most half-way to π/2), the cutoff being the inner one; no exponent where the
+// spot has none; a light the spec cannot switch off made black instead; under a global ambient,
+// the lights' ambient colours summed into the scene's one. Every generator's scene goes through it.
+void fit_scene(const Available& lights, model::Scene& scene);
 
 struct CatalogueOptions {
   Available lights;

@@ -78,8 +78,9 @@ std::vector<Probe> scene_probes(const CatalogueOptions& o) {
     out.push_back(std::move(p));
   }
   for (int off = 0; off < 3; ++off) {
-    const bool have[3] = {a.directional, a.point, a.spot};
-    if (!have[off]) continue;
+    const bool have[3] = {a.directional && a.directional_on, a.point && a.point_on,
+                          a.spot && a.spot_on};
+    if (!have[off]) continue;  // no such light, or the spec cannot switch it off
     static const char* ids[3] = {"on_flags.directional_off", "on_flags.point_off",
                                  "on_flags.spot_off"};
     Probe p = base(o, ids[off], Term::OnFlags, "one light off while the others shine");

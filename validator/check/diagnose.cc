@@ -197,7 +197,15 @@ std::string scoped(const std::string& explanation, Scope scope) {
 // then pairs. Empty when nothing fits; `closest` is then the best near miss.
 std::vector<Candidate> explain(const std::vector<const Observation*>& mine,
                                const EvalSettings& settings, Candidate& closest, bool pairs) {
-  const auto& catalogue = mistake_catalogue();
+  // Only the mistakes the spec's conventions can have (every probe carries them in its scene).
+  // Pointers into the static catalogue: the candidates returned keep them.
+  std::vector<const MistakeEntry*> catalogue;
+  if (!mine.empty()) {
+    const auto& conventions = mine.front()->probe ? mine.front()->probe->scene.conventions
+                                                  : mine.front()->mesh->scene.conventions;
+    for (const auto& e : mistake_catalogue())
+      if (mistake_applies(e, conventions)) catalogue.push_back(&e);
+  }
   // Interpolation mistakes only show, and can only be told from the exact model, on meshes.
   const bool meshes = std::any_of(mine.begin(), mine.end(), [](auto* o) { return o->mesh; });
   auto usable = [&](const MistakeEntry& e) { return !e.accepted && (meshes || !e.needs_mesh); };
@@ -212,10 +220,11 @@ std::vector<Candidate> explain(const std::vector<const Observation*>& mine,
       have_closest = true;
     }
   };
-  for (const auto& e : catalogue)
-    if (usable(e)) consider(Candidate(&e), e.hypothesis);
+  for (const MistakeEntry* p : catalogue)
+    if (usable(*p)) consider(Candidate(p), p->hypothesis);
   if (!found.empty()) return found;
-  for (const auto& e : catalogue) {
+  for (const MistakeEntry* p : catalogue) {
+    const MistakeEntry& e = *p;
     if (!usable(e) || e.hypothesis.input != InputDeviation::None) continue;
     for (Scope sc : {Scope::Directional, Scope::Point, Scope::Spot}) {
       Hypothesis h = e.hypothesis;
@@ -225,10 +234,10 @@ std::vector<Candidate> explain(const std::vector<const Observation*>& mine,
   }
   if (!found.empty() || !pairs) return found;
   for (size_t i = 0; i < catalogue.size() && found.empty(); ++i) {
-    const auto& a = catalogue[i];
+    const auto& a = *catalogue[i];
     if (a.needs_mesh && !meshes) continue;
     for (size_t j = i + 1; j < catalogue.size(); ++j) {
-      const auto& b = catalogue[j];
+      const auto& b = *catalogue[j];
       if ((b.needs_mesh && !meshes) || (a.accepted && b.accepted)) continue;
       if (a.hypothesis.input != InputDeviation::None && b.hypothesis.input != InputDeviation::None)
         continue;

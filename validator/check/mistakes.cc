@@ -73,6 +73,39 @@ const std::vector<MistakeEntry>& mistake_catalogue() {
               "add material.ambient * light.ambient for every light that is on"),
       formula("specular_gated_by_ndotl", Deviation::kSpecularGatedByNdotl,
               "specular only where n.l > 0 (the textbook form)", "", {}),
+      // The mistakes of the other conventions (docs/CONVENTIONS.md); mistake_applies() offers
+      // each only under the spec that can have it.
+      formula("phong_instead_of_blinn", Deviation::kPhongInsteadOfBlinn,
+              "your specular matches Phong's max(0, r.v)^shininess where the model asks for "
+              "Blinn-Phong's max(0, n.h)^shininess",
+              "use the half vector: h = normalize(l + v); pow(max(dot(n, h), 0.0), shininess)"),
+      formula("ambient_not_attenuated", Deviation::kAmbientNotAttenuated,
+              "your ambient term does not fall off with distance; the spec attenuates it with "
+              "the diffuse and specular terms",
+              "multiply the light's ambient term by the attenuation too"),
+      formula("attenuation_squared", Deviation::kAttenuationSquared,
+              "your light falls off as 1/(c d^2), the model's as 1/(c d)",
+              "divide by attenuation * d, not attenuation * d * d"),
+      formula("attenuation_terms_swapped", Deviation::kAttenuationTermsSwapped,
+              "your attenuation multiplies d by the quadratic coefficient and d^2 by the linear "
+              "one",
+              "1.0 / (light.constant + light.linear * d + light.quadratic * (d * d))"),
+      formula("cutoff_not_converted", Deviation::kCutoffNotConverted,
+              "your cone compares an angle in radians with the cutoff in degrees",
+              "convert the cutoff first: acos(dot(s, -l)) <= radians(spotLight.cutoff)"),
+      formula("cutoff_cosine_as_angle", Deviation::kCutoffCosineAsAngle,
+              "your cone compares the angle acos(s.(-l)) with the cutoff, which is already a "
+              "cosine",
+              "compare cosines: dot(s, -l) >= spotLight.cutoff"),
+      formula("spot_edge_hard", Deviation::kSpotEdgeHard,
+              "your spot light stops sharply at the inner cutoff: the smooth falloff to the outer "
+              "cutoff is missing",
+              "intensity = clamp((theta - outerCutOff) / (cutOff - outerCutOff), 0.0, 1.0) with "
+              "theta = dot(l, normalize(-light.direction)), then multiply by it"),
+      formula("spot_intensity_unclamped", Deviation::kSpotIntensityUnclamped,
+              "your smooth cone's intensity is not clamped: it exceeds 1 inside the inner cone "
+              "and subtracts light outside the outer one",
+              "clamp((theta - outerCutOff) / (cutOff - outerCutOff), 0.0, 1.0)"),
       input("normal_matrix_missing", InputDeviation::NormalMatrixMissing,
             "your normals are transformed by the model matrix, not its inverse transpose: under "
             "non-uniform scale they are no longer perpendicular to the surface",
@@ -92,6 +125,12 @@ const std::vector<MistakeEntry>& mistake_catalogue() {
                    "compute the lighting in the fragment shader, per pixel", false, {}, true},
   };
   return entries;
+}
+
+bool mistake_applies(const MistakeEntry& e, const model::Conventions& conventions) {
+  for (auto d : e.hypothesis.variant.deviations())
+    if (!model::deviation_applies(d, conventions)) return false;
+  return true;
 }
 
 const MistakeEntry* find_mistake(const std::string& id) {

@@ -28,5 +28,8 @@ struct MistakeEntry {
 // The registry: adding a mistake is adding one entry in mistakes.cc.
 const std::vector<MistakeEntry>& mistake_catalogue();
 const MistakeEntry* find_mistake(const std::string& id);
+// Whether the mistake can occur under a spec's conventions (model::deviation_applies for each of
+// its deviations): a Blinn-Phong spec has no "blinn_phong" mistake but a "phong_instead_of_blinn".
+bool mistake_applies(const MistakeEntry& e, const model::Conventions& conventions);
 
 }  // namespace fiatlux::check

@@ -198,6 +198,7 @@ probes::MeshProbe render_probe(const probes::Available& lights, int width, int h
     s.attenuation = 0.08;
     p.scene.spot_lights = {s};
   }
+  probes::fit_scene(lights, p.scene);
   // One mesh: the sphere (normals from its centre) and the plane y = −1 beneath it.
   p.mesh = probes::uv_sphere(40, 24, 1.0);
   const int cells = 24;

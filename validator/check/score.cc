@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "check/check.h"
+#include "check/conventions.h"
 
 namespace fiatlux::check {
 
@@ -26,7 +27,34 @@ probes::Available available_lights(const spec::Spec& spec) {
   a.directional_count = count(spec::LightKind::Directional);
   a.point_count = count(spec::LightKind::Point);
   a.spot_count = count(spec::LightKind::Spot);
+  a.conventions = model_conventions(spec.conventions);
+  auto has_on = [&](spec::LightKind k) {
+    const auto* l = spec.light(k);
+    return !l || l->uniform.member("on") != nullptr;
+  };
+  a.directional_on = has_on(spec::LightKind::Directional);
+  a.point_on = has_on(spec::LightKind::Point);
+  a.spot_on = has_on(spec::LightKind::Spot);
+  const auto* spot = spec.light(spec::LightKind::Spot);
+  a.spot_exponent = !spot || spot->uniform.member("exponent") != nullptr;
   return a;
+}
+
+model::Conventions model_conventions(const spec::Conventions& c) {
+  model::Conventions m;
+  m.attenuation = c.attenuation == "quadratic"     ? model::AttenuationLaw::kQuadratic
+                  : c.attenuation == "inverse_c_d" ? model::AttenuationLaw::kInverseCD
+                                                   : model::AttenuationLaw::kInverseCD2;
+  m.specular = c.blinn_phong ? model::SpecularModel::kBlinnPhong : model::SpecularModel::kPhong;
+  m.cutoff_units = c.cutoff_units == spec::CutoffUnits::Degrees  ? model::CutoffUnits::kDegrees
+                   : c.cutoff_units == spec::CutoffUnits::Cosine ? model::CutoffUnits::kCosine
+                                                                 : model::CutoffUnits::kRadians;
+  m.smooth_cone = c.smooth_cone;
+  m.ambient_attenuated = c.ambient_attenuated;
+  m.ambient_in_cone = c.ambient_cut_by_cone;
+  m.global_ambient = c.global_ambient;
+  m.view_space = c.lights_in_view_space;
+  return m;
 }
 
 EvalSettings eval_settings(const spec::Spec& spec) {
@@ -55,6 +83,9 @@ std::string skip_reason(probes::Term t, const spec::Spec& spec) {
     case probes::Term::Attenuation: return who + " has no point light";
     case probes::Term::Spot: return who + " has no spot light";
     case probes::Term::Elements: return who + " has no array of lights";
+    case probes::Term::OnFlags:
+      if (!available_lights(spec).on_flags()) return who + "'s lights have no `on` flags";
+      return "no probe of the spec's lights exercises this term";
     case probes::Term::Interpolation:
       return "mesh probes run at standard and thorough quality, with a directional or point light";
     default: return "no probe of the spec's lights exercises this term";

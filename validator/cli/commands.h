@@ -69,7 +69,7 @@ int run_check_command(const CheckCommandOptions& opts);
 
 // `grade`, `merge` and the hidden `grade-one` (grade_command.cc; validator/grade does the work).
 struct GradeCommandOptions {
-  std::string spec, submissions, out, shard, backend = "auto", quality = "standard";
+  std::string spec, submissions, out, shard, backend = "auto", quality = "standard", scene;
   int jobs = 0, memory_mb = 2048;
   double timeout_s = 10;
   std::vector<std::string> formats;
@@ -78,7 +78,7 @@ struct GradeCommandOptions {
 void add_grade_command(CLI::App& app, GradeCommandOptions& opts);
 int run_grade_command(const GradeCommandOptions& opts);
 struct GradeOneCommandOptions {
-  std::string spec, submission, backend = "auto", quality = "standard", version;
+  std::string spec, submission, backend = "auto", quality = "standard", version, scene;
   std::vector<std::string> formats;
 };
 void add_grade_one_command(CLI::App& app, GradeOneCommandOptions& opts);

@@ -39,6 +39,9 @@ void add_grade_command(CLI::App& app, GradeCommandOptions& opts) {
       ->check(CLI::IsMember({"auto", "egl", "egl-device", "osmesa"}));
   cmd->add_option("--quality", opts.quality, "quick, standard (default) or thorough (see check)")
       ->check(CLI::IsMember({"quick", "standard", "thorough"}));
+  cmd->add_option("--scene", opts.scene,
+                  "A scene of the spec (a stage of the assignment): lint, check and score only "
+                  "its lights and terms");
   cmd->add_flag("--quiet,-q", opts.quiet, "No progress and no closing table");
   cmd->footer(
       "Exit status: 0 every selected submission has a result (whatever it scored), 2 bad usage, "
@@ -54,6 +57,7 @@ void add_grade_one_command(CLI::App& app, GradeOneCommandOptions& opts) {
   cmd->add_option("--backend", opts.backend);
   cmd->add_option("--quality", opts.quality);
   cmd->add_option("--version-text", opts.version);
+  cmd->add_option("--scene", opts.scene);
 }
 
 void add_merge_command(CLI::App& app, MergeCommandOptions& opts) {
@@ -76,6 +80,7 @@ int run_grade_command(const GradeCommandOptions& opts) {
   g.retry_errors = opts.retry_errors;
   g.backend = opts.backend;
   g.quality = opts.quality;
+  g.scene = opts.scene;
   g.version = FIATLUX_VERSION;
   g.quiet = opts.quiet;
   if (!opts.shard.empty() && !grade::parse_shard(opts.shard, g.shard)) {
@@ -93,6 +98,7 @@ int run_grade_one_command(const GradeOneCommandOptions& opts) {
   g.formats = opts.formats;
   g.backend = opts.backend;
   g.quality = opts.quality;
+  g.scene = opts.scene;
   g.version = opts.version;
   return grade::run_grade_one(g);
 }

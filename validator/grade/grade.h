@@ -35,6 +35,7 @@ struct GradeOptions {
   Shard shard;
   std::string backend = "auto";
   std::string quality = "standard";         // check::Quality: quick | standard | thorough
+  std::string scene;                        // a scene of the spec; empty: the whole spec
   std::string version;                      // fiatlux's, for the report formats
   std::string self_exe = "/proc/self/exe";  // the binary that runs `grade-one`
   bool quiet = false;                       // no progress on stderr
@@ -50,6 +51,7 @@ struct GradeOneOptions {
   std::vector<std::string> formats;
   std::string backend = "auto";
   std::string quality = "standard";
+  std::string scene;
   std::string version;
 };
 int run_grade_one(const GradeOneOptions& options);

@@ -15,6 +15,7 @@
 #include "grade/grade.h"
 #include "grade/result.h"
 #include "report/lint_report.h"
+#include "spec/scenes.h"
 
 namespace fiatlux::grade {
 namespace {
@@ -58,6 +59,7 @@ int run_grade_one(const GradeOneOptions& opts) {
   std::set_new_handler(out_of_memory);
   if (!kAddressSanitizer) install_crash_handlers(kOomLine, kOomExit);  // ASan reports its own
   auto spec = spec::load_spec(opts.spec);
+  if (spec && !opts.scene.empty()) spec = spec::select_scene(*spec, opts.scene);
   if (!spec) {
     std::cerr << "fiatlux grade-one: " << spec.error().format() << "\n";
     return 3;

@@ -22,6 +22,7 @@
 #include "grade/scheduler.h"
 #include "grade/submissions.h"
 #include "grade/summary.h"
+#include "spec/scenes.h"
 #include "spec/spec.h"
 
 namespace fiatlux::grade {
@@ -54,6 +55,10 @@ std::vector<std::string> child_argv(const GradeOptions& o, const std::string& sp
   std::vector<std::string> argv = {"fiatlux",      "grade-one", "--spec",         spec_abs,
                                    "--submission", s.dir,       "--backend",      o.backend,
                                    "--quality",    o.quality,   "--version-text", o.version};
+  if (!o.scene.empty()) {
+    argv.push_back("--scene");
+    argv.push_back(o.scene);
+  }
   for (const auto& f : o.formats) {
     argv.push_back("--format");
     argv.push_back(f);
@@ -115,6 +120,9 @@ int run_grade(const GradeOptions& o) {
   if (!check::parse_quality(o.quality)) return usage("--quality is quick, standard or thorough");
   auto spec = spec::load_spec(o.spec);
   if (!spec) return usage(spec.error().format());
+  if (!o.scene.empty()) {  // an unknown scene is a usage error before any child runs
+    if (auto s = spec::select_scene(*spec, o.scene); !s) return usage(s.error().format());
+  }
   const std::string spec_text = read_whole(o.spec).value_or("");
   std::error_code ec;
   if (!fs::is_directory(o.submissions, ec))

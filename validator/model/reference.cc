@@ -18,15 +18,17 @@ using D = Deviation;
 glm::dvec3 gated(bool pass, const glm::dvec3& value) { return pass ? value : glm::dvec3(0.0); }
 
 // The geometry and terms every kind of light shares, given its light vector and attenuation.
-void shade_common(const Material& m, const glm::dvec3& n, const glm::dvec3& v,
-                  const glm::dvec3& l_a, const glm::dvec3& l_d, const glm::dvec3& l_s,
-                  const Variant& variant, LightTerms& t) {
+void shade_common(const Conventions& conv, const Material& m, const glm::dvec3& n,
+                  const glm::dvec3& v, const glm::dvec3& l_a, const glm::dvec3& l_d,
+                  const glm::dvec3& l_s, const Variant& variant, LightTerms& t) {
   t.contributes = t.on || variant.has(D::kLightOnIgnored);
   t.n_dot_l = glm::dot(n, t.l);
-  t.spec_dir = variant.has(D::kBlinnPhong) ? half_vector(t.l, v) : reflection(t.l, n, variant);
-  t.spec_cos = glm::dot(variant.has(D::kBlinnPhong) ? n : v, t.spec_dir);
+  const bool half = uses_half_vector(conv, variant);
+  t.spec_dir = half ? half_vector(t.l, v) : reflection(t.l, n, variant);
+  t.spec_cos = glm::dot(half ? n : v, t.spec_dir);
   if (!t.contributes) return;  // the terms stay 0
   t.ambient = ambient_term(m.ambient, l_a, variant) * t.ambient_attenuation;
+  if (conv.ambient_in_cone) t.ambient = gated(t.cone.in_cone, t.ambient * t.cone.factor);
   // The cone gates diffuse and specular as the shader's `if` does; the factor is 1 for
   // non-spot lights.
   const double scale = t.attenuation * t.cone.factor;
@@ -73,8 +75,39 @@ glm::dvec3 half_vector(const glm::dvec3& l, const glm::dvec3& v) { return glm::n
 
 double specular_cosine(const glm::dvec3& n, const glm::dvec3& l, const glm::dvec3& v,
                        const Variant& variant) {
-  if (variant.has(D::kBlinnPhong)) return glm::dot(n, half_vector(l, v));
+  return specular_cosine(Conventions{}, n, l, v, variant);
+}
+
+double specular_cosine(const Conventions& conv, const glm::dvec3& n, const glm::dvec3& l,
+                       const glm::dvec3& v, const Variant& variant) {
+  if (uses_half_vector(conv, variant)) return glm::dot(n, half_vector(l, v));
   return glm::dot(reflection(l, n, variant), v);
+}
+
+bool uses_half_vector(const Conventions& conv, const Variant& variant) {
+  return conv.specular == SpecularModel::kBlinnPhong ? !variant.has(D::kPhongInsteadOfBlinn)
+                                                     : variant.has(D::kBlinnPhong);
+}
+
+bool deviation_applies(Deviation d, const Conventions& conv) {
+  const bool hard = !conv.smooth_cone;
+  switch (d) {
+    case D::kBlinnPhong: return conv.specular == SpecularModel::kPhong;
+    case D::kPhongInsteadOfBlinn: return conv.specular == SpecularModel::kBlinnPhong;
+    case D::kReflectWrongSign: return conv.specular == SpecularModel::kPhong;
+    case D::kAttenuationLinear: return conv.attenuation != AttenuationLaw::kInverseCD;
+    case D::kAttenuationSquared: return conv.attenuation == AttenuationLaw::kInverseCD;
+    case D::kAttenuationTermsSwapped: return conv.attenuation == AttenuationLaw::kQuadratic;
+    case D::kAttenuationOnAmbient: return !conv.ambient_attenuated;
+    case D::kAmbientNotAttenuated: return conv.ambient_attenuated;
+    case D::kCutoffCosine:
+    case D::kCutoffDegrees: return hard && conv.cutoff_units == CutoffUnits::kRadians;
+    case D::kCutoffNotConverted: return hard && conv.cutoff_units == CutoffUnits::kDegrees;
+    case D::kCutoffCosineAsAngle: return hard && conv.cutoff_units == CutoffUnits::kCosine;
+    case D::kSpotEdgeHard:
+    case D::kSpotIntensityUnclamped: return conv.smooth_cone;
+    default: return d < D::kCount;
+  }
 }
 
 glm::dvec3 ambient_term(const glm::dvec3& k_a, const glm::dvec3& l_a, const Variant& variant) {
@@ -118,6 +151,73 @@ double ambient_attenuation_factor(double c, double d, const Variant& variant) {
   return variant.has(D::kAttenuationOnAmbient) ? attenuation_law(c, d, variant) : 1.0;
 }
 
+double attenuation_law(const Conventions& conv, const Attenuation& k, double d,
+                       const Variant& variant) {
+  switch (conv.attenuation) {
+    case AttenuationLaw::kInverseCD2:
+      return variant.has(D::kAttenuationLinear) ? 1.0 / (k.c * d) : 1.0 / (k.c * d * d);
+    case AttenuationLaw::kInverseCD:
+      return variant.has(D::kAttenuationSquared) ? 1.0 / (k.c * d * d) : 1.0 / (k.c * d);
+    case AttenuationLaw::kQuadratic: {
+      double lin = k.k_l, quad = k.k_q;
+      if (variant.has(D::kAttenuationTermsSwapped)) std::swap(lin, quad);
+      const double d2 = variant.has(D::kAttenuationLinear) ? d : d * d;
+      return 1.0 / (k.k_c + lin * d + quad * d2);
+    }
+  }
+  return 1.0;
+}
+
+double attenuation_factor(const Conventions& conv, const Attenuation& k, double d,
+                          const Variant& variant) {
+  return variant.has(D::kAttenuationMissing) ? 1.0 : attenuation_law(conv, k, d, variant);
+}
+
+double ambient_attenuation_factor(const Conventions& conv, const Attenuation& k, double d,
+                                  const Variant& variant) {
+  const bool attenuated = conv.ambient_attenuated ? !variant.has(D::kAmbientNotAttenuated)
+                                                  : variant.has(D::kAttenuationOnAmbient);
+  return attenuated ? attenuation_law(conv, k, d, variant) : 1.0;
+}
+
+SpotCone spot_cone(const Conventions& conv, const SpotLight& light, const glm::dvec3& l,
+                   const Variant& variant) {
+  if (!conv.smooth_cone) {
+    double cutoff = light.cutoff;
+    if (variant.has(D::kCutoffNotConverted)) cutoff = light.cutoff * 180.0 / std::numbers::pi;
+    if (variant.has(D::kCutoffCosineAsAngle)) cutoff = std::cos(light.cutoff);
+    SpotCone cone = spot_cone(light.dir, l, cutoff, light.has_exponent ? light.exponent : 0.0,
+                              variant);
+    if (!light.has_exponent && cone.in_cone) cone.factor = 1.0;
+    return cone;
+  }
+  SpotCone cone;
+  cone.smooth = true;
+  const glm::dvec3 s = glm::normalize(light.dir);
+  cone.cos_angle = glm::dot(s, variant.has(D::kSpotDirSign) ? l : -l);
+  cone.angle = std::acos(std::clamp(cone.cos_angle, -1.0, 1.0));
+  const double cos_inner = std::cos(light.cutoff), cos_outer = std::cos(light.outer_cutoff);
+  if (variant.has(D::kSpotEdgeHard)) {
+    cone.smooth = false;
+    cone.threshold = light.cutoff;
+    cone.in_cone = cone.angle <= cone.threshold;
+    cone.intensity = cone.in_cone ? 1.0 : 0.0;
+  } else {
+    cone.threshold = light.outer_cutoff;
+    const double ramp = (cone.cos_angle - cos_outer) / (cos_inner - cos_outer);
+    cone.intensity = variant.has(D::kSpotIntensityUnclamped) ? ramp : std::clamp(ramp, 0.0, 1.0);
+    cone.in_cone = variant.has(D::kSpotIntensityUnclamped) || ramp > 0.0;
+  }
+  if (!cone.in_cone) {
+    cone.factor = 0.0;
+    return cone;
+  }
+  cone.factor = cone.intensity;
+  if (light.has_exponent && !variant.has(D::kSpotExponentMissing))
+    cone.factor *= glsl_pow(std::max(0.0, cone.cos_angle), light.exponent);
+  return cone;
+}
+
 SpotCone spot_cone(const glm::dvec3& axis, const glm::dvec3& l, double cutoff, double exponent,
                    const Variant& variant) {
   SpotCone cone;
@@ -130,13 +230,18 @@ SpotCone spot_cone(const glm::dvec3& axis, const glm::dvec3& l, double cutoff, d
   if (!cone.in_cone) {
     cone.factor = 0.0;
   } else {
-    cone.factor = variant.has(D::kSpotExponentMissing) ? 1.0 : glsl_pow(cone.cos_angle, exponent);
+    // max(0, ·) as shaders write it: the same inside a cone narrower than π/2, and a cone test
+    // that lets samples behind the light in (a mistake) then predicts 0, not NaN.
+    cone.factor = variant.has(D::kSpotExponentMissing)
+                      ? 1.0
+                      : glsl_pow(std::max(0.0, cone.cos_angle), exponent);
   }
   return cone;
 }
 
 Shading shade(const Scene& scene, const Surface& surface, const Variant& variant) {
   Shading out;
+  const Conventions& conv = scene.conventions;
   out.n = surface.n;
   out.v = view_vector(scene.eye, surface.p, variant);
   const Material& m = scene.material;
@@ -150,7 +255,7 @@ Shading shade(const Scene& scene, const Surface& surface, const Variant& variant
     t.index = i;
     t.on = light.on;
     t.l = dir_light_vector(light.dir, variant);
-    shade_common(m, out.n, out.v, light.ambient, light.diffuse, light.specular, variant, t);
+    shade_common(conv, m, out.n, out.v, light.ambient, light.diffuse, light.specular, variant, t);
     out.lights.push_back(t);
   }
   for (std::size_t i = 0; i < scene.point_lights.size(); ++i) {
@@ -161,9 +266,10 @@ Shading shade(const Scene& scene, const Surface& surface, const Variant& variant
     t.on = light.on;
     t.l = point_light_vector(light.pos, surface.p);
     t.distance = light_distance(light.pos, surface.p);
-    t.attenuation = attenuation_factor(light.attenuation, t.distance, variant);
-    t.ambient_attenuation = ambient_attenuation_factor(light.attenuation, t.distance, variant);
-    shade_common(m, out.n, out.v, light.ambient, light.diffuse, light.specular, variant, t);
+    const Attenuation k{light.attenuation, light.constant, light.linear, light.quadratic};
+    t.attenuation = attenuation_factor(conv, k, t.distance, variant);
+    t.ambient_attenuation = ambient_attenuation_factor(conv, k, t.distance, variant);
+    shade_common(conv, m, out.n, out.v, light.ambient, light.diffuse, light.specular, variant, t);
     out.lights.push_back(t);
   }
   for (std::size_t i = 0; i < scene.spot_lights.size(); ++i) {
@@ -174,13 +280,15 @@ Shading shade(const Scene& scene, const Surface& surface, const Variant& variant
     t.on = light.on;
     t.l = point_light_vector(light.pos, surface.p);
     t.distance = light_distance(light.pos, surface.p);
-    t.attenuation = attenuation_factor(light.attenuation, t.distance, variant);
-    t.ambient_attenuation = ambient_attenuation_factor(light.attenuation, t.distance, variant);
-    t.cone = spot_cone(light.dir, t.l, light.cutoff, light.exponent, variant);
-    shade_common(m, out.n, out.v, light.ambient, light.diffuse, light.specular, variant, t);
+    const Attenuation k{light.attenuation, light.constant, light.linear, light.quadratic};
+    t.attenuation = attenuation_factor(conv, k, t.distance, variant);
+    t.ambient_attenuation = ambient_attenuation_factor(conv, k, t.distance, variant);
+    t.cone = spot_cone(conv, light, t.l, variant);
+    shade_common(conv, m, out.n, out.v, light.ambient, light.diffuse, light.specular, variant, t);
     out.lights.push_back(t);
   }
 
+  if (conv.global_ambient) out.ambient = ambient_term(m.ambient, scene.global_ambient, variant);
   for (const LightTerms& t : out.lights) {
     out.ambient += t.ambient;
     out.diffuse += t.diffuse;

@@ -4,6 +4,10 @@
 // per-light, per-term breakdown the diagnosis needs.
 //
 //   colour = Σ_lights on [ k_a·L_a + att·spot·( k_d·L_d·max(0, n·l) + k_s·L_s·max(0, r·v)^α ) ]
+//
+// with the slides' conventions; shade() follows the scene's Conventions (scene.h) for the
+// attenuation law, the base specular model, a smooth cone, an attenuated or cone-cut ambient and a
+// global ambient light.
 //   l = −normalize(dir) (directional) or normalize(pos − p); v = normalize(e − p);
 //   r = reflect(−l, n) = −l − 2(n·(−l))n = 2(n·l)n − l;
 //   att = 1/(c·d²) for point and spot lights, 1 for directional ones;
@@ -59,6 +63,9 @@ glm::dvec3 half_vector(const glm::dvec3& l, const glm::dvec3& v);
 // kReflectWrongSign and kViewVectorReversed apply through reflection() and the caller's v.
 double specular_cosine(const glm::dvec3& n, const glm::dvec3& l, const glm::dvec3& v,
                        const Variant& variant = {});
+// The same under the spec's conventions: n·h when uses_half_vector(conv, variant).
+double specular_cosine(const Conventions& conv, const glm::dvec3& n, const glm::dvec3& l,
+                       const glm::dvec3& v, const Variant& variant = {});
 
 // --- Terms --------------------------------------------------------------------------------------
 
@@ -90,6 +97,34 @@ double attenuation_factor(double c, double d, const Variant& variant = {});
 // The factor on a point or spot light's ambient term: 1, or the law under kAttenuationOnAmbient.
 double ambient_attenuation_factor(double c, double d, const Variant& variant = {});
 
+// A light's attenuation coefficients: c for the 1/(c·d²) and 1/(c·d) laws, k_c, k_l, k_q for the
+// quadratic one.
+struct Attenuation {
+  double c = 1.0;
+  double k_c = 1.0, k_l = 0.0, k_q = 0.0;
+};
+// The law under the spec's conventions (scene.h):
+//   kInverseCD2  1/(c·d²); 1/(c·d) under kAttenuationLinear
+//   kInverseCD   1/(c·d);  1/(c·d²) under kAttenuationSquared
+//   kQuadratic   1/(k_c + k_l·d + k_q·d²); k_q·d under kAttenuationLinear; k_l, k_q swapped
+//                under kAttenuationTermsSwapped
+double attenuation_law(const Conventions& conv, const Attenuation& k, double d,
+                       const Variant& variant = {});
+double attenuation_factor(const Conventions& conv, const Attenuation& k, double d,
+                          const Variant& variant = {});
+// On the ambient term: the law when the spec attenuates the ambient (Conventions::
+// ambient_attenuated) unless kAmbientNotAttenuated; otherwise 1 unless kAttenuationOnAmbient.
+double ambient_attenuation_factor(const Conventions& conv, const Attenuation& k, double d,
+                                  const Variant& variant = {});
+
+// Whether the specular cosine is n·h: the spec's model (Conventions::specular), swapped by
+// kBlinnPhong under Phong and by kPhongInsteadOfBlinn under Blinn-Phong.
+bool uses_half_vector(const Conventions& conv, const Variant& variant);
+
+// Whether a deviation can occur under these conventions (e.g. kAttenuationTermsSwapped needs the
+// quadratic law); the catalogue of mistakes offers only those that can.
+bool deviation_applies(Deviation d, const Conventions& conv);
+
 // The spot cone for light vector l. Exact model: cos_angle = ŝ·(−l) with ŝ = normalize(axis),
 // angle = acos(cos_angle) (cos_angle clamped to [−1, 1] first, to absorb double rounding), in the
 // cone when angle ≤ cutoff, factor (ŝ·(−l))^spot_exp (glsl_pow) inside, 0 outside. Variants:
@@ -100,9 +135,20 @@ struct SpotCone {
   double angle = 0.0;      // acos(cos_angle), radians
   double threshold = 0.0;  // what the test compares against: cutoff, or cutoff·π/180
   bool in_cone = true;
+  bool smooth = false;      // the smooth cone's ramp decides (no jump at its edge)
+  double intensity = 1.0;   // the smooth cone's ramp value (1 for a hard cone)
   double factor = 1.0;  // the spot factor multiplying diffuse and specular; 0 outside
 };
 SpotCone spot_cone(const glm::dvec3& axis, const glm::dvec3& l, double cutoff, double exponent,
+                   const Variant& variant = {});
+// The cone under the spec's conventions, for one spot light. Hard cone: as above, with the
+// threshold cutoff·180/π under kCutoffNotConverted and cos(cutoff) under kCutoffCosineAsAngle.
+// Smooth cone (Conventions::smooth_cone): intensity = clamp((ŝ·(−l) − cos γ)/(cos φ − cos γ), 0, 1)
+// with φ = cutoff (inner) and γ = outer_cutoff, in the cone where the intensity is above 0;
+// kSpotEdgeHard: a hard edge at φ; kSpotIntensityUnclamped: no clamp, so every sample is "in" and
+// the factor may be negative or above 1. The factor is the intensity times (ŝ·(−l))^spot_exp when
+// the light has an exponent.
+SpotCone spot_cone(const Conventions& conv, const SpotLight& light, const glm::dvec3& l,
                    const Variant& variant = {});
 
 // --- One sample ---------------------------------------------------------------------------------

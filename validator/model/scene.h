@@ -12,6 +12,39 @@
 
 namespace fiatlux::model {
 
+// The conventions a course's light model follows where courses differ (specs' "conventions";
+// docs/CONVENTIONS.md). The defaults are the CSE 167 slides'. Only what changes the formula is
+// here: how the host encodes a value (degrees, a cosine, a direction's sign, view space) is the
+// harness's business, and the model always works in world space with angles in radians.
+enum class AttenuationLaw {
+  kInverseCD2,    // 1/(c·d²) (the slides)
+  kInverseCD,     // 1/(c·d)
+  kQuadratic,     // 1/(k_c + k_l·d + k_q·d²) (OpenGL's fixed function, most tutorials)
+};
+enum class SpecularModel {
+  kPhong,       // max(0, r·v)^α, r = reflect(−l, n)
+  kBlinnPhong,  // max(0, n·h)^α, h = normalize(l + v)
+};
+// How the host gives the spot cone, which decides what a shader that mishandles it computes.
+enum class CutoffUnits { kRadians, kDegrees, kCosine };
+struct Conventions {
+  AttenuationLaw attenuation = AttenuationLaw::kInverseCD2;
+  SpecularModel specular = SpecularModel::kPhong;
+  CutoffUnits cutoff_units = CutoffUnits::kRadians;
+  // Hard cone: in when acos(ŝ·(−l)) ≤ cutoff. Smooth: the factor ramps from 1 at the inner cutoff
+  // to 0 at the outer one, clamp((ŝ·(−l) − cos outer)/(cos inner − cos outer), 0, 1).
+  bool smooth_cone = false;
+  bool ambient_attenuated = false;  // the attenuation multiplies the ambient term too
+  bool ambient_in_cone = false;     // the spot factor multiplies the ambient term too
+  // One ambient light for the scene (Scene::global_ambient), none per light.
+  bool global_ambient = false;
+  // The shader lights in view space: the formula is the same (the view matrix is rigid), but
+  // positions are relative to the eye, which the tolerance must know.
+  bool view_space = false;
+
+  friend bool operator==(const Conventions&, const Conventions&) = default;
+};
+
 // Phong material coefficients k_a, k_d, k_s and the shininess exponent α.
 struct Material {
   glm::dvec3 ambient{0.0};   // k_a, multiplies every light's L_a
@@ -44,6 +77,8 @@ struct PointLight {
   // c in 1/(c·d²), applied to the diffuse and specular terms only. c must be > 0; c = 0 gives an
   // infinite factor, as the shader's division would.
   double attenuation = 1.0;
+  // k_c, k_l, k_q under AttenuationLaw::kQuadratic (then `attenuation` is unused).
+  double constant = 1.0, linear = 0.0, quadratic = 0.0;
 };
 
 // A spot light: a point light restricted to a cone around its axis.
@@ -59,10 +94,18 @@ struct SpotLight {
   glm::dvec3 diffuse{0.0};
   glm::dvec3 specular{0.0};
   double attenuation = 1.0;  // c in 1/(c·d²), as for PointLight
+  double constant = 1.0, linear = 0.0, quadratic = 0.0;  // as for PointLight
+  // The smooth cone's outer half-angle (radians, > cutoff); `cutoff` is then the inner one.
+  double outer_cutoff = 0.6;
+  // False when the spec's spot light has no exponent: the factor is the cone's alone.
+  bool has_exponent = true;
 };
 
 struct Scene {
+  Conventions conventions;
   Material material;
+  // L_a of the one ambient light under Conventions::global_ambient (k_a·L_a is added once).
+  glm::dvec3 global_ambient{0.0};
   glm::dvec3 eye{0.0, 0.0, 5.0};  // camera position e, world space
   std::vector<DirLight> dir_lights;
   std::vector<PointLight> point_lights;

@@ -37,10 +37,28 @@ double uniform_direction_error(const ToleranceConfig& cfg) {
   return (1.0 + cfg.normalize_ulps) * kU;
 }
 
-// Relative error of the attenuation law at distance d whose vector is E off.
-double law_relative_error(double e, double d, const Variant& variant) {
+// Relative error of the attenuation law at distance d whose vector is E off. 1/(c·d^p): p·E/d
+// plus (7 + p)u for the roundings (header). 1/(k_c + a·d + b·d^q): the denominator moves by
+// (|a| + q·|b|·d^(q−1))·E, plus 3u of its magnitude for the products and sums, then 3u for the
+// coefficients' rounding and the division.
+double law_relative_error(const Conventions& conv, const Attenuation& k, double e, double d,
+                          const Variant& variant) {
   if (!(d > 0.0)) return kInf;
-  return variant.has(D::kAttenuationLinear) ? e / d + 8.0 * kU : 2.0 * e / d + 9.0 * kU;
+  if (conv.attenuation == AttenuationLaw::kQuadratic) {
+    double a = k.k_l, b = k.k_q;
+    if (variant.has(D::kAttenuationTermsSwapped)) std::swap(a, b);
+    const double q = variant.has(D::kAttenuationLinear) ? 1.0 : 2.0;
+    const double den = k.k_c + a * d + b * std::pow(d, q);
+    if (!(std::abs(den) > 0.0)) return kInf;
+    const double mag = std::abs(k.k_c) + std::abs(a * d) + std::abs(b * std::pow(d, q));
+    return ((std::abs(a) + q * std::abs(b) * std::pow(d, q - 1.0)) * e + 3.0 * kU * mag) /
+               std::abs(den) +
+           6.0 * kU;
+  }
+  const bool squared = conv.attenuation == AttenuationLaw::kInverseCD2
+                           ? !variant.has(D::kAttenuationLinear)
+                           : variant.has(D::kAttenuationSquared);
+  return squared ? 2.0 * e / d + 9.0 * kU : e / d + 8.0 * kU;
 }
 
 // How far acos moves when its argument moves by up to dc: the interval image, finite near ±1
@@ -130,11 +148,16 @@ std::string Tolerance::reasons() const {
 Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& shading,
                     const Variant& variant, const ToleranceConfig& cfg) {
   Tolerance out;
+  const Conventions& conv = scene.conventions;
   out.lights.resize(shading.lights.size());
   const double safety = cfg.safety_factor;
   const Material& m = scene.material;
   const double dn = cfg.normal_ulps * kU;
-  const double dv = direction_error(scene.eye, surface.p, cfg);
+  // Positions as the shader holds them: lit in view space, every position is relative to the eye,
+  // so a light and a surface point far from the camera cancel digits there (rotation keeps norms).
+  const glm::dvec3 origin = conv.view_space ? scene.eye : glm::dvec3(0.0);
+  const glm::dvec3 p_shader = surface.p - origin;
+  const double dv = direction_error(scene.eye - origin, p_shader, cfg);
   if (!(dv <= cfg.degenerate_direction)) out.degenerate = true;
 
   glm::dvec3 delta_total(0.0);
@@ -151,10 +174,12 @@ Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& s
     double dl = uniform_direction_error(cfg);
     double rel_law = 0.0;
     const SpotLight* spot = nullptr;
-    auto from_position = [&](const glm::dvec3& pos, double c) {
-      dl = direction_error(pos, surface.p, cfg);
-      rel_law = law_relative_error(difference_error(pos, surface.p, cfg), t.distance, variant) +
-                (c > 0.0 ? 0.0 : kInf);
+    auto from_position = [&](const glm::dvec3& pos, const Attenuation& k) {
+      dl = direction_error(pos - origin, p_shader, cfg);
+      const bool defined = conv.attenuation == AttenuationLaw::kQuadratic || k.c > 0.0;
+      rel_law = law_relative_error(conv, k, difference_error(pos - origin, p_shader, cfg), t.distance,
+                                   variant) +
+                (defined ? 0.0 : kInf);
     };
     if (t.kind == LightKind::kDirectional) {
       const DirLight& light = scene.dir_lights[t.index];
@@ -166,20 +191,20 @@ Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& s
       l_a = light.ambient;
       l_d = light.diffuse;
       l_s = light.specular;
-      from_position(light.pos, light.attenuation);
+      from_position(light.pos, {light.attenuation, light.constant, light.linear, light.quadratic});
     } else {
       spot = &scene.spot_lights[t.index];
       l_a = spot->ambient;
       l_d = spot->diffuse;
       l_s = spot->specular;
-      from_position(spot->pos, spot->attenuation);
+      from_position(spot->pos, {spot->attenuation, spot->constant, spot->linear, spot->quadratic});
     }
     if (!(dl <= cfg.degenerate_direction)) out.degenerate = true;
     if (t.attenuation > kFloatRange || t.ambient_attenuation > kFloatRange) out.out_of_range = true;
 
     const double dnl = dn + dl + 4.0 * kU;
     double dx = 0.0;  // error of the specular base
-    if (variant.has(D::kBlinnPhong)) {
+    if (uses_half_vector(conv, variant)) {
       const double m_lv = glm::length(t.l + shading.v);
       const double dh = m_lv > 0.0 ? (dl + dv + 2.0 * kU) / m_lv + cfg.normalize_ulps * kU : kInf;
       if (!(dh <= cfg.degenerate_direction)) out.degenerate = true;
@@ -194,10 +219,11 @@ Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& s
                             ? 0.0
                             : att * rel_law;
     const double aatt = t.ambient_attenuation;
+    const bool ambient_attenuated = conv.ambient_attenuated
+                                        ? !variant.has(D::kAmbientNotAttenuated)
+                                        : variant.has(D::kAttenuationOnAmbient);
     const double daatt =
-        (t.kind != LightKind::kDirectional && variant.has(D::kAttenuationOnAmbient))
-            ? aatt * rel_law
-            : 0.0;
+        (t.kind != LightKind::kDirectional && ambient_attenuated) ? aatt * rel_law : 0.0;
 
     // The spot factor, in and at the edge of the cone.
     double sf_in = 1.0, dsf_in = 0.0;
@@ -205,7 +231,28 @@ Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& s
     if (spot) {
       const double dcos = uniform_direction_error(cfg) + dl + 4.0 * kU;
       const SpotCone& cone = t.cone;
-      if (variant.has(D::kCutoffCosine)) {
+      if (cone.smooth) {
+        // The ramp (cos − cos γ)/(cos φ − cos γ) is continuous; clamp is 1-Lipschitz. cos φ and
+        // cos γ arrive as float uniforms or come from the shader's cos(), which has no guarantee:
+        // acos_floor stands for it, as for the hard cone.
+        const double ci = std::cos(spot->cutoff), co = std::cos(spot->outer_cutoff);
+        const double dci = kU * std::abs(ci) + std::sin(spot->cutoff) * cfg.acos_floor;
+        const double dco = kU * std::abs(co) + std::sin(spot->outer_cutoff) * cfg.acos_floor;
+        const double width = std::abs(ci - co);
+        const double ramp = (cone.cos_angle - co) / (ci - co);
+        const double dramp = width > 0.0 ? (dcos + dco + std::abs(ramp) * (dci + dco)) / width +
+                                               4.0 * kU * std::abs(ramp)
+                                         : kInf;
+        sf_in = cone.intensity;
+        dsf_in = dramp;
+        if (spot->has_exponent && !variant.has(D::kSpotExponentMissing)) {
+          const double pw = glsl_pow(std::max(0.0, cone.cos_angle), spot->exponent);
+          const PowError pe = pow_error(std::max(0.0, cone.cos_angle), dcos, spot->exponent, true);
+          dsf_in = std::abs(cone.intensity) * pe.abs + std::abs(pw) * dramp;
+          sf_in = cone.intensity * pw;
+          if (pe.undefined && cone.in_cone) out.glsl_undefined = true;
+        }
+      } else if (variant.has(D::kCutoffCosine)) {
         const double margin = safety * (dcos + kU * std::abs(cone.threshold));
         near_edge = std::abs(cone.cos_angle - cone.threshold) <= margin;
       } else {
@@ -214,9 +261,9 @@ Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& s
             safety * (dangle + 2.0 * kU * std::abs(cone.threshold)) + cfg.acos_floor;
         near_edge = std::abs(cone.angle - cone.threshold) <= margin;
       }
-      if (!variant.has(D::kSpotExponentMissing)) {
-        sf_in = glsl_pow(cone.cos_angle, spot->exponent);
-        const PowError pe = pow_error(cone.cos_angle, dcos, spot->exponent, false);
+      if (!cone.smooth && spot->has_exponent && !variant.has(D::kSpotExponentMissing)) {
+        sf_in = glsl_pow(std::max(0.0, cone.cos_angle), spot->exponent);
+        const PowError pe = pow_error(std::max(0.0, cone.cos_angle), dcos, spot->exponent, true);
         dsf_in = pe.abs;
         if (pe.undefined && cone.in_cone) out.glsl_undefined = true;
       }
@@ -239,6 +286,10 @@ Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& s
     glm::dvec3 d_amb(0.0), d_diff(0.0), d_spec(0.0);
     if (!variant.has(D::kAmbientMissing)) {
       d_amb = glm::abs(t.ambient) * (4.0 * kU) + glm::abs(c_a) * daatt;
+      if (spot && conv.ambient_in_cone)
+        d_amb = in_cone ? glm::abs(t.ambient) * (5.0 * kU) +
+                              glm::abs(c_a) * (std::abs(sf_in) * daatt + std::abs(aatt) * dsf_in)
+                        : glm::dvec3(0.0);
     }
     if (in_cone) {
       d_diff = glm::abs(c_d) * (std::abs(scale) * dnl + std::abs(f) * dscale) +
@@ -266,7 +317,9 @@ Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& s
     // Discontinuities: what appears or vanishes when the test flips.
     const glm::dvec3 spec_ungated = c_s * g * scale;
     if (spot && near_edge) {
-      jumps.push_back(glm::abs(c_d * f * scale + (gated_off ? glm::dvec3(0.0) : spec_ungated)));
+      glm::dvec3 jump = glm::abs(c_d * f * scale + (gated_off ? glm::dvec3(0.0) : spec_ungated));
+      if (conv.ambient_in_cone) jump += glm::abs(c_a * aatt * sf_in);
+      jumps.push_back(jump);
     }
     if (variant.has(D::kSpecularGatedByNdotl) && in_cone && std::abs(t.n_dot_l) <= safety * dnl &&
         any_above(glm::abs(spec_ungated), tb.specular)) {
@@ -274,6 +327,12 @@ Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& s
     }
   }
 
+  if (conv.global_ambient && !variant.has(D::kAmbientMissing)) {
+    const glm::dvec3 a = glm::abs(m.ambient * scene.global_ambient);
+    delta_total += a * (3.0 * kU);
+    magnitude += a;
+    term_count += 1.0;
+  }
   delta_total += kU * term_count * magnitude;
   out.bound = safety * delta_total + cfg.absolute_floor;
   for (const glm::dvec3& jump : jumps) {

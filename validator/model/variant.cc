@@ -39,6 +39,21 @@ constexpr DeviationInfo kInfo[] = {
     {Deviation::kAmbientMissing, "ambient_missing", "a light's ambient term is left out", false},
     {Deviation::kSpecularGatedByNdotl, "specular_gated_by_ndotl",
      "specular only where n·l > 0 (the textbook form)", true},
+    {Deviation::kPhongInsteadOfBlinn, "phong_instead_of_blinn",
+     "r·v used where the model asks for the half vector n·h", false},
+    {Deviation::kAmbientNotAttenuated, "ambient_not_attenuated",
+     "the ambient term is not attenuated (the spec attenuates it)", false},
+    {Deviation::kAttenuationSquared, "attenuation_squared", "1/(c·d²) instead of 1/(c·d)", false},
+    {Deviation::kAttenuationTermsSwapped, "attenuation_terms_swapped",
+     "the linear and quadratic coefficients swapped", false},
+    {Deviation::kCutoffNotConverted, "cutoff_not_converted",
+     "the cutoff in degrees compared with an angle in radians (radians() missing)", false},
+    {Deviation::kCutoffCosineAsAngle, "cutoff_cosine_as_angle",
+     "the cutoff's cosine compared with the angle instead of with ŝ·(−l)", false},
+    {Deviation::kSpotEdgeHard, "spot_edge_hard",
+     "a hard edge at the inner cutoff: the outer cutoff's smooth falloff is missing", false},
+    {Deviation::kSpotIntensityUnclamped, "spot_intensity_unclamped",
+     "the smooth cone's intensity is not clamped to [0, 1]", false},
 };
 static_assert(std::size(kInfo) == kDeviationCount, "one DeviationInfo per Deviation");
 

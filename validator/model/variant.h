@@ -50,7 +50,8 @@ enum class Deviation : std::uint8_t {
   kLightDirSign,
   // Point and spot lights: no attenuation, the diffuse and specular factor is 1.
   kAttenuationMissing,
-  // Point and spot lights: 1/(c·d) instead of 1/(c·d²).
+  // Point and spot lights: 1/(c·d) instead of 1/(c·d²) (under the quadratic law:
+  // 1/(k_c + k_l·d + k_q·d), the distance not squared).
   kAttenuationLinear,
   // Point and spot lights: the ambient term is multiplied by the attenuation law too (1/(c·d²), or
   // 1/(c·d) together with kAttenuationLinear; kAttenuationMissing does not remove it).
@@ -73,6 +74,27 @@ enum class Deviation : std::uint8_t {
   kAmbientMissing,
   // Accepted variant (a note, not a failure): specular only where n·l > 0, the textbook form.
   kSpecularGatedByNdotl,
+
+  // The deviations below belong to the other conventions a spec may choose (scene.h's
+  // Conventions); each applies only under the convention named.
+  // Blinn-Phong spec: specular = k_s·L_s·max(0, r·v)^α, where the spec asks for n·h.
+  kPhongInsteadOfBlinn,
+  // Spec with the ambient attenuated: the ambient term is not.
+  kAmbientNotAttenuated,
+  // 1/(c·d) spec: 1/(c·d²) instead.
+  kAttenuationSquared,
+  // 1/(k_c + k_l·d + k_q·d²) spec: k_l and k_q swapped, 1/(k_c + k_q·d + k_l·d²).
+  kAttenuationTermsSwapped,
+  // Cutoff given in degrees: compared with the angle in radians without radians(): in the cone
+  // when acos(ŝ·(−l)) ≤ cutoff_degrees.
+  kCutoffNotConverted,
+  // Cutoff given as a cosine: compared with the angle: in the cone when acos(ŝ·(−l)) ≤ cos(cutoff).
+  kCutoffCosineAsAngle,
+  // Smooth cone: the outer cutoff ignored, a hard edge at the inner cutoff (factor 1 inside).
+  kSpotEdgeHard,
+  // Smooth cone: (ŝ·(−l) − cos outer)/(cos inner − cos outer) without clamp(·, 0, 1): above 1
+  // inside the inner cone, negative (light subtracted) outside the outer one.
+  kSpotIntensityUnclamped,
   kCount
 };
 

@@ -65,25 +65,27 @@ const std::vector<RequiredMember>& required_material_members() {
   return m;
 }
 
-const std::vector<RequiredMember>& required_members(LightKind kind) {
-  static const std::vector<RequiredMember> dir = {
-      {"on", GlslType::Bool},      {"direction", GlslType::Vec3}, {"ambient", GlslType::Vec3},
-      {"diffuse", GlslType::Vec3}, {"specular", GlslType::Vec3}};
-  static const std::vector<RequiredMember> point = {
-      {"on", GlslType::Bool},       {"position", GlslType::Vec3}, {"ambient", GlslType::Vec3},
-      {"diffuse", GlslType::Vec3},  {"specular", GlslType::Vec3},
-      {"attenuation", GlslType::Float}};
-  static const std::vector<RequiredMember> spot = {
-      {"on", GlslType::Bool},          {"position", GlslType::Vec3}, {"direction", GlslType::Vec3},
-      {"cutoff", GlslType::Float},     {"exponent", GlslType::Float}, {"ambient", GlslType::Vec3},
-      {"diffuse", GlslType::Vec3},     {"specular", GlslType::Vec3},
-      {"attenuation", GlslType::Float}};
-  switch (kind) {
-    case LightKind::Directional: return dir;
-    case LightKind::Point: return point;
-    case LightKind::Spot: return spot;
+std::vector<RequiredMember> required_members(LightKind kind, const Conventions& c) {
+  std::vector<RequiredMember> m = {{"on", GlslType::Bool, true}};
+  if (kind != LightKind::Directional) m.push_back({"position", GlslType::Vec3});
+  if (kind != LightKind::Point) m.push_back({"direction", GlslType::Vec3});
+  if (kind == LightKind::Spot) {
+    m.push_back({"cutoff", GlslType::Float});
+    if (c.smooth_cone) m.push_back({"outer_cutoff", GlslType::Float});
+    // The slides' hard cone has an exponent; a smooth cone usually has none.
+    m.push_back({"exponent", GlslType::Float, c.smooth_cone});
   }
-  return dir;
+  if (!c.global_ambient) m.push_back({"ambient", GlslType::Vec3});
+  m.push_back({"diffuse", GlslType::Vec3});
+  m.push_back({"specular", GlslType::Vec3});
+  if (kind != LightKind::Directional) {
+    if (c.attenuation == "quadratic") {
+      for (const char* k : {"constant", "linear", "quadratic"}) m.push_back({k, GlslType::Float});
+    } else {
+      m.push_back({"attenuation", GlslType::Float});
+    }
+  }
+  return m;
 }
 
 }  // namespace fiatlux::spec

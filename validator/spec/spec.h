@@ -47,16 +47,22 @@ struct Light {
   StructUniform uniform;
 };
 
-// The model's conventions (MODEL.md "Conventions"); the defaults are the CSE 167 slides'.
+// The model's conventions (MODEL.md "Conventions"; docs/CONVENTIONS.md lists every option and
+// what it changes); the defaults are the CSE 167 slides'.
+enum class CutoffUnits { Radians, Degrees, Cosine };
 struct Conventions {
   bool dir_light_dir_toward_scene = true;  // l = −normalize(dir); false: l = normalize(dir)
   bool spot_dir_away_from_light = true;    // ŝ points from the light into the scene
-  bool cutoff_in_radians = true;           // false: degrees
+  CutoffUnits cutoff_units = CutoffUnits::Radians;  // how the host gives the cone's angles
   bool cutoff_is_half_angle = true;
-  std::string attenuation = "inverse_c_d2";  // 1/(c·d²)
+  bool smooth_cone = false;  // "cone": "smooth": inner cutoff + outer_cutoff, clamped ramp
+  std::string attenuation = "inverse_c_d2";  // 1/(c·d²); "inverse_c_d"; "quadratic"
   bool ambient_attenuated = false;
   bool ambient_cut_by_cone = false;
   bool final_clamp_allowed = true;  // the shader may clamp its colour to [0, 1]
+  bool lights_in_view_space = false;  // "light_space": "view": positions and directions × view
+  bool blinn_phong = false;           // "specular": "blinn_phong": n·h, not r·v
+  bool global_ambient = false;        // "ambient": "global": one L_a (Spec::global_ambient)
 };
 
 // Feeds the per-sample error bound (validator/model/tolerance.h documents the rule).
@@ -97,6 +103,7 @@ struct Spec {
   StructUniform material;          // semantics "ambient", "diffuse", "specular", "shininess"
   std::vector<Light> lights;       // at most one entry per kind
   Conventions conventions;
+  std::optional<Field> global_ambient;  // the scene's one ambient colour, when "ambient": "global"
   Tolerance tolerance;
   std::vector<std::string> accepted_variants;
   HostConventions host;
@@ -114,12 +121,15 @@ struct Spec {
   const Light* light(LightKind kind) const;
 };
 
-// The member semantics each struct must define (and the GLSL type the model needs for each).
+// The member semantics each struct must define (and the GLSL type the model needs for each), under
+// the spec's conventions; `optional` ones may be left out (a light without "on" is always on, a
+// spot without "exponent" has no exponent).
 struct RequiredMember {
   const char* semantic;
   GlslType type;
+  bool optional = false;
 };
-const std::vector<RequiredMember>& required_members(LightKind kind);
+std::vector<RequiredMember> required_members(LightKind kind, const Conventions& conventions = {});
 const std::vector<RequiredMember>& required_material_members();
 
 // The term ids a spec's "points" may weigh: every term `fiatlux check` scores.

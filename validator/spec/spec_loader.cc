@@ -30,6 +30,7 @@ class Loader {
     if (auto s = r_.check_keys(root, "",
                                {"$schema", "spec_version", "name", "description", "glsl", "files",
                                 "attributes", "transforms", "material", "lights", "conventions",
+                                "global_ambient",
                                 "tolerance", "accepted_variants", "host", "points", "scenes"},
                                {"spec_version", "name", "glsl", "attributes", "transforms",
                                 "material", "lights"});
@@ -49,12 +50,19 @@ class Loader {
     if (root.contains("files")) {
       if (auto s = files(root.at("files"), "/files"); !s) return s;
     }
+    // The conventions decide which members the lights need: read them first.
+    if (root.contains("conventions")) {
+      if (auto s = load_conventions(r_, root.at("conventions"), "/conventions", spec_); !s) return s;
+    }
     if (auto s = fields(root.at("attributes"), "/attributes", {"position", "normal"},
                         spec_.attributes, /*attribute=*/true);
         !s)
       return s;
+    // Lighting in view space needs no camera position (the eye is the origin there).
     if (auto s = fields(root.at("transforms"), "/transforms", {"model", "view", "projection", "eye"},
-                        spec_.transforms, false);
+                        spec_.transforms, false,
+                        spec_.conventions.lights_in_view_space ? std::vector<std::string>{"eye"}
+                                                               : std::vector<std::string>{});
         !s)
       return s;
     if (auto s = struct_uniform(root.at("material"), "/material", required_material_members(),
@@ -62,8 +70,22 @@ class Loader {
         !s)
       return s;
     if (auto s = lights(root.at("lights"), "/lights"); !s) return s;
-    if (root.contains("conventions")) {
-      if (auto s = load_conventions(r_, root.at("conventions"), "/conventions", spec_); !s) return s;
+    if (spec_.conventions.global_ambient != root.contains("global_ambient")) {
+      return spec_.conventions.global_ambient
+                 ? r_.error_at("", "\"conventions\": {\"ambient\": \"global\"} needs a top-level "
+                                   "\"global_ambient\" uniform",
+                               "for example \"global_ambient\": {\"name\": \"ambientLight\", "
+                               "\"type\": \"vec3\"}")
+                 : r_.error_at("/global_ambient",
+                               "\"global_ambient\" needs \"conventions\": {\"ambient\": \"global\"}",
+                               "remove it, or set the convention");
+    }
+    if (root.contains("global_ambient")) {
+      auto f = field(root.at("global_ambient"), "/global_ambient", "global_ambient", false);
+      if (!f) return f.error();
+      if (f->type != GlslType::Vec3)
+        return r_.error_at("/global_ambient/type", "the global ambient light must be a vec3");
+      spec_.global_ambient = *f;
     }
     if (root.contains("tolerance")) {
       if (auto s = load_tolerance(r_, root.at("tolerance"), "/tolerance", spec_); !s) return s;
@@ -139,11 +161,17 @@ class Loader {
     return ok_status();
   }
 
-  // {"semantic": {"name": ..., "type": ..., ["location": N]}}: every semantic in `required`.
+  // {"semantic": {"name": ..., "type": ..., ["location": N]}}: every semantic in `required`, less
+  // the `optional` ones, which may be left out.
   Status fields(const json& j, const std::string& ptr, const std::vector<std::string>& required,
-                std::vector<Field>& out, bool attribute) {
-    if (auto s = r_.check_keys(j, ptr, required, required); !s) return s;
+                std::vector<Field>& out, bool attribute,
+                const std::vector<std::string>& optional = {}) {
+    std::vector<std::string> needed;
+    for (const auto& s : required)
+      if (std::find(optional.begin(), optional.end(), s) == optional.end()) needed.push_back(s);
+    if (auto s = r_.check_keys(j, ptr, required, needed); !s) return s;
     for (const auto& semantic : required) {
+      if (!j.contains(semantic)) continue;
       auto f = field(j.at(semantic), SpecReader::child(ptr, semantic), semantic, attribute);
       if (!f) return f.error();
       out.push_back(*f);
@@ -196,8 +224,12 @@ class Loader {
     std::vector<std::string> semantics;
     for (const auto& m : required) semantics.push_back(m.semantic);
     const auto& members = j.at("members");
-    if (auto s = r_.check_keys(members, mptr, semantics, semantics); !s) return s;
+    std::vector<std::string> needed;
+    for (const auto& m : required)
+      if (!m.optional) needed.push_back(m.semantic);
+    if (auto s = r_.check_keys(members, mptr, semantics, needed); !s) return s;
     for (const auto& m : required) {
+      if (m.optional && !members.contains(m.semantic)) continue;
       const std::string fp = SpecReader::child(mptr, m.semantic);
       auto f = field(members.at(m.semantic), fp, m.semantic, false);
       if (!f) return f.error();
@@ -239,7 +271,7 @@ class Loader {
       if (!j.contains(key)) continue;
       Light light;
       light.kind = kind;
-      if (auto s = struct_uniform(j.at(key), SpecReader::child(ptr, key), required_members(kind),
+      if (auto s = struct_uniform(j.at(key), SpecReader::child(ptr, key), required_members(kind, spec_.conventions),
                                   light.uniform, /*allow_array=*/true);
           !s)
         return s;

@@ -26,9 +26,9 @@ bool is_c_identifier(const std::string& s) {
 
 Status load_conventions(const SpecReader& r, const json& j, const std::string& ptr, Spec& spec) {
   if (auto s = r.check_keys(j, ptr,
-                             {"directional_dir", "spot_dir", "cutoff_units", "cutoff",
+                             {"directional_dir", "spot_dir", "cutoff_units", "cutoff", "cone",
                               "attenuation", "ambient_attenuated", "ambient_cut_by_cone",
-                              "final_clamp"},
+                              "final_clamp", "light_space", "specular", "ambient"},
                              {});
       !s)
     return s;
@@ -46,12 +46,32 @@ Status load_conventions(const SpecReader& r, const json& j, const std::string& p
       !s)
     return s;
   if (auto s = choice("spot_dir", {"away_from_light"}, [&](const std::string&) {}); !s) return s;
-  if (auto s = choice("cutoff_units", {"radians", "degrees"},
-                      [&](const std::string& v) { c.cutoff_in_radians = v == "radians"; });
+  if (auto s = choice("cutoff_units", {"radians", "degrees", "cosine"},
+                      [&](const std::string& v) {
+                        c.cutoff_units = v == "radians"   ? CutoffUnits::Radians
+                                         : v == "degrees" ? CutoffUnits::Degrees
+                                                          : CutoffUnits::Cosine;
+                      });
+      !s)
+    return s;
+  if (auto s = choice("cone", {"hard", "smooth"},
+                      [&](const std::string& v) { c.smooth_cone = v == "smooth"; });
+      !s)
+    return s;
+  if (auto s = choice("light_space", {"world", "view"},
+                      [&](const std::string& v) { c.lights_in_view_space = v == "view"; });
+      !s)
+    return s;
+  if (auto s = choice("specular", {"phong", "blinn_phong"},
+                      [&](const std::string& v) { c.blinn_phong = v == "blinn_phong"; });
+      !s)
+    return s;
+  if (auto s = choice("ambient", {"per_light", "global"},
+                      [&](const std::string& v) { c.global_ambient = v == "global"; });
       !s)
     return s;
   if (auto s = choice("cutoff", {"half_angle"}, [&](const std::string&) {}); !s) return s;
-  if (auto s = choice("attenuation", {"inverse_c_d2"},
+  if (auto s = choice("attenuation", {"inverse_c_d2", "inverse_c_d", "quadratic"},
                       [&](const std::string& v) { c.attenuation = v; });
       !s)
     return s;

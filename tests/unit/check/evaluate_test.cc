@@ -19,11 +19,41 @@ spec::Spec default_spec() {
   return *s;
 }
 
-std::vector<probes::Probe> all_probes(int grid = 16) {
+std::vector<probes::Probe> all_probes(int grid = 16, const model::Conventions& c = {}) {
   probes::CatalogueOptions o;
   o.lights = {true, true, true};
+  o.lights.conventions = c;
   o.grid = grid;
   return probes::catalogue(o);
+}
+
+// The conventions a spec may choose (docs/CONVENTIONS.md), one set each besides the slides'.
+std::vector<std::pair<std::string, model::Conventions>> convention_sets() {
+  using model::Conventions;
+  std::vector<std::pair<std::string, Conventions>> out;
+  Conventions c;
+  c.specular = model::SpecularModel::kBlinnPhong;
+  out.emplace_back("blinn_phong", c);
+  c = {};
+  c.attenuation = model::AttenuationLaw::kQuadratic;
+  c.ambient_attenuated = true;
+  out.emplace_back("quadratic+ambient_attenuated", c);
+  c = {};
+  c.attenuation = model::AttenuationLaw::kInverseCD;
+  out.emplace_back("inverse_c_d", c);
+  c = {};
+  c.cutoff_units = model::CutoffUnits::kDegrees;
+  out.emplace_back("degrees", c);
+  c = {};
+  c.cutoff_units = model::CutoffUnits::kCosine;
+  out.emplace_back("cosine", c);
+  c = {};
+  c.smooth_cone = true;
+  c.cutoff_units = model::CutoffUnits::kCosine;
+  c.ambient_in_cone = true;
+  c.global_ambient = true;
+  out.emplace_back("smooth+global_ambient", c);
+  return out;
 }
 
 // What a float32 shader computing `h` would output: the model rounded to float.
@@ -103,14 +133,17 @@ TEST(Catalogue, ReflectSignAndViewSignAreTheSameFunction) {
 
 // Every other pair of entries is told apart by some probe: entry B's output does not fit entry A
 // (and so the diagnosis can never name A for B's mistake).
-TEST(Catalogue, TheProbesSeparateEveryPairThatIsNotEquivalent) {
-  const auto probes = all_probes();
+void separates_every_pair(const model::Conventions& conventions, bool only_new) {
+  const auto probes = all_probes(16, conventions);
   std::vector<const MistakeEntry*> entries;
   for (const auto& e : mistake_catalogue())
-    if (!e.accepted && !e.needs_mesh && !e.needs_arrays) entries.push_back(&e);
+    if (!e.accepted && !e.needs_mesh && !e.needs_arrays && mistake_applies(e, conventions))
+      entries.push_back(&e);
+  // Under another convention, only the pairs involving one of its own mistakes are new.
+  auto is_new = [&](const MistakeEntry* e) { return !mistake_applies(*e, model::Conventions{}); };
   for (const auto* a : entries) {
     for (const auto* b : entries) {
-      if (a == b) continue;
+      if (a == b || (only_new && !is_new(a) && !is_new(b))) continue;
       if (std::find(a->equivalent.begin(), a->equivalent.end(), b->id) != a->equivalent.end())
         continue;
       bool separated = false;
@@ -122,6 +155,41 @@ TEST(Catalogue, TheProbesSeparateEveryPairThatIsNotEquivalent) {
         }
       }
       EXPECT_TRUE(separated) << "no probe tells " << a->id << " from " << b->id;
+    }
+  }
+}
+
+TEST(Catalogue, TheProbesSeparateEveryPairThatIsNotEquivalent) {
+  separates_every_pair({}, false);
+}
+
+TEST(Catalogue, EachConventionsProbesSeparateItsOwnMistakes) {
+  for (const auto& [name, c] : convention_sets()) {
+    SCOPED_TRACE(name);
+    separates_every_pair(c, true);
+  }
+}
+
+TEST(Catalogue, EveryMistakeAppliesUnderSomeConvention) {
+  for (const auto& e : mistake_catalogue()) {
+    bool somewhere = mistake_applies(e, {});
+    for (const auto& [name, c] : convention_sets()) somewhere |= mistake_applies(e, c);
+    EXPECT_TRUE(somewhere) << e.id;
+  }
+  // And the conventions swap what is a mistake: Blinn-Phong is one only under Phong.
+  const auto& blinn = convention_sets().front().second;
+  EXPECT_TRUE(mistake_applies(*find_mistake("blinn_phong"), {}));
+  EXPECT_FALSE(mistake_applies(*find_mistake("blinn_phong"), blinn));
+  EXPECT_TRUE(mistake_applies(*find_mistake("phong_instead_of_blinn"), blinn));
+  EXPECT_FALSE(mistake_applies(*find_mistake("phong_instead_of_blinn"), {}));
+}
+
+TEST(Evaluate, EachConventionsExactModelRoundedToFloatFits) {
+  for (const auto& [name, c] : convention_sets()) {
+    for (const auto& p : all_probes(16, c)) {
+      auto fit = evaluate(p, synthesize(p, {}), {}, {});
+      EXPECT_TRUE(fit.fits()) << name << " " << p.id << ": " << fit.failed << " failed, ratio "
+                              << fit.max_ratio;
     }
   }
 }
@@ -166,11 +234,12 @@ TEST(Score, AcceptedVariantPassesWithANote) {
   EXPECT_TRUE(noted);
 }
 
-TEST(Diagnose, NamesEachMistakeOnSyntheticOutput) {
+void names_each_mistake(const model::Conventions& conventions, bool only_new) {
   const auto spec = default_spec();
-  const auto probes = all_probes();
+  const auto probes = all_probes(16, conventions);
   for (const auto& e : mistake_catalogue()) {
-    if (e.accepted || e.needs_mesh || e.needs_arrays) continue;
+    if (e.accepted || e.needs_mesh || e.needs_arrays || !mistake_applies(e, conventions)) continue;
+    if (only_new && mistake_applies(e, {})) continue;
     auto obs = observe(probes, e.hypothesis);
     const auto settings = eval_settings(spec);
     auto terms = score_terms(spec, obs, settings);
@@ -185,6 +254,15 @@ TEST(Diagnose, NamesEachMistakeOnSyntheticOutput) {
           << e.id << " on term " << t.id << ": " << t.diagnosis->explanation;
     }
     EXPECT_GT(failing, 0) << e.id << " fails no term";
+  }
+}
+
+TEST(Diagnose, NamesEachMistakeOnSyntheticOutput) { names_each_mistake({}, false); }
+
+TEST(Diagnose, NamesEachConventionsOwnMistakes) {
+  for (const auto& [name, c] : convention_sets()) {
+    SCOPED_TRACE(name);
+    names_each_mistake(c, true);
   }
 }
 

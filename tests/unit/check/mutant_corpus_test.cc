@@ -15,26 +15,34 @@ namespace fiatlux::check {
 namespace {
 
 namespace fs = std::filesystem;
-const fs::path kCorpus = fs::path(FIATLUX_SOURCE_DIR) / "tests/mutants";
+const fs::path kSource = FIATLUX_SOURCE_DIR;
+const fs::path kCorpus = kSource / "tests/mutants";
+// tests/conventions/CASE/: a spec with other conventions (spec.json, or spec.path naming a bundled
+// one), a correct solution under it and one mutant per mistake of those conventions.
+const fs::path kConventions = kSource / "tests/conventions";
 
 struct Case {
   std::string name;
+  fs::path dir;
+  std::string spec = (kSource / "specs/cse167.json").string();
   bool correct = false;
-  std::string term, mistake, variant;
+  std::string term, mistake, variant;  // mistake "unexplained": the term fails, nothing named
 };
 
-std::vector<Case> cases() {
-  std::vector<Case> out;
+void scan(const fs::path& corpus, const std::string& prefix, const std::string& spec,
+          std::vector<Case>& out) {
   static const std::regex mutant(R"(// fiatlux-mutant: term=(\w+) mistake=(\w+))");
   static const std::regex correct(R"(// fiatlux-correct: .*?(variant=(\w+))?\s*$)");
-  for (const auto& e : fs::directory_iterator(kCorpus)) {
+  for (const auto& e : fs::directory_iterator(corpus)) {
     if (!e.is_directory() || !fs::exists(e.path() / "shader.frag")) continue;
     std::ifstream in(e.path() / "shader.frag");
     std::string line;
     std::getline(in, line);
     std::getline(in, line);
     Case c;
-    c.name = e.path().filename().string();
+    c.name = prefix + e.path().filename().string();
+    c.dir = e.path();
+    if (!spec.empty()) c.spec = spec;
     std::smatch m;
     if (std::regex_search(line, m, mutant)) {
       c.term = m[1];
@@ -46,6 +54,20 @@ std::vector<Case> cases() {
       continue;  // base/ and anything without a header
     }
     out.push_back(c);
+  }
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  scan(kCorpus, "", "", out);
+  for (const auto& e : fs::directory_iterator(kConventions)) {
+    if (!e.is_directory()) continue;
+    std::string spec = (e.path() / "spec.json").string();
+    if (std::ifstream named(e.path() / "spec.path"); named) {
+      std::getline(named, spec);
+      spec = (kSource / spec).string();
+    }
+    scan(e.path(), "conventions_" + e.path().filename().string() + "_", spec, out);
   }
   std::sort(out.begin(), out.end(), [](const Case& a, const Case& b) { return a.name < b.name; });
   return out;
@@ -74,13 +96,12 @@ SourceFile load(const fs::path& p) {
 }
 
 CheckResult run(const Case& c, gl::BackendKind backend, Quality quality = Quality::Standard) {
-  auto spec = spec::load_spec(std::string(FIATLUX_SOURCE_DIR) + "/specs/cse167.json");
-  EXPECT_TRUE(spec.ok());
+  auto spec = spec::load_spec(c.spec);
+  EXPECT_TRUE(spec.ok()) << (spec.ok() ? "" : spec.error().format());
   CheckOptions options;
   options.backend = backend;
   options.quality = quality;
-  return run_check(*spec, load(kCorpus / c.name / "shader.vert"),
-                   load(kCorpus / c.name / "shader.frag"), options);
+  return run_check(*spec, load(c.dir / "shader.vert"), load(c.dir / "shader.frag"), options);
 }
 
 class Mutants : public ::testing::TestWithParam<Case> {};
@@ -98,6 +119,10 @@ TEST_P(Mutants, FailsTheStatedTermWithTheStatedMistake) {
   ASSERT_NE(term, nullptr) << "no term " << c.term;
   ASSERT_EQ(term->status, TermStatus::Fail) << c.term << " passed";
   ++tally.detected;
+  if (c.mistake == "unexplained") {  // a failure no catalogue entry describes
+    ++tally.named;
+    return;
+  }
   ASSERT_TRUE(term->diagnosis.has_value());
   const auto& named = term->diagnosis->mistakes;
   const bool right = std::find(named.begin(), named.end(), c.mistake) != named.end();
@@ -170,6 +195,7 @@ TEST_P(ThoroughMutants, StillNamedAtThoroughQuality) {
   for (const auto& t : r.terms) {
     if (t.id != c.term) continue;
     ASSERT_EQ(t.status, TermStatus::Fail);
+    if (c.mistake == "unexplained") continue;
     ASSERT_TRUE(t.diagnosis.has_value());
     const auto& m = t.diagnosis->mistakes;
     EXPECT_NE(std::find(m.begin(), m.end(), c.mistake), m.end()) << t.diagnosis->explanation;

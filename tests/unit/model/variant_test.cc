@@ -25,7 +25,11 @@ TEST(DeviationIds, AreExactlyModelMdsFormulaIdsPlusTheAcceptedVariant) {
       "attenuation_missing",    "attenuation_linear", "attenuation_on_ambient",
       "cutoff_cosine",          "cutoff_degrees",     "spot_exponent_missing",
       "spot_dir_sign",          "light_on_ignored",   "ambient_missing",
-      "specular_gated_by_ndotl"};
+      "specular_gated_by_ndotl",
+      // docs/CONVENTIONS.md: the mistakes that only exist under another convention.
+      "phong_instead_of_blinn", "ambient_not_attenuated", "attenuation_squared",
+      "attenuation_terms_swapped", "cutoff_not_converted", "cutoff_cosine_as_angle",
+      "spot_edge_hard", "spot_intensity_unclamped"};
   std::set<std::string> got;
   for (Deviation d : all_deviations()) {
     const std::string id = deviation_id(d);
@@ -176,6 +180,52 @@ std::vector<FlagCase> flag_cases() {
     Sample below = with_dir(dvec3(-0.6, 0, 0.8));
     below.scene.eye = dvec3(-3, 0, -4);
     cases.push_back({D::kSpecularGatedByNdotl, below, with_dir(dvec3(-0.6, 0, -0.8))});
+  }
+  // --- Deviations of the other conventions (each sample carries the convention it needs) ---
+  auto conv = [](Sample s, auto&& change) {
+    change(s.scene.conventions);
+    return s;
+  };
+  auto blinn = [](Conventions& c) { c.specular = SpecularModel::kBlinnPhong; };
+  cases.push_back({D::kPhongInsteadOfBlinn, conv(with_dir(dvec3(-0.6, 0, -0.8)), blinn),
+                   conv(with_dir(dvec3(0, 0, -1)), blinn)});
+  auto amb_att = [](Conventions& c) { c.ambient_attenuated = true; };
+  cases.push_back({D::kAmbientNotAttenuated, conv(with_point(dvec3(0, 0, 2), 0.5), amb_att),
+                   conv(with_point(dvec3(0, 0, 2), 0.25), amb_att)});
+  auto inv_cd = [](Conventions& c) { c.attenuation = AttenuationLaw::kInverseCD; };
+  cases.push_back({D::kAttenuationSquared, conv(with_point(dvec3(0, 0, 2), 0.5), inv_cd),
+                   conv(with_point(dvec3(0, 0, 1), 0.5), inv_cd)});
+  {
+    // d = 2: k_l·d + k_q·d² changes when swapped; d = 1: it is symmetric.
+    auto quad = [](Sample s) {
+      s.scene.conventions.attenuation = AttenuationLaw::kQuadratic;
+      s.scene.point_lights[0].constant = 0.5;
+      s.scene.point_lights[0].linear = 0.2;
+      s.scene.point_lights[0].quadratic = 0.4;
+      return s;
+    };
+    cases.push_back({D::kAttenuationTermsSwapped, quad(with_point(dvec3(0, 0, 2), 1.0)),
+                     quad(with_point(dvec3(0, 0, 1), 1.0))});
+  }
+  // 0.5 rad read as 28.6 "radians" takes everything in; on the axis both are in.
+  auto degrees = [](Conventions& c) { c.cutoff_units = CutoffUnits::kDegrees; };
+  cases.push_back({D::kCutoffNotConverted, conv(with_spot(0.8, 0.5, 2.0), degrees),
+                   conv(with_spot(0.0, 0.5, 2.0), degrees)});
+  // cos(0.5) = 0.878 taken as an angle: 0.7 rad is in; at 1.2 rad both are out.
+  auto cosine = [](Conventions& c) { c.cutoff_units = CutoffUnits::kCosine; };
+  cases.push_back({D::kCutoffCosineAsAngle, conv(with_spot(0.7, 0.5, 2.0), cosine),
+                   conv(with_spot(1.2, 0.5, 2.0), cosine)});
+  {
+    // Inner 0.3, outer 0.5: at 0.4 rad the ramp is about half; on the axis it is 1 (clamped).
+    auto smooth = [](Sample s) {
+      s.scene.conventions.smooth_cone = true;
+      s.scene.spot_lights[0].outer_cutoff = 0.5;
+      return s;
+    };
+    cases.push_back({D::kSpotEdgeHard, smooth(with_spot(0.4, 0.3, 2.0)),
+                     smooth(with_spot(0.0, 0.3, 2.0))});
+    cases.push_back({D::kSpotIntensityUnclamped, smooth(with_spot(0.0, 0.3, 2.0)),
+                     smooth(with_spot(0.4, 0.3, 2.0))});
   }
   return cases;
 }

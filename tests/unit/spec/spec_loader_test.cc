@@ -44,7 +44,7 @@ TEST(SpecLoader, DefaultSpecMatchesTheModel) {
   EXPECT_EQ(spec->attribute("normal")->location, 1);
   EXPECT_EQ(spec->transform("eye")->type, GlslType::Vec3);
   EXPECT_TRUE(spec->conventions.dir_light_dir_toward_scene);
-  EXPECT_TRUE(spec->conventions.cutoff_in_radians);
+  EXPECT_EQ(spec->conventions.cutoff_units, CutoffUnits::Radians);
   EXPECT_FALSE(spec->conventions.ambient_attenuated);
   EXPECT_EQ(spec->accepted_variants.front(), "specular_gated_by_ndotl");
   EXPECT_EQ(spec->material.member("shininess")->where.line, 24);
@@ -67,9 +67,26 @@ TEST(SpecLoader, WrongTypePointsAtTheValue) {
 }
 
 TEST(SpecLoader, MissingFieldPointsAtItsObject) {
-  EXPECT_EQ(error_of(edited("\"on\":          { \"name\": \"on\",          \"type\": \"bool\" },",
+  EXPECT_EQ(error_of(edited("\"diffuse\":     { \"name\": \"diffuse\",     \"type\": \"vec3\" },",
                             "")),
-            "specs/x.json:40:18: error: missing required key \"on\"");
+            "specs/x.json:40:18: error: missing required key \"diffuse\"");
+}
+
+TEST(SpecLoader, OnFlagsAreOptionalOtherMembersFollowTheConventions) {
+  // A light without "on" is always on.
+  auto no_on = parse_spec("specs/x.json", edited("\"on\":          { \"name\": \"on\",          "
+                                                 "\"type\": \"bool\" },", ""));
+  ASSERT_TRUE(no_on.ok()) << no_on.error().format();
+  EXPECT_EQ(no_on->light(LightKind::Point)->uniform.member("on"), nullptr);
+  // The quadratic law takes constant, linear and quadratic instead of "attenuation".
+  EXPECT_EQ(error_of(edited("\"attenuation\": \"inverse_c_d2\"", "\"attenuation\": \"quadratic\"")),
+            "specs/x.json:46:9: error: unknown key \"attenuation\"");
+  EXPECT_EQ(error_of(edited("\"cutoff_units\": \"radians\"", "\"cutoff_units\": \"furlongs\"")),
+            "specs/x.json:67:21: error: \"cutoff_units\" is \"furlongs\", not one of \"radians\", "
+            "\"degrees\", \"cosine\"");
+  const std::string global = error_of(edited("\"ambient_attenuated\": false",
+                                             "\"ambient\": \"global\", \"ambient_attenuated\": false"));
+  EXPECT_NE(global.find("error: unknown key \"ambient\""), std::string::npos) << global;
 }
 
 TEST(SpecLoader, BadTypeNameListsTheChoices) {
