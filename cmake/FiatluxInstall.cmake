@@ -34,9 +34,10 @@ install(FILES ${PROJECT_BINARY_DIR}/package/fiatluxConfig.cmake
 
 # The Debian package: cpack --config <build>/CPackConfig.cmake -G DEB -> fiatlux_<version>_<arch>.deb,
 # installed with `apt install ./fiatlux_*.deb`. Depends: the shared libraries the binary links
-# (found by dpkg-shlibdeps: libc6, libstdc++6, libgcc-s1, libegl1, libosmesa6, libpng16-16) plus
-# the Mesa drivers libEGL and OSMesa load at run time, which no linker records (fiatlux check on a
-# machine without a GPU renders with llvmpipe). glslang, nlohmann-json and CLI11 are linked in.
+# (found by dpkg-shlibdeps: libc6, libstdc++6, libgcc-s1, libegl1, libpng16-16) plus what is
+# opened at run time, which no linker records: libOSMesa (dlopen'ed by the OSMesa backend, so that
+# lint does not pay for loading it) and the Mesa drivers libEGL and OSMesa load (fiatlux check on
+# a machine without a GPU renders with llvmpipe). glslang, nlohmann-json and CLI11 are linked in.
 set(FIATLUX_PACKAGE_CONTACT "fiatlux maintainers" CACHE STRING
     "The Debian package's Maintainer field")
 set(CPACK_GENERATOR DEB)
@@ -49,7 +50,7 @@ set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION devel)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl-mesa0, libgl1-mesa-dri")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6, libegl-mesa0, libgl1-mesa-dri")
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "fiatlux lints a vertex + fragment shader pair against a JSON spec of the light model\n\
 (uniform names and types, the stage interface, the host code's lookups) and checks every\n\
