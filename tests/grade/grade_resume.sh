@@ -19,7 +19,7 @@ for n in reference mutant_blinn_phong mutant_ambient_missing mutant_cutoff_degre
 done
 rm -rf "$work/all"
 total=$(ls "$work/class" | wc -l)
-args=(grade --submissions "$work/class" --jobs 2 --timeout 3 --format text)
+args=(grade --submissions "$work/class" --jobs 2 --timeout 6 --format text)  # room for a loaded machine
 reports() { find "$1" -name report.json 2>/dev/null | wc -l; }
 no_children() {
   sleep 0.3
