@@ -90,4 +90,13 @@ struct MergeCommandOptions {
 void add_merge_command(CLI::App& app, MergeCommandOptions& opts);
 int run_merge_command(const MergeCommandOptions& opts);
 
+// `spec init --from VERT FRAG` (spec_command.cc; validator/draft does the mapping).
+struct SpecCommandOptions {
+  std::vector<std::string> from;  // VERT FRAG
+  std::string like, out, name, backend = "auto", quality = "standard";
+  bool no_check = false;
+};
+void add_spec_command(CLI::App& app, SpecCommandOptions& opts);
+int run_spec_command(const SpecCommandOptions& opts);
+
 }  // namespace fiatlux::cli

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   add_grade_one_command(app, grade_one);
   MergeCommandOptions merge;
   add_merge_command(app, merge);
+  SpecCommandOptions spec;
+  add_spec_command(app, spec);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("grade")) return run_grade_command(grade);
     if (app.got_subcommand("grade-one")) return run_grade_one_command(grade_one);
     if (app.got_subcommand("merge")) return run_merge_command(merge);
+    if (app.got_subcommand("spec")) return run_spec_command(spec);
   } catch (const std::exception& e) {
     std::cerr << "fiatlux: internal error: " << e.what()
               << "\n  this is a bug in fiatlux, not in the shaders; please report it with the "

@@ -1,0 +1,104 @@
+#!/usr/bin/env bash
+# fiatlux spec init --from: drafts a spec from each bundled reference solution, then checks that
+# solution under the draft; the draft's names must be the bundled spec's.
+set -u
+bin=$1 src=$2
+source "$src/tests/e2e/expect.sh"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+ref="$src/shaders/reference"
+lo="$src/shaders/learnopengl"
+
+# semantic -> name of every uniform and attribute in two specs, and the schema, compared in Python.
+same_names() {
+  /usr/bin/python3 - "$1" "$2" "$src/specs/schema/fiatlux-spec.schema.json" <<'PY'
+import json, sys
+import jsonschema
+def names(s):
+    out = {}
+    for sec in ("attributes", "transforms"):
+        for k, v in s[sec].items():
+            out[f"{sec}.{k}"] = (v["name"], v["type"], v.get("location"))
+    out["material"] = s["material"]["name"]
+    for k, v in s["material"]["members"].items():
+        out[f"material.{k}"] = (v["name"], v["type"])
+    for kind, l in s["lights"].items():
+        out[f"lights.{kind}"] = (l["name"], json.dumps(l.get("array")))
+        for k, v in l["members"].items():
+            out[f"lights.{kind}.{k}"] = (v["name"], v["type"])
+    return out
+draft, bundled = (json.load(open(p)) for p in sys.argv[1:3])
+jsonschema.Draft202012Validator(json.load(open(sys.argv[3]))).validate(draft)
+a, b = names(draft), names(bundled)
+for k in sorted(set(a) | set(b)):
+    if a.get(k) != b.get(k):
+        print(f"  {k}: drafted {a.get(k)}, bundled {b.get(k)}")
+assert a == b, "the drafted names differ from the bundled spec's"
+assert list(draft)[:4] == ["spec_version", "name", "description", "glsl"], list(draft)
+PY
+}
+names_ok() {
+  if same_names "$1" "$2"; then passes=$((passes + 1)); else echo "FAIL: names of $1 vs $2"; fails=$((fails + 1)); fi
+}
+
+gl=1
+if ! "$bin" check "$ref/shader.vert" "$ref/shader.frag" >"$tmp/probe.txt" 2>&1 && grep -q "needs a GL driver" "$tmp/probe.txt"; then
+  echo "NOTE: no GL driver on this machine: the checks under the drafts are skipped"; gl=0
+fi
+
+# The drafts alone (no GL needed).
+expect 0 "drafted $tmp/cse167.json" -- "$bin" spec init --no-check --from "$ref/shader.vert" "$ref/shader.frag" --like cse167 --out "$tmp/cse167.json"
+names_ok "$tmp/cse167.json" "$src/specs/cse167.json"
+expect 0 "guess: conventions.ambient_attenuated" -- "$bin" spec init --no-check --from "$lo/shader.vert" "$lo/shader.frag" --out "$tmp/lo-inferred.json"
+names_ok "$tmp/lo-inferred.json" "$src/specs/learnopengl.json"
+expect 0 "" -- "$bin" spec init --no-check --from "$lo/shader.vert" "$lo/shader.frag" --like learnopengl --out "$tmp/lo.json"
+names_ok "$tmp/lo.json" "$src/specs/learnopengl.json"
+/usr/bin/python3 - "$tmp/lo-inferred.json" "$src/specs/learnopengl.json" <<'PY' && passes=$((passes + 1)) || { echo "FAIL: inferred conventions"; fails=$((fails + 1)); }
+import json, sys
+d, b = (json.load(open(p)) for p in sys.argv[1:3])
+for k in ("directional_dir", "cutoff_units", "cone", "attenuation", "ambient_attenuated", "ambient_cut_by_cone", "specular"):
+    assert d["conventions"][k] == b["conventions"][k], (k, d["conventions"][k], b["conventions"][k])
+PY
+# Default output is stdout, the spec alone.
+"$bin" spec init --no-check --from "$ref/shader.vert" "$ref/shader.frag" --like cse167 2>/dev/null >"$tmp/stdout.json"
+/usr/bin/python3 -c 'import json,sys; assert json.load(open(sys.argv[1]))["material"]["name"] == "material"' "$tmp/stdout.json" \
+  && passes=$((passes + 1)) || { echo "FAIL: spec on stdout"; fails=$((fails + 1)); }
+
+# Then the check of the same solution under each draft, by spec init itself and by fiatlux check.
+if [[ $gl -eq 1 ]]; then
+  expect 0 "check: pass" -- "$bin" spec init --from "$ref/shader.vert" "$ref/shader.frag" --like cse167 --out "$tmp/c2.json"
+  expect 0 " terms pass, 0 fail" -- "$bin" check --spec "$tmp/cse167.json" "$ref/shader.vert" "$ref/shader.frag"
+  expect 0 "check: pass" -- "$bin" spec init --from "$lo/shader.vert" "$lo/shader.frag" --out "$tmp/l2.json"
+  expect 0 " terms pass, 0 fail" -- "$bin" check --spec "$tmp/lo-inferred.json" "$lo/shader.vert" "$lo/shader.frag"
+  expect 0 " terms pass, 0 fail" -- "$bin" check --spec "$tmp/lo.json" "$lo/shader.vert" "$lo/shader.frag"
+  # A solution whose law no name tells (1/(c d) with one attenuation member): the draft's guess
+  # (1/(c d^2)) fails the check, and spec init says which terms.
+  expect 1 "check: FAIL: under the draft the solution fails" -- "$bin" spec init --from "$src/tests/mutants/attenuation_linear/shader.vert" "$src/tests/mutants/attenuation_linear/shader.frag" --out "$tmp/m.json"
+  expect 1 "attenuation (mistake attenuation_linear)" -- "$bin" spec init --from "$src/tests/mutants/attenuation_linear/shader.vert" "$src/tests/mutants/attenuation_linear/shader.frag" --out "$tmp/m.json"
+fi
+
+# What cannot be mapped: exit 1, each missing entry named; the draft is still written.
+cat >"$tmp/mvp.vert" <<'G'
+#version 330 core
+layout(location = 0) in vec3 vin;
+uniform mat4 mvp;
+void main() { gl_Position = mvp * vec4(vin, 1.0); }
+G
+cat >"$tmp/mvp.frag" <<'G'
+#version 330 core
+uniform vec3 tint;
+out vec4 c;
+void main() { c = vec4(tint, 1.0); }
+G
+expect 1 "missing: transforms.model" -- "$bin" spec init --from "$tmp/mvp.vert" "$tmp/mvp.frag" --out "$tmp/mvp.json"
+expect 1 "not mapped: uniform mvp (mat4)" -- "$bin" spec init --from "$tmp/mvp.vert" "$tmp/mvp.frag" --out "$tmp/mvp.json"
+expect 1 "missing: lights:" -- "$bin" spec init --from "$tmp/mvp.vert" "$tmp/mvp.frag" --out "$tmp/mvp.json"
+[[ -s $tmp/mvp.json ]] && passes=$((passes + 1)) || { echo "FAIL: no partial draft written"; fails=$((fails + 1)); }
+expect 1 "missing: lights.point.attenuation" -- "$bin" spec init --from "$lo/shader.vert" "$lo/shader.frag" --like cse167 --out "$tmp/wrong.json"
+
+# Bad input: exit 2, the file and position named.
+expect 2 "cannot read vertex shader" -- "$bin" spec init --from "$tmp/none.vert" "$ref/shader.frag"
+printf '#version 330 core\nout vec4 c;\nvoid main() { c = vec4(undeclared, 1.0); }\n' >"$tmp/bad.frag"
+expect 2 "bad.frag:3:" -- "$bin" spec init --from "$ref/shader.vert" "$tmp/bad.frag"
+expect 2 "" -- "$bin" spec init --from "$ref/shader.vert"
+expect 2 "" -- "$bin" spec init --from "$ref/shader.vert" "$ref/shader.frag" --like phong101
+finish

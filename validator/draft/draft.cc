@@ -1,0 +1,864 @@
+// Maps a reflected reference solution onto the model's semantics (draft.h).
+#include "draft/draft.h"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <optional>
+#include <set>
+
+#include "draft/source_hints.h"
+#include "spec/spec.h"
+
+namespace fiatlux::draft {
+namespace {
+
+using nlohmann::ordered_json;
+using spec::GlslType;
+using spec::LightKind;
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+bool contains(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+// A synonym list: exact forms (a sure mapping when the name is the semantic itself, a named
+// synonym otherwise) and weak forms (single letters, loose words): always a guess.
+struct Synonyms {
+  std::vector<std::string> exact;
+  std::vector<std::string> weak;
+};
+
+// 0 no match, 1 a weak match (a guess), 2 a listed synonym, 3 the semantic's own name.
+int match_score(const std::string& name, const Synonyms& syn) {
+  const std::string n = normalize_name(name);
+  for (size_t i = 0; i < syn.exact.size(); ++i)
+    if (n == syn.exact[i]) return i == 0 ? 3 : 2;
+  for (const auto& w : syn.weak)
+    if (n == w) return 1;
+  return 0;
+}
+
+// The semantics of struct members, by role, with their synonyms (normalized forms).
+const std::map<std::string, Synonyms>& light_member_synonyms() {
+  static const std::map<std::string, Synonyms> m = {
+      {"on", {{"on", "enabled", "enable", "ison", "lighton", "active", "isenabled"}, {"switch", "state"}}},
+      {"position", {{"pos", "position", "lightpos", "lightposition", "location"}, {"loc", "p", "origin", "center"}}},
+      {"direction", {{"dir", "direction", "lightdir", "lightdirection", "spotdir", "spotdirection"},
+                     {"axis", "d", "to", "ray"}}},
+      {"ambient", {{"ambient", "ka", "la", "amb", "ambientcolor", "ambientcolour", "ambientintensity"}, {"a"}}},
+      {"diffuse", {{"diffuse", "kd", "ld", "diff", "diffusecolor", "diffusecolour", "diffuseintensity"},
+                   {"color", "colour", "intensity"}}},
+      {"specular", {{"specular", "ks", "ls", "spec", "specularcolor", "specularcolour", "specularintensity"}, {}}},
+      {"attenuation", {{"attenuation", "atten", "att", "attenuationconstant"}, {"c", "k", "falloffconstant"}}},
+      {"constant", {{"constant", "kc", "constantattenuation", "attconstant", "attenuationconstant0", "const"}, {"c0"}}},
+      {"linear", {{"linear", "kl", "linearattenuation", "attlinear"}, {"c1"}}},
+      {"quadratic", {{"quadratic", "kq", "quadraticattenuation", "attquadratic", "quad"}, {"c2"}}},
+      {"cutoff", {{"cutoff", "coscutoff", "cutoffangle", "spotcutoff", "innercutoff", "cutoffcos",
+                   "cosinecutoff"},
+                  {"angle", "inner", "innerangle", "cone", "coneangle", "halfangle", "theta", "phi", "spotangle"}}},
+      {"outer_cutoff", {{"outercutoff", "outercutoffcos", "cosoutercutoff", "outercutoffangle"},
+                        {"outer", "outerangle", "outercone", "outercos"}}},
+      {"exponent", {{"exponent", "spotexponent", "spotexp", "exp", "falloff", "concentration"},
+                    {"focus", "power", "sharpness"}}},
+  };
+  return m;
+}
+const std::map<std::string, Synonyms>& material_member_synonyms() {
+  static const std::map<std::string, Synonyms> m = {
+      {"ambient", {{"ambient", "ka", "amb", "ambientcolor", "ambientcolour", "ambientreflectance"}, {}}},
+      {"diffuse", {{"diffuse", "kd", "diff", "diffusecolor", "diffusecolour", "albedo", "diffusereflectance"},
+                   {"color", "colour", "basecolor"}}},
+      {"specular", {{"specular", "ks", "spec", "specularcolor", "specularcolour", "specularreflectance"}, {}}},
+      {"shininess", {{"shininess", "shine", "ns", "specularexponent", "specpower", "specularpower",
+                      "shininessexponent", "glossiness"},
+                     {"alpha", "exponent", "power", "exp", "gloss", "n", "s"}}},
+  };
+  return m;
+}
+
+const Synonyms kPositionAttr{{"position", "pos", "vertex", "vertexposition", "vpos", "vertpos", "vertexpos",
+                              "objectposition", "modelposition", "p"},
+                             {"point", "coord", "v"}};
+const Synonyms kNormalAttr{{"normal", "norm", "vertexnormal", "vnormal", "vertnormal", "objectnormal", "n"}, {}};
+const std::map<std::string, Synonyms>& transform_synonyms() {
+  static const std::map<std::string, Synonyms> m = {
+      {"model", {{"model", "modelworld", "objecttoworld", "modeltoworld", "modelmatrix"}, {"m", "world", "object"}}},
+      {"view", {{"view", "lookat", "worldtoview", "worldtocamera", "camera"}, {"v", "cam"}}},
+      {"projection", {{"projection", "proj", "perspective", "persp", "projmatrix"}, {"p", "clip"}}},
+      {"eye", {{"eye", "viewpos", "camerapos", "campos", "eyepos", "cameraposition", "viewposition",
+                "eyeposition", "viewerpos", "viewer", "cameraeye", "eyepoint", "wseye", "eyeworld"},
+               {"camera", "cam", "e", "vieworigin"}}},
+  };
+  return m;
+}
+const Synonyms kGlobalAmbient{{"ambient", "globalambient", "ambientlight", "ambientcolor", "ambientcolour",
+                               "sceneambient", "lightambient", "la", "ambientintensity", "worldambient"},
+                              {"ia", "amb"}};
+
+GlslType to_model_type(const frontend::TypeInfo& t, bool* ok) {
+  *ok = t.array_size == 0;
+  if (auto g = spec::parse_glsl_type(t.name)) return *g;
+  *ok = false;
+  return GlslType::Float;
+}
+
+struct Member {
+  std::string name;  // as declared ("cutOff")
+  frontend::TypeInfo type;
+  Location where;
+  bool nested = false;  // a member of a member ("atten.c"): nothing the model can name
+};
+
+// A declared uniform, its struct members and array elements gathered again.
+struct Group {
+  std::string name;
+  bool is_struct = false;
+  int array_size = 0;  // struct arrays: distinct elements seen
+  frontend::TypeInfo type;  // plain uniforms
+  std::vector<Member> members;
+  Location where;
+  bool used = false;
+};
+
+std::vector<Group> group_uniforms(const frontend::Reflection& r) {
+  std::vector<Group> groups;
+  std::map<std::string, size_t> index;
+  for (const auto& u : r.uniforms) {
+    const size_t cut = u.name.find_first_of(".[");
+    const std::string top = u.name.substr(0, cut);
+    auto it = index.find(top);
+    if (it == index.end()) {
+      it = index.emplace(top, groups.size()).first;
+      Group g;
+      g.name = top;
+      g.where = u.instance_where.known() ? u.instance_where : u.where;
+      groups.push_back(g);
+    }
+    Group& g = groups[it->second];
+    if (cut == std::string::npos) {
+      g.type = u.type;
+      continue;
+    }
+    g.is_struct = true;
+    std::string rest = u.name.substr(cut);
+    if (rest[0] == '[') {
+      const size_t close = rest.find(']');
+      const int element = std::atoi(rest.substr(1, close - 1).c_str());
+      g.array_size = std::max(g.array_size, element + 1);
+      rest = rest.substr(close + 1);
+      if (element != 0) continue;  // the members are element 0's
+    }
+    if (rest.empty() || rest[0] != '.') continue;
+    rest = rest.substr(1);
+    Member m;
+    m.nested = rest.find_first_of(".[") != std::string::npos;
+    m.name = m.nested ? rest.substr(0, rest.find_first_of(".[")) : rest;
+    m.type = u.type;
+    m.where = u.where;
+    bool seen = false;
+    for (const auto& e : g.members) seen = seen || e.name == m.name;
+    if (!seen) g.members.push_back(m);
+    else if (m.nested)
+      for (auto& e : g.members)
+        if (e.name == m.name) e.nested = true;
+  }
+  return groups;
+}
+
+// "a float", "an int".
+std::string type_str(const frontend::TypeInfo& t) {
+  const std::string s = t.str();
+  return (std::string("aeiou").find(s[0]) != std::string::npos ? "an " : "a ") + s;
+}
+
+// Which member of a struct stands for which semantic, among `semantics` (with their types).
+struct MemberMap {
+  std::map<std::string, const Member*> by_semantic;
+  std::map<std::string, int> score;
+  std::map<std::string, std::string> mismatch;  // member name → why its type does not fit
+};
+
+MemberMap map_members(const Group& g, const std::map<std::string, Synonyms>& table,
+                      const std::map<std::string, GlslType>& types) {
+  MemberMap out;
+  for (const auto& m : g.members) {
+    if (m.nested) continue;
+    std::string best;
+    int best_score = 0;
+    for (const auto& [semantic, syn] : table) {
+      if (!types.count(semantic)) continue;
+      const int s = match_score(m.name, syn);
+      if (s > best_score) best_score = s, best = semantic;
+    }
+    if (best_score == 0) continue;
+    bool ok = false;
+    const GlslType t = to_model_type(m.type, &ok);
+    if (!ok || t != types.at(best)) {
+      out.mismatch[m.name] = "named like the " + best + " member, but the model needs a " +
+                             spec::glsl_type_name(types.at(best)) + ", not " + type_str(m.type);
+      continue;
+    }
+    auto have = out.score.find(best);
+    if (have == out.score.end() || best_score > have->second) {
+      out.by_semantic[best] = &m;
+      out.score[best] = best_score;
+    }
+  }
+  return out;
+}
+
+// Every member semantic a light of any kind may have, with the model's type.
+const std::map<std::string, GlslType>& all_light_types() {
+  static const std::map<std::string, GlslType> m = {
+      {"on", GlslType::Bool},         {"position", GlslType::Vec3},  {"direction", GlslType::Vec3},
+      {"ambient", GlslType::Vec3},    {"diffuse", GlslType::Vec3},   {"specular", GlslType::Vec3},
+      {"attenuation", GlslType::Float}, {"constant", GlslType::Float}, {"linear", GlslType::Float},
+      {"quadratic", GlslType::Float}, {"cutoff", GlslType::Float},   {"outer_cutoff", GlslType::Float},
+      {"exponent", GlslType::Float}};
+  return m;
+}
+
+std::map<std::string, GlslType> material_types() {
+  std::map<std::string, GlslType> m;
+  for (const auto& r : spec::required_material_members()) m[r.semantic] = r.type;
+  return m;
+}
+
+struct LightCandidate {
+  LightKind kind;
+  Group* group;
+  MemberMap members;
+  bool by_name_only = false;  // the kind read from the instance name, not the members
+};
+
+ordered_json field_json(const std::string& name, const std::string& type) {
+  ordered_json f;
+  f["name"] = name;
+  f["type"] = type;
+  return f;
+}
+
+const char* kind_word(LightKind k) {
+  return k == LightKind::Directional ? "dir" : k == LightKind::Point ? "point" : "spot";
+}
+
+ordered_json conventions_like(const std::string& like) {
+  ordered_json c;
+  if (like == "learnopengl") {
+    c["directional_dir"] = "toward_scene";
+    c["spot_dir"] = "away_from_light";
+    c["cutoff_units"] = "cosine";
+    c["cone"] = "smooth";
+    c["attenuation"] = "quadratic";
+    c["ambient_attenuated"] = true;
+    c["ambient_cut_by_cone"] = true;
+    c["specular"] = "phong";
+    c["light_space"] = "world";
+    c["final_clamp"] = "allowed";
+  } else {  // cse167: the slides'
+    c["directional_dir"] = "toward_scene";
+    c["spot_dir"] = "away_from_light";
+    c["cutoff_units"] = "radians";
+    c["cutoff"] = "half_angle";
+    c["attenuation"] = "inverse_c_d2";
+    c["ambient_attenuated"] = false;
+    c["ambient_cut_by_cone"] = false;
+    c["final_clamp"] = "allowed";
+  }
+  return c;
+}
+
+spec::Conventions to_conventions(const ordered_json& c) {
+  spec::Conventions out;
+  out.dir_light_dir_toward_scene = c.value("directional_dir", "toward_scene") == "toward_scene";
+  const std::string units = c.value("cutoff_units", "radians");
+  out.cutoff_units = units == "degrees"  ? spec::CutoffUnits::Degrees
+                     : units == "cosine" ? spec::CutoffUnits::Cosine
+                                         : spec::CutoffUnits::Radians;
+  out.smooth_cone = c.value("cone", "hard") == "smooth";
+  out.attenuation = c.value("attenuation", "inverse_c_d2");
+  out.ambient_attenuated = c.value("ambient_attenuated", false);
+  out.ambient_cut_by_cone = c.value("ambient_cut_by_cone", false);
+  out.lights_in_view_space = c.value("light_space", "world") == "view";
+  out.blinn_phong = c.value("specular", "phong") == "blinn_phong";
+  out.global_ambient = c.value("ambient", "per_light") == "global";
+  return out;
+}
+
+bool flat(const ordered_json& j) {
+  if (j.is_object() || j.is_array()) {
+    for (const auto& v : j)
+      if (v.is_object() || v.is_array()) return false;
+  }
+  return true;
+}
+
+void format(const ordered_json& j, int indent, std::string& out) {
+  if (j.is_array() && flat(j)) {
+    out += "[";
+    bool first = true;
+    for (const auto& v : j) out += (first ? "" : ", ") + v.dump(), first = false;
+    out += "]";
+    return;
+  }
+  if (j.is_object() && flat(j) && !j.empty() && indent > 0) {
+    std::string line = "{ ";
+    bool first = true;
+    for (const auto& [k, v] : j.items()) line += (first ? "" : ", ") + ordered_json(k).dump() + ": " + v.dump(), first = false;
+    line += " }";
+    if (line.size() + static_cast<size_t>(indent) <= 96) {
+      out += line;
+      return;
+    }
+  }
+  if (!j.is_object() && !j.is_array()) {
+    out += j.dump();
+    return;
+  }
+  if (j.empty()) {
+    out += j.is_object() ? "{}" : "[]";
+    return;
+  }
+  const std::string pad(static_cast<size_t>(indent + 2), ' ');
+  out += j.is_object() ? "{\n" : "[\n";
+  size_t i = 0;
+  for (const auto& [k, v] : j.items()) {
+    out += pad;
+    if (j.is_object()) out += ordered_json(k).dump() + ": ";
+    format(v, indent + 2, out);
+    out += ++i < j.size() ? ",\n" : "\n";
+  }
+  out += std::string(static_cast<size_t>(indent), ' ') + (j.is_object() ? "}" : "]");
+}
+
+}  // namespace
+
+std::string format_spec(const nlohmann::ordered_json& spec) {
+  std::string out;
+  format(spec, 0, out);
+  return out + "\n";
+}
+
+std::string normalize_name(const std::string& name) {
+  std::string n = name;
+  auto strip_prefix = [&](const std::string& p) {
+    if (n.size() > p.size() + 0 && n.compare(0, p.size(), p) == 0) {
+      const char next = n[p.size()];
+      if (p.back() == '_' || std::isupper(static_cast<unsigned char>(next))) {
+        n = n.substr(p.size());
+        return true;
+      }
+    }
+    return false;
+  };
+  for (const char* p : {"u_", "a_", "in_", "v_", "i_"}) strip_prefix(p);
+  for (const char* p : {"u", "a", "in", "i"}) {
+    if (n.size() > 2 && strip_prefix(p)) break;
+  }
+  n = lower(n);
+  n.erase(std::remove(n.begin(), n.end(), '_'), n.end());
+  for (const char* suffix : {"matrix", "mtx", "mat"}) {
+    const std::string s = suffix;
+    if (n.size() > s.size() && n.compare(n.size() - s.size(), s.size(), s) == 0 && n != "format") {
+      n = n.substr(0, n.size() - s.size());
+      break;
+    }
+  }
+  return n;
+}
+
+DraftResult draft_spec(const frontend::Reflection& reflection, const DraftOptions& options) {
+  DraftResult out;
+  auto guess = [&](std::string m, Location w = {}) { out.guesses.push_back({std::move(m), w}); };
+  auto unmapped = [&](std::string m, Location w = {}) { out.unmapped.push_back({std::move(m), w}); };
+  auto missing = [&](std::string m, Location w = {}) { out.missing.push_back({std::move(m), w}); };
+
+  std::vector<Group> groups = group_uniforms(reflection);
+
+  // --- lights and the material: the struct uniforms ---
+  std::vector<LightCandidate> lights;
+  Group* material = nullptr;
+  MemberMap material_map;
+  std::map<const Group*, std::string> not_light_reason;
+  for (auto& g : groups) {
+    if (!g.is_struct) continue;
+    MemberMap lm = map_members(g, light_member_synonyms(), all_light_types());
+    MemberMap mm = map_members(g, material_member_synonyms(), material_types());
+    const bool cut = lm.by_semantic.count("cutoff") || lm.by_semantic.count("outer_cutoff");
+    const bool pos = lm.by_semantic.count("position") > 0;
+    const bool dir = lm.by_semantic.count("direction") > 0;
+    const std::string nn = lower(g.name);
+    std::optional<LightKind> kind;
+    bool by_name = false;
+    if (cut) kind = LightKind::Spot;
+    else if (pos && !dir) kind = LightKind::Point;
+    else if (dir && !pos) kind = LightKind::Directional;
+    else if (pos && dir) {
+      if (contains(nn, "spot")) kind = LightKind::Spot, by_name = true;
+      else
+        not_light_reason[&g] = "a struct with both a position and a direction but no cutoff-like "
+                               "member is none of the model's lights";
+    }
+    if (kind) {
+      lights.push_back({*kind, &g, lm, by_name});
+      continue;
+    }
+    if (not_light_reason.count(&g)) continue;
+    const bool material_like = mm.by_semantic.count("shininess") || contains(nn, "material") ||
+                               contains(nn, "mtl") || normalize_name(g.name) == "mat";
+    if (material_like && !material) {
+      material = &g;
+      material_map = mm;
+    } else {
+      not_light_reason[&g] = material_like
+                                 ? "a second material: the model has one (the material is '" +
+                                       material->name + "')"
+                                 : "a struct with no position, direction or cutoff member is no "
+                                   "light, and without a shininess it is no material";
+    }
+  }
+
+  // One light per kind: the first, or the one whose instance name says the kind.
+  std::map<LightKind, LightCandidate*> chosen;
+  for (auto& l : lights) {
+    auto it = chosen.find(l.kind);
+    if (it == chosen.end()) {
+      chosen[l.kind] = &l;
+      continue;
+    }
+    const bool named = contains(lower(l.group->name), kind_word(l.kind));
+    const bool other_named = contains(lower(it->second->group->name), kind_word(l.kind));
+    LightCandidate* loser = &l;
+    if (named && !other_named) loser = it->second, it->second = &l;
+    guess(std::string("two ") + spec::light_kind_name(l.kind) + " lights: took '" +
+              it->second->group->name + "', left out '" + loser->group->name + "'",
+          loser->group->where);
+    not_light_reason[loser->group] = std::string("a second ") + spec::light_kind_name(l.kind) +
+                                     " light: the spec has one entry per kind (an array of "
+                                     "structs holds several)";
+  }
+  for (auto& [kind, l] : chosen) {
+    l->group->used = true;
+    const char* how = l->by_name_only ? " (from its name)" : "";
+    std::string why = kind == LightKind::Spot      ? "it has a cutoff-like member"
+                      : kind == LightKind::Point ? "it has a position and no direction"
+                                                 : "it has a direction and no position";
+    if (l->by_name_only) why = "its name says spot; it has no cutoff-like member";
+    if (l->by_name_only) guess("'" + l->group->name + "' is the spot light" + how + ": " + why,
+                               l->group->where);
+  }
+  if (material) material->used = true;
+
+  // --- conventions ---
+  ordered_json conv;
+  const bool like = !options.like.empty();
+  auto has_member = [&](LightKind k, const char* semantic) {
+    auto it = chosen.find(k);
+    return it != chosen.end() && it->second->members.by_semantic.count(semantic) > 0;
+  };
+  bool any_ambient = false, any_quadratic = false, any_single = false;
+  for (auto& [kind, l] : chosen) {
+    any_ambient = any_ambient || l->members.by_semantic.count("ambient");
+    if (kind == LightKind::Directional) continue;
+    const bool q = l->members.by_semantic.count("constant") || l->members.by_semantic.count("linear") ||
+                   l->members.by_semantic.count("quadratic");
+    any_quadratic = any_quadratic || q;
+    any_single = any_single || l->members.by_semantic.count("attenuation");
+  }
+  const bool smooth = has_member(LightKind::Spot, "outer_cutoff");
+  // The global ambient: a top-level vec3 named like an ambient light, when no light has one.
+  Group* global_ambient = nullptr;
+  if (!any_ambient && !chosen.empty()) {
+    for (auto& g : groups) {
+      if (g.is_struct || g.used || g.type.array_size != 0 || g.type.name != "vec3") continue;
+      if (match_score(g.name, kGlobalAmbient) > 0) {
+        global_ambient = &g;
+        break;
+      }
+    }
+  }
+
+  // What the text says (source_hints.h), for the conventions names cannot tell.
+  HintNames hn;
+  auto member_name = [&](LightKind k, const char* semantic) -> std::string {
+    auto it = chosen.find(k);
+    if (it == chosen.end()) return {};
+    auto m = it->second->members.by_semantic.find(semantic);
+    return m == it->second->members.by_semantic.end() ? std::string() : m->second->name;
+  };
+  for (auto& [kind, l] : chosen) {
+    for (const char* s : {"ambient"})
+      if (auto n = member_name(kind, s); !n.empty()) hn.ambient.push_back(n);
+    for (const char* s : {"attenuation", "constant", "linear", "quadratic"})
+      if (auto n = member_name(kind, s); !n.empty()) hn.attenuation.push_back(n);
+    if (kind != LightKind::Directional) hn.other_lights.push_back(l->group->name);
+  }
+  if (global_ambient) hn.ambient.push_back(global_ambient->name);
+  for (const char* s : {"cutoff", "outer_cutoff", "exponent"})
+    if (auto n = member_name(LightKind::Spot, s); !n.empty()) hn.cone.push_back(n);
+  for (const char* s : {"cutoff", "outer_cutoff"})
+    if (auto n = member_name(LightKind::Spot, s); !n.empty()) hn.cutoff.push_back(n);
+  if (chosen.count(LightKind::Directional)) {
+    hn.directional = chosen[LightKind::Directional]->group->name;
+    hn.direction = member_name(LightKind::Directional, "direction");
+  }
+  const SourceHints hints = options.fragment_source.empty()
+                                ? SourceHints{}
+                                : read_source_hints(options.fragment_source, hn);
+
+  if (like) {
+    conv = conventions_like(options.like);
+  } else {
+    // The family the members resemble gives the defaults; the text overrides them.
+    const bool lo_family = any_quadratic || smooth;
+    const std::string family = lo_family ? "learnopengl" : "cse167";
+    auto say = [&](const std::string& key, const std::string& value, const std::string& why) {
+      auto e = hints.evidence.find(key);
+      guess("conventions." + key + " = " + value + ": " +
+            (e != hints.evidence.end() ? e->second : why));
+    };
+    auto text_or = [&](const std::optional<bool>& hint, bool fallback) { return hint.value_or(fallback); };
+    const bool toward_scene = text_or(hints.dir_toward_scene, true);
+    conv["directional_dir"] = toward_scene ? "toward_scene" : "toward_light";
+    if (chosen.count(LightKind::Directional))
+      say("directional_dir", conv["directional_dir"],
+          hints.dir_toward_scene ? "the fragment shader " +
+                                       std::string(toward_scene ? "negates" : "does not negate") +
+                                       " the directional light's direction"
+                                 : "the direction's sign cannot be read from its name");
+    conv["spot_dir"] = "away_from_light";
+    std::string units = hints.cutoff_units.value_or(smooth ? "cosine" : "radians");
+    conv["cutoff_units"] = units;
+    if (chosen.count(LightKind::Spot))
+      say("cutoff_units", units,
+          hints.cutoff_units ? "how the fragment shader uses the cutoff"
+                             : std::string("radians, degrees or a cosine cannot be read from a name; ") +
+                                   (smooth ? "an outer cutoff usually comes as cosines"
+                                           : "the slides' radians"));
+    conv["cone"] = smooth ? "smooth" : "hard";
+    std::string law = any_quadratic ? "quadratic" : "inverse_c_d2";
+    conv["attenuation"] = law;
+    if (any_quadratic && any_single)
+      guess("conventions.attenuation = quadratic: some light has constant/linear/quadratic, "
+            "another a single attenuation member");
+    else if (any_single)
+      say("attenuation", law, "one attenuation member: 1/(c d^2) as in the slides, not 1/(c d)");
+    const bool att_ambient = text_or(hints.ambient_attenuated, lo_family);
+    conv["ambient_attenuated"] = att_ambient;
+    if (any_quadratic || any_single)
+      say("ambient_attenuated", att_ambient ? "true" : "false",
+          hints.ambient_attenuated ? "from the fragment shader's products"
+                                   : "not visible in the text; " + family + "'s default");
+    const bool cut_ambient = text_or(hints.ambient_cut_by_cone, lo_family);
+    conv["ambient_cut_by_cone"] = cut_ambient;
+    if (chosen.count(LightKind::Spot))
+      say("ambient_cut_by_cone", cut_ambient ? "true" : "false",
+          hints.ambient_cut_by_cone ? "from the fragment shader's products and cone test"
+                                    : "not visible in the text; " + family + "'s default");
+    const bool blinn = hints.blinn_phong.value_or(false);
+    conv["specular"] = blinn ? "blinn_phong" : "phong";
+    say("specular", conv["specular"],
+        hints.blinn_phong ? (blinn ? "a half vector normalize(l + v) in a dot product"
+                                   : "the fragment shader reflects")
+                          : "nothing in the text says; Phong");
+    conv["light_space"] = "world";
+    conv["ambient"] = global_ambient ? "global" : "per_light";
+    if (global_ambient)
+      say("ambient", "global", "no light has an ambient member and '" + global_ambient->name +
+                                   "' is a vec3 named like an ambient light");
+    conv["final_clamp"] = "allowed";
+  }
+  const spec::Conventions conventions = to_conventions(conv);
+  if (!conventions.global_ambient) global_ambient = nullptr;
+  if (global_ambient) global_ambient->used = true;
+
+  // --- the spec, in the bundled specs' order ---
+  ordered_json& s = out.spec;
+  s["spec_version"] = 1;
+  s["name"] = options.name;
+  s["description"] = options.description.empty()
+                         ? "Drafted by fiatlux spec init from " + options.vertex_file + " and " +
+                               options.fragment_file + "; review the names and conventions."
+                         : options.description;
+  {
+    static const std::vector<int> known = {110, 120, 130, 140, 150, 330, 400,
+                                           410, 420, 430, 440, 450, 460};
+    ordered_json versions = ordered_json::array();
+    for (int v : known)
+      if (v >= reflection.version) versions.push_back(v);
+    if (versions.empty()) versions.push_back(460);
+    s["glsl"]["versions"] = versions;
+    s["glsl"]["profiles"] = ordered_json::array(
+        {reflection.profile == "compatibility" ? "compatibility" : "core"});
+  }
+  s["files"]["vertex"] = options.vertex_file;
+  s["files"]["fragment"] = options.fragment_file;
+  for (const char* key : {"attributes", "transforms", "material", "lights"}) s[key] = ordered_json::object();
+
+  // Attributes: vec3 vertex inputs.
+  {
+    std::set<const frontend::InterfaceVar*> taken;
+    for (auto [semantic, syn] : {std::pair{"position", &kPositionAttr}, std::pair{"normal", &kNormalAttr}}) {
+      const frontend::InterfaceVar* best = nullptr;
+      int best_score = 0;
+      for (const auto& a : reflection.attributes) {
+        if (taken.count(&a)) continue;
+        const int sc = match_score(a.name, *syn);
+        if (sc == 0) continue;
+        if (a.type.name != "vec3" || a.type.array_size != 0) {
+          unmapped("vertex input " + a.name + " (" + a.type.str() + ") — named like the " +
+                       semantic + ", but the model needs a vec3",
+                   a.where);
+          taken.insert(&a);
+          continue;
+        }
+        if (sc > best_score) best = &a, best_score = sc;
+      }
+      if (!best) {
+        // The location the bundled specs give it (position 0, normal 1), as a guess.
+        const int want = std::string(semantic) == "position" ? 0 : 1;
+        for (const auto& a : reflection.attributes)
+          if (!taken.count(&a) && a.location == want && a.type.name == "vec3" && a.type.array_size == 0)
+            best = &a;
+        if (best)
+          guess(std::string("attributes.") + semantic + " is '" + best->name + "': the vec3 input at location " +
+                    std::to_string(want) + " (its name is not a known " + semantic + " name)",
+                best->where);
+      } else if (best_score == 1) {
+        guess(std::string("attributes.") + semantic + " is '" + best->name + "' (a loose synonym)",
+              best->where);
+      }
+      if (!best) {
+        missing(std::string("attributes.") + semantic + ": no vec3 vertex input named like the " +
+                semantic + " (" + (std::string(semantic) == "position" ? "position, pos, aPos, inPosition"
+                                                                        : "normal, aNormal, inNormal") +
+                ", ...)");
+        continue;
+      }
+      taken.insert(best);
+      ordered_json f = field_json(best->name, "vec3");
+      if (best->location >= 0) f["location"] = best->location;
+      s["attributes"][semantic] = f;
+    }
+    for (const auto& a : reflection.attributes)
+      if (!taken.count(&a))
+        unmapped("vertex input " + a.name + " (" + a.type.str() + ") — the model has only a position and a normal",
+                 a.where);
+  }
+
+  // Transforms and the eye: top-level uniforms.
+  for (const char* semantic : {"model", "view", "projection", "eye"}) {
+    const bool eye = std::string(semantic) == "eye";
+    const std::string want = eye ? "vec3" : "mat4";
+    Group* best = nullptr;
+    int best_score = 0;
+    std::vector<std::string> also;
+    for (auto& g : groups) {
+      if (g.is_struct || g.used) continue;
+      const int sc = match_score(g.name, transform_synonyms().at(semantic));
+      if (sc == 0) continue;
+      if (g.type.name != want || g.type.array_size != 0) continue;  // reported below as unmapped
+      if (sc > best_score) {
+        if (best) also.push_back(best->name);
+        best = &g, best_score = sc;
+      } else {
+        also.push_back(g.name);
+      }
+    }
+    if (!best) {
+      if (eye && conventions.lights_in_view_space) continue;
+      missing(std::string("transforms.") + semantic + ": no " + want + " uniform named like the " +
+              (eye ? "camera position (eye, viewPos, cameraPos, camPos, eyePos, ...)"
+                   : std::string(semantic) + " matrix (" + semantic + ", " +
+                         std::string(1, static_cast<char>(std::toupper(semantic[0]))) + ", " +
+                         semantic + "Matrix, u" + static_cast<char>(std::toupper(semantic[0])) +
+                         (semantic + 1) + ", ...)"));
+      continue;
+    }
+    best->used = true;
+    if (best_score == 1)
+      guess(std::string("transforms.") + semantic + " is '" + best->name + "' (a loose synonym)", best->where);
+    for (const auto& a : also)
+      guess(std::string("transforms.") + semantic + " is '" + best->name + "', not '" + a +
+                "' (both are named like it)",
+            best->where);
+    s["transforms"][semantic] = field_json(best->name, want);
+  }
+
+  // The material.
+  if (!material) {
+    missing("material: no struct uniform with a shininess-like member or named like a material");
+  } else {
+    ordered_json m;
+    m["name"] = material->name;
+    for (const auto& r : spec::required_material_members()) {
+      auto it = material_map.by_semantic.find(r.semantic);
+      if (it == material_map.by_semantic.end()) {
+        missing("material." + std::string(r.semantic) + ": '" + material->name + "' has no " +
+                    spec::glsl_type_name(r.type) + " member named like it",
+                material->where);
+        continue;
+      }
+      if (material_map.score[r.semantic] == 1)
+        guess("material." + std::string(r.semantic) + " is '" + it->second->name + "' (a loose synonym)",
+              it->second->where);
+      m["members"][r.semantic] = field_json(it->second->name, spec::glsl_type_name(r.type));
+    }
+    s["material"] = m;
+    for (const auto& mem : material->members) {
+      bool used = false;
+      for (const auto& [k, v] : material_map.by_semantic) used = used || v == &mem;
+      if (used) continue;
+      auto mm = material_map.mismatch.find(mem.name);
+      unmapped("uniform " + material->name + "." + mem.name + " (" + mem.type.str() + ") — " +
+                   (mm != material_map.mismatch.end() ? mm->second
+                                                      : std::string("no material semantic is named like it")),
+               mem.where);
+    }
+  }
+
+  // The lights.
+  std::set<std::string> count_names;
+  ordered_json lights_json = ordered_json::object();
+  for (auto kind : {LightKind::Directional, LightKind::Point, LightKind::Spot}) {
+    auto it = chosen.find(kind);
+    if (it == chosen.end()) continue;
+    LightCandidate& l = *it->second;
+    const std::string path = std::string("lights.") + spec::light_kind_name(kind);
+    ordered_json lj;
+    lj["name"] = l.group->name;
+    if (l.group->array_size > 0) {
+      lj["array"]["size"] = std::min(l.group->array_size, 64);
+      // An int count uniform: named like a count, naming this kind or the only array.
+      int arrays = 0;
+      for (auto& [k2, l2] : chosen) arrays += l2->group->array_size > 0;
+      Group* count = nullptr;
+      bool by_kind = false;
+      for (auto& g : groups) {
+        if (g.is_struct || g.used || g.type.name != "int" || g.type.array_size != 0) continue;
+        const std::string n = normalize_name(g.name);
+        const bool count_like = (n.rfind("num", 0) == 0 || n.rfind("nr", 0) == 0 ||
+                                 n.rfind("n", 0) == 0 || contains(n, "count") || contains(n, "number")) &&
+                                (contains(n, "light") || contains(n, "count") || contains(n, "num"));
+        if (!count_like) continue;
+        if (contains(n, kind_word(kind))) {
+          count = &g, by_kind = true;
+          break;
+        }
+        const bool names_other = contains(n, "point") || contains(n, "spot") || contains(n, "dir");
+        if (!names_other && arrays == 1 && !count) count = &g;
+      }
+      if (count) {
+        count->used = true;
+        lj["array"]["count"] = field_json(count->name, "int");
+        if (!by_kind)
+          guess(path + " count is '" + count->name + "' (a count that names no kind; the only array)",
+                count->where);
+      }
+    }
+    ordered_json members = ordered_json::object();
+    std::set<const Member*> used;
+    for (const auto& r : spec::required_members(kind, conventions)) {
+      auto m = l.members.by_semantic.find(r.semantic);
+      if (m == l.members.by_semantic.end()) {
+        if (r.optional) continue;
+        std::string why = "'" + l.group->name + "' has no " + spec::glsl_type_name(r.type) +
+                          " member named like it";
+        const std::string sem = r.semantic;
+        if (sem == "attenuation" && l.members.by_semantic.count("constant"))
+          why += " (it has constant/linear/quadratic: \"attenuation\": \"quadratic\" takes those)";
+        if ((sem == "constant" || sem == "linear" || sem == "quadratic") &&
+            l.members.by_semantic.count("attenuation"))
+          why += " (it has one attenuation member: the quadratic law needs three)";
+        if (sem == "ambient" && conventions.global_ambient) why += " (nor a global one)";
+        missing(path + "." + sem + ": " + why, l.group->where);
+        continue;
+      }
+      used.insert(m->second);
+      if (l.members.score[r.semantic] == 1)
+        guess(path + "." + r.semantic + " is '" + m->second->name + "' (a loose synonym)", m->second->where);
+      members[r.semantic] = field_json(m->second->name, spec::glsl_type_name(r.type));
+    }
+    lj["members"] = members;
+    // Keep the bundled specs' order: name, array, members.
+    ordered_json ordered;
+    ordered["name"] = lj["name"];
+    if (lj.contains("array")) ordered["array"] = lj["array"];
+    ordered["members"] = lj["members"];
+    lights_json[spec::light_kind_name(kind)] = ordered;
+    for (const auto& mem : l.group->members) {
+      if (used.count(&mem)) continue;
+      auto mm = l.members.mismatch.find(mem.name);
+      std::string why = mem.nested ? "a nested member: the model's members are plain"
+                        : mm != l.members.mismatch.end() ? mm->second
+                                                         : "no semantic of a " +
+                                                               std::string(spec::light_kind_name(kind)) +
+                                                               " light under these conventions is named like it";
+      unmapped("uniform " + l.group->name + (l.group->array_size ? "[i]." : ".") + mem.name + " (" +
+                   mem.type.str() + ") — " + why,
+               mem.where);
+    }
+  }
+  if (lights_json.empty())
+    missing("lights: no struct uniform is a light (a struct with a direction is directional, with "
+            "a position a point light, with a cutoff a spot light)");
+
+  s["lights"] = lights_json;
+  s["conventions"] = conv;
+  if (global_ambient) s["global_ambient"] = field_json(global_ambient->name, "vec3");
+  else if (conventions.global_ambient)
+    missing("global_ambient: \"ambient\": \"global\" needs a top-level vec3 uniform named like an ambient light");
+  s["tolerance"] = {{"safety_factor", 4.0}, {"absolute_floor", 1e-6}, {"acos_floor_rad", 2e-4}};
+  s["accepted_variants"] =
+      conventions.smooth_cone || options.like == "learnopengl"
+          ? ordered_json::array({"specular_gated_by_ndotl", "reflect_by_hand"})
+          : ordered_json::array({"specular_gated_by_ndotl", "reflect_by_hand", "cone_test_on_cosines"});
+
+  // Whatever is left.
+  for (auto& g : groups) {
+    if (g.used) continue;
+    std::string why;
+    if (auto r = not_light_reason.find(&g); r != not_light_reason.end()) {
+      why = r->second;
+    } else if (g.is_struct) {
+      why = "a struct the model has no place for";
+    } else {
+      for (const auto& [semantic, syn] : transform_synonyms()) {
+        if (match_score(g.name, syn) > 0) {
+          why = std::string("named like the ") + (semantic == "eye" ? "camera position" : semantic + " matrix") +
+                ", but the model needs a " + (semantic == "eye" ? "vec3" : "mat4") +
+                (g.type.str() == (semantic == "eye" ? "vec3" : "mat4") ? " (another uniform took it)"
+                                                                        : ", not " + type_str(g.type));
+          break;
+        }
+      }
+      if (why.empty() && match_score(g.name, kGlobalAmbient) > 0)
+        why = "named like a global ambient light, but the lights have their own ambient colours";
+      if (why.empty()) why = "no semantic of the model is named like it";
+    }
+    std::string type = g.is_struct ? std::string("struct") + (g.array_size ? "[" + std::to_string(g.array_size) + "]" : "")
+                                   : g.type.str();
+    unmapped("uniform " + g.name + " (" + type + ") — " + why, g.where);
+  }
+  if (like) {
+    // A --like convention the text contradicts is worth a look.
+    auto contradict = [&](const std::optional<bool>& hint, bool have, const std::string& key) {
+      if (hint && *hint != have)
+        guess("conventions." + key + " is --like " + options.like + "'s " + (have ? "true" : "false") +
+              ", but the fragment shader's text suggests " + (*hint ? "true" : "false"));
+    };
+    contradict(hints.ambient_attenuated, conventions.ambient_attenuated, "ambient_attenuated");
+    if (chosen.count(LightKind::Spot))
+      contradict(hints.ambient_cut_by_cone, conventions.ambient_cut_by_cone, "ambient_cut_by_cone");
+    if (chosen.count(LightKind::Directional))
+      contradict(hints.dir_toward_scene, conventions.dir_light_dir_toward_scene, "directional_dir (toward_scene)");
+    contradict(hints.blinn_phong, conventions.blinn_phong, "specular (blinn_phong)");
+  }
+  return out;
+}
+
+}  // namespace fiatlux::draft
