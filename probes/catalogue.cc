@@ -29,7 +29,7 @@ std::vector<Probe> catalogue(const CatalogueOptions& options) {
     auto probes = extreme_probes(options);
     all.insert(all.end(), probes.begin(), probes.end());
   }
-  for (auto& p : all) fit_scene(options.lights, p.scene);
+  for (auto& p : all) fit_probe(options.lights, p);
   return all;
 }
 

@@ -34,6 +34,16 @@ struct Available {
 // the lights' ambient colours summed into the scene's one. Every generator's scene goes through it.
 void fit_scene(const Available& lights, model::Scene& scene);
 
+// Turns a whole probe (camera, scene, samples, model matrix) by the rotation r about the origin:
+// every term of the model is unchanged, the view matrix now rotates.
+void turn_world(const glm::dmat3& r, Probe& probe);
+void turn_world(const glm::dmat3& r, struct MeshProbe& probe);
+// fit_scene, and for a spec that lights in view space, the probe turned by a fixed skew rotation,
+// so that a shader mixing world- and view-space vectors shows it (with the probes' cameras on the
+// z axis the view matrix would be a translation, which leaves directions alone).
+void fit_probe(const Available& lights, Probe& probe);
+void fit_probe(const Available& lights, struct MeshProbe& probe);
+
 struct CatalogueOptions {
   Available lights;
   int grid = 32;  // samples per side of each probe's grid

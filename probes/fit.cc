@@ -1,8 +1,10 @@
 // Every probe's scene made expressible through the spec's interface (catalogue.h, fit_scene).
 #include <algorithm>
+#include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
 
 #include "probes/catalogue.h"
+#include "probes/mesh.h"
 
 namespace fiatlux::probes {
 namespace {
@@ -26,7 +28,57 @@ void quadratic_from_c(std::vector<Light>& lights) {
   }
 }
 
+// The rigid rotation view-space probes are turned by: about a skew axis, so that the view matrix
+// mixes every axis.
+const glm::dmat3& view_space_turn() {
+  static const glm::dmat3 r =
+      glm::dmat3(glm::rotate(glm::dmat4(1.0), 0.7, glm::normalize(glm::dvec3(1.0, 2.0, 3.0))));
+  return r;
+}
+
+void turn_scene(const glm::dmat3& r, model::Scene& s) {
+  s.eye = r * s.eye;
+  for (auto& l : s.dir_lights) l.dir = r * l.dir;
+  for (auto& l : s.point_lights) l.pos = r * l.pos;
+  for (auto& l : s.spot_lights) {
+    l.pos = r * l.pos;
+    l.dir = r * l.dir;
+  }
+}
+
+void turn_camera(const glm::dmat3& r, Camera& c) {
+  c.eye = r * c.eye;
+  c.target = r * c.target;
+  c.up = r * c.up;
+}
+
 }  // namespace
+
+void turn_world(const glm::dmat3& r, Probe& p) {
+  turn_camera(r, p.camera);
+  turn_scene(r, p.scene);
+  p.model_matrix = glm::dmat4(r) * p.model_matrix;
+  for (auto& s : p.samples) {
+    s.p = r * s.p;
+    s.n = r * s.n;
+  }
+}
+
+void turn_world(const glm::dmat3& r, MeshProbe& p) {
+  turn_camera(r, p.camera);
+  turn_scene(r, p.scene);
+  p.model_matrix = glm::dmat4(r) * p.model_matrix;
+}
+
+void fit_probe(const Available& a, Probe& p) {
+  fit_scene(a, p.scene);
+  if (a.conventions.view_space) turn_world(view_space_turn(), p);
+}
+
+void fit_probe(const Available& a, MeshProbe& p) {
+  fit_scene(a, p.scene);
+  if (a.conventions.view_space) turn_world(view_space_turn(), p);
+}
 
 void fit_scene(const Available& a, model::Scene& scene) {
   scene.conventions = a.conventions;

@@ -93,7 +93,7 @@ std::vector<MeshProbe> mesh_probes(const CatalogueOptions& o) {
     p.mesh = plane(4, 3.0);
     out.push_back(std::move(p));
   }
-  for (auto& p : out) fit_scene(o.lights, p.scene);
+  for (auto& p : out) fit_probe(o.lights, p);
   return out;
 }
 

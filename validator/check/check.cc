@@ -87,6 +87,27 @@ void note_uniform_differences(const frontend::Reflection& refl, const harness::D
   }
 }
 
+// glslang rejected the pair: does the GL driver accept it? A student whose own driver compiled the
+// shader deserves to know that the grader's front end, not a typo in the grader, rejects it.
+void driver_second_opinion(const spec::Spec& spec, const SourceFile& vertex,
+                           const SourceFile& fragment, const CheckOptions& options,
+                           CheckResult& out) {
+  auto backend = gl::RenderBackend::create(options.backend);
+  if (!backend) return;  // no driver to ask: the lint errors stand alone
+  out.renderer = (*backend)->info();
+  harness::Harness harness(**backend, spec);
+  // The driver's messages stay out of the report: glslang's errors already point at the lines.
+  DiagnosticSink driver;
+  auto program = harness.build(vertex, fragment, driver, {});
+  if (program.build.ok) {
+    out.notes.push_back("glslang rejects the pair but the GL driver accepts it: the shaders rely "
+                        "on something this driver tolerates and the GLSL specification (and "
+                        "other drivers) do not; fix the errors above");
+  } else {
+    out.notes.push_back("the GL driver rejects the pair too");
+  }
+}
+
 }  // namespace
 
 const char* quality_name(Quality q) {
@@ -117,6 +138,8 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   if (out.lint.errors() > 0) {
     out.verdict = "fail";
     out.notes.push_back("lint found errors: nothing was rendered");
+    if (!out.lint.compiled.ok() && options.driver_second_opinion)
+      driver_second_opinion(spec, vertex, fragment, options, out);
     out.terms = unrendered_terms(spec, "not rendered: the shaders have lint errors");
     out.timings.total_ms = ms_since(start);
     return out;

@@ -70,6 +70,8 @@ struct CheckOptions {
   bool diagnose = true;
   bool keep_samples = false;  // fill CheckResult::series and ::renders (samples.h), for pictures
   bool cost = true;           // measure CheckResult::cost (not at quick: no mesh draw to time)
+  // When glslang rejects the pair, compile it with the GL driver too and say whether it accepts it.
+  bool driver_second_opinion = true;
 };
 
 struct CheckResult {
