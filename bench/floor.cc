@@ -27,8 +27,9 @@ int main(int argc, char** argv) {
   auto fs = load_text_file(argv[4], "fragment shader");
   if (!spec || !vs || !fs) return 2;
   const auto t0 = std::chrono::steady_clock::now();
-  if (mode == "check") {
+  if (mode == "check" || mode == "check-nocost") {
     check::CheckOptions o;
+    o.cost = mode == "check";
     auto r = check::run_check(*spec, *vs, *fs, o);
     if (r.verdict != "pass") return 1;
   } else {

@@ -246,7 +246,7 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   }
 
   t = Clock::now();
-  if (options.cost && !meshes.empty()) time_fragment(harness, program, copt.lights, out.cost);
+  if (options.cost && !meshes.empty()) time_fragment(harness, program, meshes.front(), out.cost);
   else out.cost.not_timed = meshes.empty() ? "quick quality draws no mesh" : "not asked";
   out.timings.cost_ms += ms_since(t);
 

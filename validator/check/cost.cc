@@ -5,8 +5,11 @@
 namespace fiatlux::check {
 
 void time_fragment(harness::Harness& harness, const harness::DriverProgram& program,
-                   const probes::Available& lights, ShaderCost& cost, int size, int repeats) {
-  const auto probe = render_probe(lights, size, size);
+                   const probes::MeshProbe& drawn, ShaderCost& cost, int repeats) {
+  // The same mesh, camera and state at kCostSize², so the draw's fixed cost is small beside the
+  // shading (at the probe's own 64² it is most of the time).
+  probes::MeshProbe probe = drawn;
+  probe.camera.width = probe.camera.height = kCostSize;
   uint64_t covered = 0;
   auto t = harness.time_mesh(program, probe, repeats, &covered);
   if (!t) {

@@ -18,7 +18,7 @@ struct ShaderCost {
   int vertex_spirv = -1, fragment_spirv = -1;
   std::string spirv_error;  // why there are no counts
 
-  // The fragment time: the lit sphere-on-plane mesh probe at width × height, `repeats` timed
+  // The fragment time: a mesh probe (the check's first) at width × height, `repeats` timed
   // draws after one untimed (JIT) draw; medians, in milliseconds per million shaded pixels
   // (equal to nanoseconds per pixel), the draw's fixed cost included. `pixels`: those covered.
   bool timed = false;
@@ -32,10 +32,10 @@ struct ShaderCost {
 // Counts SPIR-V instructions for the pair (cost_spirv.cc); needs no GL.
 void count_spirv(const SourceFile& vertex, const SourceFile& fragment, ShaderCost& cost);
 
-// Times the fragment stage on the render probe (cost.cc).
+// Times the fragment stage on a mesh probe the check has already drawn (cost.cc): the same
+// pipeline state, so no new JIT compile and no new framebuffer.
 constexpr int kCostSize = 256, kCostRepeats = 3;
 void time_fragment(harness::Harness& harness, const harness::DriverProgram& program,
-                   const probes::Available& lights, ShaderCost& cost, int size = kCostSize,
-                   int repeats = kCostRepeats);
+                   const probes::MeshProbe& probe, ShaderCost& cost, int repeats = kCostRepeats);
 
 }  // namespace fiatlux::check

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "check/check.h"
+#include "probes/catalogue.h"
+#include "probes/mesh.h"
 #include "check/cost.h"
 
 namespace fiatlux::check {
@@ -60,11 +62,18 @@ TEST(Cost, MeasuredBesideTheVerdictAndChangingNoTerm) {
   const auto without = check_reference(false, Quality::Standard);
   ASSERT_EQ(with.verdict, "pass");
   ASSERT_TRUE(with.cost.timed) << with.cost.not_timed;
+  // Timed on the check's first mesh probe (the sphere), at its own size.
+  probes::CatalogueOptions copt;
+  copt.lights = {true, true, true};
+  copt.grid = 32;  // standard
+  const auto meshes = probes::mesh_probes(copt);
+  ASSERT_FALSE(meshes.empty());
   EXPECT_EQ(with.cost.width, kCostSize);
+  EXPECT_EQ(with.cost.height, kCostSize);
   EXPECT_EQ(with.cost.repeats, kCostRepeats);
-  // The render probe's sphere on a plane fills the frame (the camera looks down at the plane).
-  EXPECT_GT(with.cost.pixels, static_cast<uint64_t>(kCostSize * kCostSize / 2));
-  EXPECT_LE(with.cost.pixels, static_cast<uint64_t>(kCostSize * kCostSize));
+  const auto frame = static_cast<uint64_t>(with.cost.width * with.cost.height);
+  EXPECT_GT(with.cost.pixels, frame / 8);  // the sphere covers a good part of the frame
+  EXPECT_LE(with.cost.pixels, frame);
   EXPECT_GT(with.cost.wall_ms_per_mpixel, 0.0);
   EXPECT_GT(with.cost.fragment_spirv, 0);
 
