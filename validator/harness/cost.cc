@@ -13,25 +13,13 @@ Expected<gl::DrawTiming> Harness::time_mesh(const DriverProgram& program,
     return make_error(ErrorKind::Internal, "timing a program that did not link");
   const auto& mesh = probe.mesh;
   gl::VertexInput pos, nrm;
-  const auto* pa = spec_.attribute("position");
-  const auto* na = spec_.attribute("normal");
-  pos.location = pa && pa->location ? *pa->location : -1;
-  nrm.location = na && na->location ? *na->location : -1;
-  for (const auto& a : program.build.attributes) {
-    if (pa && a.name == pa->name) pos.location = a.location;
-    if (na && a.name == na->name) nrm.location = a.location;
-  }
+  locate_inputs(program, pos, nrm);
   for (size_t v = 0; v < mesh.positions.size(); ++v)
     for (int k = 0; k < 3; ++k) {
       pos.data.push_back(static_cast<float>(mesh.positions[v][k]));
       nrm.data.push_back(static_cast<float>(mesh.normals[v][k]));
     }
-  probes::Probe as_points;
-  as_points.scene = probe.scene;
-  as_points.model_matrix = probe.model_matrix;
-  as_points.camera = probe.camera;
-  for (const auto& [name, value] : uniforms_for(spec_, as_points))
-    backend_.set_uniform(program.build.id, name, value);
+  set_mesh_uniforms(program, probe);
   gl::DrawCall call;
   call.program = program.build.id;
   call.primitive = gl::Primitive::Triangles;

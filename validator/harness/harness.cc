@@ -63,6 +63,27 @@ DriverProgram Harness::build(const SourceFile& vertex, const SourceFile& fragmen
   return out;
 }
 
+void Harness::locate_inputs(const DriverProgram& program, gl::VertexInput& pos,
+                            gl::VertexInput& nrm) const {
+  const auto* pa = spec_.attribute("position");
+  const auto* na = spec_.attribute("normal");
+  pos.location = pa && pa->location ? *pa->location : -1;
+  nrm.location = na && na->location ? *na->location : -1;
+  for (const auto& a : program.build.attributes) {
+    if (pa && a.name == pa->name) pos.location = a.location;
+    if (na && a.name == na->name) nrm.location = a.location;
+  }
+}
+
+void Harness::set_mesh_uniforms(const DriverProgram& program, const probes::MeshProbe& probe) {
+  probes::Probe as_points;
+  as_points.scene = probe.scene;
+  as_points.model_matrix = probe.model_matrix;
+  as_points.camera = probe.camera;
+  for (const auto& [name, value] : uniforms_for(spec_, as_points))
+    backend_.set_uniform(program.build.id, name, value);
+}
+
 Expected<ProbeResult> Harness::run(const DriverProgram& program, const probes::Probe& probe) {
   ProbeResult result;
   if (!program.build.ok)
@@ -76,16 +97,7 @@ Expected<ProbeResult> Harness::run(const DriverProgram& program, const probes::P
   const glm::dmat4 inv = glm::inverse(probe.model_matrix);
   const glm::dmat3 normal_back = glm::transpose(glm::dmat3(probe.model_matrix));
   gl::VertexInput pos, nrm;
-  const auto* pa = spec_.attribute("position");
-  const auto* na = spec_.attribute("normal");
-  // The driver's location for each attribute; the spec's fixed one when the driver lists none
-  // (the stub backend, or a driver that reports nothing for an unused input).
-  pos.location = pa && pa->location ? *pa->location : -1;
-  nrm.location = na && na->location ? *na->location : -1;
-  for (const auto& a : program.build.attributes) {
-    if (pa && a.name == pa->name) pos.location = a.location;
-    if (na && a.name == na->name) nrm.location = a.location;
-  }
+  locate_inputs(program, pos, nrm);
   for (const auto& s : probe.samples) {
     const glm::dvec3 po = glm::dvec3(inv * glm::dvec4(s.p, 1.0));
     const glm::dvec3 no = glm::normalize(normal_back * s.n) * probe.normal_scale;

@@ -79,6 +79,12 @@ class Harness {
                                      int repeats, uint64_t* covered);
 
  private:
+  // The driver's location for each spec attribute; the spec's fixed one when the driver lists
+  // none (the stub backend, or a driver that reports nothing for an unused input).
+  void locate_inputs(const DriverProgram& program, gl::VertexInput& pos,
+                     gl::VertexInput& nrm) const;
+  // The host's uniforms for a mesh probe's scene, camera and model matrix.
+  void set_mesh_uniforms(const DriverProgram& program, const probes::MeshProbe& probe);
   Expected<gl::ProgramId> capture_program();
   int capture_ = -1;
   gl::RenderBackend& backend_;

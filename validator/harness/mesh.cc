@@ -93,20 +93,8 @@ Expected<MeshResult> Harness::run_mesh(const DriverProgram& program,
   if (!seen) return seen.error();
 
   // Pass 2: the student's program, the host's uniforms, the same triangles.
-  probes::Probe as_points;
-  as_points.scene = probe.scene;
-  as_points.model_matrix = probe.model_matrix;
-  as_points.camera = probe.camera;
-  for (const auto& [name, value] : uniforms_for(spec_, as_points))
-    backend_.set_uniform(program.build.id, name, value);
-  const auto* pa = spec_.attribute("position");
-  const auto* na = spec_.attribute("normal");
-  pos.location = pa && pa->location ? *pa->location : -1;
-  nrm.location = na && na->location ? *na->location : -1;
-  for (const auto& a : program.build.attributes) {
-    if (pa && a.name == pa->name) pos.location = a.location;
-    if (na && a.name == na->name) nrm.location = a.location;
-  }
+  set_mesh_uniforms(program, probe);
+  locate_inputs(program, pos, nrm);
   call.program = program.build.id;
   call.inputs = {pos, nrm};
   call.color_attachments = 1;
