@@ -1,0 +1,71 @@
+// The reflected uniforms gathered again by declaration (struct members, array elements) and their
+// names matched to the model's semantics through synonym lists: what draft_spec (draft.cc) maps.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/location.h"
+#include "frontend/frontend.h"
+#include "spec/spec.h"
+
+namespace fiatlux::draft::detail {
+
+std::string lower(std::string s);
+bool contains(const std::string& s, const std::string& part);
+
+// A synonym list: exact forms (a sure mapping when the name is the semantic itself, a named
+// synonym otherwise) and weak forms (single letters, loose words): always a guess.
+struct Synonyms {
+  std::vector<std::string> exact;
+  std::vector<std::string> weak;
+};
+
+// 0 no match, 1 a weak match (a guess), 2 a listed synonym, 3 the semantic's own name.
+int match_score(const std::string& name, const Synonyms& syn);
+
+// The semantics of struct members, by role, with their synonyms (normalized forms).
+const std::map<std::string, Synonyms>& light_member_synonyms();
+const std::map<std::string, Synonyms>& material_member_synonyms();
+const std::map<std::string, Synonyms>& transform_synonyms();
+extern const Synonyms kPositionAttr;
+extern const Synonyms kNormalAttr;
+extern const Synonyms kGlobalAmbient;
+
+spec::GlslType to_model_type(const frontend::TypeInfo& t, bool* ok);
+std::string type_str(const frontend::TypeInfo& t);
+
+struct Member {
+  std::string name;  // as declared ("cutOff")
+  frontend::TypeInfo type;
+  Location where;
+  bool nested = false;  // a member of a member ("atten.c"): nothing the model can name
+};
+
+// A declared uniform, its struct members and array elements gathered again.
+struct Group {
+  std::string name;
+  bool is_struct = false;
+  int array_size = 0;  // struct arrays: distinct elements seen
+  frontend::TypeInfo type;  // plain uniforms
+  std::vector<Member> members;
+  Location where;
+  bool used = false;
+};
+std::vector<Group> group_uniforms(const frontend::Reflection& r);
+
+struct MemberMap {
+  std::map<std::string, const Member*> by_semantic;
+  std::map<std::string, int> score;
+  std::map<std::string, std::string> mismatch;  // member name → why its type does not fit
+};
+// Each member of g to its best-matching semantic of `table` whose type fits.
+MemberMap map_members(const Group& g, const std::map<std::string, Synonyms>& table,
+                      const std::map<std::string, spec::GlslType>& types);
+
+// Every member semantic a light of any kind may have, with the model's type; the material's.
+const std::map<std::string, spec::GlslType>& all_light_types();
+std::map<std::string, spec::GlslType> material_types();
+
+}  // namespace fiatlux::draft::detail
