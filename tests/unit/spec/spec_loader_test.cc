@@ -81,12 +81,33 @@ TEST(SpecLoader, OnFlagsAreOptionalOtherMembersFollowTheConventions) {
   // The quadratic law takes constant, linear and quadratic instead of "attenuation".
   EXPECT_EQ(error_of(edited("\"attenuation\": \"inverse_c_d2\"", "\"attenuation\": \"quadratic\"")),
             "specs/x.json:46:9: error: unknown key \"attenuation\"");
+  // and the hint names the convention that changed what the light needs.
+  {
+    auto r = parse_spec("specs/x.json", edited("\"attenuation\": \"inverse_c_d2\"",
+                                               "\"attenuation\": \"quadratic\""));
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().hint.find("\"attenuation\": \"quadratic\" law takes"), std::string::npos)
+        << r.error().hint;
+    auto smooth = parse_spec("specs/x.json", edited("\"cutoff\": \"half_angle\"",
+                                                    "\"cutoff\": \"half_angle\", \"cone\": \"smooth\""));
+    ASSERT_FALSE(smooth.ok());
+    EXPECT_NE(smooth.error().message.find("outer_cutoff"), std::string::npos);
+    EXPECT_NE(smooth.error().hint.find("\"cone\": \"smooth\" needs"), std::string::npos)
+        << smooth.error().hint;
+  }
   EXPECT_EQ(error_of(edited("\"cutoff_units\": \"radians\"", "\"cutoff_units\": \"furlongs\"")),
             "specs/x.json:67:21: error: \"cutoff_units\" is \"furlongs\", not one of \"radians\", "
             "\"degrees\", \"cosine\"");
   const std::string global = error_of(edited("\"ambient_attenuated\": false",
                                              "\"ambient\": \"global\", \"ambient_attenuated\": false"));
   EXPECT_NE(global.find("error: unknown key \"ambient\""), std::string::npos) << global;
+  {
+    auto r = parse_spec("specs/x.json", edited("\"ambient_attenuated\": false",
+                                               "\"ambient\": \"global\", \"ambient_attenuated\": false"));
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().hint.find("\"global_ambient\" uniform holds it"), std::string::npos)
+        << r.error().hint;
+  }
 }
 
 TEST(SpecLoader, BadTypeNameListsTheChoices) {
