@@ -206,29 +206,6 @@ class Loader {
     return f;
   }
 
-  // Which members a light needs depends on the conventions (spec.cc, required_members): when a
-  // member is missing or unknown because of one, the hint says which.
-  std::string convention_reason(const std::string& message) const {
-    const auto& c = spec_.conventions;
-    auto about = [&](const char* key) {
-      return message.find(std::string("key \"") + key + "\"") != std::string::npos;
-    };
-    const bool quadratic = c.attenuation == "quadratic";
-    if (about("ambient") && c.global_ambient)
-      return "with \"ambient\": \"global\" in the conventions the lights have no ambient "
-             "member: the top-level \"global_ambient\" uniform holds it";
-    if (about("attenuation") && quadratic)
-      return "the conventions' \"attenuation\": \"quadratic\" law takes \"constant\", "
-             "\"linear\" and \"quadratic\" instead of \"attenuation\"";
-    if ((about("constant") || about("linear") || about("quadratic")) && !quadratic)
-      return "\"constant\", \"linear\" and \"quadratic\" belong to the conventions' "
-             "\"attenuation\": \"quadratic\"";
-    if (about("outer_cutoff"))
-      return c.smooth_cone ? "the conventions' \"cone\": \"smooth\" needs the outer cutoff"
-                           : "an outer cutoff belongs to the conventions' \"cone\": \"smooth\"";
-    return "";
-  }
-
   Status struct_uniform(const json& j, const std::string& ptr,
                         const std::vector<RequiredMember>& required, StructUniform& out,
                         bool allow_array) {
@@ -252,7 +229,7 @@ class Loader {
       if (!m.optional) needed.push_back(m.semantic);
     if (auto s = r_.check_keys(members, mptr, semantics, needed); !s) {
       Error e = s.error();
-      if (std::string why = convention_reason(e.message); !why.empty())
+      if (std::string why = convention_reason(spec_.conventions, e.message); !why.empty())
         e.hint = why + (e.hint.empty() ? "" : "; " + e.hint);
       return e;
     }

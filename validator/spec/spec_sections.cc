@@ -24,6 +24,28 @@ bool is_c_identifier(const std::string& s) {
 
 }  // namespace
 
+// Which members a light needs depends on the conventions (spec.cc, required_members): when a
+// member is missing or unknown because of one, the hint says which.
+std::string convention_reason(const Conventions& c, const std::string& message) {
+  auto about = [&](const char* key) {
+    return message.find(std::string("key \"") + key + "\"") != std::string::npos;
+  };
+  const bool quadratic = c.attenuation == "quadratic";
+  if (about("ambient") && c.global_ambient)
+    return "with \"ambient\": \"global\" in the conventions the lights have no ambient "
+           "member: the top-level \"global_ambient\" uniform holds it";
+  if (about("attenuation") && quadratic)
+    return "the conventions' \"attenuation\": \"quadratic\" law takes \"constant\", "
+           "\"linear\" and \"quadratic\" instead of \"attenuation\"";
+  if ((about("constant") || about("linear") || about("quadratic")) && !quadratic)
+    return "\"constant\", \"linear\" and \"quadratic\" belong to the conventions' "
+           "\"attenuation\": \"quadratic\"";
+  if (about("outer_cutoff"))
+    return c.smooth_cone ? "the conventions' \"cone\": \"smooth\" needs the outer cutoff"
+                         : "an outer cutoff belongs to the conventions' \"cone\": \"smooth\"";
+  return "";
+}
+
 Status load_conventions(const SpecReader& r, const json& j, const std::string& ptr, Spec& spec) {
   if (auto s = r.check_keys(j, ptr,
                              {"directional_dir", "spot_dir", "cutoff_units", "cutoff", "cone",

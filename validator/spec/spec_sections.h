@@ -10,6 +10,10 @@
 
 namespace fiatlux::spec {
 
+// Which members a light needs depends on the conventions (spec.cc, required_members): for an
+// error about a missing or unknown member, the convention that decided it ("" if none did).
+std::string convention_reason(const Conventions& conventions, const std::string& message);
+
 Status load_conventions(const SpecReader& r, const nlohmann::json& j, const std::string& ptr,
                         Spec& spec);
 Status load_tolerance(const SpecReader& r, const nlohmann::json& j, const std::string& ptr,
