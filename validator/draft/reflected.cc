@@ -192,4 +192,15 @@ std::map<std::string, GlslType> material_types() {
   return m;
 }
 
+nlohmann::ordered_json field_json(const std::string& name, const std::string& type) {
+  nlohmann::ordered_json f;
+  f["name"] = name;
+  f["type"] = type;
+  return f;
+}
+
+const char* kind_word(spec::LightKind k) {
+  return k == spec::LightKind::Directional ? "dir" : k == spec::LightKind::Point ? "point" : "spot";
+}
+
 }  // namespace fiatlux::draft::detail

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -67,5 +68,18 @@ MemberMap map_members(const Group& g, const std::map<std::string, Synonyms>& tab
 // Every member semantic a light of any kind may have, with the model's type; the material's.
 const std::map<std::string, spec::GlslType>& all_light_types();
 std::map<std::string, spec::GlslType> material_types();
+
+// A struct uniform taken for a light of `kind`.
+struct LightCandidate {
+  spec::LightKind kind;
+  Group* group;
+  MemberMap members;
+  bool by_name_only = false;  // the kind read from the instance name, not the members
+};
+
+// {"name": ..., "type": ...}, as the bundled specs write a field.
+nlohmann::ordered_json field_json(const std::string& name, const std::string& type);
+// The word an instance name of that kind contains ("dir", "point", "spot").
+const char* kind_word(spec::LightKind k);
 
 }  // namespace fiatlux::draft::detail
