@@ -18,7 +18,9 @@ using namespace fiatlux;
 
 int main(int argc, char** argv) {
   if (argc < 5) {
-    std::fprintf(stderr, "usage: %s floor|harness|check SPEC VERT FRAG\n", argv[0]);
+    std::fprintf(stderr,
+                 "usage: %s floor|floor-nodepth|points|harness|phases|check|check-nocost SPEC VERT "
+                 "FRAG\n", argv[0]);
     return 2;
   }
   const std::string mode = argv[1];
@@ -35,6 +37,43 @@ int main(int argc, char** argv) {
   } else {
     auto backend = gl::RenderBackend::create(gl::BackendKind::Egl);
     if (!backend) return 3;
+    if (mode == "floor" || mode == "floor-nodepth") {
+      // The bare driver cost: build the pair, set the first probe's uniforms, one draw of one
+      // point per sample, read back. No transform feedback, no landing check, nothing else.
+      // "floor" draws with the depth test (the cheaper state in llvmpipe: one fragment function
+      // instead of two), "floor-nodepth" without, as a first GL program would.
+      auto build = (*backend)->build_program({vs->path, vs->text, fs->path, fs->text, {}});
+      if (!build.ok) return 1;
+      probes::CatalogueOptions copt;
+      copt.lights = check::available_lights(*spec);
+      const auto probe = probes::catalogue(copt).front();
+      for (const auto& [name, value] : harness::uniforms_for(*spec, probe))
+        (*backend)->set_uniform(build.id, name, value);
+      gl::VertexInput pos, nrm;
+      for (const auto& a : build.attributes) {
+        if (a.name == "position") pos.location = a.location;
+        if (a.name == "normal") nrm.location = a.location;
+      }
+      const glm::dmat4 inv = glm::inverse(probe.model_matrix);
+      for (const auto& smp : probe.samples) {
+        const glm::dvec3 po = glm::dvec3(inv * glm::dvec4(smp.p, 1.0));
+        for (int k = 0; k < 3; ++k) {
+          pos.data.push_back(static_cast<float>(po[k]));
+          nrm.data.push_back(static_cast<float>(smp.n[k]));
+        }
+      }
+      gl::DrawCall call;
+      call.program = build.id;
+      call.width = probe.camera.width;
+      call.height = probe.camera.height;
+      call.inputs = {pos, nrm};
+      call.vertex_count = probe.samples.size();
+      call.depth_test = mode == "floor";
+      if (!(*backend)->draw(call)) return 3;
+      std::printf("%.3f\n", std::chrono::duration<double, std::milli>(
+                                 std::chrono::steady_clock::now() - t0).count());
+      return 0;
+    }
     harness::Harness h(**backend, *spec);
     DiagnosticSink sink;
     auto program = h.build(*vs, *fs, sink);
@@ -42,10 +81,25 @@ int main(int argc, char** argv) {
     probes::CatalogueOptions copt;
     copt.lights = check::available_lights(*spec);
     auto catalogue = probes::catalogue(copt);
-    if (mode == "floor") {
-      // One draw of one probe: the least a driver must do to show the pair anything.
-      auto r = h.run(program, catalogue.front());
-      if (!r) return 3;
+    if (mode == "phases") {
+      // Where the harness's time goes: each step's wall time, one line each.
+      auto lap = [last = t0](const char* what) mutable {
+        const auto now = std::chrono::steady_clock::now();
+        std::printf("%s %.3f\n", what,
+                    std::chrono::duration<double, std::milli>(now - last).count());
+        last = now;
+      };
+      lap("context+build");
+      if (!h.run(program, catalogue.front())) return 3;
+      lap("first-point-draw");
+      for (size_t i = 1; i < catalogue.size(); ++i)
+        if (!h.run(program, catalogue[i])) return 3;
+      lap("other-point-draws");
+      for (const auto& m : probes::mesh_probes(copt)) {
+        if (!h.run_mesh(program, m)) return 3;
+        lap(m.id.c_str());
+      }
+      return 0;
     } else {
       for (const auto& p : catalogue)
         if (!h.run(program, p)) return 3;

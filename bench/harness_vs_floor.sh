@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The probe harness against the bare driver floor for the same pair, interleaved in one run, each
 # measurement a fresh process (llvmpipe's JIT is per process): medians and ratios.
-#   floor:   context + compile + link + one point draw + readback
+#   floor:   context + compile + link + one point draw + readback (depth test on: llvmpipe then
+#            compiles one fragment function, not two); floor-nodepth: the same draw without it
 #   points:  the same + every point probe (one draw each, same pipeline state)
 #   harness: points + the mesh probes (their capture shader and triangle state add JIT compiles)
 #   check:   fiatlux check end to end (lint, all probes, scoring, diagnosis)
@@ -11,7 +12,7 @@ runs=${RUNS:-15}
 spec=specs/cse167.json vs=shaders/reference/shader.vert fs=shaders/reference/shader.frag
 declare -A t
 for ((i = 0; i < runs; i++)); do
-  for mode in floor points harness check; do
+  for mode in floor floor-nodepth points harness check; do
     t[$mode]+="$("$bin" "$mode" "$spec" "$vs" "$fs") "
   done
 done

@@ -13,6 +13,14 @@ namespace fiatlux::probes {
 // The light kinds a spec's scene has; a probe needing another kind is not generated.
 struct Available {
   bool directional = false, point = false, spot = false;
+  // Just the kinds, everything else at its default.
+  static Available kinds(bool d, bool p, bool s) {
+    Available a;
+    a.directional = d;
+    a.point = p;
+    a.spot = s;
+    return a;
+  }
   // Lights of each kind in use: more than one for an array of lights (probes/elements.cc).
   int directional_count = 1, point_count = 1, spot_count = 1;
   // What the spec's interface can express, for fit_scene(): the model's conventions, whether each

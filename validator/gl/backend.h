@@ -107,7 +107,12 @@ struct DrawCall {
   size_t vertex_count = 0;
   bool capture_feedback = false;      // requires Points and no indices
   int color_attachments = 1;          // >1 for the toolkit's own capture shader (MRT)
-  bool depth_test = false;            // on for meshes, off for points
+  // GL_LEQUAL against a depth of 1 cleared before the draw. The harness sets it for point probes
+  // too: llvmpipe then shares one fragment-shader variant between the points and the meshes, and
+  // compiles it as one function rather than two (without a depth test it also builds a whole-tile
+  // path), so the student's program costs one JIT compile instead of two. A point sample passes
+  // unless the shader writes gl_FragDepth beyond 1.
+  bool depth_test = false;
   // Every attachment is cleared to this before drawing. A pixel no fragment reached reads back
   // exactly this value, so with the default 0 it cannot be told from a shader that wrote 0:
   // checks that must know coverage use a sentinel here or an attachment the shader always

@@ -105,7 +105,9 @@ Status GlBackend::init_gl(RendererInfo base, const char* what, GlProcLoader load
   gl_->Disable(GL_BLEND);
   gl_->Disable(GL_CULL_FACE);                // student meshes may wind either way
   gl_->Disable(GL_RASTERIZER_DISCARD);       // feedback capture still rasterises the colour
-  gl_->DepthFunc(GL_LESS);
+  // LEQUAL, not LESS: a point probe drawn with the depth test (see DrawCall::depth_test) at the
+  // far plane (window z = 1, the cleared depth) still lands.
+  gl_->DepthFunc(GL_LEQUAL);
   gl_->GenVertexArrays(1, &vao_);
   gl_->BindVertexArray(vao_);
   gl_->GenBuffers(1, &index_buffer_);

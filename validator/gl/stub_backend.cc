@@ -114,7 +114,7 @@ class StubBackend final : public RenderBackend {
       }
       const size_t pixel = static_cast<size_t>(py) * w + static_cast<size_t>(px);
       if (call.depth_test) {
-        if (!(zw < depth[pixel])) continue;
+        if (!(zw <= depth[pixel])) continue;  // GL_LEQUAL, as the GL backends
         depth[pixel] = zw;
       }
       for (std::vector<float>& a : out.attachments) {

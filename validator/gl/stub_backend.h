@@ -10,7 +10,7 @@
 //   - draw() of Points: clip (-w <= x, y, z <= w), perspective divide, viewport transform, and the
 //     colour goes to pixel (floor(x_w), floor(y_w)) of every colour attachment (all attachments
 //     get the same colour). With depth_test, a fragment passes if its window z (ndc.z/2 + 1/2) is
-//     less than the stored one (GL_LESS, cleared to 1). Unwritten pixels hold clear_color.
+//     at most the stored one (GL_LEQUAL, cleared to 1). Unwritten pixels hold clear_color.
 //   - Feedback: build_program() reports 4 components per varying; draw() captures, per vertex and
 //     in feedback_varyings order, the clip position for "gl_Position" and the colour for any other
 //     name. Every vertex is captured, clipped or not (as GL captures before clipping). Capture

@@ -114,6 +114,7 @@ Expected<ProbeResult> Harness::run(const DriverProgram& program, const probes::P
   call.inputs = {pos, nrm};
   call.vertex_count = probe.samples.size();
   call.capture_feedback = !program.build.feedback_components.empty();
+  call.depth_test = true;  // the meshes' state: one JIT compile serves both (DrawCall)
   auto rb = backend_.draw(call);
   if (!rb) return rb.error();
   const auto& image = rb->attachments.at(0);

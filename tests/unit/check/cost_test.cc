@@ -64,7 +64,7 @@ TEST(Cost, MeasuredBesideTheVerdictAndChangingNoTerm) {
   ASSERT_TRUE(with.cost.timed) << with.cost.not_timed;
   // Timed on the check's first mesh probe (the sphere), at its own size.
   probes::CatalogueOptions copt;
-  copt.lights = {true, true, true};
+  copt.lights = probes::Available::kinds(true, true, true);
   copt.grid = 32;  // standard
   const auto meshes = probes::mesh_probes(copt);
   ASSERT_FALSE(meshes.empty());

@@ -21,7 +21,7 @@ spec::Spec default_spec() {
 
 std::vector<probes::Probe> all_probes(int grid = 16, const model::Conventions& c = {}) {
   probes::CatalogueOptions o;
-  o.lights = {true, true, true};
+  o.lights = probes::Available::kinds(true, true, true);
   o.lights.conventions = c;
   o.grid = grid;
   return probes::catalogue(o);

@@ -27,7 +27,7 @@ std::map<std::string, gl::UniformValue> as_map(
 
 probes::Probe spot_probe() {
   probes::CatalogueOptions o;
-  o.lights = {true, true, true};
+  o.lights = probes::Available::kinds(true, true, true);
   o.grid = 8;
   for (auto& p : probes::catalogue(o))
     if (p.term == probes::Term::Spot) return p;
@@ -56,7 +56,7 @@ TEST(Uniforms, EverySpecNameIsSetWithTheSpecsConventions) {
 TEST(Uniforms, DirectionTowardTheLightIsNegated) {
   auto spec = default_spec();
   probes::CatalogueOptions o;
-  o.lights = {true, false, false};
+  o.lights = probes::Available::kinds(true, false, false);
   o.grid = 4;
   const auto probe = probes::catalogue(o).front();
   auto a = as_map(uniforms_for(spec, probe))["dirLight.dir"].f;
@@ -104,7 +104,7 @@ TEST(Harness, PointsLandOnTheirPixelsUnderAnyModelMatrix) {
     auto program = harness.build({"v", "x"}, {"f", "x"}, sink);
     ASSERT_TRUE(program.build.ok);
     probes::CatalogueOptions o;
-    o.lights = {true, true, true};
+    o.lights = probes::Available::kinds(true, true, true);
     o.grid = 16;
     for (const auto& probe : probes::catalogue(o)) {
       if (probe.term != probes::Term::NormalTransform) continue;  // non-uniform scale, rotation

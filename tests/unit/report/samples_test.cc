@@ -31,7 +31,7 @@ harness::ProbeResult synthesize(const probes::Probe& p, const model::Variant& va
 
 std::vector<probes::Probe> probes_of(int grid) {
   probes::CatalogueOptions o;
-  o.lights = {true, true, true};
+  o.lights = probes::Available::kinds(true, true, true);
   o.grid = grid;
   return probes::catalogue(o);
 }
@@ -98,7 +98,7 @@ TEST(PlotSeries, AMistakeFailsTheSamplesItChanges) {
 }
 
 TEST(RenderProbe, ASphereOnAPlaneUnderTheSpecsLights) {
-  const auto p = render_probe({true, false, true}, 24, 18);
+  const auto p = render_probe(probes::Available::kinds(true, false, true), 24, 18);
   EXPECT_EQ(p.camera.width, 24);
   EXPECT_EQ(p.camera.height, 18);
   EXPECT_EQ(p.scene.dir_lights.size(), 1u);
@@ -110,7 +110,7 @@ TEST(RenderProbe, ASphereOnAPlaneUnderTheSpecsLights) {
 
 TEST(RenderImage, ComparesEveryCoveredPixelWithTheModel) {
   const auto spec = default_spec();
-  const auto probe = render_probe({true, true, true}, 4, 4);
+  const auto probe = render_probe(probes::Available::kinds(true, true, true), 4, 4);
   harness::MeshResult result;
   // Two pixels on triangle 0's centroid: one right, one wrong; one on a silhouette.
   for (int i = 0; i < 3; ++i) {
