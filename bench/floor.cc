@@ -4,11 +4,14 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "check/check.h"
 #include "common/source.h"
 #include "gl/backend.h"
+#include "harness/capture.h"
 #include "harness/harness.h"
 #include "probes/catalogue.h"
 #include "probes/mesh.h"
@@ -19,8 +22,8 @@ using namespace fiatlux;
 int main(int argc, char** argv) {
   if (argc < 5) {
     std::fprintf(stderr,
-                 "usage: %s floor|floor-nodepth|points|harness|phases|check|check-nocost SPEC VERT "
-                 "FRAG\n", argv[0]);
+                 "usage: %s floor|floor-nodepth|points|harness|harness-inline|phases|check|check-nocost "
+                 "SPEC VERT FRAG\n", argv[0]);
     return 2;
   }
   const std::string mode = argv[1];
@@ -35,6 +38,13 @@ int main(int argc, char** argv) {
     auto r = check::run_check(*spec, *vs, *fs, o);
     if (r.verdict != "pass") return 1;
   } else {
+    // "harness" draws the mesh probes' capture pass beside, as the check does (harness/capture.h);
+    // "harness-inline" draws it after the points, on this thread.
+    probes::CatalogueOptions mopt;
+    mopt.lights = check::available_lights(*spec);
+    const auto meshes = probes::mesh_probes(mopt);
+    std::optional<harness::CaptureJob> beside;
+    if (mode == "harness") beside.emplace(gl::BackendKind::Egl, meshes);
     auto backend = gl::RenderBackend::create(gl::BackendKind::Egl);
     if (!backend) return 3;
     if (mode == "floor" || mode == "floor-nodepth") {
@@ -92,8 +102,8 @@ int main(int argc, char** argv) {
       lap("context+build");
       if (!h.run(program, catalogue.front())) return 3;
       lap("first-point-draw");
-      for (size_t i = 1; i < catalogue.size(); ++i)
-        if (!h.run(program, catalogue[i])) return 3;
+      const std::vector<probes::Probe> rest(catalogue.begin() + 1, catalogue.end());
+      if (!h.run_all(program, rest)) return 3;
       lap("other-point-draws");
       for (const auto& m : probes::mesh_probes(copt)) {
         if (!h.run_mesh(program, m)) return 3;
@@ -101,11 +111,16 @@ int main(int argc, char** argv) {
       }
       return 0;
     } else {
-      for (const auto& p : catalogue)
-        if (!h.run(program, p)) return 3;
-      if (mode == "harness")
-        for (const auto& m : probes::mesh_probes(copt))
-          if (!h.run_mesh(program, m)) return 3;
+      if (!h.run_all(program, catalogue)) return 3;
+      std::vector<gl::Readback> seen;
+      if (beside) {
+        auto c = beside->take();
+        if (!c) return 3;
+        seen = std::move(c->seen);
+      }
+      if (mode == "harness" || mode == "harness-inline")
+        for (size_t i = 0; i < meshes.size(); ++i)
+          if (!h.run_mesh(program, meshes[i], i < seen.size() ? &seen[i] : nullptr)) return 3;
     }
   }
   const double ms =

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <future>
+#include <optional>
 #include <set>
 
 #include "check/diagnose.h"
+#include "harness/capture.h"
 #include "harness/harness.h"
 
 namespace fiatlux::check {
@@ -90,12 +93,10 @@ void note_uniform_differences(const frontend::Reflection& refl, const harness::D
 // glslang rejected the pair: does the GL driver accept it? A student whose own driver compiled the
 // shader deserves to know that the grader's front end, not a typo in the grader, rejects it.
 void driver_second_opinion(const spec::Spec& spec, const SourceFile& vertex,
-                           const SourceFile& fragment, const CheckOptions& options,
+                           const SourceFile& fragment, gl::RenderBackend& backend,
                            CheckResult& out) {
-  auto backend = gl::RenderBackend::create(options.backend);
-  if (!backend) return;  // no driver to ask: the lint errors stand alone
-  out.renderer = (*backend)->info();
-  harness::Harness harness(**backend, spec);
+  out.renderer = backend.info();
+  harness::Harness harness(backend, spec);
   // The driver's messages stay out of the report: glslang's errors already point at the lines.
   DiagnosticSink driver;
   auto program = harness.build(vertex, fragment, driver, {});
@@ -106,6 +107,14 @@ void driver_second_opinion(const spec::Spec& spec, const SourceFile& vertex,
   } else {
     out.notes.push_back("the GL driver rejects the pair too");
   }
+}
+
+// Runs `work` on a thread of its own when `parallel` and one can be had, otherwise on the calling
+// thread when its result is asked for.
+template <typename Work>
+auto beside(bool parallel, Work work) {
+  return std::async(parallel ? std::launch::async | std::launch::deferred : std::launch::deferred,
+                    std::move(work));
 }
 
 }  // namespace
@@ -132,26 +141,87 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   CheckResult out;
   out.quality = quality_name(options.quality);
   out.scene = spec.scene;
+  // Before any thread starts: the JIT setting is an environment variable Mesa reads. The report
+  // names it only once something was rendered.
+  const std::string jit = choose_jit();
+  probes::CatalogueOptions copt;
+  copt.lights = available_lights(spec);
+  copt.grid = options.grid > 0 ? options.grid
+              : options.quality == Quality::Quick ? 16
+              : options.quality == Quality::Thorough ? 64
+                                                     : 32;
+  copt.extremes = options.quality == Quality::Thorough;
+  const auto meshes = options.quality == Quality::Quick ? std::vector<probes::MeshProbe>{}
+                                                        : probes::mesh_probes(copt);
+
+  const auto catalogue = probes::catalogue(copt);
+  const auto settings = eval_settings(spec);
+
+  // Side by side, on two threads (CheckOptions::parallel): this one makes its GL context while
+  // the other lints (glslang, CPU only); when the lint passes, the other thread starts the mesh
+  // probes' capture pass in a context of its own (harness/capture.h), whose JIT compile then
+  // overlaps the student's, computes the exact model's prediction for every point sample and
+  // counts the SPIR-V, while this one compiles and draws the student's pair. The result does not
+  // depend on the overlap; only the time does.
+  struct Linted {
+    lint::LintResult lint;
+    double ms = 0.0;
+  };
+  struct Beside {
+    std::unique_ptr<harness::CaptureJob> captures;
+    std::vector<std::vector<Prediction>> exact;  // per catalogue probe
+    ShaderCost cost;
+    double cost_ms = 0.0;
+  };
+  std::promise<Linted> lint_promise;
+  auto lint_done = lint_promise.get_future();
+  auto beside_work = beside(options.parallel, [&, linted = std::move(lint_promise)]() mutable {
+    Beside b;
+    auto t0 = Clock::now();
+    Linted l{lint::run_lint(spec, vertex, fragment), 0.0};
+    l.ms = ms_since(t0);
+    const bool clean = l.lint.errors() == 0;
+    linted.set_value(std::move(l));
+    if (!clean) return b;
+    if (!meshes.empty() && options.parallel)
+      b.captures = std::make_unique<harness::CaptureJob>(options.backend, meshes);
+    for (const auto& probe : catalogue) b.exact.push_back(predict_exact(probe, settings));
+    t0 = Clock::now();
+    if (options.cost) count_spirv(vertex, fragment, b.cost);
+    b.cost_ms = ms_since(t0);
+    return b;
+  });
   auto t = Clock::now();
-  out.lint = lint::run_lint(spec, vertex, fragment);
-  out.timings.lint_ms = ms_since(t);
+  auto backend = gl::RenderBackend::create(options.backend);
+  out.timings.context_ms = ms_since(t);
+  // Without a thread the work runs when asked for, and the lint is only ready after it.
+  if (beside_work.wait_for(std::chrono::seconds(0)) == std::future_status::deferred)
+    beside_work.wait();
+  {
+    Linted l = lint_done.get();
+    out.lint = std::move(l.lint);
+    out.timings.lint_ms = l.ms;
+  }
+  // The rest of the other thread's work: asked for when the meshes need the captures.
+  Beside side;
+  bool side_taken = false;
+  auto take_side = [&]() {
+    if (side_taken) return;
+    side_taken = true;
+    side = beside_work.get();
+    out.cost = std::move(side.cost);
+    out.timings.cost_ms = side.cost_ms;
+  };
   if (out.lint.errors() > 0) {
     out.verdict = "fail";
     out.notes.push_back("lint found errors: nothing was rendered");
-    if (!out.lint.compiled.ok() && options.driver_second_opinion)
-      driver_second_opinion(spec, vertex, fragment, options, out);
+    // Without a context (no driver) the lint errors stand alone.
+    if (!out.lint.compiled.ok() && options.driver_second_opinion && backend)
+      driver_second_opinion(spec, vertex, fragment, **backend, out);
     out.terms = unrendered_terms(spec, "not rendered: the shaders have lint errors");
     out.timings.total_ms = ms_since(start);
     return out;
   }
-
-  t = Clock::now();
-  if (options.cost) count_spirv(vertex, fragment, out.cost);
-  out.timings.cost_ms = ms_since(t);
-  t = Clock::now();
-  out.jit = choose_jit();
-  auto backend = gl::RenderBackend::create(options.backend);
-  out.timings.context_ms = ms_since(t);
   if (!backend) {
     out.verdict = "error";
     out.error = backend.error().message;
@@ -159,6 +229,7 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     return out;
   }
   out.renderer = (*backend)->info();
+  out.jit = jit;
 
   harness::Harness harness(**backend, spec);
   t = Clock::now();
@@ -177,6 +248,7 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     out.notes.push_back("glslang accepted the pair but the GL driver (" + out.renderer.renderer +
                         ") rejects it: see its messages");
     out.terms = unrendered_terms(spec, "not rendered: the GL driver rejects the shaders");
+    take_side();
     out.timings.total_ms = ms_since(start);
     return out;
   }
@@ -184,14 +256,6 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   if (program.build.feedback_dropped)
     out.notes.push_back("the driver could not capture gl_Position; landing is assumed, not checked");
 
-  probes::CatalogueOptions copt;
-  copt.lights = available_lights(spec);
-  copt.grid = options.grid > 0 ? options.grid
-              : options.quality == Quality::Quick ? 16
-              : options.quality == Quality::Thorough ? 64
-                                                     : 32;
-  copt.extremes = options.quality == Quality::Thorough;
-  const auto catalogue = probes::catalogue(copt);
   std::vector<Observation> observations;
   t = Clock::now();
   // Draws each probe; the first that cannot be drawn ends the check with verdict "error" (not the
@@ -209,11 +273,37 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     }
     return true;
   };
-  if (!observe(catalogue, [&](const probes::Probe& p) { return harness.run(program, p); }))
-    return out;
-  const auto meshes = options.quality == Quality::Quick ? std::vector<probes::MeshProbe>{}
-                                                        : probes::mesh_probes(copt);
-  if (!observe(meshes, [&](const probes::MeshProbe& p) { return harness.run_mesh(program, p); }))
+  {
+    // The point probes in one batch: on GL one framebuffer of tiles, read back once.
+    std::string failed;
+    auto points = harness.run_all(program, catalogue, &failed);
+    if (!points) {
+      out.verdict = "error";
+      out.error = (failed.empty() ? "point probes" : "probe " + failed) + ": " +
+                  points.error().message;
+      out.timings.total_ms = ms_since(start);
+      return out;
+    }
+    for (size_t k = 0; k < catalogue.size(); ++k)
+      observations.push_back(hold(catalogue[k], std::move((*points)[k])));
+  }
+  // The capture pass drawn beside: used when it came from the same renderer; otherwise (no
+  // thread, another backend answered, an error) each mesh probe draws its own here.
+  take_side();
+  for (size_t k = 0; k < catalogue.size() && k < side.exact.size(); ++k)
+    observations[k].exact = &side.exact[k];
+  std::vector<gl::Readback> seen;
+  if (side.captures) {
+    auto c = side.captures->take();
+    if (c && c->renderer.backend == out.renderer.backend &&
+        c->renderer.renderer == out.renderer.renderer && c->seen.size() == meshes.size())
+      seen = std::move(c->seen);
+  }
+  size_t mesh_index = 0;
+  if (!observe(meshes, [&](const probes::MeshProbe& p) {
+        const size_t i = mesh_index++;
+        return harness.run_mesh(program, p, i < seen.size() ? &seen[i] : nullptr);
+      }))
     return out;
   out.timings.draw_ms = ms_since(t);
 
@@ -223,7 +313,6 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     if (v.normal_matrix_missing)
       out.notes.push_back("vertex output '" + v.name + "' holds " + v.matches +
                           ": use mat3(transpose(inverse(model))) * normal");
-  const auto settings = eval_settings(spec);
   out.terms = score_terms(spec, observations, settings);
   // A scene that lists its terms scores only those.
   if (!spec.scene_terms.empty())

@@ -72,6 +72,11 @@ struct CheckOptions {
   bool cost = true;           // measure CheckResult::cost (not at quick: no mesh draw to time)
   // When glslang rejects the pair, compile it with the GL driver too and say whether it accepts it.
   bool driver_second_opinion = true;
+  // Do what needs nothing from the student's shader on a second thread, beside the driver's work:
+  // the lint while the GL context is made, then the mesh probes' capture pass in a context of
+  // its own (harness/capture.h), the exact model's predictions and the SPIR-V count while the
+  // driver compiles and draws. false does it all on the calling thread. Same result either way.
+  bool parallel = true;
 };
 
 struct CheckResult {
@@ -102,6 +107,8 @@ struct Observation {
   harness::ProbeResult result;
   const probes::MeshProbe* mesh = nullptr;  // a mesh probe and its result
   harness::MeshResult mesh_result;
+  // A point probe's predict_exact(), computed beside the draws; null: evaluate() computes it.
+  const std::vector<Prediction>* exact = nullptr;
 
   probes::Term term() const { return probe ? probe->term : mesh->term; }
   const std::string& id() const { return probe ? probe->id : mesh->id; }

@@ -146,17 +146,37 @@ void score_sample(SampleEval e, const Prediction& predicted, const EvalSettings&
   if (!fit.worst || e.ratio > fit.worst->ratio) fit.worst = std::move(e);
 }
 
+bool is_exact(const Hypothesis& h) {
+  return h.variant.exact() && h.input == InputDeviation::None && h.scope == Scope::AllLights &&
+         !h.first_element_only;
+}
+
+Prediction predict_sample(const probes::Probe& probe, size_t i, const Hypothesis& h,
+                          const EvalSettings& settings) {
+  const auto& s = probe.samples[i];
+  model::Surface surface{s.p, shaded_normal(probe, s, h.input)};
+  // The bound assumes a unit normal (its error normal_ulps·u absolute); an unnormalised one is
+  // off by as much relative to its length.
+  model::ToleranceConfig config = settings.tolerance;
+  config.normal_ulps *= std::max(1.0, glm::length(surface.n));
+  return predict(probe.scene, surface, h, config);
+}
+
+std::vector<Prediction> predict_exact(const probes::Probe& probe, const EvalSettings& settings) {
+  std::vector<Prediction> out;
+  out.reserve(probe.samples.size());
+  for (size_t i = 0; i < probe.samples.size(); ++i)
+    out.push_back(predict_sample(probe, i, Hypothesis{}, settings));
+  return out;
+}
+
 Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, const Hypothesis& h,
-             const EvalSettings& settings) {
+             const EvalSettings& settings, const std::vector<Prediction>* exact) {
   Fit fit;
+  const bool cached = exact != nullptr && exact->size() == probe.samples.size() && is_exact(h);
   for (size_t i = 0; i < probe.samples.size() && i < result.color.size(); ++i) {
     if (!result.landed[i]) continue;
     const auto& s = probe.samples[i];
-    model::Surface surface{s.p, shaded_normal(probe, s, h.input)};
-    // The bound assumes a unit normal (its error normal_ulps·u absolute); an unnormalised one is
-    // off by as much relative to its length.
-    model::ToleranceConfig config = settings.tolerance;
-    config.normal_ulps *= std::max(1.0, glm::length(surface.n));
     SampleEval e;
     e.probe = probe.id;
     e.index = static_cast<int>(i);
@@ -164,14 +184,15 @@ Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, con
     e.p = s.p;
     e.n = s.n;
     e.got = glm::dvec3(result.color[i]);
-    score_sample(std::move(e), predict(probe.scene, surface, h, config), settings, fit);
+    score_sample(std::move(e), cached ? (*exact)[i] : predict_sample(probe, i, h, settings),
+                 settings, fit);
   }
   return fit;
 }
 
 Fit evaluate(const Observation& o, const Hypothesis& h, const EvalSettings& settings) {
   if (o.mesh) return evaluate_mesh(*o.mesh, o.mesh_result, h, settings);
-  return evaluate(*o.probe, o.result, h, settings);
+  return evaluate(*o.probe, o.result, h, settings, o.exact);
 }
 
 void merge(Fit& a, const Fit& b) {

@@ -75,6 +75,17 @@ struct Prediction {
 Prediction predict(const model::Scene& scene, const model::Surface& surface, const Hypothesis& h,
                    const model::ToleranceConfig& config);
 
+// The exact model: Hypothesis{} with nothing changed.
+bool is_exact(const Hypothesis& h);
+// What `h` predicts for sample i of a point probe: the surface as the hypothesis sees it, the
+// bound widened for a normal that is not unit length.
+Prediction predict_sample(const probes::Probe& probe, size_t i, const Hypothesis& h,
+                          const EvalSettings& settings);
+// predict_sample under the exact model for every sample of `probe`. It needs nothing the
+// student's shader draws, so the check computes it beside the draws (check.cc); evaluate() takes
+// it in place of computing the same numbers again.
+std::vector<Prediction> predict_exact(const probes::Probe& probe, const EvalSettings& settings);
+
 // Compares e.got with the prediction and adds the outcome to `fit`.
 void score_sample(SampleEval e, const Prediction& predicted, const EvalSettings& settings,
                   Fit& fit);
@@ -84,8 +95,9 @@ glm::dvec3 shaded_normal(const probes::Probe& probe, const probes::Sample& s, In
 
 // Evaluates every landed sample of `result` against `h`. Samples that did not land are skipped
 // (the position term reports them).
+// `exact`: predict_exact(probe) when computed already; used only for the exact hypothesis.
 Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, const Hypothesis& h,
-             const EvalSettings& settings);
+             const EvalSettings& settings, const std::vector<Prediction>* exact = nullptr);
 
 // Adds b into a (counts, maxima, the worse of the two worst samples).
 void merge(Fit& a, const Fit& b);

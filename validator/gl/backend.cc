@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 #include <mutex>
+#include <string>
 
 #include "gl/factories.h"
 #include "gl/stub_backend.h"
@@ -78,6 +79,25 @@ int value_type_components(ValueType t) {
     case ValueType::Mat4: return 16;
   }
   return 0;
+}
+
+Expected<std::vector<BatchResult>> RenderBackend::draw_batch(const std::vector<BatchDraw>& draws,
+                                                             bool /*tiles*/, size_t* failed) {
+  std::vector<BatchResult> out(draws.size());
+  for (size_t k = 0; k < draws.size(); ++k) {
+    for (const auto& [name, value] : draws[k].uniforms)
+      if (!set_uniform(draws[k].call.program, name, value)) out[k].unset.push_back(name);
+    auto r = draw(draws[k].call);
+    if (!r) {
+      if (failed != nullptr) *failed = k;
+      Error e = r.error();
+      e.message = "draw " + std::to_string(k + 1) + " of " + std::to_string(draws.size()) + ": " +
+                  e.message;
+      return e;
+    }
+    out[k].readback = std::move(*r);
+  }
+  return out;
 }
 
 Expected<std::unique_ptr<RenderBackend>> RenderBackend::create(BackendKind kind) {

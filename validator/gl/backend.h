@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/expected.h"
@@ -140,6 +141,17 @@ struct Readback {
   DrawTiming timing;  // with DrawCall::timed_repeats
 };
 
+// One draw of a batch: its uniforms, set on call.program just before it, then the draw.
+struct BatchDraw {
+  std::vector<std::pair<std::string, UniformValue>> uniforms;
+  DrawCall call;
+};
+
+struct BatchResult {
+  Readback readback;               // what draw(call) would have returned
+  std::vector<std::string> unset;  // the uniforms set_uniform() returned false for
+};
+
 class RenderBackend {
  public:
   virtual ~RenderBackend() = default;
@@ -154,6 +166,15 @@ class RenderBackend {
   virtual bool set_uniform(ProgramId program, const std::string& name,
                            const UniformValue& value) = 0;
   virtual Expected<Readback> draw(const DrawCall& call) = 0;
+  // Several draws, each as if its uniforms were set and it were drawn alone; the default does
+  // exactly that, one after the other. The GL backends draw a batch of point draws of one size
+  // and state into tiles of one framebuffer (viewport and scissor per tile) and read it back
+  // once, which spares llvmpipe a flush and a wait per draw; `tiles` false forbids that (a shader
+  // that reads gl_FragCoord would see its tile's offset). On an error nothing of the batch is
+  // returned; the message names the draw ("draw 3 of 16: ...") and `*failed`, when given, holds
+  // its index.
+  virtual Expected<std::vector<BatchResult>> draw_batch(const std::vector<BatchDraw>& draws,
+                                                        bool tiles, size_t* failed = nullptr);
 };
 
 }  // namespace fiatlux::gl

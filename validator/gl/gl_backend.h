@@ -35,6 +35,8 @@ class GlBackend : public RenderBackend {
   bool set_uniform(ProgramId program, const std::string& name,
                    const UniformValue& value) override;
   Expected<Readback> draw(const DrawCall& call) override;
+  Expected<std::vector<BatchResult>> draw_batch(const std::vector<BatchDraw>& draws, bool tiles,
+                                                size_t* failed) override;
 
  protected:
   GlBackend();
@@ -83,6 +85,10 @@ class GlBackend : public RenderBackend {
   Status bind_inputs(const DrawCall& call);
   Expected<Readback> draw_current(const DrawCall& call, const Program& program);
   void issue_draw(const DrawCall& call);  // the glDraw* call alone, inputs already bound
+
+  // gl_batch.cc: draws[begin, begin + count) into tiles of one framebuffer, `cols` per row.
+  Status draw_tiles(const std::vector<BatchDraw>& draws, size_t begin, size_t count, int cols,
+                    std::vector<BatchResult>& out, size_t* failed);
 
   // gl_timing.cc: DrawCall::timed_repeats, after draw_current left its state bound.
   DrawTiming time_draws(const DrawCall& call);

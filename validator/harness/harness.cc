@@ -50,6 +50,7 @@ DriverProgram Harness::build(const SourceFile& vertex, const SourceFile& fragmen
   if (out.build.vertex_compiled && out.build.fragment_compiled && !out.build.ok)
     remap_driver_log(out.build.link_log, fragment, "driver-link-error", sink);
   if (!out.build.ok) return out;
+  out.reads_frag_coord = fragment.text.find("gl_FragCoord") != std::string::npos;
   // Which spec uniforms the driver exposes: a name it lacks is optimised out (lint reports it).
   std::set<std::string> active;
   for (const auto& u : out.build.uniforms) {
@@ -84,14 +85,9 @@ void Harness::set_mesh_uniforms(const DriverProgram& program, const probes::Mesh
     backend_.set_uniform(program.build.id, name, value);
 }
 
-Expected<ProbeResult> Harness::run(const DriverProgram& program, const probes::Probe& probe) {
-  ProbeResult result;
-  if (!program.build.ok)
-    return make_error(ErrorKind::Internal, "probe run on a program that did not link");
-  const int id = program.build.id;
-  for (const auto& [name, value] : uniforms_for(spec_, probe))
-    if (!backend_.set_uniform(id, name, value)) result.unset.push_back(name);
-
+gl::BatchDraw Harness::point_draw(const DriverProgram& program, const probes::Probe& probe) const {
+  gl::BatchDraw d;
+  d.uniforms = uniforms_for(spec_, probe);
   // Object-space inputs: p_obj = M⁻¹·p; the shader maps normals by inverse(transpose(mat3(M))),
   // so n_obj = transpose(mat3(M))·n reproduces n (up to length, which normal_scale sets).
   const glm::dmat4 inv = glm::inverse(probe.model_matrix);
@@ -106,8 +102,8 @@ Expected<ProbeResult> Harness::run(const DriverProgram& program, const probes::P
       nrm.data.push_back(static_cast<float>(no[k]));
     }
   }
-  gl::DrawCall call;
-  call.program = id;
+  gl::DrawCall& call = d.call;
+  call.program = program.build.id;
   call.primitive = gl::Primitive::Points;
   call.width = probe.camera.width;
   call.height = probe.camera.height;
@@ -115,8 +111,41 @@ Expected<ProbeResult> Harness::run(const DriverProgram& program, const probes::P
   call.vertex_count = probe.samples.size();
   call.capture_feedback = !program.build.feedback_components.empty();
   call.depth_test = true;  // the meshes' state: one JIT compile serves both (DrawCall)
-  auto rb = backend_.draw(call);
-  if (!rb) return rb.error();
+  return d;
+}
+
+Expected<ProbeResult> Harness::run(const DriverProgram& program, const probes::Probe& probe) {
+  auto all = run_all(program, {probe});
+  if (!all) return all.error();
+  return std::move(all->front());
+}
+
+Expected<std::vector<ProbeResult>> Harness::run_all(const DriverProgram& program,
+                                                    const std::vector<probes::Probe>& probes,
+                                                    std::string* failed_probe) {
+  if (!program.build.ok)
+    return make_error(ErrorKind::Internal, "probe run on a program that did not link");
+  std::vector<gl::BatchDraw> draws;
+  draws.reserve(probes.size());
+  for (const auto& probe : probes) draws.push_back(point_draw(program, probe));
+  size_t failed = 0;
+  auto drawn = backend_.draw_batch(draws, /*tiles=*/!program.reads_frag_coord, &failed);
+  if (!drawn) {
+    if (failed_probe != nullptr && failed < probes.size()) *failed_probe = probes[failed].id;
+    return drawn.error();
+  }
+  std::vector<ProbeResult> out;
+  out.reserve(probes.size());
+  for (size_t k = 0; k < probes.size(); ++k)
+    out.push_back(read_points(program, probes[k], draws[k].call, (*drawn)[k]));
+  return out;
+}
+
+ProbeResult Harness::read_points(const DriverProgram& program, const probes::Probe& probe,
+                                 const gl::DrawCall& call, gl::BatchResult& drawn) const {
+  ProbeResult result;
+  result.unset = std::move(drawn.unset);
+  const gl::Readback* rb = &drawn.readback;
   const auto& image = rb->attachments.at(0);
   const auto& comps = program.build.feedback_components;
   int stride = 0;

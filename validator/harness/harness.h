@@ -31,6 +31,9 @@ struct DriverProgram {
   // vectors the front end found), each feedback_components[k] floats, interleaved.
   std::vector<std::string> captured_outputs;
   std::vector<std::string> spec_uniforms_absent;  // spec names the driver does not expose
+  // The fragment shader's text names gl_FragCoord: its point probes are drawn each into a
+  // framebuffer of its own, never into tiles of a shared one (RenderBackend::draw_batch).
+  bool reads_frag_coord = false;
 };
 
 struct ProbeResult {
@@ -68,9 +71,18 @@ class Harness {
                       const std::vector<std::string>& outputs = {});
 
   Expected<ProbeResult> run(const DriverProgram& program, const probes::Probe& probe);
+  // Every probe in one batch (RenderBackend::draw_batch): one readback for all of them on GL.
+  // The results are those run() gives probe by probe. On an error, `*failed_probe` names the
+  // probe whose draw failed.
+  Expected<std::vector<ProbeResult>> run_all(const DriverProgram& program,
+                                             const std::vector<probes::Probe>& probes,
+                                             std::string* failed_probe = nullptr);
 
-  // Renders the mesh with the toolkit's capture shader, then with the student's program.
-  Expected<MeshResult> run_mesh(const DriverProgram& program, const probes::MeshProbe& probe);
+  // Renders the mesh with the toolkit's capture shader (harness/capture.h), then with the
+  // student's program. `seen`: the probe's capture drawn already (by a CaptureJob, on the same
+  // renderer); null draws it here.
+  Expected<MeshResult> run_mesh(const DriverProgram& program, const probes::MeshProbe& probe,
+                                const gl::Readback* seen = nullptr);
 
   // cost.cc: draws the mesh with the student's program once (for the JIT), then `repeats` more
   // times, each timed; what the shader costs, never part of a verdict. `*covered`: the pixels
@@ -83,10 +95,13 @@ class Harness {
   // none (the stub backend, or a driver that reports nothing for an unused input).
   void locate_inputs(const DriverProgram& program, gl::VertexInput& pos,
                      gl::VertexInput& nrm) const;
+  // A point probe's uniforms and draw; its readback turned into samples.
+  gl::BatchDraw point_draw(const DriverProgram& program, const probes::Probe& probe) const;
+  ProbeResult read_points(const DriverProgram& program, const probes::Probe& probe,
+                          const gl::DrawCall& call, gl::BatchResult& drawn) const;
   // The host's uniforms for a mesh probe's scene, camera and model matrix.
   void set_mesh_uniforms(const DriverProgram& program, const probes::MeshProbe& probe);
-  Expected<gl::ProgramId> capture_program();
-  int capture_ = -1;
+  gl::ProgramId capture_ = -1;  // the capture shader on backend_, built on first use
   gl::RenderBackend& backend_;
   const spec::Spec& spec_;
 };

@@ -1,78 +1,43 @@
 // Mesh probes: the capture pass (the toolkit's own shader) and the student's pass over the same
 // unrolled triangles, same matrices, same pipeline state.
-#include <glm/gtc/type_ptr.hpp>
-
 #include <cmath>
 
+#include "harness/capture.h"
 #include "harness/harness.h"
 
 namespace fiatlux::harness {
 namespace {
 
-constexpr const char* kCaptureVertex = R"(#version 330 core
-layout (location = 0) in vec3 position;
-layout (location = 1) in vec3 normal;
-layout (location = 2) in vec3 corner;
-uniform mat4 fl_model, fl_view, fl_projection;
-out vec3 worldPos;
-out vec3 bary;
-void main() {
-  vec4 world = fl_model * vec4(position, 1.0);
-  worldPos = world.xyz;
-  bary = corner + normal * 0.0;
-  gl_Position = fl_projection * fl_view * world;
-}
-)";
-
-constexpr const char* kCaptureFragment = R"(#version 330 core
-in vec3 worldPos;
-in vec3 bary;
-layout (location = 0) out vec4 outPos;
-layout (location = 1) out vec4 outBary;
-void main() {
-  outPos = vec4(worldPos, 1.0);
-  outBary = vec4(bary, float(gl_PrimitiveID) + 1.0);
-}
-)";
-
 // A colour no lighting shader writes: marks pixels the student's draw left untouched.
 constexpr float kUnwritten = -1234567.0f;
 
-gl::UniformValue mat4(const glm::dmat4& m) {
-  gl::UniformValue u{gl::ValueType::Mat4, {}, {}, 1};
-  const double* p = glm::value_ptr(m);
-  for (int i = 0; i < 16; ++i) u.f.push_back(static_cast<float>(p[i]));
-  return u;
-}
-
 }  // namespace
 
-Expected<gl::ProgramId> Harness::capture_program() {
-  if (capture_ >= 0) return capture_;
-  auto build = backend_.build_program(
-      {"fiatlux-capture.vert", kCaptureVertex, "fiatlux-capture.frag", kCaptureFragment, {}});
-  if (!build.ok)
-    return make_error(ErrorKind::Internal, "the capture shader does not build: " +
-                                               build.vertex_log + build.fragment_log +
-                                               build.link_log);
-  capture_ = build.id;
-  return capture_;
-}
-
 Expected<MeshResult> Harness::run_mesh(const DriverProgram& program,
-                                       const probes::MeshProbe& probe) {
-  auto capture = capture_program();
-  if (!capture) return capture.error();
+                                       const probes::MeshProbe& probe, const gl::Readback* seen) {
+  // Pass 1: what every pixel's fragment sees, unless a CaptureJob drew it already.
+  Expected<gl::Readback> own = gl::Readback{};
+  if (seen == nullptr) {
+    if (capture_ < 0) {
+      auto capture = build_capture_program(backend_);
+      if (!capture) return capture.error();
+      capture_ = *capture;
+    }
+    own = draw_capture(backend_, capture_, probe);
+    if (!own) return own.error();
+    seen = &*own;
+  }
+  const size_t floats =
+      static_cast<size_t>(probe.camera.width) * static_cast<size_t>(probe.camera.height) * 4;
+  if (seen->attachments.size() < 2 || seen->attachments[0].size() != floats ||
+      seen->attachments[1].size() != floats)
+    return make_error(ErrorKind::Internal, "mesh probe " + probe.id + ": capture of another size");
   const auto& mesh = probe.mesh;
-  gl::VertexInput pos, nrm, corner;
-  pos.location = 0;
-  nrm.location = 1;
-  corner.location = 2;
+  gl::VertexInput pos, nrm;
   for (size_t v = 0; v < mesh.positions.size(); ++v) {
     for (int k = 0; k < 3; ++k) {
       pos.data.push_back(static_cast<float>(mesh.positions[v][k]));
       nrm.data.push_back(static_cast<float>(mesh.normals[v][k]));
-      corner.data.push_back(static_cast<int>(v % 3) == k ? 1.0f : 0.0f);
     }
   }
   gl::DrawCall call;
@@ -81,16 +46,6 @@ Expected<MeshResult> Harness::run_mesh(const DriverProgram& program,
   call.height = probe.camera.height;
   call.vertex_count = mesh.positions.size();
   call.depth_test = true;
-
-  // Pass 1: what every pixel's fragment sees.
-  backend_.set_uniform(*capture, "fl_model", mat4(probe.model_matrix));
-  backend_.set_uniform(*capture, "fl_view", mat4(probe.camera.view()));
-  backend_.set_uniform(*capture, "fl_projection", mat4(probe.camera.projection()));
-  call.program = *capture;
-  call.inputs = {pos, nrm, corner};
-  call.color_attachments = 2;
-  auto seen = backend_.draw(call);
-  if (!seen) return seen.error();
 
   // Pass 2: the student's program, the host's uniforms, the same triangles.
   set_mesh_uniforms(program, probe);
@@ -102,8 +57,8 @@ Expected<MeshResult> Harness::run_mesh(const DriverProgram& program,
   auto drawn = backend_.draw(call);
   if (!drawn) return drawn.error();
 
-  const auto& wp = seen->attachments.at(0);
-  const auto& bc = seen->attachments.at(1);
+  const auto& wp = seen->attachments[0];
+  const auto& bc = seen->attachments[1];
   const auto& col = drawn->attachments.at(0);
   const int w = call.width, h = call.height;
   auto covered = [&](int x, int y) {

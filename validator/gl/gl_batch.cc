@@ -1,0 +1,214 @@
+// GlBackend::draw_batch: a batch of point draws of one size drawn into tiles of one framebuffer,
+// each with its own viewport and scissor, then read back once.
+//
+// Each draw() ends in glFinish and glReadPixels, and on llvmpipe each of those flushes the scene
+// and waits for the rasteriser threads. A check draws a dozen or more point probes with one
+// program and one state; in tiles they share one flush and one readback. What a tile receives is
+// what a framebuffer of its own would: the viewport maps the clip volume onto the tile, the
+// scissor drops what a point exactly on the tile's near edge (x_w = 0 or y_w = 0, between two
+// pixel centres) would write into the neighbouring tile where a framebuffer of its own has no
+// pixel (tests/unit/gl/gl_batch_test.cc), and every tile starts from the same cleared colour and
+// depth. Only gl_FragCoord differs (by the tile's offset), so the caller turns
+// tiles off for a shader that reads it.
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <string>
+
+#include "gl/gl_backend.h"
+
+namespace fiatlux::gl {
+namespace {
+
+// Draws that can share one framebuffer: points of one size, state and clear colour, one
+// attachment, nothing timed.
+bool tileable(const std::vector<BatchDraw>& draws) {
+  const DrawCall& first = draws.front().call;
+  for (const BatchDraw& d : draws) {
+    const DrawCall& c = d.call;
+    if (c.primitive != Primitive::Points || !c.indices.empty() || c.color_attachments != 1 ||
+        c.timed_repeats != 0 || c.width != first.width || c.height != first.height ||
+        c.depth_test != first.depth_test || c.clear_color != first.clear_color ||
+        c.capture_feedback != first.capture_feedback)
+      return false;
+  }
+  return true;
+}
+
+std::string which(size_t k, size_t n) {
+  return "draw " + std::to_string(k + 1) + " of " + std::to_string(n) + ": ";
+}
+
+}  // namespace
+
+Expected<std::vector<BatchResult>> GlBackend::draw_batch(const std::vector<BatchDraw>& draws,
+                                                         bool tiles, size_t* failed) {
+  if (!tiles || draws.size() < 2 || !tileable(draws))
+    return RenderBackend::draw_batch(draws, tiles, failed);
+  const int w = draws.front().call.width, h = draws.front().call.height;
+  for (size_t k = 0; k < draws.size(); ++k) {
+    auto it = programs_.find(draws[k].call.program);
+    Status s = it == programs_.end()
+                   ? Status(make_error(ErrorKind::Internal,
+                                       "draw: unknown program id " +
+                                           std::to_string(draws[k].call.program)))
+                   : validate(draws[k].call, it->second);
+    if (!s) {
+      if (failed != nullptr) *failed = k;
+      Error e = s.error();
+      e.message = which(k, draws.size()) + e.message;
+      return e;
+    }
+  }
+  if (Status s = ensure_current(); !s) return s.error();
+  // As many tiles as fit the largest framebuffer, nearly square; more draws take more rounds.
+  const size_t per_row = static_cast<size_t>(max_size_ / w);
+  const size_t per_col = static_cast<size_t>(max_size_ / h);
+  const size_t per_round = per_row * per_col;
+  std::vector<BatchResult> out(draws.size());
+  try {
+    for (size_t begin = 0; begin < draws.size(); begin += per_round) {
+      const size_t count = std::min(per_round, draws.size() - begin);
+      size_t cols = static_cast<size_t>(std::ceil(std::sqrt(static_cast<double>(count))));
+      cols = std::clamp(cols, (count + per_col - 1) / per_col, per_row);
+      if (Status s = draw_tiles(draws, begin, count, static_cast<int>(cols), out, failed); !s)
+        return s.error();
+    }
+  } catch (const std::bad_alloc&) {
+    return make_error(ErrorKind::Unavailable, "draw: out of memory for the batch's readback");
+  }
+  return out;
+}
+
+Status GlBackend::draw_tiles(const std::vector<BatchDraw>& draws, size_t begin, size_t count,
+                             int cols, std::vector<BatchResult>& out, size_t* failed) {
+  const DrawCall& first = draws[begin].call;
+  const int w = first.width, h = first.height;
+  const int rows = static_cast<int>((count + static_cast<size_t>(cols) - 1) /
+                                    static_cast<size_t>(cols));
+  const int width = cols * w, height = rows * h;
+  auto fail = [&](size_t k, Status s) {
+    if (failed != nullptr) *failed = k;
+    Error e = s.error();
+    e.message = which(k, draws.size()) + e.message;
+    gl_->Disable(GL_SCISSOR_TEST);
+    drain_errors();
+    return Status(e);
+  };
+  drain_errors();
+  Expected<Target*> t = target(width, height, 1, first.depth_test);
+  if (!t) return fail(begin, t.error());
+
+  const GLenum buffer = GL_COLOR_ATTACHMENT0;
+  gl_->DrawBuffers(1, &buffer);
+  gl_->Disable(GL_SCISSOR_TEST);  // glClear obeys the scissor: clear every tile first
+  gl_->Viewport(0, 0, width, height);
+  if (first.depth_test) {
+    gl_->Enable(GL_DEPTH_TEST);
+    gl_->DepthMask(GL_TRUE);
+  } else {
+    gl_->Disable(GL_DEPTH_TEST);
+  }
+  gl_->ClearColor(first.clear_color[0], first.clear_color[1], first.clear_color[2],
+                  first.clear_color[3]);
+  gl_->ClearDepth(1.0);
+  gl_->Clear(GL_COLOR_BUFFER_BIT | (first.depth_test ? GL_DEPTH_BUFFER_BIT : 0u));
+  if (Status s = check("clearing the framebuffer (glDrawBuffers, glClear)"); !s)
+    return fail(begin, s);
+
+  // Transform feedback: one buffer, each draw capturing into its own range of it.
+  std::vector<size_t> feedback_at(count + 1, 0);
+  size_t captured_vertices = 0;
+  for (size_t j = 0; j < count; ++j) {
+    const DrawCall& c = draws[begin + j].call;
+    const size_t floats = c.capture_feedback && c.vertex_count > 0
+                              ? static_cast<size_t>(programs_.at(c.program).feedback_floats) *
+                                    c.vertex_count
+                              : 0;
+    if (floats > 0) captured_vertices += c.vertex_count;
+    feedback_at[j + 1] = feedback_at[j] + floats;
+  }
+  if (feedback_at[count] > 0) {
+    gl_->BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback_buffer_);
+    gl_->BufferData(GL_TRANSFORM_FEEDBACK_BUFFER,
+                    static_cast<GLsizeiptr>(feedback_at[count] * sizeof(float)), nullptr,
+                    GL_STREAM_READ);
+    gl_->BeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, feedback_query_);
+  }
+  gl_->Enable(GL_SCISSOR_TEST);
+  for (size_t j = 0; j < count; ++j) {
+    const size_t k = begin + j;
+    const DrawCall& c = draws[k].call;
+    Program& program = programs_.at(c.program);
+    for (const auto& [name, value] : draws[k].uniforms)
+      if (!set_uniform(c.program, name, value)) out[k].unset.push_back(name);
+    use_program(program.name);
+    if (Status s = bind_inputs(c); !s) {
+      if (feedback_at[count] > 0) gl_->EndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
+      return fail(k, s);
+    }
+    const int ox = static_cast<int>(j % static_cast<size_t>(cols)) * w;
+    const int oy = static_cast<int>(j / static_cast<size_t>(cols)) * h;
+    gl_->Viewport(ox, oy, w, h);
+    gl_->Scissor(ox, oy, w, h);
+    if (c.vertex_count == 0) continue;  // the cleared tile is the answer
+    const size_t floats = feedback_at[j + 1] - feedback_at[j];
+    if (floats > 0) {
+      gl_->BindBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, feedback_buffer_,
+                           static_cast<GLintptr>(feedback_at[j] * sizeof(float)),
+                           static_cast<GLsizeiptr>(floats * sizeof(float)));
+      gl_->BeginTransformFeedback(GL_POINTS);
+    }
+    issue_draw(c);
+    if (floats > 0) gl_->EndTransformFeedback();
+    if (Status s = check("glDrawArrays (in tiles)"); !s) {
+      if (feedback_at[count] > 0) gl_->EndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
+      return fail(k, s);
+    }
+  }
+  gl_->Disable(GL_SCISSOR_TEST);
+  if (feedback_at[count] > 0) gl_->EndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
+  gl_->Finish();
+
+  std::vector<float> image(static_cast<size_t>(width) * static_cast<size_t>(height) * 4);
+  gl_->ReadBuffer(GL_COLOR_ATTACHMENT0);
+  gl_->ReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, image.data());
+  if (Status s = check("glReadPixels"); !s) return fail(begin, s);
+  std::vector<float> feedback(feedback_at[count]);
+  if (!feedback.empty()) {
+    GLuint written = 0;
+    gl_->GetQueryObjectuiv(feedback_query_, GL_QUERY_RESULT, &written);
+    if (written != captured_vertices) {
+      return fail(begin, make_error(ErrorKind::Internal,
+                                    "transform feedback wrote " + std::to_string(written) +
+                                        " of " + std::to_string(captured_vertices) +
+                                        " vertices"));
+    }
+    gl_->BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback_buffer_);
+    gl_->GetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0,
+                          static_cast<GLsizeiptr>(feedback.size() * sizeof(float)),
+                          feedback.data());
+    if (Status s = check("glGetBufferSubData (transform feedback)"); !s) return fail(begin, s);
+  }
+
+  // Each tile back into an image of its own, row 0 at the bottom as draw() returns it.
+  const size_t row = static_cast<size_t>(w) * 4;
+  for (size_t j = 0; j < count; ++j) {
+    Readback& r = out[begin + j].readback;
+    r.width = w;
+    r.height = h;
+    r.attachments.assign(1, std::vector<float>(row * static_cast<size_t>(h)));
+    const size_t ox = (j % static_cast<size_t>(cols)) * static_cast<size_t>(w);
+    const size_t oy = (j / static_cast<size_t>(cols)) * static_cast<size_t>(h);
+    for (size_t y = 0; y < static_cast<size_t>(h); ++y)
+      std::copy_n(&image[((oy + y) * static_cast<size_t>(width) + ox) * 4], row,
+                  &r.attachments[0][y * row]);
+    r.feedback.assign(feedback.begin() + static_cast<std::ptrdiff_t>(feedback_at[j]),
+                      feedback.begin() + static_cast<std::ptrdiff_t>(feedback_at[j + 1]));
+  }
+  return ok_status();
+}
+
+}  // namespace fiatlux::gl
