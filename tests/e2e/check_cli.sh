@@ -39,6 +39,19 @@ PY
 /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["verdict"]=="pass" and d["mistakes"]==[]' "$tmp/p.json" \
   && passes=$((passes + 1)) || { echo "FAIL: --json -"; fails=$((fails + 1)); }
 # Scenes: the part-1 solution passes part 1 and is told what part 2 needs.
+# --serial: everything on one thread, the same terms and numbers (timings aside).
+for pair in "$ref" "$mut/attenuation_linear"; do
+  "$bin" check --json "$tmp/two.json" "$pair/shader.vert" "$pair/shader.frag" >/dev/null
+  "$bin" check --serial --json "$tmp/one.json" "$pair/shader.vert" "$pair/shader.frag" >/dev/null
+  /usr/bin/python3 - "$tmp/one.json" "$tmp/two.json" <<'PY' && passes=$((passes + 1)) || { echo "FAIL: --serial differs ($pair)"; fails=$((fails + 1)); }
+import json, sys
+one, two = (json.load(open(f)) for f in sys.argv[1:3])
+for d in (one, two):
+    d.pop("timings"); d.pop("cost", None)
+assert one["terms"], "no terms"
+assert one == two, [k for k in one if one[k] != two.get(k)]
+PY
+done
 p1="$src/shaders/reference-part1"
 expect 0 "scene: part1" -- "$bin" check --scene part1 "$p1/shader.vert" "$p1/shader.frag"
 expect 1 "scene 'part2' needs uniform struct 'pointLight'" -- "$bin" check --scene part2 "$p1/shader.vert" "$p1/shader.frag"

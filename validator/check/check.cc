@@ -156,6 +156,9 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
 
   const auto catalogue = probes::catalogue(copt);
   const auto settings = eval_settings(spec);
+  // Everything drawn with the capture pass: the mesh probes, then the reports' render scene.
+  std::vector<probes::MeshProbe> captured = meshes;
+  if (options.keep_samples) captured.push_back(render_probe(copt.lights, 240, 180));
 
   // Side by side, on two threads (CheckOptions::parallel): this one makes its GL context while
   // the other lints (glslang, CPU only); when the lint passes, the other thread starts the mesh
@@ -183,8 +186,8 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     const bool clean = l.lint.errors() == 0;
     linted.set_value(std::move(l));
     if (!clean) return b;
-    if (!meshes.empty() && options.parallel)
-      b.captures = std::make_unique<harness::CaptureJob>(options.backend, meshes);
+    if (!captured.empty() && options.parallel)
+      b.captures = std::make_unique<harness::CaptureJob>(options.backend, captured);
     for (const auto& probe : catalogue) b.exact.push_back(predict_exact(probe, settings));
     t0 = Clock::now();
     if (options.cost) count_spirv(vertex, fragment, b.cost);
@@ -296,7 +299,7 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   if (side.captures) {
     auto c = side.captures->take();
     if (c && c->renderer.backend == out.renderer.backend &&
-        c->renderer.renderer == out.renderer.renderer && c->seen.size() == meshes.size())
+        c->renderer.renderer == out.renderer.renderer && c->seen.size() == captured.size())
       seen = std::move(c->seen);
   }
   size_t mesh_index = 0;
@@ -329,8 +332,9 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   out.timings.evaluate_ms = ms_since(t);
   if (options.keep_samples) {  // pictures for the HTML and PrairieLearn reports (samples.h)
     out.series = plot_series(spec, observations, settings);
-    const auto scene = render_probe(copt.lights, 240, 180);
-    if (auto r = harness.run_mesh(program, scene))
+    const auto& scene = captured.back();
+    const size_t at = captured.size() - 1;
+    if (auto r = harness.run_mesh(program, scene, at < seen.size() ? &seen[at] : nullptr))
       out.renders.push_back(render_image(scene, *r, settings));
   }
 

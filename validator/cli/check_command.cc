@@ -42,6 +42,9 @@ void add_check_command(CLI::App& app, CheckCommandOptions& opts) {
   cmd->add_option("--grid", opts.grid, "Samples per side of each probe (default: the quality's)")
       ->check(CLI::Range(4, 256));
   cmd->add_flag("--no-diagnose", opts.no_diagnose, "Do not try to name the mistake");
+  cmd->add_flag("--serial", opts.serial,
+                "Everything on one thread: no second thread or GL context beside the check's "
+                "(slower on an idle machine; the same result)");
   cmd->footer(
       "Exit status: 0 every term passes, 1 a term fails (or the shaders do not compile), 2 bad "
       "usage or unreadable input, 3 an internal error (no GL driver, or a bug in fiatlux).");
@@ -61,6 +64,7 @@ int run_check_command(const CheckCommandOptions& opts) {
   copt.grid = opts.grid;
   copt.quality = *check::parse_quality(opts.quality);
   copt.diagnose = !opts.no_diagnose;
+  copt.parallel = !opts.serial;
   copt.keep_samples = !opts.html_file.empty() || !opts.prairielearn_file.empty();
 
   // Every output FILE; at most one may be "-" (stdout), and then the text summary is not printed.

@@ -63,6 +63,7 @@ struct CheckCommandOptions {
   std::string quality = "standard";
   int grid = 0;
   bool no_diagnose = false;
+  bool serial = false;  // check::CheckOptions::parallel off
 };
 void add_check_command(CLI::App& app, CheckCommandOptions& opts);
 int run_check_command(const CheckCommandOptions& opts);
@@ -73,13 +74,14 @@ struct GradeCommandOptions {
   int jobs = 0, memory_mb = 2048;
   double timeout_s = 10;
   std::vector<std::string> formats;
-  bool force = false, retry_errors = false, quiet = false;
+  bool force = false, retry_errors = false, quiet = false, serial = false;
 };
 void add_grade_command(CLI::App& app, GradeCommandOptions& opts);
 int run_grade_command(const GradeCommandOptions& opts);
 struct GradeOneCommandOptions {
   std::string spec, submission, backend = "auto", quality = "standard", version, scene;
   std::vector<std::string> formats;
+  bool serial = false;
 };
 void add_grade_one_command(CLI::App& app, GradeOneCommandOptions& opts);
 int run_grade_one_command(const GradeOneCommandOptions& opts);

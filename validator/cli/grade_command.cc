@@ -43,6 +43,8 @@ void add_grade_command(CLI::App& app, GradeCommandOptions& opts) {
                   "A scene of the spec (a stage of the assignment): lint, check and score only "
                   "its lights and terms");
   cmd->add_flag("--quiet,-q", opts.quiet, "No progress and no closing table");
+  cmd->add_flag("--serial", opts.serial,
+                "Each submission's check on one thread (see check --serial)");
   cmd->footer(
       "Exit status: 0 every selected submission has a result (whatever it scored), 2 bad usage, "
       "3 results could not be written, 128+N stopped by signal N (rerun to finish).");
@@ -58,6 +60,7 @@ void add_grade_one_command(CLI::App& app, GradeOneCommandOptions& opts) {
   cmd->add_option("--quality", opts.quality);
   cmd->add_option("--version-text", opts.version);
   cmd->add_option("--scene", opts.scene);
+  cmd->add_flag("--serial", opts.serial);
 }
 
 void add_merge_command(CLI::App& app, MergeCommandOptions& opts) {
@@ -83,6 +86,7 @@ int run_grade_command(const GradeCommandOptions& opts) {
   g.scene = opts.scene;
   g.version = FIATLUX_VERSION;
   g.quiet = opts.quiet;
+  g.serial = opts.serial;
   if (!opts.shard.empty() && !grade::parse_shard(opts.shard, g.shard)) {
     std::cerr << "fiatlux grade: error: --shard takes I/N with 0 <= I < N, not '" << opts.shard
               << "'\n";
@@ -100,6 +104,7 @@ int run_grade_one_command(const GradeOneCommandOptions& opts) {
   g.quality = opts.quality;
   g.scene = opts.scene;
   g.version = opts.version;
+  g.serial = opts.serial;
   return grade::run_grade_one(g);
 }
 

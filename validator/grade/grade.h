@@ -39,6 +39,7 @@ struct GradeOptions {
   std::string version;                      // fiatlux's, for the report formats
   std::string self_exe = "/proc/self/exe";  // the binary that runs `grade-one`
   bool quiet = false;                       // no progress on stderr
+  bool serial = false;                      // grade-one --serial: CheckOptions::parallel off
 };
 
 int run_grade(const GradeOptions& options);
@@ -53,6 +54,7 @@ struct GradeOneOptions {
   std::string quality = "standard";
   std::string scene;
   std::string version;
+  bool serial = false;
 };
 int run_grade_one(const GradeOneOptions& options);
 
