@@ -181,7 +181,7 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   auto beside_work = beside(options.parallel, [&, linted = std::move(lint_promise)]() mutable {
     Beside b;
     auto t0 = Clock::now();
-    Linted l{lint::run_lint(spec, vertex, fragment), 0.0};
+    Linted l{options.lint ? *options.lint : lint::run_lint(spec, vertex, fragment), 0.0};
     l.ms = ms_since(t0);
     const bool clean = l.lint.errors() == 0;
     linted.set_value(std::move(l));

@@ -77,6 +77,9 @@ struct CheckOptions {
   // its own (harness/capture.h), the exact model's predictions and the SPIR-V count while the
   // driver compiles and draws. false does it all on the calling thread. Same result either way.
   bool parallel = true;
+  // The pair's lint when the caller ran it already (grade-one emits it before the check, so that
+  // it survives a driver crash): not run again. Must be run_lint of the same spec and pair.
+  const lint::LintResult* lint = nullptr;
 };
 
 struct CheckResult {

@@ -91,6 +91,7 @@ int run_grade_one(const GradeOneOptions& opts) {
   copt.quality = *quality;
   copt.keep_samples = formats_need_samples(opts.formats);
   copt.parallel = !opts.serial;
+  copt.lint = &lint;
   const auto result = check::run_check(*spec, *vs, *fs, copt);
   emit_result(result, opts.formats, report_context(*spec, &*vs, &*fs, opts.version));
   // Everything went out through write(2). Skip the GL driver's teardown: it is the parent's
