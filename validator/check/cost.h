@@ -18,8 +18,8 @@ struct ShaderCost {
   int vertex_spirv = -1, fragment_spirv = -1;
   std::string spirv_error;  // why there are no counts
 
-  // The fragment time: a mesh probe (the check's first) at width × height, `repeats` timed
-  // draws after one untimed (JIT) draw; medians, in milliseconds per million shaded pixels
+  // The fragment time: a mesh probe (the check's first, drawn already at its own size, so its
+  // pipeline is compiled) at width × height, `repeats` timed draws; medians, in milliseconds per million shaded pixels
   // (equal to nanoseconds per pixel), the draw's fixed cost included. `pixels`: those covered.
   bool timed = false;
   std::string not_timed;  // why not (quick quality, no GL, ...)

@@ -119,8 +119,10 @@ struct DrawCall {
   // checks that must know coverage use a sentinel here or an attachment the shader always
   // writes (e.g. alpha = 1 in the capture shader).
   std::array<float, 4> clear_color = {0.0f, 0.0f, 0.0f, 0.0f};
-  // After the draw and its readback, this many more identical draws, each timed on its own
-  // (Readback::timing; gl_timing.cc). They change nothing the readback holds. The stub ignores it.
+  // > 0: the draw is made this many times, each timed on its own (Readback::timing;
+  // gl_timing.cc), and the readback holds the last, the same image one draw gives. Draw the same
+  // state once before timing it, or the first repeat includes its JIT compile. Not with
+  // capture_feedback. The stub ignores it.
   int timed_repeats = 0;
 };
 

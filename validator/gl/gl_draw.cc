@@ -55,6 +55,7 @@ Status GlBackend::validate(const DrawCall& call, const Program& program) const {
     return bad_call("indices are for triangles only");
   }
   if (call.capture_feedback) {
+    if (call.timed_repeats > 0) return bad_call("a timed draw cannot capture feedback");
     if (call.primitive != Primitive::Points || !call.indices.empty()) {
       return bad_call("feedback capture needs points without indices");
     }
@@ -233,7 +234,11 @@ Expected<Readback> GlBackend::draw_current(const DrawCall& call, const Program& 
       return s.error();
     }
   }
-  if (!empty) issue_draw(call);
+  // A timed call is drawn timed_repeats times, each timed (gl_timing.cc); the readback holds the
+  // last. validate() keeps feedback capture and timing apart.
+  DrawTiming timing;
+  if (call.timed_repeats > 0 && !empty && !capture) timing = time_draws(call);
+  else if (!empty) issue_draw(call);
   Status drawn = check(call.indices.empty() ? "glDrawArrays" : "glDrawElements");
   if (capture) {
     gl_->EndTransformFeedback();
@@ -270,7 +275,7 @@ Expected<Readback> GlBackend::draw_current(const DrawCall& call, const Program& 
                           out.feedback.data());
     if (Status s = check("glGetBufferSubData (transform feedback)"); !s) return s.error();
   }
-  if (call.timed_repeats > 0 && !empty) out.timing = time_draws(call);
+  out.timing = timing;
   return out;
 }
 

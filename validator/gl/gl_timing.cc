@@ -2,9 +2,10 @@
 //
 // Each repeat clears, waits for the driver to be idle (glFinish), then issues the same draw inside
 // a GL_TIME_ELAPSED query and waits again. The wall time is the caller's clock between the two
-// glFinish calls; the time query is the driver's own account. Medians over the repeats; the first
-// draw of the call (the one read back) has already paid for any JIT compile of this state, so no
-// repeat includes one. No occlusion query (GL_SAMPLES_PASSED): llvmpipe compiles a new fragment
+// glFinish calls; the time query is the driver's own account. Medians over the repeats; the last
+// repeat's image is the call's readback. A state never drawn before pays its JIT compile in the
+// first repeat: callers draw it once first (the harness times the mesh probe it has drawn), and
+// the median of three drops one such repeat in any case. No occlusion query (GL_SAMPLES_PASSED): llvmpipe compiles a new fragment
 // variant for a draw that counts samples (measured: +30 ms of JIT on the first timed draw of a
 // Phong pair), so the caller counts covered pixels in the readback instead.
 #include <glad/gl.h>

@@ -84,9 +84,9 @@ class Harness {
   Expected<MeshResult> run_mesh(const DriverProgram& program, const probes::MeshProbe& probe,
                                 const gl::Readback* seen = nullptr);
 
-  // cost.cc: draws the mesh with the student's program once (for the JIT), then `repeats` more
-  // times, each timed; what the shader costs, never part of a verdict. `*covered`: the pixels
-  // the draw wrote.
+  // cost.cc: draws the mesh with the student's program `repeats` times, each timed (run_mesh on
+  // the same probe first, so no repeat pays the JIT); what the shader costs, never part of a
+  // verdict. `*covered`: the pixels the draws wrote.
   Expected<gl::DrawTiming> time_mesh(const DriverProgram& program, const probes::MeshProbe& probe,
                                      int repeats, uint64_t* covered);
 
