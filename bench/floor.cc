@@ -22,7 +22,8 @@ using namespace fiatlux;
 int main(int argc, char** argv) {
   if (argc < 5) {
     std::fprintf(stderr,
-                 "usage: %s floor|floor-nodepth|points|harness|harness-inline|phases|check|check-nocost "
+                 "usage: %s floor|floor-nodepth|points|harness|harness-inline|phases|check|check-nocost|"
+                 "check-serial "
                  "SPEC VERT FRAG\n", argv[0]);
     return 2;
   }
@@ -32,9 +33,10 @@ int main(int argc, char** argv) {
   auto fs = load_text_file(argv[4], "fragment shader");
   if (!spec || !vs || !fs) return 2;
   const auto t0 = std::chrono::steady_clock::now();
-  if (mode == "check" || mode == "check-nocost") {
+  if (mode == "check" || mode == "check-nocost" || mode == "check-serial") {
     check::CheckOptions o;
-    o.cost = mode == "check";
+    o.cost = mode != "check-nocost";
+    o.parallel = mode != "check-serial";
     auto r = check::run_check(*spec, *vs, *fs, o);
     if (r.verdict != "pass") return 1;
   } else {
