@@ -176,15 +176,23 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     ShaderCost cost;
     double cost_ms = 0.0;
   };
+  // The lint goes to this thread through a promise that outlives the worker (declared before it,
+  // captured by reference, so a worker std::async could not start and runs later still has it).
   std::promise<Linted> lint_promise;
   auto lint_done = lint_promise.get_future();
-  auto beside_work = beside(options.parallel, [&, linted = std::move(lint_promise)]() mutable {
+  auto beside_work = beside(options.parallel, [&]() {
     Beside b;
     auto t0 = Clock::now();
-    Linted l{options.lint ? *options.lint : lint::run_lint(spec, vertex, fragment), 0.0};
-    l.ms = ms_since(t0);
-    const bool clean = l.lint.errors() == 0;
-    linted.set_value(std::move(l));
+    bool clean = false;
+    try {
+      Linted l{options.lint ? *options.lint : lint::run_lint(spec, vertex, fragment), 0.0};
+      l.ms = ms_since(t0);
+      clean = l.lint.errors() == 0;
+      lint_promise.set_value(std::move(l));
+    } catch (...) {
+      lint_promise.set_exception(std::current_exception());  // rethrown by lint_done.get()
+      return b;
+    }
     if (!clean) return b;
     if (!captured.empty() && options.parallel)
       b.captures = std::make_unique<harness::CaptureJob>(options.backend, captured);
@@ -194,16 +202,29 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     b.cost_ms = ms_since(t0);
     return b;
   });
+  // Beside the lint, the context; on one thread (or when no thread could be had) the lint comes
+  // first, and a pair with lint errors makes no context at all (grade's template of unrendered
+  // terms relies on that: its process forks afterwards).
+  const bool overlapped =
+      beside_work.wait_for(std::chrono::seconds(0)) != std::future_status::deferred;
+  Expected<std::unique_ptr<gl::RenderBackend>> backend =
+      make_error(ErrorKind::Unavailable, "no GL context made yet");
   auto t = Clock::now();
-  auto backend = gl::RenderBackend::create(options.backend);
-  out.timings.context_ms = ms_since(t);
-  // Without a thread the work runs when asked for, and the lint is only ready after it.
-  if (beside_work.wait_for(std::chrono::seconds(0)) == std::future_status::deferred)
+  if (overlapped) {
+    backend = gl::RenderBackend::create(options.backend);
+    out.timings.context_ms = ms_since(t);
+  } else {
     beside_work.wait();
+  }
   {
     Linted l = lint_done.get();
     out.lint = std::move(l.lint);
     out.timings.lint_ms = l.ms;
+  }
+  if (!overlapped && out.lint.errors() == 0) {
+    t = Clock::now();
+    backend = gl::RenderBackend::create(options.backend);
+    out.timings.context_ms = ms_since(t);
   }
   // The rest of the other thread's work: asked for when the meshes need the captures.
   Beside side;
@@ -219,8 +240,10 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     out.verdict = "fail";
     out.notes.push_back("lint found errors: nothing was rendered");
     // Without a context (no driver) the lint errors stand alone.
-    if (!out.lint.compiled.ok() && options.driver_second_opinion && backend)
-      driver_second_opinion(spec, vertex, fragment, **backend, out);
+    if (!out.lint.compiled.ok() && options.driver_second_opinion) {
+      if (!overlapped) backend = gl::RenderBackend::create(options.backend);
+      if (backend) driver_second_opinion(spec, vertex, fragment, **backend, out);
+    }
     out.terms = unrendered_terms(spec, "not rendered: the shaders have lint errors");
     out.timings.total_ms = ms_since(start);
     return out;

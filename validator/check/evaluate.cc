@@ -146,10 +146,7 @@ void score_sample(SampleEval e, const Prediction& predicted, const EvalSettings&
   if (!fit.worst || e.ratio > fit.worst->ratio) fit.worst = std::move(e);
 }
 
-bool is_exact(const Hypothesis& h) {
-  return h.variant.exact() && h.input == InputDeviation::None && h.scope == Scope::AllLights &&
-         !h.first_element_only;
-}
+bool is_exact(const Hypothesis& h) { return h == Hypothesis{}; }
 
 Prediction predict_sample(const probes::Probe& probe, size_t i, const Hypothesis& h,
                           const EvalSettings& settings) {

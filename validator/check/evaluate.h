@@ -34,6 +34,7 @@ struct Hypothesis {
   Scope scope = Scope::AllLights;
   bool first_element_only = false;  // only element 0 of each light array ever contributes
   std::string str() const;  // "exact", "blinn_phong", "normal_matrix_missing+diffuse_unclamped"
+  bool operator==(const Hypothesis&) const = default;
 };
 
 struct EvalSettings {
@@ -83,7 +84,7 @@ Prediction predict_sample(const probes::Probe& probe, size_t i, const Hypothesis
                           const EvalSettings& settings);
 // predict_sample under the exact model for every sample of `probe`. It needs nothing the
 // student's shader draws, so the check computes it beside the draws (check.cc); evaluate() takes
-// it in place of computing the same numbers again.
+// it in place of computing the same numbers again, so it must be made with the same settings.
 std::vector<Prediction> predict_exact(const probes::Probe& probe, const EvalSettings& settings);
 
 // Compares e.got with the prediction and adds the outcome to `fit`.

@@ -74,7 +74,7 @@ struct GradeCommandOptions {
   int jobs = 0, memory_mb = 2048;
   double timeout_s = 10;
   std::vector<std::string> formats;
-  bool force = false, retry_errors = false, quiet = false, serial = false;
+  bool force = false, retry_errors = false, quiet = false;
 };
 void add_grade_command(CLI::App& app, GradeCommandOptions& opts);
 int run_grade_command(const GradeCommandOptions& opts);

@@ -43,8 +43,6 @@ void add_grade_command(CLI::App& app, GradeCommandOptions& opts) {
                   "A scene of the spec (a stage of the assignment): lint, check and score only "
                   "its lights and terms");
   cmd->add_flag("--quiet,-q", opts.quiet, "No progress and no closing table");
-  cmd->add_flag("--serial", opts.serial,
-                "Each submission's check on one thread (see check --serial)");
   cmd->footer(
       "Exit status: 0 every selected submission has a result (whatever it scored), 2 bad usage, "
       "3 results could not be written, 128+N stopped by signal N (rerun to finish).");
@@ -86,7 +84,6 @@ int run_grade_command(const GradeCommandOptions& opts) {
   g.scene = opts.scene;
   g.version = FIATLUX_VERSION;
   g.quiet = opts.quiet;
-  g.serial = opts.serial;
   if (!opts.shard.empty() && !grade::parse_shard(opts.shard, g.shard)) {
     std::cerr << "fiatlux grade: error: --shard takes I/N with 0 <= I < N, not '" << opts.shard
               << "'\n";

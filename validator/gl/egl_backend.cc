@@ -66,13 +66,19 @@ Fn egl_proc(const char* name) {
 }
 
 // EGL displays are per process: eglGetPlatformDisplay returns the same handle to every caller,
-// and eglTerminate would pull it from under another backend on it. Count the users instead.
+// and eglTerminate would pull it from under another backend on it. Count the users instead, and
+// initialise and terminate under the same lock as the count, so that a backend made on one
+// thread while another's creation fails on a second thread never sees its display terminated
+// between its eglInitialize and its count.
 std::mutex g_displays_mutex;
 std::map<EGLDisplay, int> g_display_users;
 
-void acquire_display(EGLDisplay d) {
+bool initialize_display(EGLDisplay d) {
   std::lock_guard<std::mutex> lock(g_displays_mutex);
+  EGLint major = 0, minor = 0;
+  if (!eglInitialize(d, &major, &minor)) return false;
   ++g_display_users[d];
+  return true;
 }
 
 void release_display(EGLDisplay d) {
@@ -85,9 +91,7 @@ void release_display(EGLDisplay d) {
 
 // Initialises `display` and creates a 3.3 core context on it; `where` names it in errors.
 Expected<EGLContext> create_context(EGLDisplay display, const std::string& where) {
-  EGLint major = 0, minor = 0;
-  if (!eglInitialize(display, &major, &minor)) return egl_failed("eglInitialize", where);
-  acquire_display(display);
+  if (!initialize_display(display)) return egl_failed("eglInitialize", where);
   auto fail = [&](Error e) -> Expected<EGLContext> {
     release_display(display);
     return e;

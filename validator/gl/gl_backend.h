@@ -81,6 +81,9 @@ class GlBackend : public RenderBackend {
   // gl_draw.cc
   Status validate(const DrawCall& call, const Program& program) const;
   Expected<Target*> target(int width, int height, int attachments, bool depth);
+  // Binds a width × height target with `call`'s attachments and depth, the viewport over all of
+  // it, and clears it to call.clear_color (depth to 1).
+  Status bind_and_clear(int width, int height, const DrawCall& call);
   void destroy_target(Target& target);
   Status bind_inputs(const DrawCall& call);
   Expected<Readback> draw_current(const DrawCall& call, const Program& program);
@@ -91,7 +94,7 @@ class GlBackend : public RenderBackend {
                     std::vector<BatchResult>& out, size_t* failed);
 
   // gl_timing.cc: DrawCall::timed_repeats, after draw_current left its state bound.
-  DrawTiming time_draws(const DrawCall& call);
+  Expected<DrawTiming> time_draws(const DrawCall& call);
 
   std::unique_ptr<GladGLContext> gl_;
   bool loaded_ = false;

@@ -89,34 +89,26 @@ Status GlBackend::draw_tiles(const std::vector<BatchDraw>& draws, size_t begin, 
   const int rows = static_cast<int>((count + static_cast<size_t>(cols) - 1) /
                                     static_cast<size_t>(cols));
   const int width = cols * w, height = rows * h;
+  // However this returns (an error, or bad_alloc from a uniform's bookkeeping), the scissor goes
+  // off and the feedback query ends: draw() assumes neither.
+  struct Restore {
+    GlBackend& self;
+    bool query = false;
+    ~Restore() {
+      self.gl_->Disable(GL_SCISSOR_TEST);
+      if (query) self.gl_->EndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
+    }
+  } restore{*this};
   auto fail = [&](size_t k, Status s) {
     if (failed != nullptr) *failed = k;
     Error e = s.error();
     e.message = which(k, draws.size()) + e.message;
-    gl_->Disable(GL_SCISSOR_TEST);
     drain_errors();
     return Status(e);
   };
   drain_errors();
-  Expected<Target*> t = target(width, height, 1, first.depth_test);
-  if (!t) return fail(begin, t.error());
-
-  const GLenum buffer = GL_COLOR_ATTACHMENT0;
-  gl_->DrawBuffers(1, &buffer);
   gl_->Disable(GL_SCISSOR_TEST);  // glClear obeys the scissor: clear every tile first
-  gl_->Viewport(0, 0, width, height);
-  if (first.depth_test) {
-    gl_->Enable(GL_DEPTH_TEST);
-    gl_->DepthMask(GL_TRUE);
-  } else {
-    gl_->Disable(GL_DEPTH_TEST);
-  }
-  gl_->ClearColor(first.clear_color[0], first.clear_color[1], first.clear_color[2],
-                  first.clear_color[3]);
-  gl_->ClearDepth(1.0);
-  gl_->Clear(GL_COLOR_BUFFER_BIT | (first.depth_test ? GL_DEPTH_BUFFER_BIT : 0u));
-  if (Status s = check("clearing the framebuffer (glDrawBuffers, glClear)"); !s)
-    return fail(begin, s);
+  if (Status s = bind_and_clear(width, height, first); !s) return fail(begin, s);
 
   // Transform feedback: one buffer, each draw capturing into its own range of it.
   std::vector<size_t> feedback_at(count + 1, 0);
@@ -136,6 +128,7 @@ Status GlBackend::draw_tiles(const std::vector<BatchDraw>& draws, size_t begin, 
                     static_cast<GLsizeiptr>(feedback_at[count] * sizeof(float)), nullptr,
                     GL_STREAM_READ);
     gl_->BeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, feedback_query_);
+    restore.query = true;
   }
   gl_->Enable(GL_SCISSOR_TEST);
   for (size_t j = 0; j < count; ++j) {
@@ -145,10 +138,7 @@ Status GlBackend::draw_tiles(const std::vector<BatchDraw>& draws, size_t begin, 
     for (const auto& [name, value] : draws[k].uniforms)
       if (!set_uniform(c.program, name, value)) out[k].unset.push_back(name);
     use_program(program.name);
-    if (Status s = bind_inputs(c); !s) {
-      if (feedback_at[count] > 0) gl_->EndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
-      return fail(k, s);
-    }
+    if (Status s = bind_inputs(c); !s) return fail(k, s);
     const int ox = static_cast<int>(j % static_cast<size_t>(cols)) * w;
     const int oy = static_cast<int>(j / static_cast<size_t>(cols)) * h;
     gl_->Viewport(ox, oy, w, h);
@@ -163,13 +153,11 @@ Status GlBackend::draw_tiles(const std::vector<BatchDraw>& draws, size_t begin, 
     }
     issue_draw(c);
     if (floats > 0) gl_->EndTransformFeedback();
-    if (Status s = check("glDrawArrays (in tiles)"); !s) {
-      if (feedback_at[count] > 0) gl_->EndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
-      return fail(k, s);
-    }
+    if (Status s = check("glDrawArrays (in tiles)"); !s) return fail(k, s);
   }
   gl_->Disable(GL_SCISSOR_TEST);
-  if (feedback_at[count] > 0) gl_->EndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
+  if (restore.query) gl_->EndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
+  restore.query = false;
   gl_->Finish();
 
   std::vector<float> image(static_cast<size_t>(width) * static_cast<size_t>(height) * 4);

@@ -190,15 +190,14 @@ Expected<Readback> GlBackend::draw(const DrawCall& call) {
   }
 }
 
-Expected<Readback> GlBackend::draw_current(const DrawCall& call, const Program& program) {
-  Expected<Target*> t = target(call.width, call.height, call.color_attachments, call.depth_test);
+Status GlBackend::bind_and_clear(int width, int height, const DrawCall& call) {
+  Expected<Target*> t = target(width, height, call.color_attachments, call.depth_test);
   if (!t) return t.error();
-
   GLenum buffers[32];
   const int n = std::min(call.color_attachments, 32);
   for (int k = 0; k < n; ++k) buffers[k] = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(k);
   gl_->DrawBuffers(n, buffers);
-  gl_->Viewport(0, 0, call.width, call.height);
+  gl_->Viewport(0, 0, width, height);
   if (call.depth_test) {
     gl_->Enable(GL_DEPTH_TEST);
     gl_->DepthMask(GL_TRUE);
@@ -209,7 +208,11 @@ Expected<Readback> GlBackend::draw_current(const DrawCall& call, const Program& 
                   call.clear_color[3]);
   gl_->ClearDepth(1.0);
   gl_->Clear(GL_COLOR_BUFFER_BIT | (call.depth_test ? GL_DEPTH_BUFFER_BIT : 0u));
-  if (Status s = check("clearing the framebuffer (glDrawBuffers, glClear)"); !s) return s.error();
+  return check("clearing the framebuffer (glDrawBuffers, glClear)");
+}
+
+Expected<Readback> GlBackend::draw_current(const DrawCall& call, const Program& program) {
+  if (Status s = bind_and_clear(call.width, call.height, call); !s) return s.error();
 
   use_program(program.name);
   if (Status s = bind_inputs(call); !s) return s.error();
@@ -237,8 +240,13 @@ Expected<Readback> GlBackend::draw_current(const DrawCall& call, const Program& 
   // A timed call is drawn timed_repeats times, each timed (gl_timing.cc); the readback holds the
   // last. validate() keeps feedback capture and timing apart.
   DrawTiming timing;
-  if (call.timed_repeats > 0 && !empty && !capture) timing = time_draws(call);
-  else if (!empty) issue_draw(call);
+  if (call.timed_repeats > 0 && !empty && !capture) {
+    auto timed = time_draws(call);
+    if (!timed) return timed.error();
+    timing = *timed;
+  } else if (!empty) {
+    issue_draw(call);
+  }
   Status drawn = check(call.indices.empty() ? "glDrawArrays" : "glDrawElements");
   if (capture) {
     gl_->EndTransformFeedback();

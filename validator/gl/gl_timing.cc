@@ -27,7 +27,7 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-DrawTiming GlBackend::time_draws(const DrawCall& call) {
+Expected<DrawTiming> GlBackend::time_draws(const DrawCall& call) {
   using Clock = std::chrono::steady_clock;
   DrawTiming out;
   GLuint timer = 0;
@@ -48,7 +48,8 @@ DrawTiming GlBackend::time_draws(const DrawCall& call) {
     if (ns > 0) query.push_back(static_cast<double>(ns) / 1e6);
   }
   gl_->DeleteQueries(1, &timer);
-  if (!check("timing draws (glBeginQuery GL_TIME_ELAPSED)")) return {};
+  // The draws' own errors too: a timed draw that failed is the draw's failure, not "untimed".
+  if (Status s = check("the timed draws (glDraw*, GL_TIME_ELAPSED queries)"); !s) return s.error();
   out.repeats = call.timed_repeats;
   out.wall_ms = median(wall);
   out.query_ms = query.size() == wall.size() ? median(query) : -1.0;

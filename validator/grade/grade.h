@@ -39,7 +39,6 @@ struct GradeOptions {
   std::string version;                      // fiatlux's, for the report formats
   std::string self_exe = "/proc/self/exe";  // the binary that runs `grade-one`
   bool quiet = false;                       // no progress on stderr
-  bool serial = false;                      // grade-one --serial: CheckOptions::parallel off
 };
 
 int run_grade(const GradeOptions& options);
@@ -54,6 +53,8 @@ struct GradeOneOptions {
   std::string quality = "standard";
   std::string scene;
   std::string version;
+  // CheckOptions::parallel off. The runner always asks for it: a grade's parallelism is across
+  // submissions, and each child keeps to one thread and one GL context under its caps.
   bool serial = false;
 };
 int run_grade_one(const GradeOneOptions& options);

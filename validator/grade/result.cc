@@ -47,7 +47,11 @@ check::CheckResult unrendered_template(const spec::Spec& spec) {
   auto lint = lint::run_lint(spec, vs, fs);
   check::CheckResult tmpl;
   if (lint.errors() > 0) {
-    tmpl = check::run_check(spec, vs, fs, {});
+    check::CheckOptions o;
+    o.parallel = false;  // one thread: the lint fails first, so no GL context is made
+    o.driver_second_opinion = false;
+    o.lint = &lint;
+    tmpl = check::run_check(spec, vs, fs, o);
   } else {  // not expected; every scored term, failed
     tmpl.terms = check::score_terms(spec, {}, {});
     for (auto& t : tmpl.terms) t.status = check::TermStatus::Fail;

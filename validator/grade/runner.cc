@@ -55,7 +55,8 @@ std::vector<std::string> child_argv(const GradeOptions& o, const std::string& sp
   std::vector<std::string> argv = {"fiatlux",      "grade-one", "--spec",         spec_abs,
                                    "--submission", s.dir,       "--backend",      o.backend,
                                    "--quality",    o.quality,   "--version-text", o.version};
-  if (o.serial) argv.push_back("--serial");
+  // One thread and one GL context per child: the jobs are the parallelism (docs/GRADING.md).
+  argv.push_back("--serial");
   if (!o.scene.empty()) {
     argv.push_back("--scene");
     argv.push_back(o.scene);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <regex>
 #include <set>
 
@@ -50,7 +51,9 @@ DriverProgram Harness::build(const SourceFile& vertex, const SourceFile& fragmen
   if (out.build.vertex_compiled && out.build.fragment_compiled && !out.build.ok)
     remap_driver_log(out.build.link_log, fragment, "driver-link-error", sink);
   if (!out.build.ok) return out;
-  out.reads_frag_coord = fragment.text.find("gl_FragCoord") != std::string::npos;
+  // What a shader sees of where its fragment lies moves with a tile's offset (draw_batch).
+  for (const char* name : {"gl_FragCoord", "gl_PointCoord", "gl_SamplePosition", "interpolateAt"})
+    out.reads_frag_coord |= fragment.text.find(name) != std::string::npos;
   // Which spec uniforms the driver exposes: a name it lacks is optimised out (lint reports it).
   std::set<std::string> active;
   for (const auto& u : out.build.uniforms) {
@@ -128,7 +131,7 @@ Expected<std::vector<ProbeResult>> Harness::run_all(const DriverProgram& program
   std::vector<gl::BatchDraw> draws;
   draws.reserve(probes.size());
   for (const auto& probe : probes) draws.push_back(point_draw(program, probe));
-  size_t failed = 0;
+  size_t failed = SIZE_MAX;  // stays so for an error no one draw caused
   auto drawn = backend_.draw_batch(draws, /*tiles=*/!program.reads_frag_coord, &failed);
   if (!drawn) {
     if (failed_probe != nullptr && failed < probes.size()) *failed_probe = probes[failed].id;

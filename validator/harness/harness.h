@@ -31,8 +31,9 @@ struct DriverProgram {
   // vectors the front end found), each feedback_components[k] floats, interleaved.
   std::vector<std::string> captured_outputs;
   std::vector<std::string> spec_uniforms_absent;  // spec names the driver does not expose
-  // The fragment shader's text names gl_FragCoord: its point probes are drawn each into a
-  // framebuffer of its own, never into tiles of a shared one (RenderBackend::draw_batch).
+  // The fragment shader's text names gl_FragCoord (or gl_PointCoord, gl_SamplePosition,
+  // interpolateAt*): its point probes are drawn each into a framebuffer of its own, never into
+  // tiles of a shared one (RenderBackend::draw_batch).
   bool reads_frag_coord = false;
 };
 

@@ -29,7 +29,8 @@ Expected<MeshResult> Harness::run_mesh(const DriverProgram& program,
   }
   const size_t floats =
       static_cast<size_t>(probe.camera.width) * static_cast<size_t>(probe.camera.height) * 4;
-  if (seen->attachments.size() < 2 || seen->attachments[0].size() != floats ||
+  if (seen->width != probe.camera.width || seen->height != probe.camera.height ||
+      seen->attachments.size() < 2 || seen->attachments[0].size() != floats ||
       seen->attachments[1].size() != floats)
     return make_error(ErrorKind::Internal, "mesh probe " + probe.id + ": capture of another size");
   const auto& mesh = probe.mesh;

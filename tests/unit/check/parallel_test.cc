@@ -93,5 +93,20 @@ INSTANTIATE_TEST_SUITE_P(
       return name.substr(name.rfind('/') + 1);
     });
 
+// On one thread the lint comes first: a pair with lint errors makes no GL context (grade's
+// template of unrendered terms runs in the parent, which forks afterwards). On two, the context
+// is made beside the lint and the result is the same.
+TEST(Parallel, OnOneThreadALintFailureMakesNoContext) {
+  for (bool parallel : {false, true}) {
+    const auto r = check_pair("shaders/examples/seed-slides", "shader.vert", "shader.frag", parallel);
+    EXPECT_EQ(r.verdict, "fail") << parallel;
+    EXPECT_GT(r.lint.errors(), 0) << parallel;
+    EXPECT_EQ(r.jit, "") << "nothing was rendered";
+    if (!parallel) {
+      EXPECT_EQ(r.timings.context_ms, 0.0) << "a context was made";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fiatlux::check
