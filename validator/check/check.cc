@@ -37,13 +37,27 @@ std::vector<TermResult> unrendered_terms(const spec::Spec& spec, const std::stri
   return terms;
 }
 
-// Lower JIT optimisation for this process unless the user chose otherwise. gallivm reads the
-// variable once, when the first llvmpipe context is made, so the first check in a process fixes it.
-std::string choose_jit() {
+// llvmpipe's settings for this process unless the user chose otherwise: lower JIT optimisation
+// (docs/QUALITY.md), and at quick and standard quality rasterising on the drawing thread
+// (LP_NUM_THREADS=0): their draws are small, and handing each to rasteriser threads cost more than
+// it saved (docs/BENCHMARKS.md); thorough's denser probes keep Mesa's threads. Mesa reads the
+// variables when it makes its first context, so the first check in a process fixes them. Set
+// before any thread of the check starts (setenv races with getenv).
+struct DriverSettings {
+  std::string jit, raster;
+};
+DriverSettings choose_driver_settings(Quality quality) {
   const char* keep = std::getenv("FIATLUX_JIT_OPT");
   if (!(keep && std::string(keep) == "1")) setenv("GALLIVM_PERF", "nopt", /*overwrite=*/0);
+  if (quality != Quality::Thorough) setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
   const char* perf = std::getenv("GALLIVM_PERF");
-  return perf && *perf ? perf : "default";
+  const char* threads = std::getenv("LP_NUM_THREADS");
+  DriverSettings s;
+  s.jit = perf && *perf ? perf : "default";
+  s.raster = !threads || !*threads             ? "default"
+             : std::string(threads) == "0" ? "inline"
+                                           : std::string(threads) + " threads";
+  return s;
 }
 
 Observation hold(const probes::Probe& probe, harness::ProbeResult result) {
@@ -141,9 +155,10 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   CheckResult out;
   out.quality = quality_name(options.quality);
   out.scene = spec.scene;
-  // Before any thread starts: the JIT setting is an environment variable Mesa reads. The report
-  // names it only once something was rendered.
-  const std::string jit = choose_jit();
+  // The report names the driver settings only once something was rendered. On two threads they
+  // are set now, before the other thread starts; on one, once the lint has passed.
+  DriverSettings driver;
+  if (options.parallel) driver = choose_driver_settings(options.quality);
   probes::CatalogueOptions copt;
   copt.lights = available_lights(spec);
   copt.grid = options.grid > 0 ? options.grid
@@ -222,6 +237,7 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     out.timings.lint_ms = l.ms;
   }
   if (!overlapped && out.lint.errors() == 0) {
+    if (!options.parallel) driver = choose_driver_settings(options.quality);
     t = Clock::now();
     backend = gl::RenderBackend::create(options.backend);
     out.timings.context_ms = ms_since(t);
@@ -255,7 +271,8 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     return out;
   }
   out.renderer = (*backend)->info();
-  out.jit = jit;
+  out.jit = driver.jit;
+  out.raster = driver.raster;
 
   harness::Harness harness(**backend, spec);
   t = Clock::now();

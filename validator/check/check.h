@@ -94,6 +94,7 @@ struct CheckResult {
   std::string scene;                  // the spec's scene in force, if one was selected
   std::string quality;                // "quick" | "standard" | "thorough"
   std::string jit;                    // the llvmpipe JIT setting in effect ("nopt", "default")
+  std::string raster;  // llvmpipe's rasteriser threads: "inline" (LP_NUM_THREADS=0), "default"
   Timings timings;
   ShaderCost cost;  // informative only (cost.h): never scored, never in a golden
   std::string error;  // when verdict is "error": what went wrong (not the student's fault)

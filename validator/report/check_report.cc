@@ -84,6 +84,7 @@ nlohmann::json check_json(const check::CheckResult& r) {
          return v;
        }()},
       {"jit", r.jit},
+      {"raster", r.raster},
       {"renderer",
        {{"backend", r.renderer.backend},
         {"vendor", r.renderer.vendor},
@@ -109,7 +110,8 @@ std::string check_text(const check::CheckResult& r, const TextStyle& style) {
   if (!r.scene.empty()) s += "scene: " + r.scene + "\n";
   if (!r.renderer.renderer.empty())
     s += "renderer: " + r.renderer.renderer + " (" + r.renderer.backend + ", " +
-         r.renderer.version + "); quality " + r.quality + ", JIT " + r.jit + "\n";
+         r.renderer.version + "); quality " + r.quality + ", JIT " + r.jit +
+         (r.raster.empty() ? "" : ", rasteriser " + r.raster) + "\n";
   const char* red = style.color ? "\033[1;31m" : "";
   const char* green = style.color ? "\033[1;32m" : "";
   const char* reset = style.color ? "\033[0m" : "";
