@@ -22,6 +22,8 @@
 namespace fiatlux::gl {
 namespace {
 
+constexpr size_t kMaxPointsPerRound = 16384;  // a standard check's 16 probes of 32x32: one round
+
 // Draws that can share one framebuffer: points of one size, state and clear colour, one
 // attachment, nothing timed.
 bool tileable(const std::vector<BatchDraw>& draws) {
@@ -66,7 +68,13 @@ Expected<std::vector<BatchResult>> GlBackend::draw_batch(const std::vector<Batch
   // As many tiles as fit the largest framebuffer, nearly square; more draws take more rounds.
   const size_t per_row = static_cast<size_t>(max_size_ / w);
   const size_t per_col = static_cast<size_t>(max_size_ / h);
-  const size_t per_round = per_row * per_col;
+  // And few enough points per round that llvmpipe's scene (which holds every binned point's
+  // set-up until the flush) stays small: one round of a thorough check's ~60 probes of 4096 points
+  // raised its peak memory by 60 MB, for a saving measured in milliseconds.
+  size_t most = 1;
+  for (const BatchDraw& d : draws) most = std::max(most, d.call.vertex_count);
+  const size_t per_round =
+      std::min(per_row * per_col, std::max<size_t>(1, kMaxPointsPerRound / most));
   std::vector<BatchResult> out(draws.size());
   try {
     for (size_t begin = 0; begin < draws.size(); begin += per_round) {

@@ -112,6 +112,34 @@ TEST_P(GlBatch, TilesGiveWhatEachDrawGivesAlone) {
   EXPECT_TRUE((*tiled)[3].readback.feedback.empty());
 }
 
+// Draws too big to share a round (more points than one round takes) go one round each, with the
+// same results.
+TEST_P(GlBatch, DrawsOfManyPointsTakeSeveralRounds) {
+  const ProgramBuild& b = program("batch", source());
+  ASSERT_TRUE(b.ok);
+  std::vector<BatchDraw> draws;
+  for (int d = 0; d < 3; ++d) {
+    BatchDraw one = draw_for(b.id, d);
+    // The same points 300 times over (about 6000 a draw; a round takes at most 16384).
+    for (auto& in : one.call.inputs) {
+      const auto once = in.data;
+      for (int r = 1; r < 300; ++r) in.data.insert(in.data.end(), once.begin(), once.end());
+    }
+    one.call.vertex_count *= 300;
+    draws.push_back(std::move(one));
+  }
+  auto alone = backend_->draw_batch(draws, /*tiles=*/false);
+  auto tiled = backend_->draw_batch(draws, /*tiles=*/true);
+  ASSERT_TRUE(alone.ok()) << alone.error().message;
+  ASSERT_TRUE(tiled.ok()) << tiled.error().message;
+  for (size_t d = 0; d < draws.size(); ++d) {
+    EXPECT_TRUE(same_floats((*alone)[d].readback.attachments[0], (*tiled)[d].readback.attachments[0]))
+        << "draw " << d;
+    EXPECT_TRUE(same_floats((*alone)[d].readback.feedback, (*tiled)[d].readback.feedback)) << d;
+    EXPECT_EQ((*tiled)[d].readback.feedback.size(), draws[d].call.vertex_count * 7) << d;
+  }
+}
+
 TEST_P(GlBatch, AnInvalidDrawNamesItsIndexAndDrawsNothing) {
   const ProgramBuild& b = program("batch", source());
   ASSERT_TRUE(b.ok);
