@@ -1,5 +1,6 @@
-// The probe harness: runs the student's own program in a real GL driver, one draw per probe, and
-// returns each sample's raw float colour. It binds every uniform by the spec's names from the
+// The probe harness: runs the student's own program in a real GL driver, one draw per probe (the
+// point probes batched into one readback, RenderBackend::draw_batch), and returns each sample's
+// raw float colour. It binds every uniform by the spec's names from the
 // probe's scene, feeds object-space inputs derived through the inverse model matrix (so any model
 // matrix yields the intended world-space sample), and captures gl_Position by transform feedback
 // so that a sample whose point does not land on its pixel is reported, never compared against
