@@ -62,9 +62,11 @@ int main(int argc, char** argv) {
       for (const auto& [name, value] : harness::uniforms_for(*spec, probe))
         (*backend)->set_uniform(build.id, name, value);
       gl::VertexInput pos, nrm;
+      const auto* pa = spec->attribute("position");
+      const auto* na = spec->attribute("normal");
       for (const auto& a : build.attributes) {
-        if (a.name == "position") pos.location = a.location;
-        if (a.name == "normal") nrm.location = a.location;
+        if (pa && a.name == pa->name) pos.location = a.location;
+        if (na && a.name == na->name) nrm.location = a.location;
       }
       const glm::dmat4 inv = glm::inverse(probe.model_matrix);
       for (const auto& smp : probe.samples) {

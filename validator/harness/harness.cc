@@ -53,7 +53,7 @@ DriverProgram Harness::build(const SourceFile& vertex, const SourceFile& fragmen
   if (!out.build.ok) return out;
   // What a shader sees of where its fragment lies moves with a tile's offset (draw_batch).
   for (const char* name : {"gl_FragCoord", "gl_PointCoord", "gl_SamplePosition", "interpolateAt"})
-    out.reads_frag_coord |= fragment.text.find(name) != std::string::npos;
+    out.reads_fragment_position |= fragment.text.find(name) != std::string::npos;
   // Which spec uniforms the driver exposes: a name it lacks is optimised out (lint reports it).
   std::set<std::string> active;
   for (const auto& u : out.build.uniforms) {
@@ -132,7 +132,7 @@ Expected<std::vector<ProbeResult>> Harness::run_all(const DriverProgram& program
   draws.reserve(probes.size());
   for (const auto& probe : probes) draws.push_back(point_draw(program, probe));
   size_t failed = SIZE_MAX;  // stays so for an error no one draw caused
-  auto drawn = backend_.draw_batch(draws, /*tiles=*/!program.reads_frag_coord, &failed);
+  auto drawn = backend_.draw_batch(draws, /*tiles=*/!program.reads_fragment_position, &failed);
   if (!drawn) {
     if (failed_probe != nullptr && failed < probes.size()) *failed_probe = probes[failed].id;
     return drawn.error();

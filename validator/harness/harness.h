@@ -35,7 +35,7 @@ struct DriverProgram {
   // The fragment shader's text names gl_FragCoord (or gl_PointCoord, gl_SamplePosition,
   // interpolateAt*): its point probes are drawn each into a framebuffer of its own, never into
   // tiles of a shared one (RenderBackend::draw_batch).
-  bool reads_frag_coord = false;
+  bool reads_fragment_position = false;
 };
 
 struct ProbeResult {
@@ -101,6 +101,9 @@ class Harness {
   gl::BatchDraw point_draw(const DriverProgram& program, const probes::Probe& probe) const;
   ProbeResult read_points(const DriverProgram& program, const probes::Probe& probe,
                           const gl::DrawCall& call, gl::BatchResult& drawn) const;
+  // The student's pass over a mesh probe (its uniforms set, its inputs located): run_mesh draws it
+  // and time_mesh times it, so the timed draw reuses the pipeline state run_mesh compiled.
+  gl::DrawCall student_mesh_draw(const DriverProgram& program, const probes::MeshProbe& probe);
   // The host's uniforms for a mesh probe's scene, camera and model matrix.
   void set_mesh_uniforms(const DriverProgram& program, const probes::MeshProbe& probe);
   gl::ProgramId capture_ = -1;  // the capture shader on backend_, built on first use

@@ -13,6 +13,29 @@ constexpr float kUnwritten = -1234567.0f;
 
 }  // namespace
 
+gl::DrawCall Harness::student_mesh_draw(const DriverProgram& program,
+                                        const probes::MeshProbe& probe) {
+  set_mesh_uniforms(program, probe);
+  const auto& mesh = probe.mesh;
+  gl::VertexInput pos, nrm;
+  locate_inputs(program, pos, nrm);
+  for (size_t v = 0; v < mesh.positions.size(); ++v) {
+    for (int k = 0; k < 3; ++k) {
+      pos.data.push_back(static_cast<float>(mesh.positions[v][k]));
+      nrm.data.push_back(static_cast<float>(mesh.normals[v][k]));
+    }
+  }
+  gl::DrawCall call;
+  call.program = program.build.id;
+  call.primitive = gl::Primitive::Triangles;
+  call.width = probe.camera.width;
+  call.height = probe.camera.height;
+  call.vertex_count = mesh.positions.size();
+  call.depth_test = true;
+  call.inputs = {pos, nrm};
+  return call;
+}
+
 Expected<MeshResult> Harness::run_mesh(const DriverProgram& program,
                                        const probes::MeshProbe& probe, const gl::Readback* seen) {
   // Pass 1: what every pixel's fragment sees, unless a CaptureJob drew it already.
@@ -34,26 +57,9 @@ Expected<MeshResult> Harness::run_mesh(const DriverProgram& program,
       seen->attachments[1].size() != floats)
     return make_error(ErrorKind::Internal, "mesh probe " + probe.id + ": capture of another size");
   const auto& mesh = probe.mesh;
-  gl::VertexInput pos, nrm;
-  for (size_t v = 0; v < mesh.positions.size(); ++v) {
-    for (int k = 0; k < 3; ++k) {
-      pos.data.push_back(static_cast<float>(mesh.positions[v][k]));
-      nrm.data.push_back(static_cast<float>(mesh.normals[v][k]));
-    }
-  }
-  gl::DrawCall call;
-  call.primitive = gl::Primitive::Triangles;
-  call.width = probe.camera.width;
-  call.height = probe.camera.height;
-  call.vertex_count = mesh.positions.size();
-  call.depth_test = true;
 
   // Pass 2: the student's program, the host's uniforms, the same triangles.
-  set_mesh_uniforms(program, probe);
-  locate_inputs(program, pos, nrm);
-  call.program = program.build.id;
-  call.inputs = {pos, nrm};
-  call.color_attachments = 1;
+  gl::DrawCall call = student_mesh_draw(program, probe);
   call.clear_color = {kUnwritten, kUnwritten, kUnwritten, kUnwritten};
   auto drawn = backend_.draw(call);
   if (!drawn) return drawn.error();
