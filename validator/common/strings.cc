@@ -100,4 +100,81 @@ std::string json_escape(std::string_view s) {
   return out;
 }
 
+namespace {
+
+// The length of the valid UTF-8 sequence at s[i] (1 to 4) and its code point, or 0 when s[i] does not
+// start one (overlong forms, surrogates and values past U+10FFFF are not UTF-8).
+size_t utf8_sequence(std::string_view s, size_t i, unsigned& cp) {
+  const auto c = static_cast<unsigned char>(s[i]);
+  size_t len;
+  if (c < 0x80) {
+    cp = c;
+    return 1;
+  } else if ((c & 0xE0) == 0xC0) {
+    len = 2;
+    cp = c & 0x1Fu;
+  } else if ((c & 0xF0) == 0xE0) {
+    len = 3;
+    cp = c & 0x0Fu;
+  } else if ((c & 0xF8) == 0xF0) {
+    len = 4;
+    cp = c & 0x07u;
+  } else {
+    return 0;
+  }
+  if (i + len > s.size()) return 0;
+  for (size_t k = 1; k < len; ++k) {
+    const auto b = static_cast<unsigned char>(s[i + k]);
+    if ((b & 0xC0) != 0x80) return 0;
+    cp = (cp << 6) | (b & 0x3Fu);
+  }
+  if ((len == 2 && cp < 0x80) || (len == 3 && cp < 0x800) || (len == 4 && cp < 0x10000) ||
+      (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF)
+    return 0;
+  return len;
+}
+
+bool invisible(unsigned cp, bool keep_layout) {
+  if (keep_layout && (cp == '\n' || cp == '\t')) return false;
+  return cp < 0x20 || cp == 0x7f || (cp >= 0x80 && cp <= 0x9f);
+}
+
+}  // namespace
+
+std::string visible_text(std::string_view s, bool keep_layout) {
+  std::string out;
+  out.reserve(s.size());
+  char buf[8];
+  for (size_t i = 0; i < s.size();) {
+    unsigned cp = 0;
+    const size_t len = utf8_sequence(s, i, cp);
+    if (len == 0) {  // not UTF-8: the byte itself
+      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned char>(s[i]));
+      out += buf;
+      ++i;
+      continue;
+    }
+    const bool crlf = keep_layout && cp == '\r' && i + 1 < s.size() && s[i + 1] == '\n';
+    if (invisible(cp, keep_layout) && !crlf) {
+      std::snprintf(buf, sizeof buf, cp < 0x80 ? "\\x%02x" : "\\u%04x", cp);
+      out += buf;
+    } else {
+      out.append(s.substr(i, len));
+    }
+    i += len;
+  }
+  return out;
+}
+
+bool has_invisible(std::string_view s, bool keep_layout) {
+  for (size_t i = 0; i < s.size();) {
+    unsigned cp = 0;
+    const size_t len = utf8_sequence(s, i, cp);
+    const bool crlf = keep_layout && cp == '\r' && i + 1 < s.size() && s[i + 1] == '\n';
+    if (len == 0 || (invisible(cp, keep_layout) && !crlf)) return true;
+    i += len;
+  }
+  return false;
+}
+
 }  // namespace fiatlux

@@ -21,4 +21,16 @@ std::vector<std::string> split_lines(const std::string& text);
 std::string format_double(double v);
 std::string json_escape(std::string_view s);
 
+// Text from an untrusted source (a compiler message echoing a shader, a folder name) made safe to
+// print on a terminal, in a CI log or an annotation: every C0 control character, DEL and C1 control
+// (U+0080 to U+009F) is written as a visible escape (`\x1b`, `\x7f`, `\u009b`), and so is every byte
+// that is not part of valid UTF-8 (`\xff`). With `keep_layout`, newline, tab and the CR of a CRLF
+// stay as they are (multi-line text keeps its lines; a lone CR, which would overwrite the line on
+// a terminal, is escaped); without it they are escaped too (`\x0a`: a name on one line).
+// Everything else, backslashes included, is unchanged, so clean text comes out byte for byte.
+std::string visible_text(std::string_view s, bool keep_layout = true);
+
+// Whether visible_text would change `s`.
+bool has_invisible(std::string_view s, bool keep_layout = true);
+
 }  // namespace fiatlux

@@ -127,7 +127,7 @@ std::string check_text(const check::CheckResult& r, const TextStyle& style) {
     (ok ? pass : fail)++;
     s += std::string("  ") + (ok ? green : red) + (ok ? "pass" : "FAIL") + reset + "  " + name;
     if (t.fit.samples == 0 && !t.notes.empty()) {  // never rendered
-      s += t.notes.front() + "\n";
+      s += visible_text(t.notes.front()) + "\n";
       continue;
     }
     if (t.id == "position") {
@@ -141,7 +141,7 @@ std::string check_text(const check::CheckResult& r, const TextStyle& style) {
       if (t.fit.inf) s += ", " + std::to_string(t.fit.inf) + " Inf";
       s += "; max error " + short_num(t.fit.max_abs_error) + "\n";
     }
-    for (const auto& n : t.notes) s += "        note: " + n + "\n";
+    for (const auto& n : t.notes) s += "        note: " + visible_text(n) + "\n";
     if (!ok && t.fit.worst) {
       const auto& w = *t.fit.worst;
       s += "        worst: probe " + w.probe + " pixel " + std::to_string(w.pixel) + ", p " +
@@ -157,9 +157,9 @@ std::string check_text(const check::CheckResult& r, const TextStyle& style) {
       if (!d.hint.empty()) s += "        hint: " + d.hint + "\n";
     }
   }
-  for (const auto& n : r.notes) s += "note: " + n + "\n";
+  for (const auto& n : r.notes) s += "note: " + visible_text(n) + "\n";
   s += cost_text(r.cost);
-  if (r.verdict == "error") s += "error: " + r.error + "\n";
+  if (r.verdict == "error") s += "error: " + visible_text(r.error) + "\n";
   s += "Summary: " + std::to_string(pass) + " terms pass, " + std::to_string(fail) + " fail\n";
   return s;
 }

@@ -1,5 +1,7 @@
 #include "report/lint_report.h"
 
+#include "common/strings.h"
+
 namespace fiatlux::report {
 namespace {
 const char* color_of(Severity s) {
@@ -17,12 +19,13 @@ constexpr const char* kReset = "\033[0m";
 std::string diagnostic_line(const Diagnostic& d, const TextStyle& style) {
   std::string s;
   if (style.color) s += kBold;
-  if (d.where.known()) s += d.where.str() + ": ";
+  // Messages echo the user's source and file names: no control character reaches the terminal.
+  if (d.where.known()) s += visible_text(d.where.str(), false) + ": ";
   if (style.color) s += std::string(kReset) + color_of(d.severity);
   s += severity_name(d.severity);
   if (style.color) s += kReset;
-  s += ": " + d.message + " [" + d.rule + "]\n";
-  if (!d.hint.empty()) s += "  hint: " + d.hint + "\n";
+  s += ": " + visible_text(d.message) + " [" + visible_text(d.rule, false) + "]\n";
+  if (!d.hint.empty()) s += "  hint: " + visible_text(d.hint) + "\n";
   return s;
 }
 

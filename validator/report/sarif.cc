@@ -1,5 +1,7 @@
 #include "report/sarif.h"
 
+#include "common/strings.h"
+
 #include <cstdio>
 
 namespace fiatlux::report {
@@ -67,8 +69,9 @@ std::string escape_property(const std::string& s) {
   return out;
 }
 
+// Messages echo the user's source: their control characters are made visible (common/strings.h).
 std::string message_text(const Diagnostic& d) {
-  return d.hint.empty() ? d.message : d.message + "\nhint: " + d.hint;
+  return visible_text(d.hint.empty() ? d.message : d.message + "\nhint: " + d.hint);
 }
 
 }  // namespace
@@ -139,11 +142,11 @@ std::string github_annotations(const DiagnosticSink& diagnostics) {
       props += (props.empty() ? " " : ",") + key + "=" + escape_property(value);
     };
     if (d.where.known()) {
-      add("file", d.where.file);
+      add("file", visible_text(d.where.file, false));
       if (d.where.line >= 1) add("line", std::to_string(d.where.line));
       if (d.where.line >= 1 && d.where.column >= 1) add("col", std::to_string(d.where.column));
     }
-    add("title", d.rule);
+    add("title", visible_text(d.rule, false));
     out += std::string("::") + cmd + props + "::" + escape_data(message_text(d)) + "\n";
   }
   return out;
