@@ -38,6 +38,14 @@ r=$(layout hanging "$src/tests/grade/hostile/infinite_loop"); run "$r"
 check "$r" 'd["score"] == 0 and full > 0 and "timed out after 3 s" in json.dumps(d)'
 r=$(layout empty ""); run "$r"
 check "$r" 'd["score"] == 0 and "cannot read" in json.dumps(d)'
+# A link in the upload is refused and nothing it points at is read: a symbolic link to a grader-side
+# secret, and (on one file system) a hard link to a file outside the upload.
+printf 'SECRET-TOKEN-do-not-show\n' > "$work/secret.txt"
+r=$(layout symlink "$src/shaders/reference"); ln -sf "$work/secret.txt" "$r/submission/shader.frag"; run "$r"
+check "$r" 'd["score"] == 0 and "shader.frag is a symbolic link: submit the file itself" in d["output"] and "SECRET" not in json.dumps(d)'
+r=$(layout hardlink "$src/shaders/reference"); rm "$r/submission/shader.frag"
+cp "$src/shaders/reference/shader.frag" "$work/theirs.frag"; ln "$work/theirs.frag" "$r/submission/shader.frag"; run "$r"
+check "$r" 'd["score"] == 0 and "shader.frag is a hard link to a file outside the submission" in d["output"]'
 # The course's spec in the bundle (source/spec.json) is the one used.
 r=$(layout spec "$src/shaders/reference")
 /usr/bin/python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); d["files"]={"vertex":"v.glsl","fragment":"f.glsl"}; json.dump(d,open(sys.argv[2],"w"))' \

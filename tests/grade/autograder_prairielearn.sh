@@ -35,6 +35,11 @@ r=$(layout failing "$src/tests/mutants/diffuse_unclamped"); run "$r"
 check "$r" 'd["gradable"] and 0 < d["score"] < 1 and "diffuse_unclamped" in json.dumps(d)'
 r=$(layout hanging "$src/tests/grade/hostile/infinite_loop"); run "$r"
 check "$r" 'd["score"] == 0 and "timed out after 3 s" in json.dumps(d)'
+printf 'SECRET-TOKEN-do-not-show\n' > "$work/secret.txt"
+r=$(layout symlink "$src/shaders/reference"); ln -sf "$work/secret.txt" "$r/student/shader.frag"; run "$r"
+check "$r" 'd["score"] == 0 and "shader.frag is a symbolic link: submit the file itself" in d["message"] and "SECRET" not in json.dumps(d)'
+r=$(layout fifo "$src/shaders/reference"); rm "$r/student/shader.frag"; mkfifo "$r/student/shader.frag"; run "$r"
+check "$r" 'd["score"] == 0 and "shader.frag is a FIFO" in d["message"]'
 r=$(layout empty ""); run "$r"
 check "$r" 'd["score"] == 0'
 echo "PASS"

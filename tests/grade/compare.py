@@ -3,6 +3,8 @@
 
 compare.py same-reports A B     every student's report.json (timings aside) and report.txt agree
 compare.py same-summary A B     summary.json and summary.csv are identical
+compare.py identical A B        byte for byte: every report.json apart from its timings object, and
+                                every report.txt and prairielearn.json; the measured cost is in timings
 compare.py expect CORPUS OUT    every submission has a row; hostile ones match their `expect`
                                 ERE ("verdict: error"), the reference and correct_* pass, mutants fail
 compare.py complete OUT N       OUT's summary has N rows, none pending, every report.json parses
@@ -52,6 +54,39 @@ def same_reports(a, b):
         if os.path.exists(ta) and untimed(ta) != untimed(tb):
             fail(f"{s}: report.txt differs")
     print(f"ok: {len(sa)} reports agree, timings aside")
+
+
+TIMINGS_BLOCK = re.compile(r'^  "timings": \{\n(?:    .*\n)*?  \},?\n', re.M)
+
+
+def identical(a, b):
+    sa, sb = students(a), students(b)
+    if sa != sb:
+        fail(f"different students: {sorted(set(sa) ^ set(sb))}")
+    timed = 0
+    for s in sa:
+        texts = []
+        for d in (a, b):
+            raw = open(os.path.join(d, s, "report.json"), "rb").read().decode()
+            rep = json.loads(raw)
+            cost = rep.get("cost") or {}
+            fragment = cost.get("fragment") or {}
+            if any(k in fragment for k in ("wall_ms_per_mpixel", "query_ms_per_mpixel")):
+                fail(f"{s}: the measured cost is outside timings")
+            timed += "fragment_wall_ms_per_mpixel" in rep.get("timings", {})
+            stripped, n = TIMINGS_BLOCK.subn("", raw)
+            if n != 1:
+                fail(f"{s}: report.json has {n} timings objects")
+            texts.append(stripped)
+        if texts[0] != texts[1]:
+            fail(f"{s}: report.json differs outside timings")
+        for f in ("report.txt", "prairielearn.json"):
+            pa, pb = (os.path.join(d, s, f) for d in (a, b))
+            if os.path.exists(pa) and open(pa, "rb").read() != open(pb, "rb").read():
+                fail(f"{s}: {f} differs")
+    if not timed:
+        fail("no report measured the fragment's cost: nothing was compared")
+    print(f"ok: {len(sa)} reports byte-identical apart from timings ({timed // 2} timed)")
 
 
 def same_summary(a, b):
@@ -112,4 +147,4 @@ def whole(out):
 if __name__ == "__main__":
     cmd, *args = sys.argv[1:]
     {"same-reports": same_reports, "same-summary": same_summary, "expect": expect,
-     "complete": complete, "whole": whole}[cmd](*args)
+     "complete": complete, "whole": whole, "identical": identical}[cmd](*args)

@@ -44,8 +44,10 @@ void add_grade_command(CLI::App& app, GradeCommandOptions& opts) {
                   "its lights and terms");
   cmd->add_flag("--quiet,-q", opts.quiet, "No progress and no closing table");
   cmd->footer(
-      "Exit status: 0 every selected submission has a result (whatever it scored), 2 bad usage, "
-      "3 results could not be written, 128+N stopped by signal N (rerun to finish).");
+      "Exit status: 0 every selected submission has a result (whatever it scored), 2 bad usage "
+      "(or another grader on the same --out), 3 the grader's own failure (the out folder takes "
+      "no file, no temporary folder, no GL driver, ...: those submissions stay pending, rerun to "
+      "grade them), 128+N stopped by signal N (rerun to finish).");
 }
 
 void add_grade_one_command(CLI::App& app, GradeOneCommandOptions& opts) {

@@ -14,6 +14,7 @@
 #include "grade/alloc_watch.h"
 #include "grade/grade.h"
 #include "grade/result.h"
+#include "grade/submission_files.h"
 #include "report/lint_report.h"
 #include "spec/scenes.h"
 
@@ -47,7 +48,10 @@ constexpr int kOomExit = 4;
 
 void emit_result(const check::CheckResult& result, const std::vector<std::string>& formats,
                  const report::ReportContext& context) {
-  for (auto& [name, content] : render_formats(result, formats, context))
+  // The measured cost varies from run to run: it goes into report.json's timings, and the graded
+  // files (text, PrairieLearn, ...) show only what is the same every time (docs/GRADING.md).
+  const check::CheckResult shown = without_measured_cost(result);
+  for (auto& [name, content] : render_formats(shown, formats, context))
     emit({{"record", "file"}, {"name", name}, {"content", content}});
   emit({{"record", "report"}, {"report", make_report(result, context.points)}});
   emit({{"record", "done"}});
@@ -71,12 +75,13 @@ int run_grade_one(const GradeOneOptions& opts) {
     return 2;
   }
   if (::chdir(opts.submission.c_str()) != 0) {
-    std::cerr << "fiatlux grade-one: cannot enter '" << opts.submission << "'\n";
+    std::cerr << "fiatlux grade-one: cannot enter the submission folder\n";
     return 2;
   }
   // Names relative to the submission: reports read "shader.frag:3:7", wherever the class lives.
-  auto vs = load_text_file(spec->vertex_file, "vertex shader");
-  auto fs = vs ? load_text_file(spec->fragment_file, "fragment shader") : vs;
+  // No link is followed and nothing but the submission's own plain files is read.
+  auto vs = load_submission_file(".", spec->vertex_file, "vertex shader");
+  auto fs = vs ? load_submission_file(".", spec->fragment_file, "fragment shader") : vs;
   if (!vs || !fs) {
     const Error& e = !vs ? vs.error() : fs.error();
     emit_result(error_result(unrendered_template(*spec), e.message, {}), opts.formats,
@@ -92,6 +97,7 @@ int run_grade_one(const GradeOneOptions& opts) {
   copt.keep_samples = formats_need_samples(opts.formats);
   copt.parallel = !opts.serial;
   copt.lint = &lint;
+  copt.driver_second_opinion = !over_expansion_budget(lint.diagnostics);
   const auto result = check::run_check(*spec, *vs, *fs, copt);
   emit_result(result, opts.formats, report_context(*spec, &*vs, &*fs, opts.version));
   // Everything went out through write(2). Skip the GL driver's teardown: it is the parent's

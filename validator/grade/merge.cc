@@ -7,6 +7,7 @@
 
 #include "grade/files.h"
 #include "grade/grade.h"
+#include "grade/names.h"
 #include "grade/submissions.h"
 #include "grade/summary.h"
 
@@ -43,6 +44,7 @@ int run_merge(const MergeOptions& o) {
   std::map<std::string, StudentRow> rows;
   std::map<std::string, std::string> origin;
   std::set<std::string> pending;
+  std::map<std::string, std::string> not_graded;  // name → reason
   int failures = 0;
   for (const auto& input : o.inputs) {
     std::error_code ec;
@@ -53,9 +55,21 @@ int run_merge(const MergeOptions& o) {
     const fs::path in = fs::canonical(input);
     if (auto s = read_whole((in / "summary.json").string())) {
       auto j = nlohmann::json::parse(*s, nullptr, false);
+      std::set<std::string> escaped;
+      if (j.is_object() && j.contains("pending_escaped") && j["pending_escaped"].is_array())
+        for (const auto& p : j["pending_escaped"])
+          if (p.is_string()) escaped.insert(p.get<std::string>());
       if (j.is_object() && j.contains("pending") && j["pending"].is_array())
         for (const auto& p : j["pending"])
-          if (p.is_string()) pending.insert(p.get<std::string>());
+          if (p.is_string())
+            pending.insert(escaped.count(p) ? unescape_name(p) : p.get<std::string>());
+      if (j.is_object() && j.contains("not_graded") && j["not_graded"].is_array())
+        for (const auto& e : j["not_graded"]) {
+          if (!e.is_object() || !e.contains("name") || !e["name"].is_string()) continue;
+          const std::string n = e["name"];
+          not_graded[e.value("name_escaped", false) ? unescape_name(n) : n] =
+              e.value("reason", std::string());
+        }
     }
     std::vector<fs::path> dirs;
     for (fs::directory_iterator it(in, ec), end; !ec && it != end; it.increment(ec))
@@ -63,13 +77,13 @@ int run_merge(const MergeOptions& o) {
     std::sort(dirs.begin(), dirs.end());
     for (const auto& dir : dirs) {
       const std::string name = dir.filename().string();
-      if (!safe_name(name) || name[0] == '.') continue;
+      if (!safe_name(name)) continue;  // not a student's folder (OUT's own hidden files)
       auto text = read_whole((dir / "report.json").string());
       if (!text) continue;  // not graded (yet)
       auto report = nlohmann::json::parse(*text, nullptr, false);
       if (!report.is_object()) continue;
       if (origin.count(name))
-        std::cerr << "fiatlux merge: warning: '" << name << "' is in " << origin[name] << " and "
+        std::cerr << "fiatlux merge: warning: '" << shown_name(name) << "' is in " << origin[name] << " and "
                   << in.string() << "; keeping the latter\n";
       origin[name] = in.string();
       rows[name] = row_from_report(name, report);
@@ -84,11 +98,13 @@ int run_merge(const MergeOptions& o) {
   std::vector<std::string> still;
   for (const auto& p : pending)
     if (!rows.count(p)) still.push_back(p);
-  if (auto st = write_summary(out.string(), rows, still); !st) {
+  std::vector<NotGraded> skipped;
+  for (const auto& [name, reason] : not_graded) skipped.push_back({name, reason});
+  if (auto st = write_summary(out.string(), rows, still, skipped); !st) {
     std::cerr << "fiatlux merge: error: " << st.error().message << "\n";
     return kGradeInternal;
   }
-  std::cout << summary_text(summary_json(rows, still)) << std::flush;
+  std::cout << summary_text(summary_json(rows, still, skipped)) << std::flush;
   return failures ? kGradeInternal : kGradeDone;
 }
 

@@ -97,11 +97,14 @@ Decided decide(const ChildEnd& end, const GradeSettings& settings,
   Decided d;
   const Failure failure = failure_reason(end, rec, settings);
   d.error = failure.reason;
+  d.ours = failure.ours;
   if (d.error.empty()) {
     d.from_child = true;
     d.report = *rec.report;
     d.files = rec.files;
     if (get_string(d.report, "verdict") == "error") d.error = get_string(d.report, "error", "error");
+    // The check's own "error" verdict (no GL driver, a draw the driver refused): the grader's.
+    d.ours = d.report.value("grader_failure", false);
     return d;
   }
   const DiagnosticSink lint = rec.lint ? diagnostics_from_json(*rec.lint) : DiagnosticSink{};

@@ -49,6 +49,10 @@ struct Decided {
   std::map<std::string, std::string> files;  // format file → content
   bool from_child = false;                   // the child's own, complete report
   std::string error;                         // empty unless the result is an error
+  // The grader's own failure (it could not start the child, the child failed on its own account,
+  // the check found no GL driver): not a result. The submission stays pending and the batch
+  // exits 3; a rerun grades it.
+  bool ours = false;
 };
 
 // Why a child that did not complete failed, in the words of the summary ("" if it completed), and

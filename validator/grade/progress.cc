@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <iostream>
 
+#include "common/strings.h"
+
 namespace fiatlux::grade {
 
 Progress::Progress(int total, int already, bool tty, bool quiet)
@@ -56,14 +58,15 @@ void Progress::finished(const std::string& name, const std::string& verdict, dou
   }
   char buf[64];
   std::snprintf(buf, sizeof buf, " %g/%g (%.1f s)", score, max, seconds);
-  std::cerr << "grade: [" << (already_ + done_) << "/" << total_ << "] " << name << ": "
-            << (verdict == "error" ? "error: " + error : verdict) << buf << "\n";
+  std::cerr << "grade: [" << (already_ + done_) << "/" << total_ << "] " << visible_text(name, false)
+            << ": " << (verdict == "error" ? "error: " + visible_text(error, false) : verdict) << buf
+            << "\n";
 }
 
 void Progress::message(const std::string& line) {
   if (quiet_) return;
   if (tty_) std::cerr << "\r\033[K";
-  std::cerr << "grade: " << line << "\n";
+  std::cerr << "grade: " << visible_text(line) << "\n";
   if (tty_) draw();
 }
 

@@ -1,6 +1,7 @@
 #include "grade/result.h"
 
 #include "grade/grade.h"
+#include "common/strings.h"
 #include "grade/json_get.h"
 #include "report/check_report.h"
 #include "report/gradescope.h"
@@ -90,11 +91,42 @@ nlohmann::json make_report(const check::CheckResult& result,
   if (!result.error.empty()) {
     j["verdict"] = "error";
     j["error"] = result.error;
+    // run_check's own "error" (no GL driver, a draw it could not make) is the grader's failure,
+    // never a result: the parent leaves the submission pending (outcome.h's Decided::ours).
+    if (result.verdict == "error") j["grader_failure"] = true;
+  }
+  if (j.contains("cost") && j["cost"].is_object() && j["cost"].contains("fragment") &&
+      j["cost"]["fragment"].is_object()) {
+    auto& fragment = j["cost"]["fragment"];
+    for (const char* key : {"wall_ms_per_mpixel", "query_ms_per_mpixel"}) {
+      if (!fragment.contains(key)) continue;
+      j["timings"][std::string("fragment_") + key] = fragment[key];
+      fragment.erase(key);
+    }
   }
   j["score"] = score.points;
   j["max_score"] = score.max_points;
   j["score_items"] = std::move(items);
   return j;
+}
+
+check::CheckResult without_measured_cost(const check::CheckResult& result) {
+  check::CheckResult r = result;
+  r.cost.wall_ms_per_mpixel = -1;
+  r.cost.query_ms_per_mpixel = -1;
+  if (r.cost.timed) {
+    r.cost.timed = false;  // cost_text then shows the counts only
+    r.cost.not_timed = "the measured time is in report.json's timings";
+  }
+  return r;
+}
+
+bool over_expansion_budget(const DiagnosticSink& lint) {
+  for (const auto& d : lint.items())
+    if (d.rule == "compile-error" &&
+        d.message.find("over fiatlux's preprocessor budget") != std::string::npos)
+      return true;
+  return false;
 }
 
 DiagnosticSink diagnostics_from_json(const nlohmann::json& lint) {
@@ -158,7 +190,7 @@ std::vector<std::pair<std::string, std::string>> render_formats(
       text = report::check_text(result, {false});
       // check_text prints the error of a grader's failure; a submission's failure leads with it.
       if (!result.error.empty() && result.verdict != "error")
-        text = "error: " + result.error + "\n" + text;
+        text = "error: " + visible_text(result.error) + "\n" + text;
     }
     if (f == "gradescope") text = report::gradescope_json(result, context).dump(2) + "\n";
     if (f == "prairielearn") text = report::prairielearn_json(result, context).dump() + "\n";

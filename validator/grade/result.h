@@ -29,10 +29,20 @@ check::CheckResult error_result(const check::CheckResult& tmpl, const std::strin
                                 const DiagnosticSink& lint, bool ours = false);
 
 // report.json: the check JSON plus "score", "max_score" and "score_items" (report::score_check
-// with the spec's "points"). A result with `error` set has verdict "error" here, whoever's fault:
+// with the spec's "points"). The measured cost (cost.fragment's wall_ms_per_mpixel and
+// query_ms_per_mpixel) moves into "timings" (fragment_wall_ms_per_mpixel, ...), the one object
+// that differs between two gradings of the same submission. A result with `error` set has verdict "error" here, whoever's fault:
 // the summary and the TA see every submission that was not graded as such.
 nlohmann::json make_report(const check::CheckResult& result,
                            const std::map<std::string, double>& points);
+
+// The result without what was measured rather than computed (the fragment's time per million
+// pixels): what the graded files show, so that two gradings of a submission write the same bytes.
+check::CheckResult without_measured_cost(const check::CheckResult& result);
+
+// Whether lint refused a shader for its macro expansion (frontend/compile.cc's budget): then the
+// GL driver must not be asked for its opinion either, its preprocessor has no such budget.
+bool over_expansion_budget(const DiagnosticSink& lint);
 
 // The lint JSON (report::lint_json) read back into diagnostics.
 DiagnosticSink diagnostics_from_json(const nlohmann::json& lint);

@@ -10,18 +10,23 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <cstring>
 #include <set>
 
 #include "grade/alloc_watch.h"
 #include "grade/files.h"
 #include "grade/grade.h"
 #include "grade/json_get.h"
+#include "grade/lock.h"
+#include "grade/names.h"
 #include "grade/outcome.h"
 #include "grade/progress.h"
 #include "grade/result.h"
 #include "grade/scheduler.h"
 #include "grade/submissions.h"
+#include "grade/submission_files.h"
 #include "grade/summary.h"
+#include "common/strings.h"
 #include "spec/scenes.h"
 #include "spec/spec.h"
 
@@ -30,8 +35,28 @@ namespace {
 namespace fs = std::filesystem;
 
 int usage(const std::string& message) {
-  std::cerr << "fiatlux grade: error: " << message << "\n";
+  std::cerr << "fiatlux grade: error: " << visible_text(message) << "\n";
   return kGradeUsage;
+}
+
+int internal(const Error& e) {
+  std::cerr << "fiatlux grade: error: " << visible_text(e.message) << "\n";
+  if (!e.hint.empty()) std::cerr << "  hint: " << visible_text(e.hint) << "\n";
+  return kGradeInternal;
+}
+
+// report.json's text: names.h's form for the name, and never an exception for a stray byte.
+std::string report_text(const nlohmann::json& report) {
+  return report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+void put_submission(nlohmann::json& report, const std::string& name) {
+  bool escaped = false;
+  report["submission"] = json_name(name, &escaped);
+  if (escaped)
+    report["submission_escaped"] = true;
+  else
+    report.erase("submission_escaped");
 }
 
 // A result counts as complete when report.json (written last) is whole, belongs to these inputs
@@ -41,7 +66,7 @@ bool complete(const std::string& dir, const std::string& name, const std::string
   auto text = read_whole(dir + "/report.json");
   if (!text) return false;
   report = nlohmann::json::parse(*text, nullptr, false);
-  if (!report.is_object() || get_string(report, "submission") != name ||
+  if (!report.is_object() || get_string(report, "submission") != json_name(name) ||
       get_string(report, "inputs") != fingerprint)
     return false;
   if (o.retry_errors && get_string(report, "verdict") == "error") return false;
@@ -129,18 +154,38 @@ int run_grade(const GradeOptions& o) {
   std::error_code ec;
   if (!fs::is_directory(o.submissions, ec))
     return usage("the submissions folder '" + o.submissions + "' is not a folder");
-  if (auto st = make_dirs(o.out); !st) return usage(st.error().message);
-  const std::string out = fs::canonical(o.out).string();
+  if (auto st = make_dirs(o.out); !st) return internal(st.error());
+  const std::string out = fs::canonical(o.out, ec).string();
+  if (ec) return internal(make_error(ErrorKind::Internal, "cannot enter the out folder '" + o.out +
+                                                              "': " + ec.message()));
   const std::string spec_abs = fs::absolute(o.spec).string();
+  // One grader per out folder, and a folder that takes files, before anything is graded.
+  OutFolderLock lock;
+  if (auto st = lock.acquire(out, "fiatlux grade"); !st) {
+    if (lock.busy()) {
+      std::cerr << "fiatlux grade: error: " << st.error().message << "\n  hint: "
+                << st.error().hint << "\n";
+      return kGradeUsage;
+    }
+    return internal(st.error());
+  }
+  if (auto st = check_writable(out); !st) return internal(st.error());
 
-  std::vector<std::string> skipped;
-  const auto selected = select_shard(list_submissions(o.submissions, out, skipped), o.shard);
+  std::vector<NotGraded> all_skipped;
+  const auto selected =
+      select_shard(list_submissions(o.submissions, out, all_skipped), o.shard);
+  const auto skipped = select_shard(all_skipped, o.shard);
   GradeOptions opts = o;
   opts.formats = formats;
 
+  const check::CheckResult unrendered = unrendered_template(*spec);
+  const report::ReportContext context = report_context(*spec, nullptr, nullptr, o.version);
   std::map<std::string, StudentRow> rows;
   std::vector<Job> jobs;
   std::map<std::string, std::string> fingerprints;
+  // Submissions whose files are refused (a link, a pipe, a device, a hard link out of the folder):
+  // their result is the reason, decided here; no child reads anything.
+  std::vector<std::pair<std::string, std::string>> refused;
   for (const auto& s : selected) {
     const std::string dir = out + "/" + s.name;
     const std::string fp = inputs_fingerprint(spec_text, s, spec->vertex_file, spec->fragment_file);
@@ -151,14 +196,23 @@ int run_grade(const GradeOptions& o) {
       rows[s.name] = row_from_report(s.name, report);
       continue;
     }
+    std::string why;
+    for (const auto& f : {spec->vertex_file, spec->fragment_file}) {
+      const FileIdentity id = identify_submission_file(s.dir, f, 0);
+      if (why.empty() && id.state.rfind("refused: ", 0) == 0) why = id.state.substr(9);
+    }
+    if (!why.empty()) {
+      refused.emplace_back(s.name, why);
+      continue;
+    }
     jobs.push_back({s.name, child_argv(opts, spec_abs, s)});
   }
   remove_stale_temporaries(out);
 
   Progress progress(static_cast<int>(selected.size()), static_cast<int>(rows.size()),
                     ::isatty(2) == 1, o.quiet);
-  for (const auto& name : skipped)
-    progress.message("skipped '" + name + "': not a submission folder");
+  for (const auto& e : skipped)
+    progress.message("not graded: '" + shown_name(e.name) + "': " + e.reason);
   auto pending = [&] {
     std::vector<std::string> p;
     for (const auto& s : selected)
@@ -166,8 +220,6 @@ int run_grade(const GradeOptions& o) {
     return p;
   };
 
-  const check::CheckResult unrendered = unrendered_template(*spec);
-  const report::ReportContext context = report_context(*spec, nullptr, nullptr, o.version);
   int memory_mb = o.memory_mb;
   if (kAddressSanitizer && memory_mb > 0) {
     progress.message(
@@ -180,11 +232,52 @@ int run_grade(const GradeOptions& o) {
   settings.memory_mb = memory_mb;
   settings.cpu_cap_s = static_cast<int>(std::ceil(2 * o.timeout_s)) + 1;
 
+  // A result is written or nothing is: a write that fails leaves the submission pending.
+  int write_errors = 0;
+  std::map<std::string, int> grader_failures;  // the grader's own failures, by reason
+  auto save = [&](const std::string& name, Decided& d, double wall_s) {
+    put_submission(d.report, name);
+    d.report["inputs"] = fingerprints[name];
+    if (!d.report["timings"].is_object()) d.report["timings"] = nlohmann::json::object();
+    d.report["timings"]["wall_ms"] = std::round(wall_s * 1e4) / 10;
+    const std::string dir = out + "/" + name;
+    Status st = make_dirs(dir);
+    for (auto it = d.files.begin(); st && it != d.files.end(); ++it)
+      st = write_atomic(dir + "/" + it->first, it->second);
+    if (st) st = write_atomic(dir + "/report.json", report_text(d.report));  // last: the mark
+    if (!st) {
+      ++write_errors;
+      const std::string& m = st.error().message;
+      const size_t colon = m.rfind(": ");
+      grader_failures["cannot write a result into '" + out + "'" +
+                      (colon == std::string::npos ? "" : m.substr(colon))]++;
+      return;
+    }
+    rows[name] = row_from_report(name, d.report);
+    const auto& r = rows[name];
+    progress.finished(shown_name(name), r.verdict, r.score, r.max_score,
+                      visible_text(r.error, false), wall_s);
+  };
+  for (auto& [name, why] : refused) {
+    Decided d;
+    d.result = error_result(unrendered, why, {}, false);
+    d.report = make_report(d.result, context.points);
+    d.report["error_stage"] = "files";
+    for (auto& [file, content] : render_formats(d.result, formats, context)) d.files[file] = content;
+    save(name, d, 0.0);
+  }
+
   const std::string temp_base = std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp";
   remove_abandoned_temp_roots(temp_base);
   std::string temp_root =
       temp_base + "/" + kTempRootPrefix + std::to_string(::getpid()) + ".XXXXXX";
-  if (!::mkdtemp(temp_root.data())) return usage("cannot create a temporary folder");
+  const bool have_temp = !jobs.empty() && ::mkdtemp(temp_root.data()) != nullptr;
+  if (!jobs.empty() && !have_temp) {
+    // Nothing can run: every submission stays pending, the batch says why once.
+    grader_failures["cannot create a temporary folder in '" + temp_base +
+                    "': " + std::strerror(errno) + " (TMPDIR)"] +=
+        static_cast<int>(jobs.size());
+  }
 
   SchedulerConfig cfg;
   cfg.exe = o.self_exe;
@@ -195,45 +288,45 @@ int run_grade(const GradeOptions& o) {
   cfg.timeout_s = o.timeout_s;
   cfg.jobs = o.jobs > 0 ? o.jobs : available_cpus();
 
-  int write_errors = 0;
   auto on_done = [&](const Job& job, const ChildEnd& end, double wall_s) {
     Decided d = decide(end, settings, unrendered, formats, context);
-    d.report["submission"] = job.name;
-    d.report["inputs"] = fingerprints[job.name];
-    if (!d.report["timings"].is_object()) d.report["timings"] = nlohmann::json::object();
-    d.report["timings"]["wall_ms"] = std::round(wall_s * 1e4) / 10;
-    const std::string dir = out + "/" + job.name;
-    Status st = make_dirs(dir);
-    for (auto it = d.files.begin(); st && it != d.files.end(); ++it)
-      st = write_atomic(dir + "/" + it->first, it->second);
-    if (st) st = write_atomic(dir + "/report.json", d.report.dump(2) + "\n");  // last: the mark
-    if (!st) {
-      ++write_errors;
-      progress.message("cannot write the result of '" + job.name + "': " + st.error().message);
+    if (d.ours) {  // not the student's: no result, the submission stays pending
+      grader_failures[d.error]++;
       return;
     }
-    rows[job.name] = row_from_report(job.name, d.report);
-    const auto& r = rows[job.name];
-    progress.finished(job.name, r.verdict, r.score, r.max_score, r.error, wall_s);
+    save(job.name, d, wall_s);
   };
-  auto tick = [&] { (void)write_summary(out, rows, pending()); };
+  auto tick = [&] { (void)write_summary(out, rows, pending(), skipped); };
 
   install_stop_handlers();
-  const bool finished = run_jobs(cfg, jobs, on_done, tick, 5.0);
-  remove_tree(temp_root);
-  const auto st = write_summary(out, rows, pending());
+  const bool finished = have_temp ? run_jobs(cfg, jobs, on_done, tick, 5.0) : true;
+  if (have_temp) remove_tree(temp_root);
+  const auto st = write_summary(out, rows, pending(), skipped);
   progress.done();
   if (!st) {
-    std::cerr << "fiatlux grade: error: " << st.error().message << "\n";
+    std::cerr << "fiatlux grade: error: " << visible_text(st.error().message) << "\n";
     return kGradeInternal;
   }
-  if (!o.quiet) std::cout << summary_text(summary_json(rows, pending())) << std::flush;
+  if (!o.quiet) std::cout << summary_text(summary_json(rows, pending(), skipped)) << std::flush;
   if (!finished) {
     std::cerr << "fiatlux grade: stopped by a signal; " << pending().size()
               << " submissions left: run the same command again to grade them\n";
     return 128 + stop_signal();
   }
-  return write_errors ? kGradeInternal : kGradeDone;
+  if (!grader_failures.empty()) {
+    int n = 0;
+    for (const auto& [why, count] : grader_failures) n += count;
+    std::cerr << "fiatlux grade: error: the grader itself failed on " << n
+              << (n == 1 ? " submission" : " submissions")
+              << " (not the students' doing: no result was saved, they are pending):\n";
+    for (const auto& [why, count] : grader_failures)
+      std::cerr << "  " << visible_text(why, false) << " (" << count << ")\n";
+    std::cerr << "  hint: fix the cause and run the same command again: it grades the pending "
+                 "ones\n";
+    return kGradeInternal;
+  }
+  (void)write_errors;
+  return kGradeDone;
 }
 
 }  // namespace fiatlux::grade

@@ -6,6 +6,8 @@
 
 #include "grade/files.h"
 #include "grade/json_get.h"
+#include "grade/names.h"
+#include "common/strings.h"
 
 namespace fiatlux::grade {
 namespace {
@@ -13,12 +15,6 @@ namespace {
 // Rounded so that the file reads well and two runs agree to the digit.
 double round4(double v) { return std::round(v * 1e4) / 1e4; }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
 
 std::string join(const std::vector<std::string>& v, const char* sep) {
   std::string s;
@@ -50,7 +46,23 @@ nlohmann::json ranked(const std::map<std::string, int>& counts, const char* key,
   return out;
 }
 
+// The name as JSON holds it (names.h), and the flag when it is escaped.
+void put_name(nlohmann::json& j, const std::string& name) {
+  bool escaped = false;
+  j["name"] = json_name(name, &escaped);
+  if (escaped) j["name_escaped"] = true;
+}
+
 }  // namespace
+
+std::string csv_field(const std::string& in) {
+  std::string s = in;
+  if (!s.empty() && std::string("=+-@\t\r").find(s[0]) != std::string::npos) s = "'" + s;
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
 
 StudentRow row_from_report(const std::string& name, const nlohmann::json& rep) {
   StudentRow r;
@@ -69,7 +81,8 @@ StudentRow row_from_report(const std::string& name, const nlohmann::json& rep) {
 }
 
 nlohmann::json summary_json(const std::map<std::string, StudentRow>& rows,
-                            const std::vector<std::string>& pending) {
+                            const std::vector<std::string>& pending,
+                            const std::vector<NotGraded>& not_graded) {
   nlohmann::json students = nlohmann::json::array();
   std::map<std::string, int> verdicts = {{"pass", 0}, {"fail", 0}, {"error", 0}};
   std::vector<std::string> term_order;
@@ -77,13 +90,15 @@ nlohmann::json summary_json(const std::map<std::string, StudentRow>& rows,
   std::map<std::string, int> mistakes, errors;
   double total = 0, total_fraction = 0;
   for (const auto& [name, r] : rows) {
-    students.push_back({{"name", name},
-                        {"score", r.score},
+    nlohmann::json row = nlohmann::json::object();
+    put_name(row, name);
+    row.update({{"score", r.score},
                         {"max_score", r.max_score},
                         {"verdict", r.verdict},
                         {"failed_terms", failed_terms(r)},
                         {"mistakes", r.mistakes},
                         {"error", r.error}});
+    students.push_back(std::move(row));
     verdicts[r.verdict]++;
     total += r.score;
     total_fraction += r.max_score > 0 ? r.score / r.max_score : 0;
@@ -104,24 +119,48 @@ nlohmann::json summary_json(const std::map<std::string, StudentRow>& rows,
                           {"scored", scored},
                           {"pass_rate", scored ? round4(1.0 * passed / scored) : 0.0}});
   }
+  nlohmann::json pending_names = nlohmann::json::array(), pending_escaped;
+  for (const auto& p : pending) {
+    bool escaped = false;
+    pending_names.push_back(json_name(p, &escaped));
+    if (escaped) pending_escaped.push_back(pending_names.back());
+  }
+  nlohmann::json skipped = nlohmann::json::array();
+  for (const auto& e : not_graded) {
+    nlohmann::json row = nlohmann::json::object();
+    put_name(row, e.name);
+    row["reason"] = e.reason;
+    skipped.push_back(std::move(row));
+  }
   nlohmann::json cls = {{"students", n + static_cast<int>(pending.size())},
                         {"graded", n},
                         {"pending", pending.size()},
+                        {"not_graded", not_graded.size()},
                         {"verdicts", verdicts},
                         {"mean_score", n ? round4(total / n) : 0.0},
                         {"mean_fraction", n ? round4(total_fraction / n) : 0.0},
                         {"terms", term_rates},
                         {"mistakes", ranked(mistakes, "id", n)},
                         {"errors", ranked(errors, "error", n)}};
-  return {{"class", cls}, {"students", students}, {"pending", pending}};
+  nlohmann::json out = {{"class", cls},
+                        {"students", students},
+                        {"pending", pending_names},
+                        {"not_graded", skipped}};
+  if (!pending_escaped.is_null()) out["pending_escaped"] = pending_escaped;
+  return out;
 }
 
-std::string summary_csv(const std::map<std::string, StudentRow>& rows) {
+std::string summary_csv(const std::map<std::string, StudentRow>& rows,
+                        const std::vector<std::string>& pending,
+                        const std::vector<NotGraded>& not_graded) {
   std::string s = "name,score,max_score,verdict,failed_terms,mistakes,error\n";
   for (const auto& [name, r] : rows)
-    s += csv_field(name) + "," + num_text(r.score) + "," + num_text(r.max_score) + "," +
-         csv_field(r.verdict) + "," + csv_field(join(failed_terms(r), ";")) + "," +
+    s += csv_field(json_name(name)) + "," + num_text(r.score) + "," + num_text(r.max_score) +
+         "," + csv_field(r.verdict) + "," + csv_field(join(failed_terms(r), ";")) + "," +
          csv_field(join(r.mistakes, ";")) + "," + csv_field(r.error) + "\n";
+  for (const auto& p : pending) s += csv_field(json_name(p)) + ",,,pending,,,\n";
+  for (const auto& e : not_graded)
+    s += csv_field(json_name(e.name)) + ",,,not graded,,," + csv_field(e.reason) + "\n";
   return s;
 }
 
@@ -134,6 +173,9 @@ std::string summary_text(const nlohmann::json& sum) {
                   std::to_string(v["fail"].get<int>()) + " fail, " +
                   std::to_string(v["error"].get<int>()) + " error; mean " +
                   num_text(100 * c["mean_fraction"].get<double>()) + "% of the points\n";
+  if (c.value("not_graded", 0) > 0)
+    s += "  not graded (not submission folders, listed in summary.csv): " +
+         std::to_string(c["not_graded"].get<int>()) + "\n";
   if (!c["terms"].empty()) {
     s += "  term pass rates:";
     for (const auto& t : c["terms"])
@@ -149,16 +191,20 @@ std::string summary_text(const nlohmann::json& sum) {
   }
   if (shown) s += "\n";
   for (const auto& e : c["errors"])
-    s += "  error: " + e["error"].get<std::string>() + " (" +
+    s += "  error: " + visible_text(e["error"].get<std::string>(), false) + " (" +
          std::to_string(e["students"].get<int>()) + ")\n";
   return s;
 }
 
 Status write_summary(const std::string& out_dir, const std::map<std::string, StudentRow>& rows,
-                     const std::vector<std::string>& pending) {
-  auto st = write_atomic(out_dir + "/summary.json", summary_json(rows, pending).dump(2) + "\n");
+                     const std::vector<std::string>& pending,
+                     const std::vector<NotGraded>& not_graded) {
+  // Every name is valid UTF-8 by now (names.h); replace is the backstop for any other string.
+  const std::string json = summary_json(rows, pending, not_graded)
+                               .dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+  auto st = write_atomic(out_dir + "/summary.json", json + "\n");
   if (!st) return st;
-  return write_atomic(out_dir + "/summary.csv", summary_csv(rows));
+  return write_atomic(out_dir + "/summary.csv", summary_csv(rows, pending, not_graded));
 }
 
 }  // namespace fiatlux::grade

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/expected.h"
+#include "grade/submissions.h"
 
 namespace fiatlux::grade {
 
@@ -26,16 +27,30 @@ struct StudentRow {
 // The row of one report.json (the names and numbers the summary needs, nothing else).
 StudentRow row_from_report(const std::string& name, const nlohmann::json& report);
 
-// `rows` by name; `pending` the selected submissions without a result yet (an interrupted run).
+// `rows` by name; `pending` the selected submissions without a result yet (an interrupted run, or
+// the grader's own failure); `not_graded` the entries under --submissions that are not
+// submissions, with the reason. Every entry is in both files: summary.csv has a row for each
+// (verdict "pending" or "not graded" for these), summary.json lists them under "pending" and
+// "not_graded". Names are written as names.h says; a field of summary.csv that a spreadsheet
+// would take for a formula (it starts with = + - @, a tab or a carriage return) is prefixed
+// with '.
 nlohmann::json summary_json(const std::map<std::string, StudentRow>& rows,
-                            const std::vector<std::string>& pending);
-std::string summary_csv(const std::map<std::string, StudentRow>& rows);
+                            const std::vector<std::string>& pending,
+                            const std::vector<NotGraded>& not_graded = {});
+std::string summary_csv(const std::map<std::string, StudentRow>& rows,
+                        const std::vector<std::string>& pending = {},
+                        const std::vector<NotGraded>& not_graded = {});
 
 // The few lines a TA reads on the terminal when the run ends.
 std::string summary_text(const nlohmann::json& summary);
 
 // OUT/summary.json and OUT/summary.csv, atomically.
 Status write_summary(const std::string& out_dir, const std::map<std::string, StudentRow>& rows,
-                     const std::vector<std::string>& pending);
+                     const std::vector<std::string>& pending,
+                     const std::vector<NotGraded>& not_graded = {});
+
+// A CSV field: quoted when it holds a comma, quote or line break; prefixed with ' when it starts
+// like a spreadsheet formula.
+std::string csv_field(const std::string& s);
 
 }  // namespace fiatlux::grade

@@ -84,13 +84,17 @@ TEST(Submissions, ListsFoldersSortedLeavingOutFilesDotsAndTheOutput) {
   for (const char* d : {"zoe", "adam", ".git", "out", "mia"})
     fs::create_directories(t.path + "/" + d);
   ASSERT_TRUE(write_atomic(t.path + "/notes.txt", "x"));
-  std::vector<std::string> skipped;
+  std::vector<NotGraded> skipped;
   auto subs = list_submissions(t.path, t.path + "/out", skipped);
   ASSERT_EQ(subs.size(), 3u);
   EXPECT_EQ(subs[0].name, "adam");
   EXPECT_EQ(subs[1].name, "mia");
   EXPECT_EQ(subs[2].name, "zoe");
-  EXPECT_EQ(skipped, std::vector<std::string>{"notes.txt"});
+  ASSERT_EQ(skipped.size(), 2u);  // every entry but the output is accounted for
+  EXPECT_EQ(skipped[0].name, ".git");
+  EXPECT_NE(skipped[0].reason.find("hidden"), std::string::npos);
+  EXPECT_EQ(skipped[1].name, "notes.txt");
+  EXPECT_NE(skipped[1].reason.find("a file, not a folder"), std::string::npos);
   EXPECT_TRUE(fs::path(subs[0].dir).is_absolute());
 }
 
@@ -110,7 +114,10 @@ TEST(Submissions, FingerprintFollowsTheShadersAndTheSpec) {
 TEST(Submissions, SafeNames) {
   EXPECT_TRUE(safe_name("alice_01"));
   EXPECT_TRUE(safe_name("Zoë Müller"));
-  for (const char* bad : {"", ".", "..", "a/b", "tab\there", "summary.json", "summary.csv"})
+  EXPECT_TRUE(safe_name("tab\there, new\nline"));  // graded; names.h says how it is written
+  EXPECT_TRUE(safe_name(std::string(255, 'x')));
+  EXPECT_FALSE(safe_name(std::string(256, 'x')));
+  for (const char* bad : {"", ".", "..", ".hidden", "a/b", "summary.json", "summary.csv"})
     EXPECT_FALSE(safe_name(bad)) << bad;
 }
 

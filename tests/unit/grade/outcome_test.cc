@@ -120,6 +120,51 @@ TEST(Decide, AnErrorKeepsWhatLintFoundAndScoresZeroOfTheFullTotal) {
   EXPECT_NE(d.files["report.txt"].find("error: timed out after 10 s"), std::string::npos);
 }
 
+TEST(Decide, TheGradersOwnFailureIsNotAResult) {
+  ChildEnd e;
+  e.spawn_error = "cannot fork: Resource temporarily unavailable";
+  auto d = decide(e, settings(), {}, {}, {});
+  EXPECT_TRUE(d.ours);  // the runner saves nothing: the submission stays pending
+  ChildEnd driverless;  // the check ran and found no GL driver: its own "error" verdict
+  driverless.out = R"({"record":"report","report":{"verdict":"error","error":"no EGL display",)"
+                   R"("grader_failure":true}})"
+                   "\n"
+                   R"({"record":"done"})"
+                   "\n";
+  d = decide(driverless, settings(), {}, {}, {});
+  EXPECT_TRUE(d.from_child);
+  EXPECT_TRUE(d.ours);
+  EXPECT_EQ(d.error, "no EGL display");
+  ChildEnd timed;
+  timed.out = kLint;
+  timed.timed_out = true;
+  timed.wait_status = signaled(SIGKILL);
+  EXPECT_FALSE(decide(timed, settings(), {}, {}, {}).ours);  // the student's: a result
+}
+
+TEST(Result, TheCheckOwnErrorIsMarkedAsTheGradersAndTheCostMovesIntoTimings) {
+  check::CheckResult r;
+  r.verdict = "error";
+  r.error = "no GL driver";
+  EXPECT_EQ(make_report(r, {}).value("grader_failure", false), true);
+  r.verdict = "fail";  // a submission's failure (error_result with ours false)
+  EXPECT_FALSE(make_report(r, {}).contains("grader_failure"));
+  check::CheckResult timed;
+  timed.verdict = "pass";
+  timed.cost.timed = true;
+  timed.cost.wall_ms_per_mpixel = 12.5;
+  timed.cost.query_ms_per_mpixel = 3.0;
+  timed.cost.vertex_spirv = 10;
+  timed.cost.fragment_spirv = 20;
+  const auto j = make_report(timed, {});
+  EXPECT_EQ(j["timings"]["fragment_wall_ms_per_mpixel"], 12.5);
+  EXPECT_EQ(j["timings"]["fragment_query_ms_per_mpixel"], 3.0);
+  EXPECT_FALSE(j["cost"]["fragment"].contains("wall_ms_per_mpixel"));
+  const auto shown = without_measured_cost(timed);
+  EXPECT_FALSE(shown.cost.timed);
+  EXPECT_EQ(shown.cost.fragment_spirv, 20);
+}
+
 TEST(Decide, ACompleteChildReportIsKeptAsItIs) {
   ChildEnd e;
   e.out = R"({"record":"file","name":"report.txt","content":"T"})"
