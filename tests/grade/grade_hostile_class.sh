@@ -173,6 +173,22 @@ PY
   || fail "the rerun with a working TMPDIR exited $?"
 /usr/bin/python3 "$here/compare.py" complete "$work/out_tmp" 2
 
+# The grader's own failure in every child: no GL driver (EGL finds no driver files). Pending, exit 3,
+# the cause once with its count; the rerun with the driver grades them.
+set +e
+LIBGL_DRIVERS_PATH=/nonexistent "$bin" grade --submissions "$small" --out "$work/out_drv" --jobs 2 \
+  --backend egl --quality quick >/dev/null 2>"$work/drv_err.txt"
+rc=$?
+set -e
+cat "$work/drv_err.txt"
+(( rc == 3 )) || fail "no GL driver exited $rc, expected 3"
+grep -q "the grader itself failed on 2 submissions" "$work/drv_err.txt" || fail "no batch message"
+(( $(grep -c "eglInitialize failed.*(2)$" "$work/drv_err.txt") == 1 )) || fail "the cause is not reported once with its count"
+[[ ! -e $work/out_drv/ann/report.json ]] || fail "no GL driver was saved as a student's result"
+"$bin" grade --submissions "$small" --out "$work/out_drv" --jobs 2 --backend egl --quality quick >/dev/null 2>&1 \
+  || fail "the rerun with the driver exited $?"
+/usr/bin/python3 "$here/compare.py" complete "$work/out_drv" 2
+
 # A read-only out folder: exit 3 before any grading.
 ro=""
 if [[ $(id -u) != 0 ]]; then

@@ -1,6 +1,12 @@
 #include <CLI/CLI.hpp>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <iostream>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -12,6 +18,9 @@
 #include "report/html_report.h"
 #include "report/junit.h"
 #include "report/prairielearn.h"
+#include "common/strings.h"
+#include "grade/result.h"
+#include "grade/sandbox.h"
 
 namespace fiatlux::cli {
 
@@ -80,9 +89,6 @@ int run_check_command(const CheckCommandOptions& opts) {
     return report_error(make_error(ErrorKind::Usage, "only one output can go to stdout ('-')", {},
                                    "give the others a file name"));
 
-  auto result = check::run_check(*spec, *vs, *fs, copt);
-  if (to_stdout == 0) std::cout << report::check_text(result, {stdout_is_terminal()});
-
   report::ReportContext context;
   context.spec_name = spec->name;
   context.vertex_path = vs->path;
@@ -91,24 +97,83 @@ int run_check_command(const CheckCommandOptions& opts) {
   context.fragment = &*fs;
   context.points = spec->points;
   context.version = FIATLUX_VERSION;
-  for (const auto& [flag, file] : outputs) {
-    if (file->empty()) continue;
-    std::string text;
-    if (flag == "--json") text = report::check_json(result).dump(2) + "\n";
-    if (flag == "--gradescope") text = report::gradescope_json(result, context).dump(2) + "\n";
-    if (flag == "--prairielearn") text = report::prairielearn_json(result, context).dump() + "\n";
-    if (flag == "--junit") text = report::junit_xml(result, context);
-    if (flag == "--html") text = report::html_report(result, context);
-    if (auto written = report::write_file_atomic(*file, text); !written)
-      return report_error(written.error());
+  // Prints the summary, writes every output FILE, and gives the exit status.
+  auto finish = [&](const check::CheckResult& result, bool crashed = false) {
+    if (to_stdout == 0) std::cout << report::check_text(result, {stdout_is_terminal()});
+    for (const auto& [flag, file] : outputs) {
+      if (file->empty()) continue;
+      std::string text;
+      if (flag == "--json") text = report::check_json(result).dump(2) + "\n";
+      if (flag == "--gradescope") text = report::gradescope_json(result, context).dump(2) + "\n";
+      if (flag == "--prairielearn")
+        text = report::prairielearn_json(result, context).dump() + "\n";
+      if (flag == "--junit") text = report::junit_xml(result, context);
+      if (flag == "--html") text = report::html_report(result, context);
+      if (auto written = report::write_file_atomic(*file, text); !written)
+        return report_error(written.error());
+    }
+    if (result.verdict == "error") {
+      std::cerr << "fiatlux: error: " << visible_text(result.error) << "\n  hint: "
+                << (crashed ? "the compiler or the GL driver crashed on these shaders: "
+                                     "simplify the code changed last, or try --backend osmesa"
+                                   : "fiatlux check needs a GL driver: install Mesa (make deps) "
+                                     "or try --backend osmesa")
+                << "\n";
+      return static_cast<int>(kExitInternal);
+    }
+    return static_cast<int>(result.verdict == "pass" ? kExitPass : kExitFail);
+  };
+
+  // The compiler and the GL driver run in a child process: a crash there (a stack overflow in
+  // Mesa on a 60000-term expression, a driver bug) becomes verdict "error" and exit status 3 with
+  // a message, never a signal. The child reports its exit status on a pipe once every output is
+  // written, so a crash in the driver's teardown after that changes nothing.
+  std::cout.flush();
+  std::cerr.flush();
+  int done[2];
+  if (::pipe2(done, O_CLOEXEC) != 0) return finish(check::run_check(*spec, *vs, *fs, copt));
+  const pid_t child = ::fork();
+  if (child < 0) {
+    ::close(done[0]);
+    ::close(done[1]);
+    return finish(check::run_check(*spec, *vs, *fs, copt));
   }
-  if (result.verdict == "error") {
-    std::cerr << "fiatlux: error: " << result.error
-              << "\n  hint: fiatlux check needs a GL driver: install Mesa (make deps) or try "
-                 "--backend osmesa\n";
-    return kExitInternal;
+  if (child == 0) {
+    ::close(done[0]);
+    // A shader over the macro budget is not handed to the driver's preprocessor either. Only a
+    // pair with a #define can be: the others keep the lint on the check's second thread.
+    std::optional<lint::LintResult> lint;
+    if (vs->text.find("#define") != std::string::npos ||
+        fs->text.find("#define") != std::string::npos) {
+      lint = lint::run_lint(*spec, *vs, *fs);
+      copt.lint = &*lint;
+      copt.driver_second_opinion = !grade::over_expansion_budget(lint->diagnostics);
+    }
+    const int code = finish(check::run_check(*spec, *vs, *fs, copt));
+    std::cout.flush();
+    std::cerr.flush();
+    const unsigned char byte = static_cast<unsigned char>(code);
+    while (::write(done[1], &byte, 1) < 0 && errno == EINTR) {
+    }
+    ::close(done[1]);
+    return code;
   }
-  return result.verdict == "pass" ? kExitPass : kExitFail;
+  ::close(done[1]);
+  unsigned char byte = 0;
+  ssize_t n;
+  while ((n = ::read(done[0], &byte, 1)) < 0 && errno == EINTR) {
+  }
+  ::close(done[0]);
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (n == 1) return byte;  // every output was written
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  // Every term the spec calls for, failed with the reason, exactly as a grade child's crash.
+  const std::string why = "the check crashed (" +
+                          grade::signal_name(WIFSIGNALED(status) ? WTERMSIG(status) : 0) +
+                          ") in the compiler or the GL driver";
+  return finish(grade::error_result(grade::unrendered_template(*spec), why, {}, true), true);
 }
 
 }  // namespace fiatlux::cli

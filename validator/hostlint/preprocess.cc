@@ -21,6 +21,8 @@ class Preprocessor {
  public:
   explicit Preprocessor(const std::vector<Token>& in) : in_(in) {}
 
+  std::optional<Token> over_budget;
+
   std::vector<Token> run() {
     for (size_t i = 0; i < in_.size();) {
       const Token& t = in_[i];
@@ -43,7 +45,12 @@ class Preprocessor {
   // Appends `t`, expanding it if it names an object-like macro; `use` is where it appears.
   void emit(const Token& t, const Token& use, int depth) {
     auto it = t.kind == TokenKind::Identifier ? macros_.find(t.text) : macros_.end();
-    if (it == macros_.end() || expanding_.count(t.text) || depth > 32) {
+    if (it != macros_.end() && !expanding_.count(t.text) && !over_budget &&
+        (depth > kMaxHostMacroDepth || expanded_ + it->second.size() > kMaxHostExpansionTokens)) {
+      over_budget = use;  // from here on nothing is expanded
+      over_budget->text = t.text;
+    }
+    if (it == macros_.end() || expanding_.count(t.text) || over_budget) {
       Token copy = t;
       if (depth > 0) {
         copy.line = use.line;
@@ -55,6 +62,7 @@ class Preprocessor {
       return;
     }
     expanding_.insert(t.text);
+    expanded_ += it->second.size();
     const std::vector<Token> body = it->second;  // a copy: the table may not change, but be safe
     for (const auto& b : body) emit(b, use, depth + 1);
     expanding_.erase(t.text);
@@ -159,12 +167,21 @@ class Preprocessor {
   std::vector<Group> groups_;
   std::map<std::string, std::vector<Token>> macros_;
   std::set<std::string> expanding_;
+  size_t expanded_ = 0;  // tokens taken from macro bodies so far
 };
 
 }  // namespace
 
+Preprocessed preprocess_file(const std::vector<Token>& tokens) {
+  Preprocessor p(tokens);
+  Preprocessed out;
+  out.tokens = p.run();
+  out.over_budget = p.over_budget;
+  return out;
+}
+
 std::vector<Token> preprocess(const std::vector<Token>& tokens) {
-  return Preprocessor(tokens).run();
+  return preprocess_file(tokens).tokens;
 }
 
 }  // namespace fiatlux::hostlint
