@@ -7,16 +7,30 @@
 
 namespace fiatlux::spec {
 
+Location SpecReader::locate(size_t offset) const {
+  if (line_starts_.empty()) {
+    line_starts_.push_back(0);
+    for (size_t i = 0; i < text_.size(); ++i)
+      if (text_[i] == '\n') line_starts_.push_back(i + 1);
+  }
+  offset = std::min(offset, text_.size());
+  // The last line start at or before the offset (the same line and column location_of_offset
+  // counts: lines from 1, columns in bytes from 1).
+  const auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset) - 1;
+  return Location{path_, static_cast<int>(it - line_starts_.begin()) + 1,
+                  static_cast<int>(offset - *it) + 1};
+}
+
 Location SpecReader::value_location(const std::string& ptr) const {
   auto it = positions_.value_offset.find(ptr);
   if (it == positions_.value_offset.end()) return Location{path_, 1, 1};
-  return location_of_offset(path_, text_, it->second);
+  return locate(it->second);
 }
 
 Location SpecReader::key_location(const std::string& ptr) const {
   auto it = positions_.key_offset.find(ptr);
   if (it == positions_.key_offset.end()) return value_location(ptr);
-  return location_of_offset(path_, text_, it->second);
+  return locate(it->second);
 }
 
 Error SpecReader::error_at(const std::string& ptr, std::string message, std::string hint) const {

@@ -50,8 +50,12 @@ class SpecReader {
 
  private:
   static const char* type_name(const nlohmann::json& v);
+  // file:line:col of a byte offset by a binary search over the line starts (indexed on first
+  // use): a spec of 50000 scenes locates each in O(log n), not by rescanning the text.
+  Location locate(size_t offset) const;
 
   std::string path_;
+  mutable std::vector<size_t> line_starts_;
   const std::string& text_;
   JsonPositions positions_;
 };
