@@ -4,6 +4,13 @@
 # with a spec of 1x, 10x and 100x the scenes (500, 5000, 50000: each grading child loads the whole
 # spec). For each series: the seconds (best of REPEAT runs), and the growth exponent from 10x to
 # 100x (log10 of the time ratio: 1 is linear, 2 quadratic). Usage: bench/growth.sh [BIN]
+#
+# Recorded on the project's 2-vCPU machine (load average about 4, REPEAT=3), seconds:
+#   unused uniforms 20 / 200 / 2000:   0.074 / 0.135 / 4.581  (exponent 1.53: frontend/reflect.cc
+#                                      matches each uniform against every line; being made linear)
+#   spec scenes 500 / 5000 / 50000:    0.089 / 0.109 / 0.482  (0.65: the lint's fixed cost dominates)
+#   the same scenes before spec_reader indexed its line starts: 5000 in 0.53 s, 50000 in 45.9 s
+#   (each scene's position counted from the start of a one-line spec: quadratic).
 set -euo pipefail
 bin=${1:-build/fiatlux}
 src=$(cd "$(dirname "$0")/.." && pwd)
