@@ -29,7 +29,7 @@ std::vector<Probe> catalogue(const CatalogueOptions& options) {
     auto probes = extreme_probes(options);
     all.insert(all.end(), probes.begin(), probes.end());
   }
-  for (auto& p : all) fit_probe(options.lights, p);
+  for (std::size_t k = 0; k < all.size(); ++k) fit_probe(options.lights, all[k], k);
   return all;
 }
 

@@ -49,8 +49,9 @@ void turn_world(const glm::dmat3& r, struct MeshProbe& probe);
 // fit_scene, and for a spec that lights in view space, the probe turned by a fixed skew rotation,
 // so that a shader mixing world- and view-space vectors shows it (with the probes' cameras on the
 // z axis the view matrix would be a translation, which leaves directions alone).
-void fit_probe(const Available& lights, Probe& probe);
-void fit_probe(const Available& lights, struct MeshProbe& probe);
+// `index`: the probe's place in its catalogue (it picks the lengths of the light directions).
+void fit_probe(const Available& lights, Probe& probe, std::size_t index);
+void fit_probe(const Available& lights, struct MeshProbe& probe, std::size_t index);
 
 struct CatalogueOptions {
   Available lights;

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <glm/gtc/matrix_transform.hpp>
 #include <numbers>
+#include <string>
 
 #include "probes/catalogue.h"
 #include "probes/mesh.h"
@@ -70,14 +71,37 @@ void turn_world(const glm::dmat3& r, MeshProbe& p) {
   p.model_matrix = glm::dmat4(r) * p.model_matrix;
 }
 
-void fit_probe(const Available& a, Probe& p) {
-  fit_scene(a, p.scene);
-  if (a.conventions.view_space) turn_world(view_space_turn(), p);
+namespace {
+
+// The host may set a light's direction at any length and the model normalises it (l =
+// −normalize(dir), ŝ = normalize(dir)): every probe sets them well away from unit length, above
+// and below by turns: probe k of the catalogue (fit_probe's `index`) gives its first directional
+// light 2.5 if k is even, 0.4 if odd, its first spot light the other, and each further light the
+// other again, so every term's probes see both lengths and a shader that forgets to normalise one
+// shows it on some of them.
+void lengthen_directions(std::size_t index, model::Scene& s) {
+  std::size_t turn = index;
+  for (auto& l : s.dir_lights) l.dir *= (turn++ % 2 == 0) ? 2.5 : 0.4;
+  turn = index + 1;
+  for (auto& l : s.spot_lights) l.dir *= (turn++ % 2 == 0) ? 2.5 : 0.4;
 }
 
-void fit_probe(const Available& a, MeshProbe& p) {
+}  // namespace
+
+// Every probe is turned by the skew rotation, in world-space specs too: the camera then turns and
+// stands away from the origin, so that a shader mixing world, view and object space (normals by
+// view * model, lights in the wrong space) changes its output; view-space specs need it so that
+// world-space directions show.
+void fit_probe(const Available& a, Probe& p, std::size_t index) {
   fit_scene(a, p.scene);
-  if (a.conventions.view_space) turn_world(view_space_turn(), p);
+  turn_world(view_space_turn(), p);
+  lengthen_directions(index, p.scene);
+}
+
+void fit_probe(const Available& a, MeshProbe& p, std::size_t index) {
+  fit_scene(a, p.scene);
+  turn_world(view_space_turn(), p);
+  lengthen_directions(index, p.scene);
 }
 
 void fit_scene(const Available& a, model::Scene& scene) {

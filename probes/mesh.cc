@@ -93,7 +93,7 @@ std::vector<MeshProbe> mesh_probes(const CatalogueOptions& o) {
     p.mesh = plane(4, 3.0);
     out.push_back(std::move(p));
   }
-  for (auto& p : out) fit_probe(o.lights, p);
+  for (std::size_t k = 0; k < out.size(); ++k) fit_probe(o.lights, out[k], k);
   return out;
 }
 

@@ -52,6 +52,30 @@ std::vector<Probe> spot_probes(const CatalogueOptions& o) {
     out.push_back(spot_at_eye_probe(o, k.id, k.cutoff, k.exponent));
   }
   {
+    // Close about the axis: every sample lies within about 0.02 rad of it, well inside the cone,
+    // so the whole grid is lit. A cone the shader never applies at all and a cutoff read as
+    // degrees (a cone of 0.5·π/180 ≈ 0.009 rad) are alike everywhere else; here they part, the
+    // second lighting only the samples nearest the axis.
+    Probe p = spot_at_eye_probe(o, "spot.near_axis", 0.5, 2.0);
+    p.description = "spot light at the eye: angles within 0.02 rad of the axis (cutoff 0.5 rad)";
+    p.camera = probe_camera(o.grid, 0.03);
+    p.samples.clear();
+    const int n = p.camera.pixels();
+    for (int i = 0; i < n; ++i) {
+      const glm::dvec3 to_light = -p.camera.ray(i);
+      const glm::dvec3 normal = glm::normalize(to_light + 0.5 * sphere_direction(i, n));
+      p.samples.push_back(sample_on_ray(p.camera, i, 4.0 + 0.5 * sphere_direction(i, n).x, normal));
+    }
+    out.push_back(p);
+    // The same light turned round, its axis away from every sample: the model lights nothing. A
+    // reversed spot direction lights them all, and with a cutoff read as degrees lights the
+    // innermost: that pair and a cone never applied part here.
+    p.id = "spot.near_axis_reversed";
+    p.description = "spot light at the eye pointing away from the samples, within 0.02 rad";
+    p.scene.spot_lights.front().dir = -p.scene.spot_lights.front().dir;
+    out.push_back(std::move(p));
+  }
+  {
     // The light in mid-scene, its axis pointing away from the camera: the samples between the
     // camera and the light are behind it. A reversed spot direction lights them; a cutoff read as
     // degrees lights nothing, so the two mistakes (alike when the cone misses every sample) part.

@@ -15,8 +15,38 @@ expect 0 " terms pass, 0 fail" -- "$bin" check --backend osmesa "$ref/shader.ver
 expect 1 "mistake diffuse_unclamped" -- "$bin" check "$mut/diffuse_unclamped/shader.vert" "$mut/diffuse_unclamped/shader.frag"
 expect 1 "your light falls off as d^-1.00, the model says d^-2" -- \
   "$bin" check "$mut/attenuation_linear/shader.vert" "$mut/attenuation_linear/shader.frag"
-# Lint errors end the check before anything is rendered.
+# Lint findings are reported, but only the output decides: the slides' pair is rendered and fails
+# because the driver rejects it, not because of the lint.
 expect 1 "[varying-bool]" -- "$bin" check "$src/shaders/examples/seed-slides/shader.vert" "$src/shaders/examples/seed-slides/shader.frag"
+# GLSL 4.60 on a driver that stops at 4.50: compiled at 4.50 when nothing newer is used (a note),
+# the check's error (exit 3, never a fail) when the shaders need 4.60.
+v460="$mut/correct_version_460_inverse_view"
+expect 0 "so they were compiled as #version 450" -- "$bin" check "$v460/shader.vert" "$v460/shader.frag"
+sed 's/vWorldPos = w.xyz;/vWorldPos = w.xyz + vec3(0.0 * float(gl_BaseInstance));/' "$v460/shader.vert" >"$tmp/base_instance.vert"
+grep -q gl_BaseInstance "$tmp/base_instance.vert" || { echo "FAIL: the 4.60 edit did not apply"; fails=$((fails + 1)); }
+if "$bin" check "$tmp/base_instance.vert" "$v460/shader.frag" 2>&1 | grep -q "so they were compiled as"; then
+  echo "FAIL: a 4.60-only built-in was compiled at 4.50"; fails=$((fails + 1))
+else
+  expect 3 "supports GLSL up to 450" -- "$bin" check "$tmp/base_instance.vert" "$v460/shader.frag"
+fi
+# A uniform the shaders never declare is a warning, linked from the failing term it may explain:
+# a world-space shader without an eye uniform that takes v from the origin fails specular.
+sed -e 's/^uniform vec3 eye;//' -e 's/normalize(eye - fragPos)/normalize(-fragPos)/' "$ref/shader.frag" >"$tmp/no_eye.frag"
+"$bin" check --json "$tmp/no_eye.json" "$ref/shader.vert" "$tmp/no_eye.frag" >/dev/null
+/usr/bin/python3 - "$tmp/no_eye.json" <<'PY' && passes=$((passes + 1)) || { echo "FAIL: lint warning linked to the failing term"; fails=$((fails + 1)); }
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["verdict"] == "fail", d["verdict"]
+lint = d["lint"]["diagnostics"]
+assert d["lint"]["errors"] == 0, lint
+spec = next(t for t in d["terms"] if t["id"] == "specular")
+assert spec["status"] == "fail"
+refs = [lint[i] for i in spec.get("lint_refs", [])]
+assert any(r["rule"] == "uniform-missing" and "'vec3 eye'" in r["message"] for r in refs), refs
+assert any("may be explained by warning uniform-missing" in n for n in spec["notes"]), spec["notes"]
+diffuse = next(t for t in d["terms"] if t["id"] == "diffuse")
+assert diffuse["status"] == "pass" and "lint_refs" not in diffuse, diffuse
+PY
 expect 2 "" -- "$bin" check --backend vulkan "$ref/shader.vert" "$ref/shader.frag"
 expect 2 "cannot read fragment shader" -- "$bin" check "$ref/shader.vert" "$tmp/none.frag"
 
@@ -54,6 +84,6 @@ PY
 done
 p1="$src/shaders/reference-part1"
 expect 0 "scene: part1" -- "$bin" check --scene part1 "$p1/shader.vert" "$p1/shader.frag"
-expect 1 "scene 'part2' needs uniform struct 'pointLight'" -- "$bin" check --scene part2 "$p1/shader.vert" "$p1/shader.frag"
+expect 1 "scene 'part2' provides uniform struct 'pointLight'" -- "$bin" check --scene part2 "$p1/shader.vert" "$p1/shader.frag"
 expect 2 "no scene 'final'" -- "$bin" check --scene final "$p1/shader.vert" "$p1/shader.frag"
 finish

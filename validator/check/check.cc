@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <future>
 #include <optional>
+#include <cctype>
 #include <set>
 
 #include "check/diagnose.h"
@@ -131,7 +132,159 @@ auto beside(bool parallel, Work work) {
                     std::move(work));
 }
 
+// The text without comments (a scan, not a regex: student sources are untrusted and std::regex
+// recurses per character), for the accepted-variant notes below.
+std::string without_comments(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text.compare(i, 2, "//") == 0) {
+      while (i < text.size() && text[i] != '\n') ++i;
+      out += '\n';
+    } else if (text.compare(i, 2, "/*") == 0) {
+      auto end = text.find("*/", i + 2);
+      i = end == std::string::npos ? text.size() : end + 1;
+      out += ' ';
+    } else if (!std::isspace(static_cast<unsigned char>(text[i]))) {
+      out += text[i];
+    }
+  }
+  return out;  // without whitespace either: "2.0*dot(n,l)*n-l"
+}
+
+// True when `text` (no whitespace) has `name(` at position i, not preceded by an identifier char.
+bool call_at(const std::string& text, size_t i, const std::string& name) {
+  if (text.compare(i, name.size() + 1, name + "(") != 0) return false;
+  return i == 0 || !(std::isalnum(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '_');
+}
+
+// r built by hand: 2*dot(..) or 2.0*max(dot(..)...
+bool builds_reflection(const std::string& t) {
+  for (size_t i = t.find("dot("); i != std::string::npos; i = t.find("dot(", i + 1)) {
+    if (!call_at(t, i, "dot")) continue;
+    size_t j = i;
+    if (j >= 4 && t.compare(j - 4, 4, "max(") == 0) j -= 4;
+    if (j == 0 || t[j - 1] != '*') continue;
+    std::string before = t.substr(j >= 8 ? j - 8 : 0, j - 1 - (j >= 8 ? j - 8 : 0));
+    for (const char* two : {"2.0f", "2.0", "2.", "2"}) {
+      const std::string k = two;
+      if (before.size() >= k.size() && before.compare(before.size() - k.size(), k.size(), k) == 0) {
+        const size_t at = before.size() - k.size();
+        if (at == 0 || !std::isalnum(static_cast<unsigned char>(before[at - 1]))) return true;
+      }
+    }
+  }
+  return false;
+}
+
+// The cone test on cosines: a comparison with cos(...) on either side.
+bool compares_cosines(const std::string& t) {
+  for (size_t i = t.find("cos("); i != std::string::npos; i = t.find("cos(", i + 1)) {
+    if (!call_at(t, i, "cos")) continue;
+    size_t b = i;
+    if (b > 0 && t[b - 1] == '=') --b;
+    if (b > 0 && (t[b - 1] == '<' || t[b - 1] == '>')) return true;
+    int depth = 0;
+    size_t k = i + 3;
+    for (; k < t.size(); ++k) {
+      if (t[k] == '(') ++depth;
+      else if (t[k] == ')' && --depth == 0) break;
+    }
+    if (k + 1 < t.size() && (t[k + 1] == '<' || t[k + 1] == '>')) return true;
+  }
+  return false;
+}
+
+// The accepted variants the output cannot tell from the model (they are the same function), noted
+// from the source where the shader writes them: r built by hand, the cone test on cosines.
+void note_source_variants(const SourceFile& vertex, const SourceFile& fragment,
+                          std::vector<TermResult>& terms) {
+  const std::string text = without_comments(vertex.text) + "\n" + without_comments(fragment.text);
+  auto add = [&](const char* term, const std::string& note) {
+    for (auto& t : terms)
+      if (t.id == term && t.status == TermStatus::Pass) t.notes.push_back(note);
+  };
+  if (builds_reflection(text) && text.find("reflect(") == std::string::npos)
+    add("specular", "matches the accepted variant 'reflect_by_hand' (r built as 2(n.l)n - l, "
+                    "the same as reflect(-l, n))");
+  if (compares_cosines(text))
+    add("spot", "matches the accepted variant 'cone_test_on_cosines' (dot(s, -l) compared "
+                "with cos(cutoff), the same as comparing angles)");
+}
+
+// The driver refused the shaders' #version only: "GLSL 4.60 is not supported. Supported versions
+// are: 1.10, ..., 4.50, 1.00 ES, ...". Returns the highest desktop version it lists (0 when the
+// messages say something else).
+int driver_version_limit(const DiagnosticSink& driver) {
+  int best = 0;
+  bool refused = false;
+  for (const auto& d : driver.items()) {
+    const auto& m = d.message;
+    if (m.find("is not supported") == std::string::npos || m.find("GLSL") == std::string::npos)
+      continue;
+    refused = true;
+    auto at = m.find("Supported versions are:");
+    if (at == std::string::npos) continue;
+    // "1.10, 1.20, ..., 4.50, 1.00 ES, and 3.00 ES": digits '.' digits, not followed by " ES".
+    for (size_t i = at; i + 3 < m.size(); ++i) {
+      if (!std::isdigit(static_cast<unsigned char>(m[i])) || m[i + 1] != '.' ||
+          (i > 0 && std::isdigit(static_cast<unsigned char>(m[i - 1]))))
+        continue;
+      size_t j = i + 2;
+      int minor = 0, digits = 0;
+      while (j < m.size() && std::isdigit(static_cast<unsigned char>(m[j])) && digits < 2) {
+        minor = minor * 10 + (m[j] - '0');
+        ++j;
+        ++digits;
+      }
+      if (digits != 2 || m.compare(j, 3, " ES") == 0) continue;
+      best = std::max(best, (m[i] - '0') * 100 + minor);
+    }
+  }
+  return refused ? (best > 0 ? best : 450) : 0;
+}
+
+// The shader with its #version number replaced (same line count, so every location stands).
+SourceFile with_version(const SourceFile& f, int from, int to) {
+  SourceFile out = f;
+  const auto v = frontend::find_version(f);
+  if (v.number != from || v.where.line <= 0) return out;
+  size_t start = 0;
+  for (int line = 1; line < v.where.line && start != std::string::npos; ++line)
+    start = out.text.find('\n', start) + 1;
+  const auto end = out.text.find('\n', start);
+  const std::string line = out.text.substr(start, end == std::string::npos ? end : end - start);
+  const auto at = line.find(std::to_string(from));
+  if (at == std::string::npos) return out;
+  out.text.replace(start + at, std::to_string(from).size(), std::to_string(to));
+  return out;
+}
+
 }  // namespace
+
+void link_lint_to_terms(const spec::Spec& spec, CheckResult& result) {
+  const auto expected = lint::expected_uniforms(spec);
+  const auto& items = result.lint.diagnostics.items();
+  for (auto& term : result.terms) {
+    if (term.status != TermStatus::Fail) continue;
+    for (size_t i = 0; i < items.size(); ++i) {
+      const auto& d = items[i];
+      if (d.subject.empty() || d.severity == Severity::Note) continue;
+      bool known = false, feeds = false;
+      for (const auto& e : expected) {
+        const bool same = e.name == d.subject || e.name.rfind(d.subject + ".", 0) == 0 ||
+                          e.name.rfind(d.subject + "[", 0) == 0;
+        if (!same) continue;
+        known = true;
+        feeds |= std::find(e.terms.begin(), e.terms.end(), term.id) != e.terms.end();
+      }
+      if (known ? !feeds : d.rule == "uniform-unused") continue;
+      term.lint_refs.push_back(static_cast<int>(i));
+      term.notes.push_back("may be explained by " + std::string(severity_name(d.severity)) + " " +
+                           d.rule + " at " + d.where.str() + ": " + d.message);
+    }
+  }
+}
 
 const char* quality_name(Quality q) {
   switch (q) {
@@ -202,7 +355,7 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     try {
       Linted l{options.lint ? *options.lint : lint::run_lint(spec, vertex, fragment), 0.0};
       l.ms = ms_since(t0);
-      clean = l.lint.errors() == 0;
+      clean = l.lint.stopping() == 0;
       lint_promise.set_value(std::move(l));
     } catch (...) {
       lint_promise.set_exception(std::current_exception());  // rethrown by lint_done.get()
@@ -236,7 +389,7 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     out.lint = std::move(l.lint);
     out.timings.lint_ms = l.ms;
   }
-  if (!overlapped && out.lint.errors() == 0) {
+  if (!overlapped && out.lint.stopping() == 0) {
     if (!options.parallel) driver = choose_driver_settings(options.quality);
     t = Clock::now();
     backend = gl::RenderBackend::create(options.backend);
@@ -252,15 +405,20 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
     out.cost = std::move(side.cost);
     out.timings.cost_ms = side.cost_ms;
   };
-  if (out.lint.errors() > 0) {
+  if (out.lint.stopping() > 0) {
     out.verdict = "fail";
-    out.notes.push_back("lint found errors: nothing was rendered");
+    out.notes.push_back(out.lint.compiled.ok()
+                            ? "the harness cannot feed this interface (see the lint errors): "
+                              "nothing was rendered"
+                            : "the shaders do not compile or link: nothing was rendered");
     // Without a context (no driver) the lint errors stand alone.
     if (!out.lint.compiled.ok() && options.driver_second_opinion) {
       if (!overlapped) backend = gl::RenderBackend::create(options.backend);
       if (backend) driver_second_opinion(spec, vertex, fragment, **backend, out);
     }
-    out.terms = unrendered_terms(spec, "not rendered: the shaders have lint errors");
+    out.terms = unrendered_terms(spec, out.lint.compiled.ok()
+                                           ? "not rendered: the harness cannot feed the shaders"
+                                           : "not rendered: the shaders do not compile or link");
     out.timings.total_ms = ms_since(start);
     return out;
   }
@@ -285,11 +443,42 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
       outputs.push_back(v.name);
   }
   auto program = harness.build(vertex, fragment, out.driver, outputs);
+  // A #version the spec accepts but the grader's driver does not reach (4.60 on llvmpipe's 4.50):
+  // the grader's limit, never the student's fault. When glslang accepts the pair at the driver's
+  // highest version, the source uses nothing newer: compile it there and say so; otherwise the
+  // check cannot run (verdict error).
+  if (!program.build.ok) {
+    const int limit = driver_version_limit(out.driver);
+    const int version = out.lint.compiled.reflection.version;
+    if (limit > 0 && version > limit) {
+      const SourceFile v2 = with_version(vertex, version, limit);
+      const SourceFile f2 = with_version(fragment, version, limit);
+      DiagnosticSink at_limit;
+      const bool fits = frontend::compile(v2, f2, at_limit).ok();
+      if (!fits) {
+        out.verdict = "error";
+        out.error = "the grader's GL driver (" + out.renderer.renderer + ") supports GLSL up to " +
+                    std::to_string(limit) + " and these shaders use #version " +
+                    std::to_string(version) + " features it lacks: the check cannot run here";
+        take_side();
+        out.timings.total_ms = ms_since(start);
+        return out;
+      }
+      DiagnosticSink retry;
+      program = harness.build(v2, f2, retry, outputs);
+      out.driver = std::move(retry);
+      out.notes.push_back("the grader's GL driver supports GLSL up to " + std::to_string(limit) +
+                          "; the shaders use nothing newer, so they were compiled as #version " +
+                          std::to_string(limit));
+    }
+  }
+  for (const auto& a : out.lint.compiled.reflection.attributes)
+    if (a.location >= 0) program.fixed_inputs.emplace_back(a.name, a.location);
   out.timings.build_ms = ms_since(t);
   if (!program.build.ok) {
     out.verdict = "fail";
-    out.notes.push_back("glslang accepted the pair but the GL driver (" + out.renderer.renderer +
-                        ") rejects it: see its messages");
+    out.notes.push_back("glslang accepted the pair but the GL driver rejects it (the renderer "
+                        "line names it): see its messages");
     out.terms = unrendered_terms(spec, "not rendered: the GL driver rejects the shaders");
     take_side();
     out.timings.total_ms = ms_since(start);
@@ -392,6 +581,8 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
           out.mistakes.push_back(m);
   }
   out.verdict = failed ? "fail" : "pass";
+  note_source_variants(vertex, fragment, out.terms);
+  link_lint_to_terms(spec, out);
   out.timings.total_ms = ms_since(start);
   return out;
 }

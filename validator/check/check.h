@@ -36,6 +36,9 @@ struct TermResult {
   Fit fit;                          // against the hypothesis that decided the status
   int misplaced = 0;
   std::vector<std::string> notes;   // accepted variant matched, ...
+  // Indices into CheckResult::lint.diagnostics of the findings that may explain this failing term
+  // (a uniform it needs that the shaders never declare, a misspelt name, one that reads zero).
+  std::vector<int> lint_refs;
   std::string skipped_reason;
   std::optional<Diagnosis> diagnosis;
 };
@@ -104,6 +107,11 @@ struct CheckResult {
 
 CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
                       const CheckOptions& options);
+
+// Links each lint finding to the failing terms it may explain (TermResult::lint_refs, and a note
+// "may be explained by: ..."): a finding about a uniform links to the terms that uniform feeds
+// (lint::terms_fed_by); one about an unknown uniform or an attribute, to every failing term.
+void link_lint_to_terms(const spec::Spec& spec, CheckResult& result);
 
 // The scoring step on its own, for tests with a stub backend or synthetic observations.
 struct Observation {

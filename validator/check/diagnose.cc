@@ -20,6 +20,21 @@ Fit fit_all(const std::vector<const Observation*>& obs, const Hypothesis& h,
   return total;
 }
 
+// fit_all for a hypothesis that is expected not to fit: stops at the first failing sample (most
+// of the catalogue is rejected within a few samples), and evaluates in full only a hypothesis that
+// fits every sample. A rejected hypothesis's Fit counts the samples up to its first failure.
+Fit fit_or_reject(const std::vector<const Observation*>& obs, const Hypothesis& h,
+                  const EvalSettings& settings) {
+  EvalSettings quick = settings;
+  quick.stop_at_first_failure = true;
+  Fit partial;
+  for (const auto* o : obs) {
+    merge(partial, evaluate(*o, h, quick));
+    if (partial.failed > 0) return partial;
+  }
+  return fit_all(obs, h, settings);
+}
+
 Hypothesis combine(const Hypothesis& a, const Hypothesis& b) {
   Hypothesis h = a;
   for (auto d : b.variant.deviations()) h.variant.set(d);
@@ -29,10 +44,10 @@ Hypothesis combine(const Hypothesis& a, const Hypothesis& b) {
 
 // How far a failed fit is from fitting, for "closest": the share of samples it gets wrong, then
 // its worst ratio.
+// Rejected fits stop at their first failing sample (fit_or_reject), so the closest is the one
+// that held for the most samples before failing, then the smaller worst ratio.
 bool closer(const Fit& a, const Fit& b) {
-  const double fa = a.decidable ? static_cast<double>(a.failed) / a.decidable : 1.0;
-  const double fb = b.decidable ? static_cast<double>(b.failed) / b.decidable : 1.0;
-  if (fa != fb) return fa < fb;
+  if (a.decidable != b.decidable) return a.decidable > b.decidable;
   return a.max_ratio < b.max_ratio;
 }
 
@@ -193,10 +208,53 @@ std::string scoped(const std::string& explanation, Scope scope) {
   return explanation + " (in the " + scope_name(scope) + " light only)";
 }
 
+Hypothesis hypothesis_of(const Candidate& c) {
+  Hypothesis h = c.entry->hypothesis;
+  h.scope = c.scope;
+  return c.second ? combine(h, c.second->hypothesis) : h;
+}
+
+// A candidate is refuted by any probe of a passing term on which it predicts other than the
+// model: the shader matched the model there, so the mistake cannot be in it. (Probes of other
+// failing terms prove nothing: a second mistake may be at work there.)
+bool refuted(const Candidate& c, const std::vector<const Observation*>& passing,
+             const EvalSettings& settings) {
+  const Hypothesis h = hypothesis_of(c);
+  EvalSettings quick = settings;
+  quick.stop_at_first_failure = true;
+  for (const auto* o : passing) {
+    const Fit f = evaluate(*o, h, quick);
+    if (f.decidable > 0 && f.failed > 0) return true;
+  }
+  return false;
+}
+
 // The candidates that explain `mine`: single entries, then single entries in one light kind,
 // then pairs. Empty when nothing fits; `closest` is then the best near miss.
-std::vector<Candidate> explain(const std::vector<const Observation*>& mine,
-                               const EvalSettings& settings, Candidate& closest, bool pairs) {
+// Every observation, by the id of the term its probe scores.
+using ByTerm = std::map<std::string, std::vector<const Observation*>>;
+
+// A candidate must explain its own mistakes' terms too (mistakes.h, home_term): a name given for
+// the specular term because the specular probes happen to set k_d = 0 must also fit the ambient
+// probes it belongs to.
+bool fits_its_home(const Candidate& c, const std::string& term, const ByTerm& by_term,
+                   const EvalSettings& settings) {
+  const Hypothesis h = hypothesis_of(c);
+  for (const auto* e : {c.entry, c.second}) {
+    if (!e) continue;
+    const std::string& home = home_term(e->id);
+    if (home.empty() || home == term) continue;
+    auto it = by_term.find(home);
+    if (it == by_term.end()) continue;
+    if (!fit_or_reject(it->second, h, settings).fits()) return false;
+  }
+  return true;
+}
+
+std::vector<Candidate> explain(const std::string& term, const std::vector<const Observation*>& mine,
+                               const std::vector<const Observation*>& passing,
+                               const ByTerm& by_term, const EvalSettings& settings,
+                               Candidate& closest, bool pairs) {
   // Only the mistakes the spec's conventions can have (every probe carries them in its scene).
   // Pointers into the static catalogue: the candidates returned keep them.
   std::vector<const MistakeEntry*> catalogue;
@@ -212,8 +270,9 @@ std::vector<Candidate> explain(const std::vector<const Observation*>& mine,
   std::vector<Candidate> found;
   bool have_closest = false;
   auto consider = [&](Candidate c, const Hypothesis& h) {
-    c.fit = fit_all(mine, h, settings);
-    if (c.fit.fits()) {
+    c.fit = fit_or_reject(mine, h, settings);
+    if (c.fit.fits() && !refuted(c, passing, settings) &&
+        fits_its_home(c, term, by_term, settings)) {
       found.push_back(c);
     } else if (!have_closest || closer(c.fit, closest.fit)) {
       closest = c;
@@ -242,11 +301,52 @@ std::vector<Candidate> explain(const std::vector<const Observation*>& mine,
       if (a.hypothesis.input != InputDeviation::None && b.hypothesis.input != InputDeviation::None)
         continue;
       Candidate c(&a, &b);
-      c.fit = fit_all(mine, combine(a.hypothesis, b.hypothesis), settings);
-      if (c.fit.fits()) found.push_back(c);
+      c.fit = fit_or_reject(mine, combine(a.hypothesis, b.hypothesis), settings);
+      if (c.fit.fits() && !refuted(c, passing, settings) &&
+          fits_its_home(c, term, by_term, settings))
+        found.push_back(c);
     }
   }
   return found;
+}
+
+// What the output does where the model fails, for a term no known mistake explains: whether it
+// is brighter or darker than the model and by what factor (the median of got/expected over the
+// failing samples' summed colour), and the worst sample.
+std::string describe_residual(const std::vector<const Observation*>& mine,
+                              const EvalSettings& settings) {
+  std::vector<double> ratios;
+  int nan = 0, failed = 0, decided = 0;
+  for (const auto* o : mine) {
+    const Fit f = evaluate(*o, Hypothesis{}, settings);
+    failed += f.failed;
+    decided += f.decidable;
+    nan += f.nan;
+    if (!o->probe) continue;
+    const auto& probe = *o->probe;
+    for (size_t i = 0; i < probe.samples.size() && i < o->result.color.size(); ++i) {
+      if (!o->result.landed[i]) continue;
+      const auto p = predict_sample(probe, i, Hypothesis{}, settings);
+      if (p.undecidable) continue;
+      const glm::dvec3 got(o->result.color[i]);
+      const double e = p.total.x + p.total.y + p.total.z, g = got.x + got.y + got.z;
+      const glm::dvec3 err = glm::abs(got - p.total);
+      if (!(err.x > p.bound.x || err.y > p.bound.y || err.z > p.bound.z)) continue;
+      if (std::isfinite(g) && e > 1e-6) ratios.push_back(g / e);
+    }
+  }
+  std::string out = std::to_string(failed) + " of " + std::to_string(decided) +
+                    " samples differ from the model";
+  if (nan > 0) out += ", " + std::to_string(nan) + " of them NaN";
+  if (ratios.size() >= 4) {
+    std::nth_element(ratios.begin(), ratios.begin() + static_cast<long>(ratios.size() / 2),
+                     ratios.end());
+    const double m = ratios[ratios.size() / 2];
+    if (m > 1.02) out += "; there the output is brighter than the model's, by a median factor of " + fmt(m);
+    else if (m < 0.98) out += "; there the output is darker than the model's, at a median " + fmt(m) + " of it";
+    else out += "; there the output is about as bright as the model's but differs per channel or per sample";
+  }
+  return out;
 }
 
 bool relevant_to(const std::vector<std::string>& ids, const char* prefix) {
@@ -265,6 +365,15 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
   std::map<TermResult*, std::vector<const Observation*>> observed;
   std::map<TermResult*, probes::Term> kinds;
   std::map<TermResult*, Candidate> nearest;
+  // The probes of the terms that pass: the evidence against a name (refuted above).
+  std::vector<const Observation*> passing;
+  ByTerm by_term;
+  for (const auto& o : obs) by_term[probes::term_id(o.term())].push_back(&o);
+  for (const auto& term : terms) {
+    if (term.status != TermStatus::Pass || term.id == "position") continue;
+    for (const auto& o : obs)
+      if (probes::term_id(o.term()) == term.id) passing.push_back(&o);
+  }
   for (auto& term : terms) {
     if (term.status != TermStatus::Fail || term.id == "position") continue;
     for (const auto& o : obs)
@@ -274,7 +383,8 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
       }
     if (observed[&term].empty()) continue;
     Candidate closest;
-    found[&term] = explain(observed[&term], settings, closest, pairs);
+    found[&term] = explain(term.id, observed[&term], passing, by_term, settings, closest, pairs);
+
     nearest[&term] = closest;
     std::set<std::string> ids;
     for (const auto& c : found[&term]) {
@@ -317,14 +427,13 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
       }
       d.explanation += ", to within " + fmt(d.residual, 2) + " of the tolerance at every sample";
     } else {
-      d.explanation = "the output matches no known mistake";
+      // No name explains every sample: the residual is described, not the nearest name.
+      d.explanation = "no known mistake explains this term: " +
+                      describe_residual(observed[term], settings);
       const auto& c = nearest[term];
       if (c.entry) {
-        d.closest = c.entry->id;
+        d.closest = c.entry->id;  // in the JSON for tools; never given as the student's mistake
         d.residual = c.fit.max_ratio;
-        d.explanation += "; the closest is " + scoped(c.entry->id, c.scope) + " (" +
-                         std::to_string(c.fit.failed) + " of " +
-                         std::to_string(c.fit.decidable) + " samples off)";
       }
       d.hint = "compare this term's code with the formula in the assignment";
     }

@@ -131,6 +131,7 @@ void score_sample(SampleEval e, const Prediction& predicted, const EvalSettings&
     }
     const auto cmp = model::compare(e.expected, got, e.bound, settings.clamp_allowed);
     e.pass = cmp.pass;
+    if (cmp.clamped) ++fit.clamped;
     e.ratio = cmp.got_non_finite ? INFINITY : cmp.ratio;
     for (int k = 0; k < 3; ++k) {
       const double err = std::abs(got[k] - e.expected[k]);
@@ -183,6 +184,7 @@ Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, con
     e.got = glm::dvec3(result.color[i]);
     score_sample(std::move(e), cached ? (*exact)[i] : predict_sample(probe, i, h, settings),
                  settings, fit);
+    if (settings.stop_at_first_failure && fit.failed > 0) break;
   }
   return fit;
 }
@@ -199,6 +201,7 @@ void merge(Fit& a, const Fit& b) {
   a.undecidable += b.undecidable;
   a.nan += b.nan;
   a.inf += b.inf;
+  a.clamped += b.clamped;
   a.max_abs_error = std::max(a.max_abs_error, b.max_abs_error);
   a.max_rel_error = std::max(a.max_rel_error, b.max_rel_error);
   a.max_ratio = std::max(a.max_ratio, b.max_ratio);

@@ -40,6 +40,9 @@ struct Hypothesis {
 struct EvalSettings {
   model::ToleranceConfig tolerance;
   bool clamp_allowed = true;
+  // Stop at the first sample that fails (the Fit then counts the samples up to it): the
+  // diagnosis's cheap rejection of a hypothesis, which needs only to know that it does not fit.
+  bool stop_at_first_failure = false;
 };
 
 // One sample's comparison.
@@ -60,6 +63,7 @@ struct Fit {
   int failed = 0;
   int undecidable = 0;
   int nan = 0, inf = 0;  // in the measured colours
+  int clamped = 0;       // samples that pass only as the model's colour clamped to [0, 1]
   double max_abs_error = 0.0;  // over decidable samples
   double max_rel_error = 0.0;
   double max_ratio = 0.0;      // worst error / bound; ≤ 1 everywhere means the hypothesis fits

@@ -45,6 +45,7 @@ Fit evaluate_mesh(const probes::MeshProbe& probe, const harness::MeshResult& res
       predicted = predict(probe.scene, {px.p, n}, h, settings.tolerance);
     }
     score_sample(std::move(e), predicted, settings, fit);
+    if (settings.stop_at_first_failure && fit.failed > 0) break;
   }
   return fit;
 }

@@ -65,6 +65,14 @@ const std::vector<MistakeEntry>& mistake_catalogue() {
       formula("spot_dir_sign", Deviation::kSpotDirSign,
               "your spot uses s.l where the model uses s.(-l): the cone points back at the light",
               "-l points from the light to the surface: use dot(normalize(spotLight.dir), -l)"),
+      formula("dir_not_normalized", Deviation::kDirNotNormalized,
+              "your directional light's brightness follows the length of dirLight.dir: it is "
+              "used without normalize()",
+              "the host may set any length: l = normalize(-dirLight.dir)"),
+      formula("spot_dir_not_normalized", Deviation::kSpotDirNotNormalized,
+              "your spot cone and falloff follow the length of spotLight.dir: the axis is used "
+              "without normalize()",
+              "the host may set any length: use dot(normalize(spotLight.dir), -l)"),
       formula("light_on_ignored", Deviation::kLightOnIgnored,
               "a light whose 'on' is false still lights the surface",
               "wrap each light's contribution in if (light.on) { ... }"),
@@ -125,6 +133,32 @@ const std::vector<MistakeEntry>& mistake_catalogue() {
                    "compute the lighting in the fragment shader, per pixel", false, {}, true},
   };
   return entries;
+}
+
+const std::string& home_term(const std::string& id) {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> homes = {
+      {"diffuse", {"diffuse_unclamped", "light_dir_sign", "dir_not_normalized"}},
+      {"specular",
+       {"specular_unclamped", "reflect_wrong_sign", "view_vector_reversed", "blinn_phong",
+        "phong_instead_of_blinn", "specular_gated_by_ndotl"}},
+      {"attenuation",
+       {"attenuation_missing", "attenuation_linear", "attenuation_on_ambient",
+        "attenuation_squared", "attenuation_terms_swapped", "ambient_not_attenuated"}},
+      {"spot",
+       {"cutoff_cosine", "cutoff_degrees", "spot_exponent_missing", "spot_dir_sign",
+        "spot_dir_not_normalized", "cutoff_not_converted", "cutoff_cosine_as_angle",
+        "spot_edge_hard", "spot_intensity_unclamped"}},
+      {"on_flags", {"light_on_ignored"}},
+      {"ambient", {"ambient_missing"}},
+      {"normal_transform", {"normal_matrix_missing"}},
+      {"interpolation", {"gouraud"}},
+      {"elements", {"first_element_only"}},
+  };
+  static const std::string none;
+  for (const auto& [term, ids] : homes)
+    for (const auto& i : ids)
+      if (i == id) return term;
+  return none;
 }
 
 bool mistake_applies(const MistakeEntry& e, const model::Conventions& conventions) {

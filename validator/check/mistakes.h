@@ -1,4 +1,4 @@
-// The catalogue of known mistakes (shared/MODEL.md's table), each a variant of the reference
+// The catalogue of known mistakes (docs/MODEL.md's table), each a variant of the reference
 // model: the same pure functions with one change, a stable id, an explanation and a fix hint
 // pointing at the GLSL a student would have written. Accepted variants live here too, marked.
 #pragma once
@@ -27,6 +27,10 @@ struct MistakeEntry {
 
 // The registry: adding a mistake is adding one entry in mistakes.cc.
 const std::vector<MistakeEntry>& mistake_catalogue();
+// The term a mistake belongs to (its probes exercise it), "" for one that concerns several (the
+// inputs' mistakes). A mistake is named for a failing term only if it also explains the output on
+// its own term's probes (diagnose.cc).
+const std::string& home_term(const std::string& mistake_id);
 const MistakeEntry* find_mistake(const std::string& id);
 // Whether the mistake can occur under a spec's conventions (model::deviation_applies for each of
 // its deviations): a Blinn-Phong spec has no "blinn_phong" mistake but a "phong_instead_of_blinn".

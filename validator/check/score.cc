@@ -139,6 +139,9 @@ std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Ob
         }
       }
     }
+    if (r.status == TermStatus::Pass && r.fit.clamped > 0)
+      r.notes.push_back("matches the accepted variant 'final_clamp' (the colour clamped to [0, 1]): " +
+                        std::to_string(r.fit.clamped) + " samples above 1 read as 1");
     if (r.fit.decidable == 0 && r.status == TermStatus::Fail)
       r.notes.push_back("no sample could be decided: none landed on its pixel, or every one was "
                         "at a discontinuity");

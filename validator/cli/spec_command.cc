@@ -131,7 +131,7 @@ int run_spec_command(const SpecCommandOptions& opts) {
     std::cerr << "check: pass: the solution passes under the draft (" << passed << " terms)\n";
     return kExitPass;
   }
-  if (checked.lint.errors() > 0) {
+  if (checked.lint.stopping() > 0) {
     std::cerr << report::lint_text(checked.lint.diagnostics, {false});
     std::cerr << "check: FAIL: the solution does not lint under the draft\n";
     return kExitFail;

@@ -17,6 +17,9 @@ struct Diagnostic {
   Location where;
   std::string message;  // one sentence, no trailing period needed
   std::string hint;     // what to change; may be empty
+  // The spec uniform (flattened, "dirLight.dir") or interface name the finding concerns, when it
+  // concerns one: the check links a finding to the failing terms that uniform feeds.
+  std::string subject = {};
 };
 
 // Collects diagnostics in the order they are reported.

@@ -34,6 +34,8 @@ struct DeclaredUniform {
   Location where;             // its declaration (the member's, for struct members)
   Location instance_where;    // the declaration of the uniform it belongs to ("} pointLight;")
   bool live = false;          // glslang's reflection lists it as used by the linked program
+  bool initialized = false;   // declared with an initialiser (`uniform float s = 32.0;`)
+  bool is_sampler = false;    // an opaque sampler type: it reads texture unit 0, not zero
 };
 
 // A stage input or output (attributes, varyings, fragment outputs), not flattened.
@@ -42,6 +44,7 @@ struct InterfaceVar {
   TypeInfo type;
   bool flat = false;
   int location = -1;  // layout(location = N), -1 when none
+  std::string block;  // an interface block's name ("VS_OUT" of `out VS_OUT {...} vs_out;`), or ""
   Location where;
 };
 

@@ -109,6 +109,7 @@ void flatten(const TType& t, const std::string& name, const Location& where, Sta
   u.name = name;
   u.type = type_info(t);
   u.where = where;
+  u.is_sampler = t.getBasicType() == glslang::EbtSampler;
   add_uniform(out, std::move(u), stage);
 }
 
@@ -147,6 +148,7 @@ InterfaceVar interface_var(const glslang::TIntermSymbol& sym, const SourceFile& 
   const auto& q = sym.getType().getQualifier();
   v.flat = q.flat;
   v.location = q.hasLocation() ? static_cast<int>(q.layoutLocation) : -1;
+  if (sym.getType().getBasicType() == glslang::EbtBlock) v.block = sym.getType().getTypeName().c_str();
   v.where = sym.getLoc().line > 0 ? loc_of(sym.getLoc(), file)
                                    : find_declaration(file, v.name, input ? "in" : "out");
   return v;
@@ -180,7 +182,11 @@ void reflect_stage(const glslang::TIntermediate& intermediate, Stage stage, cons
                                                : find_declaration(file, name, "uniform");
           const size_t first = out.uniforms.size();
           flatten(type, name, at, stage, out, 0);
-          for (size_t i = first; i < out.uniforms.size(); ++i) out.uniforms[i].instance_where = at;
+          const bool init = !sym->getConstArray().empty() || sym->getConstSubtree() != nullptr;
+          for (size_t i = first; i < out.uniforms.size(); ++i) {
+            out.uniforms[i].instance_where = at;
+            out.uniforms[i].initialized |= init;
+          }
         }
       } else if (storage == glslang::EvqVaryingIn) {
         (stage == Stage::Vertex ? out.attributes : out.fragment_inputs)

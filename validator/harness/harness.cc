@@ -73,9 +73,20 @@ void Harness::locate_inputs(const DriverProgram& program, gl::VertexInput& pos,
   const auto* na = spec_.attribute("normal");
   pos.location = pa && pa->location ? *pa->location : -1;
   nrm.location = na && na->location ? *na->location : -1;
+  // As the host does: where the spec fixes a location L and the shader fixes the input of the
+  // spec's name, or some input at L, the host's data goes to L whatever the shader calls it there
+  // (a shader with position and normal swapped sees them swapped). Otherwise the input is found by
+  // the spec's name at the location the linker gave it.
+  auto host_feeds_fixed = [&](const spec::Field* f) {
+    if (!f || !f->location) return false;
+    for (const auto& [name, at] : program.fixed_inputs)
+      if (name == f->name || at == *f->location) return true;
+    return false;
+  };
+  const bool pos_fixed = host_feeds_fixed(pa), nrm_fixed = host_feeds_fixed(na);
   for (const auto& a : program.build.attributes) {
-    if (pa && a.name == pa->name) pos.location = a.location;
-    if (na && a.name == na->name) nrm.location = a.location;
+    if (pa && a.name == pa->name && !pos_fixed) pos.location = a.location;
+    if (na && a.name == na->name && !nrm_fixed) nrm.location = a.location;
   }
 }
 

@@ -36,6 +36,10 @@ struct DriverProgram {
   // interpolateAt*): its point probes are drawn each into a framebuffer of its own, never into
   // tiles of a shared one (RenderBackend::draw_batch).
   bool reads_fragment_position = false;
+  // The vertex inputs the shader gives a layout(location = N), with N (from the front end's
+  // reflection; the caller fills it): where one is involved, the spec's fixed locations are fed
+  // as the host feeds them (Harness::locate_inputs).
+  std::vector<std::pair<std::string, int>> fixed_inputs;
 };
 
 struct ProbeResult {

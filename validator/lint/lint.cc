@@ -44,15 +44,69 @@ const std::vector<std::unique_ptr<Rule>>& all_rules() {
   return rules;
 }
 
+std::vector<std::string> terms_fed_by(const std::string& semantic, const std::string& light) {
+  using V = std::vector<std::string>;
+  // Every lit term: a transform or a light's geometry changes them all.
+  const V lit = {"ambient", "diffuse", "specular", "attenuation", "spot", "on_flags", "sum",
+                 "interpolation", "elements"};
+  if (semantic == "model" || semantic == "view" || semantic == "projection") {
+    V all = lit;
+    all.push_back("normal_transform");
+    all.push_back("position");
+    return all;
+  }
+  if (semantic == "eye") return {"specular", "sum", "interpolation", "elements"};
+  if (semantic == "on") return {"on_flags", "sum", "elements"};
+  if (semantic == "count") return {"elements", "sum"};
+  V t;
+  if (semantic == "ambient") t = {"ambient"};
+  else if (semantic == "diffuse") t = {"diffuse"};
+  else if (semantic == "specular" || semantic == "shininess") t = {"specular"};
+  else if (semantic == "attenuation" || semantic == "constant" || semantic == "linear" ||
+           semantic == "quadratic")
+    t = {"attenuation"};
+  else if (semantic == "cutoff" || semantic == "outer_cutoff" || semantic == "exponent")
+    t = {"spot"};
+  else if (semantic == "position" || semantic == "direction")
+    t = {"diffuse", "specular", "attenuation", "spot"};
+  else
+    return lit;
+  // A light's (or the material's) colours also show in the sum of every light and the arrays.
+  for (const char* also : {"sum", "interpolation", "elements"}) t.push_back(also);
+  if (light == "spot" && semantic != "cutoff" && semantic != "outer_cutoff" &&
+      semantic != "exponent")
+    t.push_back("spot");
+  if (light != "directional" && light != "" && semantic != "direction") t.push_back("attenuation");
+  return t;
+}
+
+bool stops_check(const Diagnostic& d) {
+  if (d.severity != Severity::Error) return false;
+  return d.rule == "compile-error" || d.rule == "link-error" || d.rule == "fragment-output" ||
+         (d.rule == "attribute-missing" && d.subject == "position");
+}
+
+int LintResult::stopping() const {
+  int n = 0;
+  for (const auto& d : diagnostics.items()) n += stops_check(d) ? 1 : 0;
+  // A pair glslang could not compile or link stops the check even without a located message.
+  if (n == 0 && !compiled.ok()) n = 1;
+  return n;
+}
+
 std::vector<ExpectedUniform> expected_uniforms(const spec::Spec& spec) {
   std::vector<ExpectedUniform> out;
+  auto add = [&](std::string name, const spec::Field& f, std::string role, std::string semantic,
+                 const std::string& light) {
+    ExpectedUniform e{std::move(name), f.type, std::move(role), f.where, semantic, f.required,
+                      terms_fed_by(semantic, light)};
+    out.push_back(std::move(e));
+  };
   for (const auto& t : spec.transforms)
-    out.push_back({t.name, t.type,
-                   t.semantic == "eye" ? "the camera position" : "the " + t.semantic + " matrix",
-                   t.where});
+    add(t.name, t, t.semantic == "eye" ? "the camera position" : "the " + t.semantic + " matrix",
+        t.semantic, "");
   for (const auto& m : spec.material.members)
-    out.push_back({spec.material.name + "." + m.name, m.type, "the material's " + m.semantic,
-                   m.where});
+    add(spec.material.name + "." + m.name, m, "the material's " + m.semantic, m.semantic, "");
   for (const auto& light : spec.lights) {
     const auto& u = light.uniform;
     const std::string kind = spec::light_kind_name(light.kind);
@@ -60,13 +114,13 @@ std::vector<ExpectedUniform> expected_uniforms(const spec::Spec& spec) {
     for (int i = 0; i < std::max(n, 1); ++i) {
       const std::string base = n > 0 ? u.name + "[" + std::to_string(i) + "]" : u.name;
       for (const auto& m : u.members)
-        out.push_back({base + "." + m.name, m.type, "the " + kind + " light's " + m.semantic,
-                       m.where});
+        add(base + "." + m.name, m, "the " + kind + " light's " + m.semantic, m.semantic, kind);
     }
-    if (u.count)
-      out.push_back({u.count->name, u.count->type, "the number of " + kind + " lights",
-                     u.count->where});
+    if (u.count) add(u.count->name, *u.count, "the number of " + kind + " lights", "count", kind);
   }
+  if (spec.global_ambient)
+    add(spec.global_ambient->name, *spec.global_ambient, "the scene's global ambient colour",
+        "ambient", "");
   return out;
 }
 

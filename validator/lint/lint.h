@@ -47,6 +47,8 @@ struct LintResult {
   frontend::CompileResult compiled;
   int errors() const { return diagnostics.errors(); }
   int warnings() const { return diagnostics.warnings(); }
+  // The findings that stop a check before rendering (stops_check below); 0 lets it render.
+  int stopping() const;
 };
 
 LintResult run_lint(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment);
@@ -57,7 +59,20 @@ struct ExpectedUniform {
   spec::GlslType type;
   std::string role;  // "the directional light's direction", for messages
   Location spec_where;
+  std::string semantic;            // the spec's semantic: "direction", "eye", "count", ...
+  bool required = false;           // the spec's "required": missing is an error, not a warning
+  std::vector<std::string> terms;  // the check's term ids whose output this uniform feeds
 };
 std::vector<ExpectedUniform> expected_uniforms(const spec::Spec& spec);
+
+// The term ids (check/score.cc's) a spec uniform of `semantic` feeds: a diagnostic about it may
+// explain a failure of one of them. `light` is empty for transforms and the material.
+std::vector<std::string> terms_fed_by(const std::string& semantic, const std::string& light);
+
+// The lint findings a check stops at: the pair does not compile or link, or its interface is one
+// the harness cannot feed (no fragment output, no position input at the spec's name or location).
+// Every other finding is a warning or an error for `fiatlux lint`, and evidence for the check only
+// through the output it causes.
+bool stops_check(const Diagnostic& d);
 
 }  // namespace fiatlux::lint

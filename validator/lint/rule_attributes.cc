@@ -13,6 +13,11 @@ class AttributeRule : public Rule {
     for (const auto& f : in.spec.attributes) {
       const std::string want = glsl_name(f.type);
       const auto* a = refl.attribute(f.name);
+      // The host binds by location where the spec fixes one: a vertex input of another name at
+      // that location is fed all the same.
+      if (!a && f.location)
+        for (const auto& other : refl.attributes)
+          if (other.location == *f.location) a = &other;
       if (!a) {
         std::string hint = "declare 'layout (location = " +
                            std::to_string(f.location.value_or(0)) + ") in " + want + " " + f.name +
@@ -23,10 +28,12 @@ class AttributeRule : public Rule {
             break;
           }
         }
-        sink.error("attribute-missing", Location{in.vertex.path, 1, 1},
-                   "the vertex shader has no input '" + f.name + "' (the vertex " + f.semantic +
-                       ")",
-                   hint);
+        sink.report({Severity::Error, "attribute-missing", Location{in.vertex.path, 1, 1},
+                     "the vertex shader has no input '" + f.name + "' (the vertex " + f.semantic +
+                         ")" + (f.location ? " and none at location " +
+                                                 std::to_string(*f.location)
+                                           : std::string()),
+                     hint, f.semantic});
         continue;
       }
       if (a->type.name != want || a->type.array_size != 0) {

@@ -28,15 +28,24 @@ class InterfaceRule : public Rule {
     }
     if (in.compiled.vertex_ok && in.compiled.fragment_ok) {
       for (const auto& fin : r.fragment_inputs) {
-        const InterfaceVar* out = nullptr;
-        for (const auto& vo : r.vertex_outputs)
-          if (vo.name == fin.name) out = &vo;
+        const InterfaceVar* out = feeding_output(fin, r.vertex_outputs);
         if (!out) {
+          const std::string what = !fin.block.empty() ? "block '" + fin.block + "'"
+                                   : fin.location >= 0
+                                       ? "'" + fin.name + "' (location " +
+                                             std::to_string(fin.location) + ")"
+                                       : "'" + fin.name + "'";
           sink.error("varying-unfed", fin.where,
-                     "fragment input '" + fin.name + "' has no vertex output of that name "
-                     "feeding it",
-                     "declare 'out " + fin.type.str() + " " + fin.name +
-                         ";' in the vertex shader and write it in main()");
+                     "fragment input " + what + " has no vertex output " +
+                         (fin.block.empty() ? fin.location >= 0 ? "of that name or location"
+                                                                : "of that name"
+                                            : "block of that name") +
+                         " feeding it",
+                     fin.block.empty()
+                         ? "declare 'out " + fin.type.str() + " " + fin.name +
+                               ";' in the vertex shader and write it in main()"
+                         : "declare 'out " + fin.block + " { ... } name;' in the vertex shader "
+                           "with the same members (blocks match by block name, GLSL 4.60 4.3.9)");
         } else if (out->type.str() != fin.type.str()) {
           sink.error("varying-mismatch", fin.where,
                      "fragment input '" + fin.name + "' is " + fin.type.str() +
@@ -60,6 +69,24 @@ class InterfaceRule : public Rule {
   }
 
  private:
+  // The vertex output that feeds a fragment input, as the linker matches them: an interface block
+  // by its block name (not its instance name, GLSL 4.60 section 4.3.9), a variable with
+  // layout(location = N) by location (section 4.4.1), any other by name.
+  static const InterfaceVar* feeding_output(const InterfaceVar& fin,
+                                            const std::vector<InterfaceVar>& outputs) {
+    for (const auto& vo : outputs) {
+      if (!fin.block.empty()) {
+        if (vo.block == fin.block) return &vo;
+      } else if (fin.location >= 0 && vo.location == fin.location && vo.block.empty()) {
+        return &vo;
+      }
+    }
+    if (!fin.block.empty()) return nullptr;
+    for (const auto& vo : outputs)
+      if (vo.block.empty() && vo.name == fin.name) return &vo;
+    return nullptr;
+  }
+
   static void check_bool(const InterfaceVar& v, const char* what, DiagnosticSink& sink) {
     if (!v.type.has_bool) return;
     const std::string kind = v.type.is_struct ? "a struct holding a bool" : "a bool";

@@ -1,5 +1,11 @@
 // uniform-missing, uniform-misspelled, uniform-type, uniform-array-size, uniform-unknown,
 // uniform-unused: the declared uniforms against the spec's.
+//
+// Severities follow what the host can observe (docs/RULES.md): a spec uniform the shaders do not
+// declare is harmless to the host (its glGetUniformLocation returns -1 and the write is ignored),
+// so it is a warning unless the spec marks it "required"; a used uniform the host never sets reads
+// zero, so it is an error; a declared name that stands for a spec name the shaders lack (a
+// synonym, a misspelling) is one error at the declaration, naming both.
 #include <algorithm>
 #include <map>
 #include <set>
@@ -17,6 +23,63 @@ std::string root_name(const std::string& name) {
   auto end = name.find_first_of(".[");
   return name.substr(0, end);
 }
+// Everything up to the last '.', with it ("pointLights[2]."), or "" for a plain uniform.
+std::string parent_of(const std::string& name) {
+  auto dot = name.rfind('.');
+  return dot == std::string::npos ? "" : name.substr(0, dot + 1);
+}
+std::string leaf_of(const std::string& name) {
+  auto dot = name.rfind('.');
+  return dot == std::string::npos ? name : name.substr(dot + 1);
+}
+
+// Lower case without '_': "cut_Off" and "cutoff" compare equal.
+std::string folded(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    if (c != '_') out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// Names students and starter codes give the same quantity (folded). A spec semantic's own name
+// and every name in its group are synonyms of one another.
+const std::vector<std::vector<std::string>>& synonym_groups() {
+  static const std::vector<std::vector<std::string>> groups = {
+      {"dir", "direction", "lightdir", "lightdirection", "dirn", "todir"},
+      {"pos", "position", "location", "lightpos", "lightposition", "loc"},
+      {"cutoff", "cutoffangle", "angle", "cosCutoff", "coscutoff", "cone", "coneangle", "spotcutoff"},
+      {"outercutoff", "outer", "outerangle", "outercone"},
+      {"atten", "attenuation", "att", "attn", "attenuationconstant", "constantattenuation"},
+      {"kd", "diffuse", "diffusecolor", "diffusecolour", "diff", "diffusecoeff"},
+      {"ks", "specular", "specularcolor", "specularcolour", "spec", "specularcoeff"},
+      {"ka", "ambient", "ambientcolor", "ambientcolour", "amb", "ambientcoeff"},
+      {"shine", "shininess", "shiny", "alpha", "specularexponent", "specpower", "power", "ns",
+       "phongexponent", "gloss"},
+      {"exponent", "exp", "spotexponent", "falloff", "spotexp", "concentration"},
+      {"on", "enabled", "enable", "ison", "active", "use", "isactive", "state"},
+      {"eye", "eyepos", "eyeposition", "camerapos", "cameraposition", "viewpos", "viewposition",
+       "campos", "eyeloc"},
+      {"model", "modelmatrix", "modelmat", "world", "worldmatrix"},
+      {"view", "viewmatrix", "viewmat"},
+      {"projection", "projectionmatrix", "proj", "projmatrix"},
+  };
+  return groups;
+}
+
+bool synonyms(const std::string& a, const std::string& b) {
+  const std::string fa = folded(a), fb = folded(b);
+  if (fa == fb) return true;
+  for (const auto& g : synonym_groups()) {
+    bool ia = false, ib = false;
+    for (const auto& n : g) {
+      const std::string fn = folded(n);
+      ia |= fa == fn;
+      ib |= fb == fn;
+    }
+    if (ia && ib) return true;
+  }
+  return false;
+}
 
 // The highest element index + 1 of `base[...]` among declared names, or 0.
 int declared_array_extent(const frontend::Reflection& r, const std::string& base, Location* at) {
@@ -30,6 +93,22 @@ int declared_array_extent(const frontend::Reflection& r, const std::string& base
   return extent;
 }
 
+// How well declared name `d` stands for spec name `e` (0: not at all). Both must sit in the same
+// place (the same struct instance, or both plain uniforms), or be near names as a whole.
+double pairing_score(const ExpectedUniform& e, const DeclaredUniform& d, int e_index, int d_index) {
+  double score = 0.0;
+  if (parent_of(e.name) == parent_of(d.name)) {
+    if (synonyms(leaf_of(e.name), leaf_of(d.name))) score = 3.0;
+    else if (near_name(e.name, d.name)) score = 2.0;
+  } else if (near_name(e.name, d.name)) {
+    score = 2.0;
+  }
+  if (score == 0.0) return 0.0;
+  if (d.type.name == glsl_name(e.type) && d.type.array_size == 0) score += 1.0;
+  if (e_index >= 0 && e_index == d_index) score += 0.5;
+  return score;
+}
+
 class UniformRule : public Rule {
  public:
   const char* name() const override { return "uniforms"; }
@@ -41,83 +120,152 @@ class UniformRule : public Rule {
     for (const auto& e : expected) expected_names.insert(e.name);
 
     std::set<std::string> skip = array_size_checks(in, expected, sink);
-    std::set<std::string> accounted;  // declared names the spec explains (matched or misspelled)
 
-    std::set<std::string> reported_struct;
+    // The spec names the shaders lack, and the declared names the spec does not know.
+    std::vector<const ExpectedUniform*> missing;
+    std::set<std::string> missing_structs;
     for (const auto& e : expected) {
       if (skip.count(e.name)) continue;
-      if (auto s = missing_struct(in, e, expected, sink); !s.empty()) {
-        if (reported_struct.insert(s).second) continue;
-        continue;
-      }
       if (const auto* d = refl.uniform(e.name)) {
-        accounted.insert(d->name);
         check_declared(e, *d, sink);
         continue;
       }
-      const DeclaredUniform* near = nullptr;
-      for (const auto& d : refl.uniforms) {
-        if (expected_names.count(d.name) || accounted.count(d.name)) continue;
-        if (near_name(e.name, d.name)) {
-          near = &d;
-          break;
-        }
-      }
-      if (near) {
-        accounted.insert(near->name);
-        sink.error("uniform-misspelled", near->where,
-                   "'" + near->name + "' is not the spec's name: the host looks up '" + e.name +
-                       "' (" + e.role + "), gets -1, and never sets it",
-                   "did you mean '" + e.name + "'? rename it to match the spec exactly");
+      if (auto s = missing_struct(in, e, expected, sink); !s.empty()) {
+        missing_structs.insert(s);
         continue;
       }
-      sink.error("uniform-missing", where_missing(in, e.name),
-                 (in.spec.scene.empty() ? "the spec requires" : "scene '" + in.spec.scene + "' needs") +
-                     " uniform '" + std::string(glsl_name(e.type)) + " " + e.name +
-                     "' (" + e.role + "), which the shaders do not declare",
-                 "declare it in the shader that computes the lighting; the host sets it by this "
-                 "exact name");
+      missing.push_back(&e);
     }
-
+    std::vector<const DeclaredUniform*> unknown;
     for (const auto& d : refl.uniforms) {
-      if (accounted.count(d.name) || skip.count(d.name) || !d.live) continue;
-      if (expected_names.count(d.name)) continue;
+      if (skip.count(d.name) || expected_names.count(d.name)) continue;
       // A uniform of a light the selected scene leaves out belongs to another stage: not unknown.
       const auto& later = in.spec.out_of_scene;
       if (std::find(later.begin(), later.end(), root_name(d.name)) != later.end()) continue;
-      std::vector<std::string> all(expected_names.begin(), expected_names.end());
+      unknown.push_back(&d);
+    }
+
+    // Pairs each missing spec name with the unknown declared name that stands for it (best first).
+    std::map<const ExpectedUniform*, const DeclaredUniform*> paired;
+    std::set<const DeclaredUniform*> taken;
+    for (;;) {
+      double best = 0.0;
+      const ExpectedUniform* be = nullptr;
+      const DeclaredUniform* bd = nullptr;
+      for (const auto* e : missing) {
+        if (paired.count(e)) continue;
+        for (const auto* d : unknown) {
+          if (taken.count(d)) continue;
+          double s = pairing_score(*e, *d, member_index(expected, e->name),
+                                   declared_index(refl, d->name));
+          if (s > best) {
+            best = s;
+            be = e;
+            bd = d;
+          }
+        }
+      }
+      if (!be) break;
+      paired[be] = bd;
+      taken.insert(bd);
+    }
+
+    for (const auto* e : missing) {
+      if (auto p = paired.find(e); p != paired.end()) {
+        const DeclaredUniform& d = *p->second;
+        Diagnostic diag{Severity::Error, "uniform-misspelled", d.where,
+                        "'" + leaf_of(d.name) + "' should be '" + leaf_of(e->name) +
+                            "': the host sets '" + e->name + "' (" + e->role +
+                            "); its lookup of that name returns -1, so '" + d.name +
+                            "' is never set",
+                        "rename '" + d.name + "' to '" + e->name + "'", e->name};
+        sink.report(std::move(diag));
+        continue;
+      }
+      Diagnostic diag{e->required ? Severity::Error : Severity::Warning, "uniform-missing",
+                      where_missing(in, e->name),
+                      std::string(in.spec.scene.empty() ? "the spec provides"
+                                                        : "scene '" + in.spec.scene + "' provides") +
+                          " uniform '" + std::string(glsl_name(e->type)) + " " + e->name + "' (" +
+                          e->role + "), which the shaders never declare" +
+                          (e->required ? " (the spec marks it required)" : ""),
+                      e->required ? "declare it; the host sets it by this exact name"
+                                  : "fine if the shaders do not need it; if a term fails, this "
+                                    "may be why: the host sets it by this exact name",
+                      e->name};
+      sink.report(std::move(diag));
+    }
+
+    for (const auto* d : unknown) {
+      if (taken.count(d) || !d->live) continue;
       std::string hint = "set it from the host, or make it a constant or a local variable";
-      for (const auto& e : all) {
-        if (near_name(e, d.name)) {
-          hint = "did you mean '" + e + "'?";
+      for (const auto& e : expected) {
+        if (near_name(e.name, d->name) || (parent_of(e.name) == parent_of(d->name) &&
+                                           synonyms(leaf_of(e.name), leaf_of(d->name)))) {
+          hint = "did you mean '" + e.name + "'? the host sets that name";
           break;
         }
       }
-      sink.warning("uniform-unknown", d.where,
-                   "uniform '" + d.name + "' is used but the spec does not know it: the host "
+      if (d->is_sampler || d->initialized) {
+        sink.report({Severity::Warning, "uniform-unknown", d->where,
+                     "uniform '" + d->name + "' is used but the spec does not know it: the host "
+                     "never sets it, so it keeps " +
+                         std::string(d->is_sampler ? "texture unit 0" : "its initial value"),
+                     hint, d->name});
+        continue;
+      }
+      sink.report({Severity::Error, "uniform-unknown", d->where,
+                   "uniform '" + d->name + "' is used but the spec does not know it: the host "
                    "never sets it, so it reads as zero",
-                   hint);
+                   hint, d->name});
     }
   }
 
  private:
+  // The position of `name` among its struct's members in the spec (-1 for a plain uniform).
+  static int member_index(const std::vector<ExpectedUniform>& expected, const std::string& name) {
+    const std::string parent = parent_of(name);
+    if (parent.empty()) return -1;
+    int i = 0;
+    for (const auto& e : expected) {
+      if (parent_of(e.name) != parent) continue;
+      if (e.name == name) return i;
+      ++i;
+    }
+    return -1;
+  }
+  // The position of `name` among its struct's declared members (-1 for a plain uniform).
+  static int declared_index(const frontend::Reflection& r, const std::string& name) {
+    const std::string parent = parent_of(name);
+    if (parent.empty()) return -1;
+    int i = 0;
+    for (const auto& u : r.uniforms) {
+      if (parent_of(u.name) != parent) continue;
+      if (u.name == name) return i;
+      ++i;
+    }
+    return -1;
+  }
+
   static void check_declared(const ExpectedUniform& e, const DeclaredUniform& d,
                              DiagnosticSink& sink) {
     const std::string want = glsl_name(e.type);
     if (d.type.name != want || d.type.array_size != 0) {
-      sink.error("uniform-type", d.where,
-                 "'" + d.name + "' is declared " + d.type.str() + " but the spec (" + e.role +
-                     ") makes it " + want,
-                 "declare it as '" + want + "'; the host sets it with the call for a " + want);
+      sink.report({Severity::Error, "uniform-type", d.where,
+                   "'" + d.name + "' is declared " + d.type.str() + " but the spec (" + e.role +
+                       ") makes it " + want,
+                   "declare it as '" + want + "'; the host sets it with the call for a " + want,
+                   e.name});
       return;
     }
     if (!d.live) {
-      sink.warning("uniform-unused", d.where,
+      sink.report({Severity::Warning, "uniform-unused", d.where,
                    "'" + d.name + "' (" + e.role + ") is declared but never reaches the output: "
                    "glGetUniformLocation can return -1 for it and the host's glUniform call then "
                    "does nothing",
                    "use it where the model needs it; a term that should use it is probably "
-                   "missing, or its result is overwritten");
+                   "missing, or its result is overwritten",
+                   e.name});
     }
   }
 
@@ -138,6 +286,9 @@ class UniformRule : public Rule {
       if (!expected_roots.count(droot) && near_name(root, droot)) return "";
     }
     // Report once: only for the first expected member of this struct.
+    bool required = false;
+    for (const auto& other : expected)
+      if (root_name(other.name) == root) required |= other.required;
     for (const auto& other : expected) {
       if (root_name(other.name) != root) continue;
       if (&other != &e) return root;
@@ -152,13 +303,15 @@ class UniformRule : public Rule {
     }
     auto role = e.role.substr(0, e.role.rfind(' '));  // "the point light's"
     if (role.size() > 2 && role.substr(role.size() - 2) == "'s") role.resize(role.size() - 2);
-    const std::string who = in.spec.scene.empty() ? "the spec requires"
-                                                  : "scene '" + in.spec.scene + "' needs";
-    sink.error("uniform-missing", where_missing(in, e.name),
-               who + " uniform struct '" + root + "' (" + role +
-                   "), which the shaders do not declare",
-               "declare 'uniform struct { " + members + "; } " + root +
-                   ";' with exactly these member names");
+    const std::string who = in.spec.scene.empty() ? "the spec provides"
+                                                  : "scene '" + in.spec.scene + "' provides";
+    sink.report({required ? Severity::Error : Severity::Warning, "uniform-missing",
+                 where_missing(in, e.name),
+                 who + " uniform struct '" + root + "' (" + role +
+                     "), which the shaders never declare",
+                 "the host sets it as 'uniform struct { " + members + "; } " + root +
+                     ";' with exactly these member names",
+                 root});
     return root;
   }
 
@@ -175,19 +328,19 @@ class UniformRule : public Rule {
       const int extent = declared_array_extent(refl, u.name, &at);
       const int want = u.array_size.value_or(0);
       if (want == 0 && extent > 0) {
-        sink.error("uniform-array-size", at,
-                   "'" + u.name + "' is declared as an array, but the spec has a single " +
-                       spec::light_kind_name(light.kind) + " light",
-                   "declare 'uniform <struct> " + u.name + ";' without [ ]");
+        sink.report({Severity::Error, "uniform-array-size", at,
+                     "'" + u.name + "' is declared as an array, but the spec has a single " +
+                         spec::light_kind_name(light.kind) + " light",
+                     "declare 'uniform <struct> " + u.name + ";' without [ ]", u.name});
         for (const auto& d : refl.uniforms)
           if (root_name(d.name) == u.name) skip.insert(d.name);
         for (const auto& e : expected)
           if (root_name(e.name) == u.name) skip.insert(e.name);
       } else if (want > 0 && extent > 0 && extent != want) {
-        sink.error("uniform-array-size", at,
-                   "'" + u.name + "' has " + std::to_string(extent) + " elements but the spec "
-                   "sets " + std::to_string(want),
-                   "declare it as '" + u.name + "[" + std::to_string(want) + "]'");
+        sink.report({Severity::Error, "uniform-array-size", at,
+                     "'" + u.name + "' has " + std::to_string(extent) + " elements but the spec "
+                     "sets " + std::to_string(want),
+                     "declare it as '" + u.name + "[" + std::to_string(want) + "]'", u.name});
         for (const auto& e : expected) {
           if (e.name.rfind(u.name + "[", 0) != 0) continue;
           if (std::atoi(e.name.c_str() + u.name.size() + 1) >= extent) skip.insert(e.name);

@@ -48,7 +48,7 @@ double glsl_pow(double x, double y) {
 }
 
 glm::dvec3 dir_light_vector(const glm::dvec3& dir, const Variant& variant) {
-  const glm::dvec3 d = glm::normalize(dir);
+  const glm::dvec3 d = variant.has(D::kDirNotNormalized) ? dir : glm::normalize(dir);
   return variant.has(D::kLightDirSign) ? d : -d;
 }
 
@@ -193,7 +193,7 @@ SpotCone spot_cone(const Conventions& conv, const SpotLight& light, const glm::d
   }
   SpotCone cone;
   cone.smooth = true;
-  const glm::dvec3 s = glm::normalize(light.dir);
+  const glm::dvec3 s = variant.has(D::kSpotDirNotNormalized) ? light.dir : glm::normalize(light.dir);
   cone.cos_angle = glm::dot(s, variant.has(D::kSpotDirSign) ? l : -l);
   cone.angle = std::acos(std::clamp(cone.cos_angle, -1.0, 1.0));
   const double cos_inner = std::cos(light.cutoff), cos_outer = std::cos(light.outer_cutoff);
@@ -221,7 +221,7 @@ SpotCone spot_cone(const Conventions& conv, const SpotLight& light, const glm::d
 SpotCone spot_cone(const glm::dvec3& axis, const glm::dvec3& l, double cutoff, double exponent,
                    const Variant& variant) {
   SpotCone cone;
-  const glm::dvec3 s = glm::normalize(axis);
+  const glm::dvec3 s = variant.has(D::kSpotDirNotNormalized) ? axis : glm::normalize(axis);
   cone.cos_angle = glm::dot(s, variant.has(D::kSpotDirSign) ? l : -l);
   cone.angle = std::acos(std::clamp(cone.cos_angle, -1.0, 1.0));
   cone.threshold = variant.has(D::kCutoffDegrees) ? cutoff * std::numbers::pi / 180.0 : cutoff;

@@ -1,4 +1,4 @@
-// The double-precision reference of the Phong light model (shared/MODEL.md; the CSE 167 lighting
+// The double-precision reference of the Phong light model (docs/MODEL.md; the CSE 167 lighting
 // slides), one pure function per term so that a caller can evaluate any single term on vectors of
 // its choosing, and shade(), which evaluates all of them for one surface sample and keeps the
 // per-light, per-term breakdown the diagnosis needs.
@@ -31,13 +31,13 @@ namespace fiatlux::model {
 // --- Scalar building blocks ---------------------------------------------------------------------
 
 // GLSL's pow(x, y) where it is defined, NaN where the GLSL spec leaves it undefined: x < 0, or
-// x = 0 with y ≤ 0. NaN for x < 0 is also what llvmpipe computes at run time (PLATFORM.md: runtime
+// x = 0 with y ≤ 0. NaN for x < 0 is also what llvmpipe computes at run time (docs/PLATFORM.md: runtime
 // pow(−2, 2) = NaN); for pow(0, 0) llvmpipe gives 0 and constant folding 1, so no value is right.
 double glsl_pow(double x, double y);
 
 // --- Geometry -----------------------------------------------------------------------------------
 
-// Directional light vector: l = −normalize(dir) (MODEL.md: dir is the direction the light
+// Directional light vector: l = −normalize(dir) (docs/MODEL.md: dir is the direction the light
 // travels); +normalize(dir) under kLightDirSign.
 glm::dvec3 dir_light_vector(const glm::dvec3& dir, const Variant& variant = {});
 
@@ -70,7 +70,7 @@ double specular_cosine(const Conventions& conv, const glm::dvec3& n, const glm::
 // --- Terms --------------------------------------------------------------------------------------
 
 // Ambient term k_a·L_a (slides: "ambient"); 0 under kAmbientMissing. Not attenuated and not cut
-// by the spot cone (MODEL.md) unless the variant says so; shade() applies that.
+// by the spot cone (docs/MODEL.md) unless the variant says so; shade() applies that.
 glm::dvec3 ambient_term(const glm::dvec3& k_a, const glm::dvec3& l_a, const Variant& variant = {});
 
 // Lambertian diffuse term k_d·L_d·max(0, n·l); k_d·L_d·(n·l) under kDiffuseUnclamped.
@@ -88,7 +88,7 @@ glm::dvec3 specular_term(const glm::dvec3& k_s, const glm::dvec3& l_s, double al
                          const glm::dvec3& n, const glm::dvec3& l, const glm::dvec3& v,
                          const Variant& variant = {});
 
-// The attenuation law 1/(c·d²) (MODEL.md: attenuation is c in 1/(c·d²)); 1/(c·d) under
+// The attenuation law 1/(c·d²) (docs/MODEL.md: attenuation is c in 1/(c·d²)); 1/(c·d) under
 // kAttenuationLinear. Ignores kAttenuationMissing: see the two factors below.
 double attenuation_law(double c, double d, const Variant& variant = {});
 // The factor on a point or spot light's diffuse and specular terms: the law, or 1 under

@@ -1,6 +1,6 @@
 // The inputs of the reference light model: a material, an eye and any number of lights of each of
 // the three kinds, all in world space and in double precision. These mirror the default uniform
-// interface of shared/MODEL.md (material, eye, dirLight, pointLight, spotLight) but allow several
+// interface of docs/MODEL.md (material, eye, dirLight, pointLight, spotLight) but allow several
 // lights per kind so that the model can also serve specs that declare light arrays.
 //
 // Units: positions and distances are in world units; angles are radians; colours are linear RGB

@@ -20,8 +20,23 @@ constexpr double kFloatRange = 1e38;     // float32 overflows at 3.4e38
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Error of the float difference a − b of two world positions (see the header's "Inputs").
+// The positions may be held in any frame a correct solution uses (world, view, eye-relative), so
+// their rounding is that of the largest magnitude among them (cfg.position_scale).
 double difference_error(const glm::dvec3& a, const glm::dvec3& b, const ToleranceConfig& cfg) {
-  return cfg.position_ulps * kU * (glm::length(a) + glm::length(b)) + kU * glm::length(a - b);
+  const double held = std::max(glm::length(a) + glm::length(b), 2.0 * cfg.position_scale);
+  return cfg.position_ulps * kU * held + kU * glm::length(a - b);
+}
+
+// The largest magnitude of the sample, eye and light positions, in world space and relative to
+// the eye: the scale of every frame a correct evaluation order may round in.
+double position_scale(const Scene& scene, const glm::dvec3& p) {
+  double s = std::max({glm::length(p), glm::length(scene.eye), glm::length(p - scene.eye)});
+  auto add = [&](const glm::dvec3& q) {
+    s = std::max({s, glm::length(q), glm::length(q - scene.eye)});
+  };
+  for (const auto& l : scene.point_lights) add(l.pos);
+  for (const auto& l : scene.spot_lights) add(l.pos);
+  return s;
 }
 
 // Error of normalize(a − b): the perpendicular part of the difference's error over its length.
@@ -146,8 +161,10 @@ std::string Tolerance::reasons() const {
 }
 
 Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& shading,
-                    const Variant& variant, const ToleranceConfig& cfg) {
+                    const Variant& variant, const ToleranceConfig& given) {
   Tolerance out;
+  ToleranceConfig cfg = given;
+  if (cfg.position_scale <= 0.0) cfg.position_scale = position_scale(scene, surface.p);
   const Conventions& conv = scene.conventions;
   out.lights.resize(shading.lights.size());
   const double safety = cfg.safety_factor;
@@ -260,6 +277,10 @@ Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& s
         const double margin =
             safety * (dangle + 2.0 * kU * std::abs(cone.threshold)) + cfg.acos_floor;
         near_edge = std::abs(cone.angle - cone.threshold) <= margin;
+        // acos of a float that rounds past ±1 is undefined (NaN on llvmpipe): a shader that does
+        // not clamp its argument may take either branch of the cone test there.
+        // (A cosine clearly beyond ±1, from an axis not normalised, is predicted as clamped.)
+        if (std::abs(1.0 - std::abs(cone.cos_angle)) <= safety * dcos) out.glsl_undefined = true;
       }
       if (!cone.smooth && spot->has_exponent && !variant.has(D::kSpotExponentMissing)) {
         sf_in = glsl_pow(std::max(0.0, cone.cos_angle), spot->exponent);

@@ -4,8 +4,8 @@
 // THE RULE (one place; docs link here)
 // ------------------------------------
 // Not one epsilon: a first-order worst-case bound on the float32 evaluation of the same formula,
-// built from the GLSL 4.60 precision table (shared/MODEL.md "Precision") and the llvmpipe
-// measurements (shared/PLATFORM.md), then multiplied by a safety factor and floored:
+// built from the GLSL 4.60 precision table (docs/MODEL.md "Precision") and the llvmpipe
+// measurements (docs/PLATFORM.md), then multiplied by a safety factor and floored:
 //
 //     bound_i = safety_factor · δ_i + absolute_floor        (i = r, g, b)
 //
@@ -45,7 +45,7 @@
 // remaining products. max(0, ·) is 1-Lipschitz, so a clamp adds nothing. The total's bound is the
 // sum of the terms' bounds plus u·(number of terms)·Σ|term| for the additions.
 //
-// Floors. absolute_floor (default 1e−6) absorbs denormal flushing (PLATFORM.md: denormals flush to
+// Floors. absolute_floor (default 1e−6) absorbs denormal flushing (docs/PLATFORM.md: denormals flush to
 // zero) and exact-zero terms. Where a flush or an overflow can change a term by more than that (a
 // denormal factor beside a huge one, a partial product past FLT_MAX), model/float_range.h widens
 // the term's bound to its own size or marks the sample out_of_range (docs/TOLERANCE.md). acos has
@@ -71,7 +71,8 @@
 //    specular above the bound.
 //  - glsl_undefined: pow of a base that is (or may be, within its δ) negative, or zero with
 //    exponent ≤ 0 (GLSL leaves these undefined; the model gives NaN), or a NaN anywhere in the
-//    expected value.
+//    expected value; or the hard cone's cosine within its δ of ±1, where acos of an unclamped
+//    float argument may be undefined.
 //  - degenerate: a direction whose error bound exceeds degenerate_direction (light or eye at the
 //    surface point, l ≈ −v for the half vector).
 //  - out_of_range: an expected magnitude beyond 1e38, where float32 overflows (3.4e38).
@@ -94,6 +95,10 @@ struct ToleranceConfig {
   double absolute_floor = 1e-6;        // added to each component's bound
   double acos_floor = 2e-4;            // radians, added to the cone test's angle margin
   double position_ulps = 8.0;          // world position error, in u·|position|
+  // The largest position magnitude a correct evaluation order may hold (tolerance() sets it from
+  // the sample, the eye and the lights, in world and eye-relative frames): a shader may translate
+  // to the eye first (view space, eye-relative lighting) and round there. 0: the operands alone.
+  double position_scale = 0.0;
   double normal_ulps = 8.0;            // absolute error of the shader's unit normal, in u
   double normalize_ulps = 4.0;         // error normalize() adds to a direction, in u
   double degenerate_direction = 0.25;  // a unit vector this uncertain is meaningless

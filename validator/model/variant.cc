@@ -54,6 +54,10 @@ constexpr DeviationInfo kInfo[] = {
      "a hard edge at the inner cutoff: the outer cutoff's smooth falloff is missing", false},
     {Deviation::kSpotIntensityUnclamped, "spot_intensity_unclamped",
      "the smooth cone's intensity is not clamped to [0, 1]", false},
+    {Deviation::kDirNotNormalized, "dir_not_normalized",
+     "the directional light's dir used without normalize()", false},
+    {Deviation::kSpotDirNotNormalized, "spot_dir_not_normalized",
+     "the spot light's axis used without normalize()", false},
 };
 static_assert(std::size(kInfo) == kDeviationCount, "one DeviationInfo per Deviation");
 

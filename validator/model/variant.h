@@ -1,9 +1,9 @@
 // A Variant is the reference model with some known mistakes (or accepted alternatives) switched on,
 // one flag per change to the lighting formula. The diagnosis evaluates the model under candidate
 // variants and names the one that explains a failing shader; a default-constructed Variant is the
-// exact model of shared/MODEL.md.
+// exact model of docs/MODEL.md.
 //
-// The ids are the stable ids of MODEL.md's "Known mistakes" table and must never change: reports,
+// The ids are the stable ids of docs/MODEL.md's "Known mistakes" table and must never change: reports,
 // goldens and specs refer to them.
 //
 // Mistakes that change the *inputs* of the formula rather than the formula itself are not flags
@@ -36,7 +36,7 @@ enum class Deviation : std::uint8_t {
   // diffuse = k_d·L_d·(n·l): no max(0, ·), so light from behind subtracts.
   kDiffuseUnclamped,
   // specular = k_s·L_s·pow(r·v, α): no max(0, ·). GLSL's pow is undefined for a negative base and
-  // llvmpipe returns NaN at run time (shared/PLATFORM.md), so the model gives NaN where r·v < 0.
+  // llvmpipe returns NaN at run time (docs/PLATFORM.md), so the model gives NaN where r·v < 0.
   kSpecularUnclamped,
   // r = reflect(l, n) = l − 2(n·l)n, i.e. −r. Over r·v this is indistinguishable from
   // kViewVectorReversed (both negate r·v); the diagnosis must report them as one ambiguity.
@@ -95,6 +95,14 @@ enum class Deviation : std::uint8_t {
   // Smooth cone: (ŝ·(−l) − cos outer)/(cos inner − cos outer) without clamp(·, 0, 1): above 1
   // inside the inner cone, negative (light subtracted) outside the outer one.
   kSpotIntensityUnclamped,
+
+  // Under every convention again (appended so the ids' order above stays as it was):
+  // Directional lights: l = −dir without normalize(): a host's non-unit dir scales n·l by |dir|
+  // (and r·v by |dir|, so the specular by |dir|^α).
+  kDirNotNormalized,
+  // Spot lights: the axis ŝ = dir without normalize(): ŝ·(−l) is scaled by |dir| in both the cone
+  // test and the (ŝ·(−l))^e factor.
+  kSpotDirNotNormalized,
   kCount
 };
 
@@ -106,7 +114,7 @@ const std::array<Deviation, kDeviationCount>& all_deviations();
 // The stable id, e.g. "reflect_wrong_sign"; "" for kCount.
 const char* deviation_id(Deviation d);
 
-// One line describing the deviation, MODEL.md's wording where it has one.
+// One line describing the deviation, docs/MODEL.md's wording where it has one.
 const char* deviation_summary(Deviation d);
 
 // The deviation with that id, if any (exact, case-sensitive match).

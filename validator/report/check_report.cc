@@ -44,6 +44,7 @@ nlohmann::json check_json(const check::CheckResult& r) {
                         {"max_rel_error", num(t.fit.max_rel_error)},
                         {"probes", t.probes},
                         {"notes", t.notes}};
+    if (!t.lint_refs.empty()) j["lint_refs"] = t.lint_refs;
     if (!t.skipped_reason.empty()) j["skipped_reason"] = t.skipped_reason;
     if (t.fit.worst) {
       const auto& w = *t.fit.worst;

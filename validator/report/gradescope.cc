@@ -58,7 +58,7 @@ nlohmann::json gradescope_json(const check::CheckResult& r, const ReportContext&
   tests.push_back(
       test("Lint", 0, 0, lint_ok,
            "*Checks the uniform names and types, the attributes and the stage interface against "
-           "the spec (no points of its own: a lint error stops the rendering).*\n\n" +
+           "the spec (no points of its own: the terms below are decided from the rendered output).*\n\n" +
                (findings.empty() ? "No findings.\n" : code_block(findings)),
            {"lint"}));
   if (r.verdict != "error") {

@@ -32,8 +32,8 @@ std::string header(const check::CheckResult& r, const ReportContext& c, const Sc
     headline = "The check could not run";
   else if (!compile_errors(r).empty())
     headline = "The shaders do not compile";
-  else if (r.lint.errors() > 0)
-    headline = "Lint found errors: nothing was rendered";
+  else if (r.lint.stopping() > 0)
+    headline = "The harness cannot feed the shaders: nothing was rendered";
   else if (pass == scored)
     headline = "Every term matches the light model";
   else

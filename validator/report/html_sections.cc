@@ -54,7 +54,7 @@ std::string x_summary(const check::PlotSeries& s) {
 }
 
 std::string not_run_reason(const check::CheckResult& r) {
-  if (r.lint.errors() > 0) return "fix the errors in the lint section below first.";
+  if (r.lint.stopping() > 0) return "fix the errors in the lint section below first.";
   if (r.driver.errors() > 0) return "the GL driver rejects the shaders (see the lint section).";
   return "the shaders were not run.";
 }

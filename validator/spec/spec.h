@@ -24,6 +24,11 @@ struct Field {
   std::string name;      // what the shader calls it: "ambient", "pos", "cutOff", ...
   GlslType type = GlslType::Float;
   std::optional<int> location;  // attributes only: a fixed layout location, if the spec demands one
+  // "required": true: the shaders must declare it (lint error uniform-missing, and a check stops
+  // before rendering). By default a uniform the shaders do not declare is only a warning: the host
+  // setting a name the program lacks is harmless (glGetUniformLocation returns -1), and a correct
+  // shader may not need it (a view-space shader never reads the eye position).
+  bool required = false;
   Location where;               // the field's object in the spec file
 };
 
@@ -47,7 +52,7 @@ struct Light {
   StructUniform uniform;
 };
 
-// The model's conventions (MODEL.md "Conventions"; docs/CONVENTIONS.md lists every option and
+// The model's conventions (docs/MODEL.md "Conventions"; docs/CONVENTIONS.md lists every option and
 // what it changes); the defaults are the CSE 167 slides'.
 enum class CutoffUnits { Radians, Degrees, Cosine };
 struct Conventions {

@@ -181,7 +181,7 @@ class Loader {
 
   Expected<Field> field(const json& j, const std::string& ptr, const std::string& semantic,
                         bool attribute) {
-    std::vector<std::string> keys = {"name", "type"};
+    std::vector<std::string> keys = {"name", "type", "required"};
     if (attribute) keys.push_back("location");
     if (auto s = r_.check_keys(j, ptr, keys, {"name", "type"}); !s) return s.error();
     Field f;
@@ -202,6 +202,11 @@ class Loader {
       auto loc = r_.get_int(j, ptr, "location", 0, 15);
       if (!loc) return loc.error();
       f.location = *loc;
+    }
+    if (j.contains("required")) {
+      auto req = r_.get_bool(j, ptr, "required");
+      if (!req) return req.error();
+      f.required = *req;
     }
     return f;
   }

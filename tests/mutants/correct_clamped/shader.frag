@@ -1,5 +1,5 @@
 #version 330 core
-// fiatlux-correct: final colour clamped to [0, 1]
+// fiatlux-correct: final colour clamped to [0, 1], variant=final_clamp
 // A correct solution written the way many students structure it: one function per light type.
 in vec3 FragPos;
 in vec3 Normal;

@@ -1,5 +1,5 @@
 #version 330 core
-// fiatlux-correct: the cone test on cosines
+// fiatlux-correct: the cone test on cosines, variant=cone_test_on_cosines
 // A correct solution written the way many students structure it: one function per light type.
 in vec3 FragPos;
 in vec3 Normal;

@@ -1,5 +1,5 @@
 #version 330 core
-// fiatlux-correct: r built by hand as 2(n.l)n - l
+// fiatlux-correct: r built by hand as 2(n.l)n - l, variant=reflect_by_hand
 // fiatlux reference solution (CSE 167 "Fiat Lux"): fragment stage, Phong lighting per pixel
 // with one directional, one point and one spot light.
 in vec3 fragPos;

@@ -119,8 +119,11 @@ TEST_P(Mutants, FailsTheStatedTermWithTheStatedMistake) {
   ASSERT_NE(term, nullptr) << "no term " << c.term;
   ASSERT_EQ(term->status, TermStatus::Fail) << c.term << " passed";
   ++tally.detected;
-  if (c.mistake == "unexplained") {  // a failure no catalogue entry describes
-    ++tally.named;
+  if (c.mistake == "unexplained") {  // a failure no catalogue entry describes: none is named
+    const bool named = term->diagnosis && term->diagnosis->explained();
+    EXPECT_FALSE(named) << c.term << " was given a name that cannot explain it: "
+                        << term->diagnosis->explanation;
+    if (!named) ++tally.named;
     return;
   }
   ASSERT_TRUE(term->diagnosis.has_value());

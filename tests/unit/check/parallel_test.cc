@@ -96,11 +96,13 @@ INSTANTIATE_TEST_SUITE_P(
 // On one thread the lint comes first: a pair with lint errors makes no GL context (grade's
 // template of unrendered terms runs in the parent, which forks afterwards). On two, the context
 // is made beside the lint and the result is the same.
+// Only findings that stop a check (lint::stops_check: here a compile error) keep it from
+// rendering; on one thread such a pair then makes no GL context at all.
 TEST(Parallel, OnOneThreadALintFailureMakesNoContext) {
   for (bool parallel : {false, true}) {
-    const auto r = check_pair("shaders/examples/seed-slides", "shader.vert", "shader.frag", parallel);
+    const auto r = check_pair("tests/lint/cases/compile_error", "shader.vert", "shader.frag", parallel);
     EXPECT_EQ(r.verdict, "fail") << parallel;
-    EXPECT_GT(r.lint.errors(), 0) << parallel;
+    EXPECT_GT(r.lint.stopping(), 0) << parallel;
     EXPECT_EQ(r.jit, "") << "nothing was rendered";
     if (!parallel) {
       EXPECT_EQ(r.timings.context_ms, 0.0) << "a context was made";

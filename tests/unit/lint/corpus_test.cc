@@ -26,15 +26,25 @@ std::vector<std::string> case_names() {
 struct Expected {
   std::string rule, stage;
   int line;
+  std::string severity;  // optional third column: "error", "warning" or "note"
 };
 
 std::vector<Expected> read_expect(const fs::path& p) {
   std::ifstream in(p);
   std::vector<Expected> out;
-  std::string rule, where;
-  while (in >> rule >> where) {
+  std::string text;
+  while (std::getline(in, text)) {
+    std::istringstream line(text);
+    std::string rule, where, severity;
+    if (!(line >> rule)) continue;
+    if (rule == "none") {  // a case that must lint clean: no error or warning at all
+      out.push_back({"none", "", 0, ""});
+      continue;
+    }
+    if (!(line >> where)) continue;
+    line >> severity;
     auto colon = where.find(':');
-    out.push_back({rule, where.substr(0, colon), std::stoi(where.substr(colon + 1))});
+    out.push_back({rule, where.substr(0, colon), std::stoi(where.substr(colon + 1)), severity});
   }
   return out;
 }
@@ -64,12 +74,16 @@ TEST_P(LintCorpus, ReportsExactlyTheExpectedDiagnostics) {
   for (const auto& d : result.diagnostics.items())
     all << "  " << d.rule << " " << stage_of(d) << ":" << d.where.line << " " << d.message << "\n";
   for (const auto& e : expected) {
+    if (e.rule == "none") continue;
     bool found = false;
     for (size_t i = 0; i < used.size() && !found; ++i) {
       const auto& d = result.diagnostics.items()[i];
       if (!used[i] && d.rule == e.rule && stage_of(d) == e.stage && d.where.line == e.line) {
         used[i] = found = true;
         EXPECT_FALSE(d.message.empty());
+        if (!e.severity.empty())
+          EXPECT_EQ(severity_name(d.severity), e.severity)
+              << e.rule << " at " << e.stage << ":" << e.line << ": " << d.message;
         EXPECT_GT(d.where.line == 0 ? 1 : d.where.column, 0);
       }
     }

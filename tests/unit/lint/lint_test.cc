@@ -1,6 +1,7 @@
 // Inline cases with exact messages, and the two pairs every release must get right.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "lint/lint.h"
@@ -61,9 +62,9 @@ TEST(Lint, MisspelledMemberNamesTheSpecName) {
   for (const auto& d : r.diagnostics.items()) {
     if (d.rule != "uniform-misspelled") continue;
     EXPECT_EQ(d.message,
-              "'spotLight.cutOff' is not the spec's name: the host looks up 'spotLight.cutoff' "
-              "(the spot light's cutoff), gets -1, and never sets it");
-    EXPECT_EQ(d.hint, "did you mean 'spotLight.cutoff'? rename it to match the spec exactly");
+              "'cutOff' should be 'cutoff': the host sets 'spotLight.cutoff' (the spot light's "
+              "cutoff); its lookup of that name returns -1, so 'spotLight.cutOff' is never set");
+    EXPECT_EQ(d.hint, "rename 'spotLight.cutOff' to 'spotLight.cutoff'");
   }
 }
 
@@ -113,6 +114,133 @@ TEST(Lint, EveryCatalogueRuleHasTextAndAUniqueId) {
     EXPECT_GT(std::string(r.summary).size(), 5u);
     EXPECT_GT(std::string(r.description).size(), 10u);
   }
+}
+
+}  // namespace
+}  // namespace fiatlux::lint
+
+namespace fiatlux::lint {
+namespace {
+
+// The reference pair with the eye uniform taken out and v computed from inverse(view): a correct
+// solution that never declares `eye`.
+std::pair<SourceFile, SourceFile> reference_without_eye() {
+  auto vs = file("shaders/reference/shader.vert");
+  auto fs = file("shaders/reference/shader.frag");
+  auto pos = fs.text.find("uniform vec3 eye;");
+  fs.text.replace(pos, 17, "uniform mat4 view;");
+  pos = fs.text.find("normalize(eye - fragPos)");
+  fs.text.replace(pos, 24, "normalize(inverse(view)[3].xyz - fragPos)");
+  return {vs, fs};
+}
+
+TEST(Lint, AMissingUniformIsAWarningUnlessTheSpecRequiresIt) {
+  auto [vs, fs] = reference_without_eye();
+  auto r = run_lint(default_spec(), vs, fs);
+  EXPECT_EQ(r.errors(), 0);
+  ASSERT_TRUE(r.diagnostics.has_rule("uniform-missing"));
+  for (const auto& d : r.diagnostics.items()) {
+    if (d.rule != "uniform-missing") continue;
+    EXPECT_EQ(d.severity, Severity::Warning);
+    EXPECT_EQ(d.subject, "eye");
+    EXPECT_NE(d.message.find("never declare"), std::string::npos) << d.message;
+  }
+  EXPECT_EQ(r.stopping(), 0) << "a missing uniform never stops a check";
+
+  auto required = default_spec();
+  for (auto& t : required.transforms)
+    if (t.semantic == "eye") t.required = true;
+  auto strict = run_lint(required, vs, fs);
+  ASSERT_EQ(strict.errors(), 1);
+  EXPECT_EQ(strict.diagnostics.items().front().rule, "uniform-missing");
+  EXPECT_NE(strict.diagnostics.items().front().message.find("required"), std::string::npos);
+}
+
+TEST(Lint, TheSpecLoaderReadsRequired) {
+  auto text = load_text_file(kSource + "/specs/cse167.json", "spec");
+  ASSERT_TRUE(text.ok());
+  std::string json = text->text;
+  const std::string eye = R"("eye":        { "name": "eye",        "type": "vec3" })";
+  auto pos = json.find(eye);
+  ASSERT_NE(pos, std::string::npos);
+  json.replace(pos, eye.size(), R"("eye": { "name": "eye", "type": "vec3", "required": true })");
+  auto spec = spec::parse_spec("required.json", json);
+  ASSERT_TRUE(spec.ok()) << spec.error().format();
+  EXPECT_TRUE(spec->transform("eye")->required);
+  EXPECT_FALSE(spec->transform("view")->required);
+  pos = json.find(R"("required": true)");
+  json.replace(pos, 16, R"("required": 1)");
+  EXPECT_FALSE(spec::parse_spec("required.json", json).ok()) << "required must be a boolean";
+}
+
+TEST(Lint, ASynonymIsPairedWithTheMissingNameInOneError) {
+  auto vs = file("shaders/reference/shader.vert");
+  auto fs = file("shaders/reference/shader.frag");
+  // pos → position in the point light, cutoff → cutOffAngle is too far: only a synonym pairs.
+  auto pos = fs.text.find("    vec3 pos;\n    vec3 ambient;");
+  fs.text.replace(pos, 13, "    vec3 position;");
+  while ((pos = fs.text.find("pointLight.pos ")) != std::string::npos)
+    fs.text.replace(pos, 15, "pointLight.position ");
+  auto r = run_lint(default_spec(), vs, fs);
+  ASSERT_EQ(r.errors(), 1) << (r.diagnostics.items().empty() ? "" : r.diagnostics.items()[0].message);
+  const auto& d = r.diagnostics.items().front();
+  EXPECT_EQ(d.rule, "uniform-misspelled");
+  EXPECT_EQ(d.subject, "pointLight.pos");
+  EXPECT_NE(d.message.find("'position' should be 'pos'"), std::string::npos) << d.message;
+  EXPECT_NE(d.message.find("the host sets 'pointLight.pos'"), std::string::npos) << d.message;
+  EXPECT_FALSE(r.diagnostics.has_rule("uniform-missing"));
+  EXPECT_FALSE(r.diagnostics.has_rule("uniform-unknown"));
+}
+
+TEST(Lint, AUsedUnknownUniformReadsZeroAndIsAnError) {
+  auto vs = file("shaders/reference/shader.vert");
+  auto fs = file("shaders/reference/shader.frag");
+  auto pos = fs.text.find("uniform vec3 eye;");
+  fs.text.insert(pos, "uniform float exposure;\nuniform float unusedKnob;\n");
+  pos = fs.text.find("color = vec4(result, 1.0);");
+  fs.text.replace(pos, 26, "color = vec4(result * exposure, 1.0);");
+  auto r = run_lint(default_spec(), vs, fs);
+  ASSERT_TRUE(r.diagnostics.has_rule("uniform-unknown"));
+  int unknown = 0;
+  for (const auto& d : r.diagnostics.items()) {
+    if (d.rule != "uniform-unknown") continue;
+    ++unknown;
+    EXPECT_EQ(d.subject, "exposure") << "an unused unknown uniform has no effect: not reported";
+    EXPECT_EQ(d.severity, Severity::Error);
+    EXPECT_NE(d.message.find("reads as zero"), std::string::npos);
+  }
+  EXPECT_EQ(unknown, 1);
+  EXPECT_EQ(r.stopping(), 0);
+}
+
+TEST(Lint, OnlyCompileLinkAndUnfeedableInterfacesStopACheck) {
+  Diagnostic d{Severity::Error, "uniform-misspelled", {}, "m", "", "pointLight.pos"};
+  EXPECT_FALSE(stops_check(d));
+  for (const char* rule : {"compile-error", "link-error", "fragment-output"}) {
+    d.rule = rule;
+    EXPECT_TRUE(stops_check(d)) << rule;
+  }
+  d.rule = "attribute-missing";
+  d.subject = "normal";
+  EXPECT_FALSE(stops_check(d)) << "without normals the output is wrong, which the probes show";
+  d.subject = "position";
+  EXPECT_TRUE(stops_check(d)) << "without a position input nothing can be drawn";
+  d.severity = Severity::Warning;
+  d.rule = "compile-error";
+  EXPECT_FALSE(stops_check(d));
+}
+
+TEST(Lint, TermsFedByAUniformIncludeItsOwnTerm) {
+  auto has = [](const std::vector<std::string>& v, const char* t) {
+    return std::find(v.begin(), v.end(), t) != v.end();
+  };
+  EXPECT_TRUE(has(terms_fed_by("eye", ""), "specular"));
+  EXPECT_FALSE(has(terms_fed_by("eye", ""), "ambient"));
+  EXPECT_TRUE(has(terms_fed_by("attenuation", "point"), "attenuation"));
+  EXPECT_FALSE(has(terms_fed_by("attenuation", "point"), "diffuse"));
+  EXPECT_TRUE(has(terms_fed_by("cutoff", "spot"), "spot"));
+  EXPECT_TRUE(has(terms_fed_by("ambient", ""), "ambient"));
+  EXPECT_TRUE(has(terms_fed_by("model", ""), "normal_transform"));
 }
 
 }  // namespace

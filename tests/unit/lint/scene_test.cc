@@ -28,11 +28,15 @@ TEST(Scenes, PartOneSolutionPassesPartOneAndIsToldWhatPartTwoNeeds) {
   auto one = run_lint(scene("part1"), vs, fs);
   EXPECT_EQ(one.errors(), 0);
   EXPECT_EQ(one.warnings(), 0);
+  // Part two's point light is not declared: a warning (a check renders, and its point-light terms
+  // fail on the output), not an error.
   auto two = run_lint(scene("part2"), vs, fs);
-  ASSERT_EQ(two.errors(), 1);
+  EXPECT_EQ(two.errors(), 0);
+  ASSERT_EQ(two.warnings(), 1);
   const auto& d = two.diagnostics.items().front();
   EXPECT_EQ(d.rule, "uniform-missing");
-  EXPECT_NE(d.message.find("scene 'part2' needs uniform struct 'pointLight'"), std::string::npos)
+  EXPECT_EQ(d.severity, Severity::Warning);
+  EXPECT_NE(d.message.find("scene 'part2' provides uniform struct 'pointLight'"), std::string::npos)
       << d.message;
 }
 

@@ -62,7 +62,7 @@ TEST(Tolerance, SpecularBoundGrowsWithShininess) {
 }
 
 TEST(Tolerance, SpecularBoundCoversTheMeasuredLlvmpipePowError) {
-  // PLATFORM.md: pow(x, α) is off by 8e−7 (α = 1), 6.4e−6 (64), 1.0e−4 (1000), 1.0e−3 (10000).
+  // docs/PLATFORM.md: pow(x, α) is off by 8e−7 (α = 1), 6.4e−6 (64), 1.0e−4 (1000), 1.0e−3 (10000).
   const std::pair<double, double> measured[] = {
       {1, 8e-7}, {64, 6.4e-6}, {1000, 1.0e-4}, {10000, 1.0e-3}};
   for (const auto& [alpha, rel] : measured) {

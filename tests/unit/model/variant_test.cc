@@ -18,7 +18,7 @@ using testing::max_abs_diff;
 using testing::SceneGen;
 
 TEST(DeviationIds, AreExactlyModelMdsFormulaIdsPlusTheAcceptedVariant) {
-  // MODEL.md "Known mistakes", less the three that change the inputs rather than the formula.
+  // docs/MODEL.md "Known mistakes", less the three that change the inputs rather than the formula.
   const std::set<std::string> want = {
       "diffuse_unclamped",      "specular_unclamped", "reflect_wrong_sign",
       "view_vector_reversed",   "blinn_phong",        "light_dir_sign",
@@ -29,7 +29,9 @@ TEST(DeviationIds, AreExactlyModelMdsFormulaIdsPlusTheAcceptedVariant) {
       // docs/CONVENTIONS.md: the mistakes that only exist under another convention.
       "phong_instead_of_blinn", "ambient_not_attenuated", "attenuation_squared",
       "attenuation_terms_swapped", "cutoff_not_converted", "cutoff_cosine_as_angle",
-      "spot_edge_hard", "spot_intensity_unclamped"};
+      "spot_edge_hard", "spot_intensity_unclamped",
+      // A direction uniform used without normalize() (probes set non-unit lengths).
+      "dir_not_normalized", "spot_dir_not_normalized"};
   std::set<std::string> got;
   for (Deviation d : all_deviations()) {
     const std::string id = deviation_id(d);
@@ -168,6 +170,15 @@ std::vector<FlagCase> flag_cases() {
   cases.push_back({D::kSpotExponentMissing, with_spot(0.3, 0.5, 4.0), with_spot(0.0, 0.5, 4.0)});
   // ŝ·l puts the sample 180° off axis; a spot with only ambient doesn't care about the cone.
   cases.push_back({D::kSpotDirSign, with_spot(0.0, 0.5, 2.0), with_spot(0.0, 0.5, 2.0, false)});
+  // A direction of length 2 doubles n·l without normalize(); a unit one changes nothing.
+  cases.push_back(
+      {D::kDirNotNormalized, with_dir(dvec3(-1.2, 0, -1.6)), with_dir(dvec3(-0.6, 0, -0.8))});
+  {
+    // The spot's axis at length 2.5: ŝ·(−l) scaled, its exponent sees it; unit length: no change.
+    Sample longer = with_spot(0.2, 0.5, 2.0);
+    longer.scene.spot_lights[0].dir = dvec3(0, 0, -2.5);
+    cases.push_back({D::kSpotDirNotNormalized, longer, with_spot(0.2, 0.5, 2.0)});
+  }
   {
     Sample off = with_dir(dvec3(-0.6, 0, -0.8));
     off.scene.dir_lights[0].on = false;

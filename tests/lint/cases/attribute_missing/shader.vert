@@ -2,7 +2,7 @@
 // fiatlux reference solution (CSE 167 "Fiat Lux"): vertex stage.
 // Passes the world-space position and normal to the fragment stage, which lights per pixel.
 layout (location = 0) in vec3 position;
-layout (location = 1) in vec3 norm;
+layout (location = 2) in vec3 norm;
 
 uniform mat4 model;
 uniform mat4 view;
