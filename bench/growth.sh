@@ -7,7 +7,9 @@
 #
 # Recorded on the project's 2-vCPU machine (load average about 4, REPEAT=3), seconds:
 #   unused uniforms 20 / 200 / 2000:   0.074 / 0.135 / 4.581  (exponent 1.53: frontend/reflect.cc
-#                                      matches each uniform against every line; being made linear)
+#                                      matched each uniform against every line), then, with one
+#                                      index of declarations per file: 0.192 / 0.101 / 0.101 under a
+#                                      load of 3 (a build beside it); 20000 uniforms lint in 1.0 s
 #   spec scenes 500 / 5000 / 50000:    0.089 / 0.109 / 0.482  (0.65: the lint's fixed cost dominates)
 #   the same scenes before spec_reader indexed its line starts: 5000 in 0.53 s, 50000 in 45.9 s
 #   (each scene's position counted from the start of a one-line spec: quadratic).

@@ -36,6 +36,8 @@ elapsed=$(echo "$(date +%s.%N) - $start" | bc)
 echo "lint --host on 40 doubling defines: exit $rc in ${elapsed}s"
 (( rc != 124 && rc < 128 )) || fail "lint --host did not end (exit $rc)"
 (( $(echo "$elapsed < 20" | bc) )) || fail "lint --host took ${elapsed}s"
+grep -q "bomb.cpp:[0-9]*:[0-9]*: warning: expanding macro 'H[0-9]*' here passes the host scanner's budget.*\[host-macro-budget\]" \
+  "$work/host.txt" || fail "no host-macro-budget warning at the use: $(head -c 600 "$work/host.txt")"
 if ! "$bin" check "$ref/shader.vert" "$ref/shader.frag" >"$work/probe.txt" 2>&1 \
    && grep -q "needs a GL driver" "$work/probe.txt"; then
   echo "PASS (the check cases skipped: no GL driver on this machine)"; exit 0

@@ -5,7 +5,10 @@
 #include <glslang/Public/ShaderLang.h>
 
 #include <algorithm>
-#include <regex>
+#include <cctype>
+#include <map>
+#include <optional>
+#include <string_view>
 #include <set>
 
 #include "common/limits.h"
@@ -114,34 +117,69 @@ void flatten(const TType& t, const std::string& name, const Location& where, Sta
 }
 
 // glslang keeps no position for stage inputs and outputs in the linker objects: find the
-// declaration in the text ("in"/"out"/"uniform" ... name, on one line, or "} name").
-Location find_declaration(const SourceFile& file, const std::string& name,
-                          const std::string& keyword) {
-  const std::regex re(std::string(R"((^|[^\w])()") + keyword +
-                      R"()\b[^;=(){}]*?\b()" + name + R"()\b)");
-  const std::regex block_end(R"(\}\s*()" + name + R"()\b)");
-  int line = 0;
-  size_t start = 0;
-  while (start <= file.text.size()) {
-    ++line;
-    size_t end = file.text.find('\n', start);
-    std::string l = file.text.substr(start, end == std::string::npos ? std::string::npos
-                                                                     : end - start);
-    std::smatch m;
-    if (std::regex_search(l, m, re)) {
-      return Location{file.path, line, static_cast<int>(m.position(3)) + 1};
+// declaration in the text ("in"/"out"/"uniform" ... name, on one line, or "} name"). The text is
+// read once per file and keyword into an index of every name so declared (first occurrence), so a
+// shader of N uniforms costs N lookups, not N passes over its lines.
+class DeclarationIndex {
+ public:
+  DeclarationIndex(const SourceFile& file, const std::string& keyword) : file_(file.path) {
+    int line = 0;
+    size_t start = 0;
+    while (start <= file.text.size()) {
+      ++line;
+      size_t end = file.text.find('\n', start);
+      index_line(std::string_view(file.text).substr(
+                     start, end == std::string::npos ? std::string::npos : end - start),
+                 keyword, line);
+      if (end == std::string::npos) break;
+      start = end + 1;
     }
-    // The instance name after a struct's closing brace: "} fragDirLight;".
-    if (std::regex_search(l, m, block_end)) {
-      return Location{file.path, line, static_cast<int>(m.position(1)) + 1};
-    }
-    if (end == std::string::npos) break;
-    start = end + 1;
   }
-  return Location{file.path, 1, 1};
-}
+  Location find(const std::string& name) const {
+    auto it = first_.find(name);
+    return it == first_.end() ? Location{file_, 1, 1} : it->second;
+  }
 
-InterfaceVar interface_var(const glslang::TIntermSymbol& sym, const SourceFile& file, bool input) {
+ private:
+  static bool word_char(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  }
+  void add(std::string_view name, int line, size_t col) {
+    first_.emplace(std::string(name), Location{file_, line, static_cast<int>(col) + 1});
+  }
+  // Every identifier after a whole-word `keyword` up to the next ; = ( ) { or }, and the one after
+  // a closing brace ("} fragDirLight;").
+  void index_line(std::string_view l, const std::string& keyword, int line) {
+    bool after_keyword = false;
+    for (size_t i = 0; i < l.size();) {
+      const char c = l[i];
+      if (word_char(c)) {
+        size_t j = i;
+        while (j < l.size() && word_char(l[j])) ++j;
+        const std::string_view w = l.substr(i, j - i);
+        if (w == keyword) after_keyword = true;
+        else if (after_keyword && !std::isdigit(static_cast<unsigned char>(w[0]))) add(w, line, i);
+        i = j;
+        continue;
+      }
+      if (c == '}') {
+        size_t j = i + 1;
+        while (j < l.size() && std::isspace(static_cast<unsigned char>(l[j]))) ++j;
+        size_t k = j;
+        while (k < l.size() && word_char(l[k])) ++k;
+        if (k > j) add(l.substr(j, k - j), line, j);
+      }
+      if (c == ';' || c == '=' || c == '(' || c == ')' || c == '{' || c == '}') after_keyword = false;
+      ++i;
+    }
+  }
+
+  std::string file_;
+  std::map<std::string, Location> first_;
+};
+
+InterfaceVar interface_var(const glslang::TIntermSymbol& sym, const SourceFile& file,
+                           const DeclarationIndex& declared) {
   InterfaceVar v;
   v.name = sym.getName().c_str();
   v.type = type_info(sym.getType());
@@ -150,7 +188,7 @@ InterfaceVar interface_var(const glslang::TIntermSymbol& sym, const SourceFile& 
   v.location = q.hasLocation() ? static_cast<int>(q.layoutLocation) : -1;
   if (sym.getType().getBasicType() == glslang::EbtBlock) v.block = sym.getType().getTypeName().c_str();
   v.where = sym.getLoc().line > 0 ? loc_of(sym.getLoc(), file)
-                                   : find_declaration(file, v.name, input ? "in" : "out");
+                                   : declared.find(v.name);
   return v;
 }
 
@@ -160,6 +198,12 @@ void reflect_stage(const glslang::TIntermediate& intermediate, Stage stage, cons
                    Reflection& out) {
   auto* root = intermediate.getTreeRoot();
   if (!root || !root->getAsAggregate()) return;
+  // Built on first use: most symbols carry their own position.
+  std::optional<DeclarationIndex> uniforms, inputs, outputs;
+  auto index = [&](std::optional<DeclarationIndex>& idx, const char* keyword) -> const DeclarationIndex& {
+    if (!idx) idx.emplace(file, keyword);
+    return *idx;
+  };
   for (auto* node : root->getAsAggregate()->getSequence()) {
     auto* agg = node->getAsAggregate();
     if (!agg || agg->getOp() != glslang::EOpLinkerObjects) continue;
@@ -179,7 +223,7 @@ void reflect_stage(const glslang::TIntermediate& intermediate, Stage stage, cons
                     loc_of(member.loc, file), stage, out, 1);
         } else {
           Location at = sym->getLoc().line > 0 ? loc_of(sym->getLoc(), file)
-                                               : find_declaration(file, name, "uniform");
+                                               : index(uniforms, "uniform").find(name);
           const size_t first = out.uniforms.size();
           flatten(type, name, at, stage, out, 0);
           const bool init = !sym->getConstArray().empty() || sym->getConstSubtree() != nullptr;
@@ -190,10 +234,10 @@ void reflect_stage(const glslang::TIntermediate& intermediate, Stage stage, cons
         }
       } else if (storage == glslang::EvqVaryingIn) {
         (stage == Stage::Vertex ? out.attributes : out.fragment_inputs)
-            .push_back(interface_var(*sym, file, true));
+            .push_back(interface_var(*sym, file, index(inputs, "in")));
       } else if (storage == glslang::EvqVaryingOut) {
         (stage == Stage::Vertex ? out.vertex_outputs : out.fragment_outputs)
-            .push_back(interface_var(*sym, file, false));
+            .push_back(interface_var(*sym, file, index(outputs, "out")));
       }
     }
   }

@@ -26,6 +26,10 @@ const std::vector<lint::RuleInfo>& rule_catalog() {
       {"host-name-unresolved", Severity::Note, "A looked-up name is built at run time",
        "fiatlux cannot read a name built from values only known when the program runs, so it "
        "cannot check it."},
+      {"host-macro-budget", Severity::Warning, "The host's macros expand past the scan budget",
+       "The host scanner expands each file's object-like #defines up to a budget (docs/LIMITS.md) "
+       "so that a file of doubling macros cannot make it run for hours; past it no macro is "
+       "expanded and lookups whose names come from one are not checked."},
       {"host-lookup-per-frame", Severity::Note, "Locations looked up every frame",
        "glGetUniformLocation is a string search in the driver; the slides' advice is to look each "
        "location up once after linking and only call glUniform* per frame."},

@@ -2,6 +2,7 @@
 #include <map>
 #include <set>
 
+#include "hostlint/preprocess.h"
 #include "hostlint/check.h"
 #include "hostlint/hostlint.h"
 #include "hostlint/match.h"
@@ -107,6 +108,15 @@ void run_host_lint(const spec::Spec& spec, const frontend::CompileResult& compil
   for (const auto& file : host) {
     scans.push_back(scan_host(file, options));
     checker.run(scans.back());
+    if (const auto& at = scans.back().over_budget)
+      sink.warning("host-macro-budget", *at,
+                   "expanding macro '" + scans.back().over_budget_macro + "' here passes the host "
+                   "scanner's budget (" + std::to_string(kMaxHostExpansionTokens) +
+                       " tokens from macro bodies, or " + std::to_string(kMaxHostMacroDepth) +
+                       " levels deep): no macro is expanded from here on, so uniform names built "
+                       "from one are not checked",
+                   "docs/LIMITS.md: define the names as plain string literals, or pass fewer "
+                   "files with such macros to --host");
   }
   check_never_set(expected, compiled, scans, sink);
 }

@@ -45,6 +45,10 @@ struct HostScan {
   std::vector<Lookup> lookups;
   std::vector<UniformSet> sets;
   std::vector<FrameScope> frames;
+  // Where the file's macro expansion ran past the budget (preprocess.h), and the macro's name:
+  // from there on no macro was expanded, so lookups built from one are not seen.
+  std::optional<Location> over_budget;
+  std::string over_budget_macro;
 };
 
 struct ScanOptions {

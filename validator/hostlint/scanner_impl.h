@@ -45,8 +45,14 @@ struct LookupSpec {
 };
 class Scanner : public NameEnv {
  public:
-  Scanner(const SourceFile& f, const ScanOptions& o)
-      : ts_(f.path, preprocess(tokenize(f.text))), opts_(o) {}
+  Scanner(const SourceFile& f, const ScanOptions& o) : Scanner(f, o, preprocess_file(tokenize(f.text))) {}
+  Scanner(const SourceFile& f, const ScanOptions& o, Preprocessed pre)
+      : ts_(f.path, std::move(pre.tokens)), opts_(o) {
+    if (pre.over_budget) {
+      out_.over_budget = Location{f.path, pre.over_budget->line, pre.over_budget->column};
+      out_.over_budget_macro = pre.over_budget->text;
+    }
+  }
 
   HostScan run();
   const StrValue* string_var(const std::string& key) const override {

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "hostlint/hostlint.h"
+#include "hostlint/scanner.h"
 
 namespace fiatlux::hostlint {
 namespace {
@@ -255,7 +256,23 @@ TEST(HostRules, CatalogueIdsAreUniqueAndApartFromTheShaderLints) {
     EXPECT_EQ(std::string(r.id).rfind("host-", 0), 0u) << r.id;
     EXPECT_GT(std::string(r.description).size(), 20u);
   }
-  EXPECT_EQ(rule_catalog().size(), 6u);
+  EXPECT_EQ(rule_catalog().size(), 7u);
+}
+
+// Doubling #defines past the expansion budget: the scan ends, and says where it stopped expanding.
+TEST(HostRules, AMacroBombIsScannedWithinTheBudgetAndSaysWhere) {
+  std::string text = "#define H0 \"x\"\n";
+  for (int i = 1; i <= 30; ++i)
+    text += "#define H" + std::to_string(i) + " H" + std::to_string(i - 1) + " H" +
+            std::to_string(i - 1) + "\n";
+  text += "void draw(unsigned p) {\n  glGetUniformLocation(p, H30);\n}\n";
+  const auto scan = scan_host(SourceFile{"bomb.cpp", text}, ScanOptions{});
+  ASSERT_TRUE(scan.over_budget.has_value());
+  EXPECT_EQ(scan.over_budget->file, "bomb.cpp");
+  EXPECT_EQ(scan.over_budget->line, 33);
+  EXPECT_FALSE(scan.over_budget_macro.empty());
+  const auto small = scan_host(SourceFile{"small.cpp", "#define N \"dirLight.on\"\nvoid f(unsigned p) { glGetUniformLocation(p, N); }\n"}, ScanOptions{});
+  EXPECT_FALSE(small.over_budget.has_value());
 }
 
 }  // namespace
