@@ -82,6 +82,29 @@ assert one["terms"], "no terms"
 assert one == two, [k for k in one if one[k] != two.get(k)]
 PY
 done
+# An output that is 0, NaN or one colour everywhere is said first, in one sentence, for every term.
+sed 's/color = vec4(result, 1.0);/color = vec4(0.0 * result, 1.0);/' "$ref/shader.frag" >"$tmp/zero.frag"
+expect 1 "your output is 0 everywhere" -- "$bin" check "$ref/shader.vert" "$tmp/zero.frag"
+sed 's/color = vec4(result, 1.0);/color = vec4(result * sqrt(-1.0 - material.shininess), 1.0);/' "$ref/shader.frag" >"$tmp/nan.frag"
+expect 1 "your shader writes NaN (or infinity) everywhere" -- "$bin" check "$ref/shader.vert" "$tmp/nan.frag"
+sed 's/color = vec4(result, 1.0);/color = vec4(1.0, 0.0, 1.0, 1.0);/' "$ref/shader.frag" >"$tmp/magenta.frag"
+expect 1 "your output is the same colour everywhere" -- "$bin" check "$ref/shader.vert" "$tmp/magenta.frag"
+# The diagnosis is bounded by work, not time: the same JSON alone and beside a busy machine.
+una="$mut/ambient_uses_kd"
+"$bin" check --json "$tmp/alone.json" "$una/shader.vert" "$una/shader.frag" >/dev/null
+busy=()
+for _ in 1 2 3 4; do (while :; do :; done) & busy+=($!); done
+"$bin" check --json "$tmp/loaded.json" "$una/shader.vert" "$una/shader.frag" >/dev/null
+kill "${busy[@]}" 2>/dev/null; wait "${busy[@]}" 2>/dev/null
+/usr/bin/python3 - "$tmp/alone.json" "$tmp/loaded.json" <<'PY' && passes=$((passes + 1)) || { echo "FAIL: the diagnosis depends on the load"; fails=$((fails + 1)); }
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+for d in (a, b):
+    d.pop("timings"); d.pop("cost", None)
+assert a["verdict"] == "fail"
+assert any(t.get("diagnosis") for t in a["terms"]), "no diagnosis to compare"
+assert a == b, [k for k in a if a[k] != b.get(k)]
+PY
 p1="$src/shaders/reference-part1"
 expect 0 "scene: part1" -- "$bin" check --scene part1 "$p1/shader.vert" "$p1/shader.frag"
 expect 1 "scene 'part2' provides uniform struct 'pointLight'" -- "$bin" check --scene part2 "$p1/shader.vert" "$p1/shader.frag"

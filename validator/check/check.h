@@ -110,7 +110,8 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
 
 // Links each lint finding to the failing terms it may explain (TermResult::lint_refs, and a note
 // "may be explained by: ..."): a finding about a uniform links to the terms that uniform feeds
-// (lint::terms_fed_by); one about an unknown uniform or an attribute, to every failing term.
+// (lint::terms_fed_by); one about an unknown uniform or an attribute, to every failing term. A
+// term whose diagnosis names a mistake is left as it is: the mistake explains it.
 void link_lint_to_terms(const spec::Spec& spec, CheckResult& result);
 
 // The scoring step on its own, for tests with a stub backend or synthetic observations.

@@ -13,6 +13,12 @@
 namespace fiatlux::check {
 namespace {
 
+// At most this many hypotheses are evaluated for one term (singles, one-light scopes, pairs):
+// the search is bounded by work, never by time, so the same output gets the same diagnosis on
+// any machine at any load. The catalogue's ~30 entries need about 30 + 90 + 435 for a term.
+constexpr int kHypothesisBudget = 1200;
+
+
 Fit fit_all(const std::vector<const Observation*>& obs, const Hypothesis& h,
             const EvalSettings& settings) {
   Fit total;
@@ -96,8 +102,10 @@ void add_fitted(probes::Term term, const spec::Spec& spec,
         std::string why;
         if (std::abs(*edge - std::acos(cutoff)) < 0.05) why = " = acos(" + fmt(cutoff) + ")?";
         if (std::abs(*edge - cutoff * M_PI / 180.0) < 0.02) why = " = the cutoff read as degrees?";
-        d.explanation += "; your cone ends at about " + fmt(*edge) + " rad, the probe's cutoff is " +
-                         fmt(cutoff) + " rad" + why;
+        // A cone that ends where the model's does is no clue: said only when it ends elsewhere.
+        if (std::abs(*edge - cutoff) > 0.02)
+          d.explanation += "; your cone ends at about " + fmt(*edge) +
+                           " rad, the probe's cutoff is " + fmt(cutoff) + " rad" + why;
       }
     }
   }
@@ -217,6 +225,14 @@ Hypothesis hypothesis_of(const Candidate& c) {
 // A candidate is refuted by any probe of a passing term on which it predicts other than the
 // model: the shader matched the model there, so the mistake cannot be in it. (Probes of other
 // failing terms prove nothing: a second mistake may be at work there.)
+// The same candidate is judged against the same passing probes for every failing term: the
+// verdict is kept by its key (entries and scope).
+std::string candidate_key(const Candidate& c) {
+  return c.entry->id + "+" + (c.second ? c.second->id : "") + "@" +
+         std::to_string(static_cast<int>(c.scope));
+}
+using Verdicts = std::map<std::string, bool>;
+
 bool refuted(const Candidate& c, const std::vector<const Observation*>& passing,
              const EvalSettings& settings) {
   const Hypothesis h = hypothesis_of(c);
@@ -254,7 +270,23 @@ bool fits_its_home(const Candidate& c, const std::string& term, const ByTerm& by
 std::vector<Candidate> explain(const std::string& term, const std::vector<const Observation*>& mine,
                                const std::vector<const Observation*>& passing,
                                const ByTerm& by_term, const EvalSettings& settings,
-                               Candidate& closest, bool pairs) {
+                               Candidate& closest, bool pairs, Verdicts& verdicts) {
+  // A candidate that fits this term's probes must also fit its own term's probes (cheap: it
+  // usually fails there at once) and no probe of a passing term may refute it; both verdicts are
+  // kept across terms.
+  auto survives = [&](const Candidate& c) {
+    const std::string key = candidate_key(c) + "#" + term;
+    if (auto it = verdicts.find(key); it != verdicts.end()) return it->second;
+    bool ok = fits_its_home(c, term, by_term, settings);
+    if (ok) {
+      const std::string rkey = candidate_key(c);
+      auto r = verdicts.find(rkey);
+      if (r == verdicts.end()) r = verdicts.emplace(rkey, !refuted(c, passing, settings)).first;
+      ok = r->second;
+    }
+    verdicts.emplace(key, ok);
+    return ok;
+  };
   // Only the mistakes the spec's conventions can have (every probe carries them in its scene).
   // Pointers into the static catalogue: the candidates returned keep them.
   std::vector<const MistakeEntry*> catalogue;
@@ -269,10 +301,11 @@ std::vector<Candidate> explain(const std::string& term, const std::vector<const 
   auto usable = [&](const MistakeEntry& e) { return !e.accepted && (meshes || !e.needs_mesh); };
   std::vector<Candidate> found;
   bool have_closest = false;
+  int budget = kHypothesisBudget;
   auto consider = [&](Candidate c, const Hypothesis& h) {
+    if (budget-- <= 0) return;
     c.fit = fit_or_reject(mine, h, settings);
-    if (c.fit.fits() && !refuted(c, passing, settings) &&
-        fits_its_home(c, term, by_term, settings)) {
+    if (c.fit.fits() && survives(c)) {
       found.push_back(c);
     } else if (!have_closest || closer(c.fit, closest.fit)) {
       closest = c;
@@ -300,11 +333,10 @@ std::vector<Candidate> explain(const std::string& term, const std::vector<const 
       if ((b.needs_mesh && !meshes) || (a.accepted && b.accepted)) continue;
       if (a.hypothesis.input != InputDeviation::None && b.hypothesis.input != InputDeviation::None)
         continue;
+      if (budget-- <= 0) return found;
       Candidate c(&a, &b);
       c.fit = fit_or_reject(mine, combine(a.hypothesis, b.hypothesis), settings);
-      if (c.fit.fits() && !refuted(c, passing, settings) &&
-          fits_its_home(c, term, by_term, settings))
-        found.push_back(c);
+      if (c.fit.fits() && survives(c)) found.push_back(c);
     }
   }
   return found;
@@ -358,8 +390,64 @@ bool relevant_to(const std::vector<std::string>& ids, const char* prefix) {
 
 }  // namespace
 
+namespace {
+
+// An output no mistake can explain, said in one sentence: NaN, zero or one colour everywhere.
+std::string degenerate_output(const std::vector<Observation>& obs) {
+  size_t n = 0, nan = 0, zero = 0, same = 0;
+  glm::dvec3 first(0.0);
+  bool have_first = false;
+  auto look = [&](const glm::vec4& c) {
+    const glm::dvec3 v(c);
+    ++n;
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) {
+      ++nan;
+      return;
+    }
+    if (std::abs(v.x) < 1e-7 && std::abs(v.y) < 1e-7 && std::abs(v.z) < 1e-7) ++zero;
+    if (!have_first) {
+      first = v;
+      have_first = true;
+    }
+    const glm::dvec3 d = glm::abs(v - first);
+    if (d.x < 1e-6 && d.y < 1e-6 && d.z < 1e-6) ++same;
+  };
+  for (const auto& o : obs) {
+    if (o.probe) {
+      for (size_t i = 0; i < o.result.color.size() && i < o.result.landed.size(); ++i)
+        if (o.result.landed[i]) look(o.result.color[i]);
+    } else {
+      for (const auto& px : o.mesh_result.pixels) look(px.got);
+    }
+  }
+  if (n < 16) return "";
+  if (nan == n) return "your shader writes NaN (or infinity) everywhere: a division by zero or a "
+                       "pow/sqrt/acos of an out-of-range value in a term every pixel computes";
+  if (zero == n) return "your output is 0 everywhere: no light reaches it; is a uniform outside "
+                        "the model (a mode switch, a count, a flag) reading 0, or is the colour "
+                        "never written?";
+  if (same == n) return "your output is the same colour everywhere, whatever the lights, the "
+                        "material and the geometry: it ignores every light (a constant or a "
+                        "debug colour is written)";
+  return "";
+}
+
+}  // namespace
+
 void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
                     const EvalSettings& settings, std::vector<TermResult>& terms, bool pairs) {
+  // An output that is NaN, 0 or one colour everywhere is said at once: no mistake of the
+  // catalogue is worth searching for, and the sentence says more than "unexplained".
+  if (const std::string all = degenerate_output(obs); !all.empty()) {
+    for (auto& term : terms) {
+      if (term.status != TermStatus::Fail || term.id == "position") continue;
+      Diagnosis d;
+      d.explanation = all;
+      d.hint = "look at what main() writes to the output before the lighting terms";
+      term.diagnosis = std::move(d);
+    }
+    return;
+  }
   std::map<TermResult*, std::vector<Candidate>> found;
   std::map<std::string, int> explains;  // mistake id → how many failing terms it explains
   std::map<TermResult*, std::vector<const Observation*>> observed;
@@ -367,6 +455,7 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
   std::map<TermResult*, Candidate> nearest;
   // The probes of the terms that pass: the evidence against a name (refuted above).
   std::vector<const Observation*> passing;
+  Verdicts verdicts;
   ByTerm by_term;
   for (const auto& o : obs) by_term[probes::term_id(o.term())].push_back(&o);
   for (const auto& term : terms) {
@@ -383,7 +472,8 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
       }
     if (observed[&term].empty()) continue;
     Candidate closest;
-    found[&term] = explain(term.id, observed[&term], passing, by_term, settings, closest, pairs);
+    found[&term] =
+        explain(term.id, observed[&term], passing, by_term, settings, closest, pairs, verdicts);
 
     nearest[&term] = closest;
     std::set<std::string> ids;
