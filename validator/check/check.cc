@@ -260,6 +260,35 @@ SourceFile with_version(const SourceFile& f, int from, int to) {
   return out;
 }
 
+// A #version the spec accepts but the grader's driver does not reach (4.60 on llvmpipe's 4.50):
+// the grader's limit, never the student's fault. When glslang accepts the pair at the driver's
+// highest version, the source uses nothing newer: `program` is built there and a note says so.
+// Otherwise the check cannot run: verdict error, and false. True when there was nothing to do.
+bool build_at_driver_version(harness::Harness& harness, const SourceFile& vertex,
+                             const SourceFile& fragment, const std::vector<std::string>& outputs,
+                             harness::DriverProgram& program, CheckResult& out) {
+  const int limit = driver_version_limit(out.driver);
+  const int version = out.lint.compiled.reflection.version;
+  if (limit <= 0 || version <= limit) return true;
+  const SourceFile v2 = with_version(vertex, version, limit);
+  const SourceFile f2 = with_version(fragment, version, limit);
+  DiagnosticSink at_limit;
+  if (!frontend::compile(v2, f2, at_limit).ok()) {
+    out.verdict = "error";
+    out.error = "the grader's GL driver (" + out.renderer.renderer + ") supports GLSL up to " +
+                std::to_string(limit) + " and these shaders use #version " +
+                std::to_string(version) + " features it lacks: the check cannot run here";
+    return false;
+  }
+  DiagnosticSink retry;
+  program = harness.build(v2, f2, retry, outputs);
+  out.driver = std::move(retry);
+  out.notes.push_back("the grader's GL driver supports GLSL up to " + std::to_string(limit) +
+                      "; the shaders use nothing newer, so they were compiled as #version " +
+                      std::to_string(limit));
+  return true;
+}
+
 }  // namespace
 
 void link_lint_to_terms(const spec::Spec& spec, CheckResult& result) {
@@ -444,34 +473,10 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
       outputs.push_back(v.name);
   }
   auto program = harness.build(vertex, fragment, out.driver, outputs);
-  // A #version the spec accepts but the grader's driver does not reach (4.60 on llvmpipe's 4.50):
-  // the grader's limit, never the student's fault. When glslang accepts the pair at the driver's
-  // highest version, the source uses nothing newer: compile it there and say so; otherwise the
-  // check cannot run (verdict error).
-  if (!program.build.ok) {
-    const int limit = driver_version_limit(out.driver);
-    const int version = out.lint.compiled.reflection.version;
-    if (limit > 0 && version > limit) {
-      const SourceFile v2 = with_version(vertex, version, limit);
-      const SourceFile f2 = with_version(fragment, version, limit);
-      DiagnosticSink at_limit;
-      const bool fits = frontend::compile(v2, f2, at_limit).ok();
-      if (!fits) {
-        out.verdict = "error";
-        out.error = "the grader's GL driver (" + out.renderer.renderer + ") supports GLSL up to " +
-                    std::to_string(limit) + " and these shaders use #version " +
-                    std::to_string(version) + " features it lacks: the check cannot run here";
-        take_side();
-        out.timings.total_ms = ms_since(start);
-        return out;
-      }
-      DiagnosticSink retry;
-      program = harness.build(v2, f2, retry, outputs);
-      out.driver = std::move(retry);
-      out.notes.push_back("the grader's GL driver supports GLSL up to " + std::to_string(limit) +
-                          "; the shaders use nothing newer, so they were compiled as #version " +
-                          std::to_string(limit));
-    }
+  if (!program.build.ok && !build_at_driver_version(harness, vertex, fragment, outputs, program, out)) {
+    take_side();
+    out.timings.total_ms = ms_since(start);
+    return out;
   }
   for (const auto& a : out.lint.compiled.reflection.attributes)
     if (a.location >= 0) program.fixed_inputs.emplace_back(a.name, a.location);

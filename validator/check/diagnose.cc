@@ -432,22 +432,26 @@ std::string degenerate_output(const std::vector<Observation>& obs) {
   return "";
 }
 
+// An output that is NaN, 0 or one colour everywhere is said at once for every failing term: no
+// mistake of the catalogue is worth searching for, and the sentence says more than "unexplained".
+bool said_degenerate(const std::vector<Observation>& obs, std::vector<TermResult>& terms) {
+  const std::string all = degenerate_output(obs);
+  if (all.empty()) return false;
+  for (auto& term : terms) {
+    if (term.status != TermStatus::Fail || term.id == "position") continue;
+    Diagnosis d;
+    d.explanation = all;
+    d.hint = "look at what main() writes to the output before the lighting terms";
+    term.diagnosis = std::move(d);
+  }
+  return true;
+}
+
 }  // namespace
 
 void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
                     const EvalSettings& settings, std::vector<TermResult>& terms, bool pairs) {
-  // An output that is NaN, 0 or one colour everywhere is said at once: no mistake of the
-  // catalogue is worth searching for, and the sentence says more than "unexplained".
-  if (const std::string all = degenerate_output(obs); !all.empty()) {
-    for (auto& term : terms) {
-      if (term.status != TermStatus::Fail || term.id == "position") continue;
-      Diagnosis d;
-      d.explanation = all;
-      d.hint = "look at what main() writes to the output before the lighting terms";
-      term.diagnosis = std::move(d);
-    }
-    return;
-  }
+  if (said_degenerate(obs, terms)) return;
   std::map<TermResult*, std::vector<Candidate>> found;
   std::map<std::string, int> explains;  // mistake id → how many failing terms it explains
   std::map<TermResult*, std::vector<const Observation*>> observed;

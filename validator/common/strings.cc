@@ -100,8 +100,6 @@ std::string json_escape(std::string_view s) {
   return out;
 }
 
-namespace {
-
 // The length of the valid UTF-8 sequence at s[i] (1 to 4) and its code point, or 0 when s[i] does not
 // start one (overlong forms, surrogates and values past U+10FFFF are not UTF-8).
 size_t utf8_sequence(std::string_view s, size_t i, unsigned& cp) {
@@ -133,6 +131,8 @@ size_t utf8_sequence(std::string_view s, size_t i, unsigned& cp) {
     return 0;
   return len;
 }
+
+namespace {
 
 bool invisible(unsigned cp, bool keep_layout) {
   if (keep_layout && (cp == '\n' || cp == '\t')) return false;

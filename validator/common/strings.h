@@ -33,4 +33,8 @@ std::string visible_text(std::string_view s, bool keep_layout = true);
 // Whether visible_text would change `s`.
 bool has_invisible(std::string_view s, bool keep_layout = true);
 
+// The length of the valid UTF-8 sequence at s[i] (1 to 4) and its code point in `cp`, or 0 when
+// s[i] does not start one (overlong forms, surrogates and values past U+10FFFF are not UTF-8).
+size_t utf8_sequence(std::string_view s, size_t i, unsigned& cp);
+
 }  // namespace fiatlux
