@@ -291,8 +291,33 @@ class Loader {
   }
 
   // Two semantics mapped to the same top-level uniform name would make the check ambiguous.
+  // Two semantics bound to one name: the host would set one uniform for both, and the check would
+  // feed one quantity's value where the other is read. Each struct's members, the vertex inputs,
+  // and every uniform name (transforms, structs, counts, the global ambient) must be distinct.
+  static Status unique_members(const std::vector<Field>& fields, const std::string& owner) {
+    for (size_t i = 0; i < fields.size(); ++i)
+      for (size_t k = 0; k < i; ++k)
+        if (fields[i].name == fields[k].name)
+          return make_error(ErrorKind::Input,
+                            owner + " binds \"" + fields[k].semantic + "\" and \"" +
+                                fields[i].semantic + "\" to the same name \"" + fields[i].name +
+                                "\" (also at " + fields[k].where.str() + ")",
+                            fields[i].where,
+                            "give each its own name: one uniform cannot hold two of the model's "
+                            "quantities here");
+    return ok_status();
+  }
+
   Status unique_names() {
+    if (auto s = unique_members(spec_.attributes, "\"attributes\""); !s) return s;
+    if (auto s = unique_members(spec_.material.members, "the material"); !s) return s;
+    for (const auto& l : spec_.lights)
+      if (auto s = unique_members(l.uniform.members,
+                                  std::string("the ") + light_kind_name(l.kind) + " light");
+          !s)
+        return s;
     std::vector<std::pair<std::string, Location>> names;
+    if (spec_.global_ambient) names.emplace_back(spec_.global_ambient->name, spec_.global_ambient->where);
     for (const auto& f : spec_.transforms) names.emplace_back(f.name, f.where);
     names.emplace_back(spec_.material.name, spec_.material.where);
     for (const auto& l : spec_.lights) {

@@ -149,6 +149,30 @@ TEST(SpecLoader, SameUniformNameTwice) {
   EXPECT_NE(msg.find("uniform name \"dirLight\" is used twice"), std::string::npos) << msg;
 }
 
+// Two of the model's quantities bound to one GLSL name would load and then check the wrong
+// uniform: an error at the second binding, naming the first.
+TEST(SpecLoader, TwoQuantitiesBoundToOneNameAreRejected) {
+  auto msg = error_of(edited(R"("specular":  { "name": "specular",  "type": "vec3" },)",
+                             R"("specular":  { "name": "diffuse",  "type": "vec3" },)"));
+  EXPECT_NE(msg.find("the material binds \"diffuse\" and \"specular\" to the same name "
+                     "\"diffuse\""),
+            std::string::npos)
+      << msg;
+  EXPECT_EQ(msg.rfind("specs/x.json:", 0), 0u) << "at its file:line:col: " << msg;
+  msg = error_of(edited(R"("normal":   { "name": "normal",   "type": "vec3", "location": 1 })",
+                        R"("normal":   { "name": "position", "type": "vec3", "location": 1 })"));
+  EXPECT_NE(msg.find("\"attributes\" binds \"position\" and \"normal\""), std::string::npos)
+      << msg;
+  msg = error_of(edited(R"("on":          { "name": "on",          "type": "bool" },
+        "position":    { "name": "pos",         "type": "vec3" },
+        "ambient":     { "name": "ambient",     "type": "vec3" },)",
+                        R"("on":          { "name": "on",          "type": "bool" },
+        "position":    { "name": "pos",         "type": "vec3" },
+        "ambient":     { "name": "pos",     "type": "vec3" },)"));
+  EXPECT_NE(msg.find("the point light binds \"position\" and \"ambient\""), std::string::npos)
+      << msg;
+}
+
 TEST(SpecLoader, UnreadableInputsNameTheFile) {
   auto missing = load_spec("/nonexistent/spec.json");
   ASSERT_FALSE(missing.ok());
