@@ -29,10 +29,32 @@ Fit fit_all(const std::vector<const Observation*>& obs, const Hypothesis& h,
 // fit_all for a hypothesis that is expected not to fit: stops at the first failing sample (most
 // of the catalogue is rejected within a few samples), and evaluates in full only a hypothesis that
 // fits every sample. A rejected hypothesis's Fit counts the samples up to its first failure.
-Fit fit_or_reject(const std::vector<const Observation*>& obs, const Hypothesis& h,
-                  const EvalSettings& settings) {
+// Per observation of a failing term, the samples where the exact model fails (failing_samples):
+// a hypothesis is tried there first, where it is most likely to be wrong too.
+using Residuals = std::map<const Observation*, std::vector<size_t>>;
+
+// `h` on the samples of `obs` where the model fails (Residuals), stopping at the first failure.
+Fit residual_fit(const std::vector<const Observation*>& obs, const Hypothesis& h,
+                 const EvalSettings& settings, const Residuals& residuals) {
   EvalSettings quick = settings;
   quick.stop_at_first_failure = true;
+  Fit all;
+  for (const auto* o : obs)
+    if (auto it = residuals.find(o); it != residuals.end() && !it->second.empty()) {
+      merge(all, evaluate_samples(*o, h, quick, it->second));
+      if (all.failed > 0) break;
+    }
+  return all;
+}
+
+Fit fit_or_reject(const std::vector<const Observation*>& obs, const Hypothesis& h,
+                  const EvalSettings& settings, const Residuals* residuals = nullptr) {
+  EvalSettings quick = settings;
+  quick.stop_at_first_failure = true;
+  if (residuals) {
+    Fit first = residual_fit(obs, h, settings, *residuals);
+    if (first.failed > 0) return first;
+  }
   Fit partial;
   for (const auto* o : obs) {
     merge(partial, evaluate(*o, h, quick));
@@ -254,7 +276,7 @@ using ByTerm = std::map<std::string, std::vector<const Observation*>>;
 // the specular term because the specular probes happen to set k_d = 0 must also fit the ambient
 // probes it belongs to.
 bool fits_its_home(const Candidate& c, const std::string& term, const ByTerm& by_term,
-                   const EvalSettings& settings) {
+                   const EvalSettings& settings, const Residuals& residuals) {
   const Hypothesis h = hypothesis_of(c);
   for (const auto* e : {c.entry, c.second}) {
     if (!e) continue;
@@ -262,7 +284,7 @@ bool fits_its_home(const Candidate& c, const std::string& term, const ByTerm& by
     if (home.empty() || home == term) continue;
     auto it = by_term.find(home);
     if (it == by_term.end()) continue;
-    if (!fit_or_reject(it->second, h, settings).fits()) return false;
+    if (!fit_or_reject(it->second, h, settings, &residuals).fits()) return false;
   }
   return true;
 }
@@ -270,22 +292,21 @@ bool fits_its_home(const Candidate& c, const std::string& term, const ByTerm& by
 std::vector<Candidate> explain(const std::string& term, const std::vector<const Observation*>& mine,
                                const std::vector<const Observation*>& passing,
                                const ByTerm& by_term, const EvalSettings& settings,
-                               Candidate& closest, bool pairs, Verdicts& verdicts) {
+                               Candidate& closest, bool pairs, Verdicts& verdicts,
+                               const Residuals& residuals) {
   // A candidate that fits this term's probes must also fit its own term's probes (cheap: it
   // usually fails there at once) and no probe of a passing term may refute it; both verdicts are
   // kept across terms.
-  auto survives = [&](const Candidate& c) {
-    const std::string key = candidate_key(c) + "#" + term;
+  auto at_home = [&](const Candidate& c) {
+    const std::string key = candidate_key(c) + "#home:" + term;
     if (auto it = verdicts.find(key); it != verdicts.end()) return it->second;
-    bool ok = fits_its_home(c, term, by_term, settings);
-    if (ok) {
-      const std::string rkey = candidate_key(c);
-      auto r = verdicts.find(rkey);
-      if (r == verdicts.end()) r = verdicts.emplace(rkey, !refuted(c, passing, settings)).first;
-      ok = r->second;
-    }
-    verdicts.emplace(key, ok);
-    return ok;
+    return verdicts.emplace(key, fits_its_home(c, term, by_term, settings, residuals))
+        .first->second;
+  };
+  auto unrefuted = [&](const Candidate& c) {
+    const std::string key = candidate_key(c);
+    if (auto it = verdicts.find(key); it != verdicts.end()) return it->second;
+    return verdicts.emplace(key, !refuted(c, passing, settings)).first->second;
   };
   // Only the mistakes the spec's conventions can have (every probe carries them in its scene).
   // Pointers into the static catalogue: the candidates returned keep them.
@@ -302,15 +323,22 @@ std::vector<Candidate> explain(const std::string& term, const std::vector<const 
   std::vector<Candidate> found;
   bool have_closest = false;
   int budget = kHypothesisBudget;
-  auto consider = [&](Candidate c, const Hypothesis& h) {
-    if (budget-- <= 0) return;
-    c.fit = fit_or_reject(mine, h, settings);
-    if (c.fit.fits() && survives(c)) {
-      found.push_back(c);
-    } else if (!have_closest || closer(c.fit, closest.fit)) {
+  auto near_miss = [&](const Candidate& c) {
+    if (!have_closest || closer(c.fit, closest.fit)) {
       closest = c;
       have_closest = true;
     }
+  };
+  // The cheapest evidence first: this term's samples where the model fails, then the candidate's
+  // own term's probes, then every sample of this term, then the passing terms' probes.
+  auto consider = [&](Candidate c, const Hypothesis& h) {
+    if (budget-- <= 0) return;
+    c.fit = residual_fit(mine, h, settings, residuals);
+    if (c.fit.failed > 0) return near_miss(c);
+    if (!at_home(c)) return near_miss(c);
+    c.fit = fit_or_reject(mine, h, settings);
+    if (!c.fit.fits()) return near_miss(c);
+    if (unrefuted(c)) found.push_back(c);
   };
   for (const MistakeEntry* p : catalogue)
     if (usable(*p)) consider(Candidate(p), p->hypothesis);
@@ -325,7 +353,7 @@ std::vector<Candidate> explain(const std::string& term, const std::vector<const 
     }
   }
   if (!found.empty() || !pairs) return found;
-  for (size_t i = 0; i < catalogue.size() && found.empty(); ++i) {
+  for (size_t i = 0; i < catalogue.size() && found.empty() && budget > 0; ++i) {
     const auto& a = *catalogue[i];
     if (a.needs_mesh && !meshes) continue;
     for (size_t j = i + 1; j < catalogue.size(); ++j) {
@@ -333,10 +361,7 @@ std::vector<Candidate> explain(const std::string& term, const std::vector<const 
       if ((b.needs_mesh && !meshes) || (a.accepted && b.accepted)) continue;
       if (a.hypothesis.input != InputDeviation::None && b.hypothesis.input != InputDeviation::None)
         continue;
-      if (budget-- <= 0) return found;
-      Candidate c(&a, &b);
-      c.fit = fit_or_reject(mine, combine(a.hypothesis, b.hypothesis), settings);
-      if (c.fit.fits() && survives(c)) found.push_back(c);
+      consider(Candidate(&a, &b), combine(a.hypothesis, b.hypothesis));
     }
   }
   return found;
@@ -460,6 +485,12 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
   // The probes of the terms that pass: the evidence against a name (refuted above).
   std::vector<const Observation*> passing;
   Verdicts verdicts;
+  Residuals residuals;
+  for (const auto& term : terms) {
+    if (term.status != TermStatus::Fail) continue;
+    for (const auto& o : obs)
+      if (probes::term_id(o.term()) == term.id) residuals[&o] = failing_samples(o, settings, 32);
+  }
   ByTerm by_term;
   for (const auto& o : obs) by_term[probes::term_id(o.term())].push_back(&o);
   for (const auto& term : terms) {
@@ -477,7 +508,8 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
     if (observed[&term].empty()) continue;
     Candidate closest;
     found[&term] =
-        explain(term.id, observed[&term], passing, by_term, settings, closest, pairs, verdicts);
+        explain(term.id, observed[&term], passing, by_term, settings, closest, pairs, verdicts,
+                residuals);
 
     nearest[&term] = closest;
     std::set<std::string> ids;

@@ -168,22 +168,61 @@ std::vector<Prediction> predict_exact(const probes::Probe& probe, const EvalSett
   return out;
 }
 
+namespace {
+
+// Scores landed sample i of a point probe against `h` into `fit`.
+void score_point(const probes::Probe& probe, const harness::ProbeResult& result, size_t i,
+                 const Hypothesis& h, const EvalSettings& settings,
+                 const std::vector<Prediction>* cached, Fit& fit) {
+  const auto& s = probe.samples[i];
+  SampleEval e;
+  e.probe = probe.id;
+  e.index = static_cast<int>(i);
+  e.pixel = s.pixel;
+  e.p = s.p;
+  e.n = s.n;
+  e.got = glm::dvec3(result.color[i]);
+  score_sample(std::move(e), cached ? (*cached)[i] : predict_sample(probe, i, h, settings),
+               settings, fit);
+}
+
+}  // namespace
+
 Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, const Hypothesis& h,
              const EvalSettings& settings, const std::vector<Prediction>* exact) {
   Fit fit;
   const bool cached = exact != nullptr && exact->size() == probe.samples.size() && is_exact(h);
   for (size_t i = 0; i < probe.samples.size() && i < result.color.size(); ++i) {
     if (!result.landed[i]) continue;
-    const auto& s = probe.samples[i];
-    SampleEval e;
-    e.probe = probe.id;
-    e.index = static_cast<int>(i);
-    e.pixel = s.pixel;
-    e.p = s.p;
-    e.n = s.n;
-    e.got = glm::dvec3(result.color[i]);
-    score_sample(std::move(e), cached ? (*exact)[i] : predict_sample(probe, i, h, settings),
-                 settings, fit);
+    score_point(probe, result, i, h, settings, cached ? exact : nullptr, fit);
+    if (settings.stop_at_first_failure && fit.failed > 0) break;
+  }
+  return fit;
+}
+
+std::vector<size_t> failing_samples(const Observation& o, const EvalSettings& settings,
+                                    size_t limit) {
+  std::vector<size_t> out;
+  if (!o.probe) return out;
+  const auto& probe = *o.probe;
+  const bool cached = o.exact != nullptr && o.exact->size() == probe.samples.size();
+  for (size_t i = 0; i < probe.samples.size() && i < o.result.color.size() && out.size() < limit;
+       ++i) {
+    if (!o.result.landed[i]) continue;
+    Fit one;
+    score_point(probe, o.result, i, Hypothesis{}, settings, cached ? o.exact : nullptr, one);
+    if (one.failed > 0) out.push_back(i);
+  }
+  return out;
+}
+
+Fit evaluate_samples(const Observation& o, const Hypothesis& h, const EvalSettings& settings,
+                     const std::vector<size_t>& indices) {
+  Fit fit;
+  if (!o.probe) return fit;
+  for (size_t i : indices) {
+    if (i >= o.probe->samples.size() || i >= o.result.color.size() || !o.result.landed[i]) continue;
+    score_point(*o.probe, o.result, i, h, settings, nullptr, fit);
     if (settings.stop_at_first_failure && fit.failed > 0) break;
   }
   return fit;
