@@ -1,0 +1,24 @@
+// Steps of run_check (check.cc) that live in files of their own.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "check/check.h"
+#include "harness/harness.h"
+
+namespace fiatlux::check {
+
+// source_variants.cc: notes on the passing terms for the accepted variants the output cannot tell
+// from the model (r built by hand, the cone test on cosines), read from the source.
+void note_source_variants(const SourceFile& vertex, const SourceFile& fragment,
+                          std::vector<TermResult>& terms);
+
+// driver_version.cc: when the driver refused only the shaders' #version (4.60 on llvmpipe's
+// 4.50), rebuilds `program` at the driver's highest version if glslang accepts the pair there (a
+// note says so); otherwise sets verdict error and returns false. True when nothing was to do.
+bool build_at_driver_version(harness::Harness& harness, const SourceFile& vertex,
+                             const SourceFile& fragment, const std::vector<std::string>& outputs,
+                             harness::DriverProgram& program, CheckResult& out);
+
+}  // namespace fiatlux::check
