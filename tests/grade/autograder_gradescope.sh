@@ -35,7 +35,7 @@ check "$r" 'full > 0 and 0 < d["score"] < full and "blinn_phong" in json.dumps(d
 r=$(layout nested "$src/shaders/reference" hw3/shaders); run "$r"
 check "$r" 'full > 0 and d["score"] == full'
 r=$(layout hanging "$src/tests/grade/hostile/infinite_loop"); run "$r"
-check "$r" 'd["score"] == 0 and full > 0 and "timed out after 3 s" in json.dumps(d)'
+check "$r" 'd["score"] == 0 and full > 0 and "did not finish drawing within the 3 s limit" in json.dumps(d)'
 r=$(layout empty ""); run "$r"
 check "$r" 'd["score"] == 0 and "cannot read" in json.dumps(d)'
 # A link in the upload is refused and nothing it points at is read: a symbolic link to a grader-side

@@ -34,7 +34,7 @@ check "$r" 'd["gradable"] and d["score"] == 1 and d["tests"]'
 r=$(layout failing "$src/tests/mutants/diffuse_unclamped"); run "$r"
 check "$r" 'd["gradable"] and 0 < d["score"] < 1 and "diffuse_unclamped" in json.dumps(d)'
 r=$(layout hanging "$src/tests/grade/hostile/infinite_loop"); run "$r"
-check "$r" 'd["score"] == 0 and "timed out after 3 s" in json.dumps(d)'
+check "$r" 'd["score"] == 0 and "did not finish drawing within the 3 s limit" in json.dumps(d)'
 printf 'SECRET-TOKEN-do-not-show\n' > "$work/secret.txt"
 r=$(layout symlink "$src/shaders/reference"); ln -sf "$work/secret.txt" "$r/student/shader.frag"; run "$r"
 check "$r" 'd["score"] == 0 and "shader.frag is a symbolic link: submit the file itself" in d["message"] and "SECRET" not in json.dumps(d)'

@@ -109,7 +109,11 @@ def expect(corpus, out):
         fail(f"no result for {missing}")
     for n in names:
         r = table[n]
-        got = f"{r['verdict']}: {r['error']}"
+        reason = r["error"]
+        report = os.path.join(out, n, "report.json")
+        if not reason and os.path.isfile(report):
+            reason = load(report).get("fail_reason", "")
+        got = f"{r['verdict']}: {reason}"
         exp_file = os.path.join(corpus, n, "expect")
         if os.path.exists(exp_file):
             pattern = open(exp_file).read().strip()

@@ -29,14 +29,16 @@ for d in "$work/class"/*/; do
   n=$(basename "$d")
   [[ -f $work/out/$n/report.txt && -f $work/out/$n/junit.xml ]] || { echo "FAIL: $n lacks a format"; exit 1; }
 done
-grep -q "timed out after $timeout s" "$work/out/hostile_infinite_loop/report.txt" || { echo "FAIL: text"; exit 1; }
-# Timed out while rendering: the lint record came first and is kept.
+grep -q "did not finish drawing within the $timeout s limit" "$work/out/hostile_infinite_loop/report.txt" || { echo "FAIL: text"; exit 1; }
+# The student's shader never finished drawing: their fail (not the grader's error), scored 0, with
+# the lint record that came before the draws kept.
 /usr/bin/python3 - "$work/out/hostile_infinite_loop/report.json" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
-assert r["verdict"] == "error" and r["error_stage"] == "render", r.get("error_stage")
+assert r["verdict"] == "fail" and "error" not in r, (r["verdict"], r.get("error"))
+assert r["draw_limit_s"] == 5 and "loop that never ends" in r["fail_reason"], r.get("fail_reason")
 assert r["score"] == 0 and r["max_score"] > 0 and "lint" in r
-print("ok: a timed-out render keeps its lint and scores 0 of", r["max_score"])
+print("ok: a shader that never finishes drawing fails, keeps its lint and scores 0 of", r["max_score"])
 PY
 # No child outlives the batch.
 if pgrep -f "grade-one .*$work/class" >/dev/null; then echo "FAIL: children left running"; exit 1; fi

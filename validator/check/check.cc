@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
-#include <future>
 #include <optional>
 #include <set>
 
 #include "check/check_steps.h"
 #include "check/diagnose.h"
+#include "check/prefetch.h"
 #include "harness/capture.h"
 #include "harness/harness.h"
 
@@ -124,14 +124,6 @@ void driver_second_opinion(const spec::Spec& spec, const SourceFile& vertex,
   }
 }
 
-// Runs `work` on a thread of its own when `parallel` and one can be had, otherwise on the calling
-// thread when its result is asked for.
-template <typename Work>
-auto beside(bool parallel, Work work) {
-  return std::async(parallel ? std::launch::async | std::launch::deferred : std::launch::deferred,
-                    std::move(work));
-}
-
 }  // namespace
 
 
@@ -151,227 +143,144 @@ Expected<Quality> parse_quality(const std::string& s) {
                     {}, "use quick, standard or thorough");
 }
 
-CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
-                      const CheckOptions& options) {
-  const auto start = Clock::now();
-  CheckResult out;
-  out.quality = quality_name(options.quality);
-  out.scene = spec.scene;
-  // The report names the driver settings only once something was rendered. On two threads they
-  // are set now, before the other thread starts; on one, once the lint has passed.
-  DriverSettings driver;
-  if (options.parallel) driver = choose_driver_settings(options.quality);
-  probes::CatalogueOptions copt;
-  copt.lights = available_lights(spec);
-  copt.grid = options.grid > 0 ? options.grid
-              : options.quality == Quality::Quick ? 16
-              : options.quality == Quality::Thorough ? 64
-                                                     : 32;
-  copt.extremes = options.quality == Quality::Thorough;
-  const auto meshes = options.quality == Quality::Quick ? std::vector<probes::MeshProbe>{}
-                                                        : probes::mesh_probes(copt);
+BackendSource::BackendSource(gl::BackendKind kind, gl::DrawClock* clock)
+    : kind_(kind), clock_(clock) {}
+BackendSource::BackendSource(gl::RenderBackend& given) : backend_(&given) {}
 
-  const auto catalogue = probes::catalogue(copt);
-  const auto settings = eval_settings(spec);
-  // Everything drawn with the capture pass: the mesh probes, then the reports' render scene.
-  std::vector<probes::MeshProbe> captured = meshes;
-  if (options.keep_samples) captured.push_back(render_probe(copt.lights, 240, 180));
+Expected<gl::RenderBackend*> BackendSource::get() {
+  if (backend_) return backend_;
+  if (failed_) return *failed_;
+  auto made = gl::RenderBackend::create(*kind_);
+  if (!made) {
+    failed_ = made.error();
+    return *failed_;
+  }
+  owned_ = clock_ ? gl::clocked(std::move(*made), *clock_) : std::move(*made);
+  backend_ = owned_.get();
+  return backend_;
+}
 
-  // Side by side, on two threads (CheckOptions::parallel): this one makes its GL context while
-  // the other lints (glslang, CPU only); when the lint passes, the other thread starts the mesh
-  // probes' capture pass in a context of its own (harness/capture.h), whose JIT compile then
-  // overlaps the student's, computes the exact model's prediction for every point sample and
-  // counts the SPIR-V, while this one compiles and draws the student's pair. The result does not
-  // depend on the overlap; only the time does.
-  struct Linted {
-    lint::LintResult lint;
-    double ms = 0.0;
-  };
-  struct Beside {
-    std::unique_ptr<harness::CaptureJob> captures;
-    std::vector<std::vector<Prediction>> exact;  // per catalogue probe
-    ShaderCost cost;
-    double cost_ms = 0.0;
-  };
-  // The lint goes to this thread through a promise that outlives the worker (declared before it,
-  // captured by reference, so a worker std::async could not start and runs later still has it).
-  std::promise<Linted> lint_promise;
-  auto lint_done = lint_promise.get_future();
-  auto beside_work = beside(options.parallel, [&]() {
-    Beside b;
-    auto t0 = Clock::now();
-    bool clean = false;
-    try {
-      Linted l{options.lint ? *options.lint : lint::run_lint(spec, vertex, fragment), 0.0};
-      l.ms = ms_since(t0);
-      clean = l.lint.stopping() == 0;
-      lint_promise.set_value(std::move(l));
-    } catch (...) {
-      lint_promise.set_exception(std::current_exception());  // rethrown by lint_done.get()
-      return b;
-    }
-    if (!clean) return b;
-    if (!captured.empty() && options.parallel)
-      b.captures = std::make_unique<harness::CaptureJob>(options.backend, captured);
-    for (const auto& probe : catalogue) b.exact.push_back(predict_exact(probe, settings));
-    t0 = Clock::now();
-    if (options.cost) count_spirv(vertex, fragment, b.cost);
-    b.cost_ms = ms_since(t0);
-    return b;
-  });
-  // Beside the lint, the context; on one thread (or when no thread could be had) the lint comes
-  // first, and a pair with lint errors makes no context at all (grade's template of unrendered
-  // terms relies on that: its process forks afterwards).
-  const bool overlapped =
-      beside_work.wait_for(std::chrono::seconds(0)) != std::future_status::deferred;
-  Expected<std::unique_ptr<gl::RenderBackend>> backend =
-      make_error(ErrorKind::Unavailable, "no GL context made yet");
-  auto t = Clock::now();
-  if (overlapped) {
-    backend = gl::RenderBackend::create(options.backend);
-    out.timings.context_ms = ms_since(t);
-  } else {
-    beside_work.wait();
-  }
-  {
-    Linted l = lint_done.get();
-    out.lint = std::move(l.lint);
-    out.timings.lint_ms = l.ms;
-  }
-  if (!overlapped && out.lint.stopping() == 0) {
-    if (!options.parallel) driver = choose_driver_settings(options.quality);
-    t = Clock::now();
-    backend = gl::RenderBackend::create(options.backend);
-    out.timings.context_ms = ms_since(t);
-  }
-  // The rest of the other thread's work: asked for when the meshes need the captures.
-  Beside side;
-  bool side_taken = false;
-  auto take_side = [&]() {
-    if (side_taken) return;
-    side_taken = true;
-    side = beside_work.get();
-    out.cost = std::move(side.cost);
-    out.timings.cost_ms = side.cost_ms;
-  };
-  if (out.lint.stopping() > 0) {
-    out.verdict = "fail";
-    out.notes.push_back(out.lint.compiled.ok()
-                            ? "the harness cannot feed this interface (see the lint errors): "
-                              "nothing was rendered"
-                            : "the shaders do not compile or link: nothing was rendered");
-    // Without a context (no driver) the lint errors stand alone.
-    if (!out.lint.compiled.ok() && options.driver_second_opinion) {
-      if (!overlapped) backend = gl::RenderBackend::create(options.backend);
-      if (backend) driver_second_opinion(spec, vertex, fragment, **backend, out);
-    }
-    out.terms = unrendered_terms(spec, out.lint.compiled.ok()
-                                           ? "not rendered: the harness cannot feed the shaders"
-                                           : "not rendered: the shaders do not compile or link");
-    out.timings.total_ms = ms_since(start);
-    return out;
-  }
-  if (!backend) {
-    out.verdict = "error";
-    out.error = backend.error().message;
-    out.timings.total_ms = ms_since(start);
-    return out;
-  }
-  out.renderer = (*backend)->info();
-  out.jit = driver.jit;
-  out.raster = driver.raster;
+namespace {
 
-  harness::Harness harness(**backend, spec);
-  t = Clock::now();
-  // Capture every float-vector vertex output besides gl_Position (the vertex stage on its own).
+Plan plan_check(const spec::Spec& spec, const CheckOptions& options) {
+  Plan plan;
+  plan.copt.lights = available_lights(spec);
+  plan.copt.grid = options.grid > 0                       ? options.grid
+                   : options.quality == Quality::Quick    ? 16
+                   : options.quality == Quality::Thorough ? 64
+                                                          : 32;
+  plan.copt.extremes = options.quality == Quality::Thorough;
+  if (options.quality != Quality::Quick) plan.meshes = probes::mesh_probes(plan.copt);
+  plan.catalogue = probes::catalogue(plan.copt);
+  plan.settings = eval_settings(spec);
+  plan.captured = plan.meshes;
+  if (options.keep_samples) plan.captured.push_back(render_probe(plan.copt.lights, 240, 180));
+  return plan;
+}
+
+// Lint stopped the check: nothing is rendered, every term fails, and when glslang rejected the pair
+// the driver is asked for its opinion (without a context the lint errors stand alone).
+void stop_at_lint(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
+                  const CheckOptions& options, BackendSource& source, CheckResult& out) {
+  const bool compiled = out.lint.compiled.ok();
+  out.verdict = "fail";
+  out.notes.push_back(compiled ? "the harness cannot feed this interface (see the lint errors): "
+                                 "nothing was rendered"
+                               : "the shaders do not compile or link: nothing was rendered");
+  if (!compiled && options.driver_second_opinion)
+    if (auto backend = source.get()) driver_second_opinion(spec, vertex, fragment, **backend, out);
+  out.terms = unrendered_terms(spec, compiled ? "not rendered: the harness cannot feed the shaders"
+                                              : "not rendered: the shaders do not compile or link");
+}
+
+// The driver's compile and link of the student's pair, with every float-vector vertex output
+// besides gl_Position captured (the vertex stage on its own). None when it stops the check.
+std::optional<harness::DriverProgram> build_stage(const spec::Spec& spec, harness::Harness& harness,
+                                                  const SourceFile& vertex,
+                                                  const SourceFile& fragment, CheckResult& out) {
   std::vector<std::string> outputs;
   for (const auto& v : out.lint.compiled.reflection.vertex_outputs) {
     const auto& ty = v.type;
-    if (ty.is_struct || ty.array_size != 0 || ty.is_integer || ty.has_bool || ty.is_double) continue;
+    if (ty.is_struct || ty.array_size != 0 || ty.is_integer || ty.has_bool || ty.is_double)
+      continue;
     if (ty.name == "vec2" || ty.name == "vec3" || ty.name == "vec4" || ty.name == "float")
       outputs.push_back(v.name);
   }
   auto program = harness.build(vertex, fragment, out.driver, outputs);
-  if (!program.build.ok && !build_at_driver_version(harness, vertex, fragment, outputs, program, out)) {
-    take_side();
-    out.timings.total_ms = ms_since(start);
-    return out;
-  }
+  if (!program.build.ok &&
+      !build_at_driver_version(harness, vertex, fragment, outputs, program, out))
+    return std::nullopt;
   for (const auto& a : out.lint.compiled.reflection.attributes)
     if (a.location >= 0) program.fixed_inputs.emplace_back(a.name, a.location);
-  out.timings.build_ms = ms_since(t);
   if (!program.build.ok) {
     out.verdict = "fail";
-    out.notes.push_back("glslang accepted the pair but the GL driver rejects it (the renderer "
-                        "line names it): see its messages");
+    out.notes.push_back(
+        "glslang accepted the pair but the GL driver rejects it (the renderer "
+        "line names it): see its messages");
     out.terms = unrendered_terms(spec, "not rendered: the GL driver rejects the shaders");
-    take_side();
-    out.timings.total_ms = ms_since(start);
-    return out;
+    return std::nullopt;
   }
   note_uniform_differences(out.lint.compiled.reflection, program, out.notes);
   if (program.build.feedback_dropped)
-    out.notes.push_back("the driver could not capture gl_Position; landing is assumed, not checked");
+    out.notes.push_back(
+        "the driver could not capture gl_Position; landing is "
+        "assumed, not checked");
+  return program;
+}
 
+struct Drawn {
   std::vector<Observation> observations;
-  t = Clock::now();
-  // Draws each probe; the first that cannot be drawn ends the check with verdict "error" (not the
-  // student's fault: the driver failed).
-  auto observe = [&](const auto& probes, auto&& draw) {
-    for (const auto& probe : probes) {
-      auto r = draw(probe);
-      if (!r) {
-        out.verdict = "error";
-        out.error = "probe " + probe.id + ": " + r.error().message;
-        out.timings.total_ms = ms_since(start);
-        return false;
-      }
-      observations.push_back(hold(probe, std::move(*r)));
-    }
-    return true;
-  };
-  {
-    // The point probes in one batch: on GL one framebuffer of tiles, read back once.
-    std::string failed;
-    auto points = harness.run_all(program, catalogue, &failed);
-    if (!points) {
-      out.verdict = "error";
-      out.error = (failed.empty() ? "point probes" : "probe " + failed) + ": " +
-                  points.error().message;
-      out.timings.total_ms = ms_since(start);
-      return out;
-    }
-    for (size_t k = 0; k < catalogue.size(); ++k)
-      observations.push_back(hold(catalogue[k], std::move((*points)[k])));
+  std::vector<gl::Readback> seen;  // the capture pass drawn beside, when it is usable
+};
+
+// Every probe drawn: the point probes in one batch (on GL one framebuffer of tiles, read back
+// once), then the meshes with the capture pass drawn beside when it came from the same renderer
+// (otherwise each mesh probe draws its own). The first draw that fails ends the check with verdict
+// "error": not the student's fault, the driver failed.
+std::optional<Drawn> draw_stage(harness::Harness& harness, const harness::DriverProgram& program,
+                                const Plan& plan, Prefetch& prefetch, CheckResult& out) {
+  Drawn d;
+  std::string failed;
+  auto points = harness.run_all(program, plan.catalogue, &failed);
+  if (!points) {
+    out.verdict = "error";
+    out.error =
+        (failed.empty() ? "point probes" : "probe " + failed) + ": " + points.error().message;
+    return std::nullopt;
   }
-  // The capture pass drawn beside: used when it came from the same renderer; otherwise (no
-  // thread, another backend answered, an error) each mesh probe draws its own here.
-  take_side();
-  for (size_t k = 0; k < catalogue.size() && k < side.exact.size(); ++k)
-    observations[k].exact = &side.exact[k];
-  std::vector<gl::Readback> seen;
+  for (size_t k = 0; k < plan.catalogue.size(); ++k)
+    d.observations.push_back(hold(plan.catalogue[k], std::move((*points)[k])));
+  Beside& side = prefetch.side();
+  for (size_t k = 0; k < plan.catalogue.size() && k < side.exact.size(); ++k)
+    d.observations[k].exact = &side.exact[k];
   if (side.captures) {
     auto c = side.captures->take();
     if (c && c->renderer.backend == out.renderer.backend &&
-        c->renderer.renderer == out.renderer.renderer && c->seen.size() == captured.size())
-      seen = std::move(c->seen);
+        c->renderer.renderer == out.renderer.renderer && c->seen.size() == plan.captured.size())
+      d.seen = std::move(c->seen);
   }
-  size_t mesh_index = 0;
-  if (!observe(meshes, [&](const probes::MeshProbe& p) {
-        const size_t i = mesh_index++;
-        return harness.run_mesh(program, p, i < seen.size() ? &seen[i] : nullptr);
-      }))
-    return out;
-  out.timings.draw_ms = ms_since(t);
+  for (size_t i = 0; i < plan.meshes.size(); ++i) {
+    const auto& probe = plan.meshes[i];
+    auto r = harness.run_mesh(program, probe, i < d.seen.size() ? &d.seen[i] : nullptr);
+    if (!r) {
+      out.verdict = "error";
+      out.error = "probe " + probe.id + ": " + r.error().message;
+      return std::nullopt;
+    }
+    d.observations.push_back(hold(probe, std::move(*r)));
+  }
+  return d;
+}
 
-  t = Clock::now();
-  out.vertex_outputs = match_vertex_outputs(observations, program.captured_outputs);
+// Term by term against the model, a scene's own terms only, then the failing terms diagnosed.
+void score_stage(const spec::Spec& spec, const CheckOptions& options, const Plan& plan,
+                 const harness::DriverProgram& program, const Drawn& drawn, CheckResult& out) {
+  out.vertex_outputs = match_vertex_outputs(drawn.observations, program.captured_outputs);
   for (const auto& v : out.vertex_outputs)
     if (v.normal_matrix_missing)
       out.notes.push_back("vertex output '" + v.name + "' holds " + v.matches +
                           ": use mat3(transpose(inverse(model))) * normal");
-  out.terms = score_terms(spec, observations, settings);
-  // A scene that lists its terms scores only those.
+  out.terms = score_terms(spec, drawn.observations, plan.settings);
   if (!spec.scene_terms.empty())
     for (auto& term : out.terms)
       if (std::find(spec.scene_terms.begin(), spec.scene_terms.end(), term.id) ==
@@ -381,20 +290,28 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
         term.diagnosis.reset();
       }
   if (options.diagnose)
-    diagnose_terms(spec, observations, settings, out.terms,
+    diagnose_terms(spec, drawn.observations, plan.settings, out.terms,
                    /*pairs=*/options.quality != Quality::Quick);
-  out.timings.evaluate_ms = ms_since(t);
-  if (options.keep_samples) {  // pictures for the HTML and PrairieLearn reports (samples.h)
-    out.series = plot_series(spec, observations, settings);
-    const auto& scene = captured.back();
-    const size_t at = captured.size() - 1;
-    if (auto r = harness.run_mesh(program, scene, at < seen.size() ? &seen[at] : nullptr))
-      out.renders.push_back(render_image(scene, *r, settings));
-  }
+}
 
-  t = Clock::now();
-  if (options.cost && !meshes.empty()) time_fragment(harness, program, meshes.front(), out.cost);
-  else out.cost.not_timed = meshes.empty() ? "quick quality draws no mesh" : "not asked";
+// What the reports show besides the terms: the pictures (keep_samples), the informative cost, the
+// verdict, the mistakes named, the accepted variants' notes and the lint findings' links.
+void report_stage(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
+                  const CheckOptions& options, const Plan& plan, harness::Harness& harness,
+                  const harness::DriverProgram& program, const Drawn& drawn, CheckResult& out) {
+  if (options.keep_samples) {  // pictures for the HTML and PrairieLearn reports (samples.h)
+    out.series = plot_series(spec, drawn.observations, plan.settings);
+    const auto& scene = plan.captured.back();
+    const size_t at = plan.captured.size() - 1;
+    if (auto r =
+            harness.run_mesh(program, scene, at < drawn.seen.size() ? &drawn.seen[at] : nullptr))
+      out.renders.push_back(render_image(scene, *r, plan.settings));
+  }
+  const auto t = Clock::now();
+  if (options.cost && !plan.meshes.empty())
+    time_fragment(harness, program, plan.meshes.front(), out.cost);
+  else
+    out.cost.not_timed = plan.meshes.empty() ? "quick quality draws no mesh" : "not asked";
   out.timings.cost_ms += ms_since(t);
 
   bool failed = false;
@@ -408,8 +325,84 @@ CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const So
   out.verdict = failed ? "fail" : "pass";
   note_source_variants(vertex, fragment, out.terms);
   link_lint_to_terms(spec, out);
+}
+
+// Times `step` into `ms`.
+template <typename Step>
+auto timed(double& ms, Step step) {
+  const auto t0 = Clock::now();
+  struct Record {
+    double& ms;
+    Clock::time_point t0;
+    ~Record() { ms += ms_since(t0); }
+  } record{ms, t0};
+  return step();
+}
+
+void run_stages(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
+                const CheckOptions& options, BackendSource& source, CheckResult& out) {
+  // The report names the driver settings only once something was rendered. On two threads they are
+  // set now, before the other thread starts; on one, once the lint has passed.
+  DriverSettings driver;
+  if (options.parallel) driver = choose_driver_settings(options.quality);
+  const Plan plan = plan_check(spec, options);
+  Prefetch prefetch(spec, vertex, fragment, options, plan,
+                    options.parallel ? source.kind() : std::nullopt);
+  // Beside the lint, the context; on one thread the lint comes first, and a pair that lint stops
+  // makes no context at all (grade's template of unrendered terms relies on that: its process forks
+  // afterwards).
+  if (prefetch.overlapped()) (void)timed(out.timings.context_ms, [&] { return source.get(); });
+  {
+    Linted l = prefetch.lint();
+    out.lint = std::move(l.lint);
+    out.timings.lint_ms = l.ms;
+  }
+  if (out.lint.stopping() > 0) return stop_at_lint(spec, vertex, fragment, options, source, out);
+  if (!prefetch.overlapped() && !options.parallel) driver = choose_driver_settings(options.quality);
+  auto backend = timed(out.timings.context_ms, [&] { return source.get(); });
+  if (!backend) {
+    out.verdict = "error";
+    out.error = backend.error().message;
+    return;
+  }
+  out.renderer = (*backend)->info();
+  out.jit = driver.jit;
+  out.raster = driver.raster;
+  harness::Harness harness(**backend, spec);
+  auto program = timed(out.timings.build_ms,
+                       [&] { return build_stage(spec, harness, vertex, fragment, out); });
+  // The rest of the other thread's work is taken before any exit, so its cost is reported.
+  auto take_cost = [&] {
+    Beside& side = prefetch.side();
+    out.cost = std::move(side.cost);
+    out.timings.cost_ms += side.cost_ms;
+  };
+  if (!program) return take_cost();
+  auto drawn = timed(out.timings.draw_ms,
+                     [&] { return draw_stage(harness, *program, plan, prefetch, out); });
+  take_cost();
+  if (!drawn) return;
+  timed(out.timings.evaluate_ms, [&] { score_stage(spec, options, plan, *program, *drawn, out); });
+  report_stage(spec, vertex, fragment, options, plan, harness, *program, *drawn, out);
+}
+
+}  // namespace
+
+CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
+                      const CheckOptions& options, BackendSource& backend) {
+  const auto start = Clock::now();
+  CheckResult out;
+  out.quality = quality_name(options.quality);
+  out.scene = spec.scene;
+  run_stages(spec, vertex, fragment, options, backend, out);
   out.timings.total_ms = ms_since(start);
   return out;
+}
+
+CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
+                      const CheckOptions& options) {
+  BackendSource source(options.backend, options.draw_clock);
+  return run_check(spec, vertex, fragment, options, source);
 }
 
 }  // namespace fiatlux::check

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "check/evaluate.h"
 #include "check/samples.h"
 #include "gl/backend.h"
+#include "gl/draw_clock.h"
 #include "lint/lint.h"
 #include "probes/catalogue.h"
 
@@ -83,6 +85,29 @@ struct CheckOptions {
   // The pair's lint when the caller ran it already (grade-one emits it before the check, so that
   // it survives a driver crash): not run again. Must be run_lint of the same spec and pair.
   const lint::LintResult* lint = nullptr;
+  // Counts the time the student's program spends drawing (gl/draw_clock.h) on the backend the
+  // check makes; `fiatlux grade` limits it. Must outlive the check.
+  gl::DrawClock* draw_clock = nullptr;
+};
+
+// Where a check gets its GL context: one it makes of a kind (on first use, so that a pair that
+// stops at lint makes none), or one the caller made (a test's stub backend, a driver shared by
+// several checks).
+class BackendSource {
+ public:
+  explicit BackendSource(gl::BackendKind kind, gl::DrawClock* clock = nullptr);
+  explicit BackendSource(gl::RenderBackend& given);
+
+  Expected<gl::RenderBackend*> get();  // made on the first call; the same one after
+  // The kind it makes, for a second context beside it (the capture pass); none for a given one.
+  std::optional<gl::BackendKind> kind() const { return kind_; }
+
+ private:
+  std::optional<gl::BackendKind> kind_;
+  gl::DrawClock* clock_ = nullptr;
+  gl::RenderBackend* backend_ = nullptr;
+  std::unique_ptr<gl::RenderBackend> owned_;
+  std::optional<Error> failed_;
 };
 
 struct CheckResult {
@@ -105,6 +130,13 @@ struct CheckResult {
   std::vector<RenderImage> renders;  // with keep_samples: the lit sphere on a plane
 };
 
+// The check's stages, in order (check.cc): plan (the probes and settings), lint (beside the
+// context, check/prefetch.h), build (the driver's compile and link), draw (every probe), score (term
+// by term), diagnose (the failing terms), report data (pictures, cost, verdict, notes). A stage
+// that stops the check fills the verdict; timings are recorded at the one exit.
+CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
+                      const CheckOptions& options, BackendSource& backend);
+// The same on a backend of options.backend's kind.
 CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
                       const CheckOptions& options);
 

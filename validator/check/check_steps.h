@@ -9,6 +9,17 @@
 
 namespace fiatlux::check {
 
+// What a check will draw and how it judges, fixed before anything runs (check.cc's plan step).
+struct Plan {
+  probes::CatalogueOptions copt;
+  std::vector<probes::Probe> catalogue;   // the point probes
+  std::vector<probes::MeshProbe> meshes;  // none at quick
+  // Everything drawn with the capture pass: the mesh probes, then (keep_samples) the reports'
+  // render scene, last.
+  std::vector<probes::MeshProbe> captured;
+  EvalSettings settings;
+};
+
 // source_variants.cc: notes on the passing terms for the accepted variants the output cannot tell
 // from the model (r built by hand, the cone test on cosines), read from the source.
 void note_source_variants(const SourceFile& vertex, const SourceFile& fragment,

@@ -72,7 +72,7 @@ int run_check_command(const CheckCommandOptions& opts);
 struct GradeCommandOptions {
   std::string spec, submissions, out, shard, backend = "auto", quality = "standard", scene;
   int jobs = 0, memory_mb = 2048;
-  double timeout_s = 10;
+  double timeout_s = 10, wall_limit_s = 0;
   std::vector<std::string> formats;
   bool force = false, retry_errors = false, quiet = false;
 };
@@ -82,6 +82,7 @@ struct GradeOneCommandOptions {
   std::string spec, submission, backend = "auto", quality = "standard", version, scene;
   std::vector<std::string> formats;
   bool serial = false;
+  double draw_limit_s = 0;
 };
 void add_grade_one_command(CLI::App& app, GradeOneCommandOptions& opts);
 int run_grade_one_command(const GradeOneCommandOptions& opts);

@@ -21,8 +21,16 @@ void add_grade_command(CLI::App& app, GradeCommandOptions& opts) {
   cmd->add_option("--out", opts.out, "Where results go (created)")->required();
   cmd->add_option("--jobs,-j", opts.jobs, "Submissions graded at once (default: the CPUs)")
       ->check(CLI::Range(0, 1024));
-  cmd->add_option("--timeout", opts.timeout_s, "Wall-clock seconds per submission (default 10)")
+  cmd->add_option("--timeout", opts.timeout_s,
+                  "Seconds the student's shader may spend drawing (its rasteriser or GPU time, "
+                  "measured in the child; default 10). Past it the submission fails: its shader "
+                  "did not finish")
       ->check(CLI::Range(0.1, 86400.0));
+  cmd->add_option("--wall-limit", opts.wall_limit_s,
+                  "Wall-clock safety limit for all of one submission's grading (default 6 x "
+                  "--timeout). Past it the result is an error, regraded once alone after the "
+                  "batch")
+      ->check(CLI::Range(0.0, 864000.0));
   cmd->add_option("--memory", opts.memory_mb,
                   "Address-space cap per submission in MB, 0 for none (default 2048)")
       ->check(CLI::Range(0, 1 << 20));
@@ -61,6 +69,7 @@ void add_grade_one_command(CLI::App& app, GradeOneCommandOptions& opts) {
   cmd->add_option("--version-text", opts.version);
   cmd->add_option("--scene", opts.scene);
   cmd->add_flag("--serial", opts.serial);
+  cmd->add_option("--draw-limit", opts.draw_limit_s);
 }
 
 void add_merge_command(CLI::App& app, MergeCommandOptions& opts) {
@@ -77,6 +86,7 @@ int run_grade_command(const GradeCommandOptions& opts) {
   g.out = opts.out;
   g.jobs = opts.jobs;
   g.timeout_s = opts.timeout_s;
+  g.wall_limit_s = opts.wall_limit_s;
   g.memory_mb = opts.memory_mb;
   g.formats = opts.formats;
   g.force = opts.force;
@@ -104,6 +114,7 @@ int run_grade_one_command(const GradeOneCommandOptions& opts) {
   g.scene = opts.scene;
   g.version = opts.version;
   g.serial = opts.serial;
+  g.draw_limit_s = opts.draw_limit_s;
   return grade::run_grade_one(g);
 }
 

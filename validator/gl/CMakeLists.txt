@@ -28,7 +28,7 @@ target_include_directories(fiatlux_glad SYSTEM PUBLIC ${glad_dir}/include)
 
 fiatlux_library(gl
   SOURCES backend.cc egl_backend.cc gl_backend.cc gl_draw.cc gl_batch.cc gl_program.cc gl_timing.cc
-          osmesa_backend.cc
+          osmesa_backend.cc draw_clock.cc
           stub_backend.cc
   DEPS fiatlux_common
   # libOSMesa is not linked but opened on first use (osmesa_backend.cc): it brings libLLVM, which

@@ -17,6 +17,8 @@ enum GradeExit {
   kGradeInterrupted = 130  // SIGINT or SIGTERM: what was done is kept, the summary reflects it
 };
 
+inline constexpr double kWallLimitFactor = 6;
+
 struct Shard {
   int index = 0;  // 0 ≤ index < count
   int count = 1;
@@ -27,7 +29,14 @@ struct GradeOptions {
   std::string submissions;           // a folder of submission folders
   std::string out;                   // where results go
   int jobs = 0;                      // 0: the CPUs this process may run on
-  double timeout_s = 10;             // wall clock per submission
+  // The most seconds the student's shader may spend drawing (its GPU or rasteriser time, counted by
+  // the child: a loaded machine does not shorten it). Past it the submission fails: its shader
+  // did not finish.
+  double timeout_s = 10;
+  // The safety net for fiatlux's own work on one submission (wall clock of the whole child); 0:
+  // kWallLimitFactor × timeout_s. Past it the result is an error, regraded once alone (--jobs 1)
+  // after the batch before it is reported.
+  double wall_limit_s = 0;
   int memory_mb = 2048;              // RLIMIT_AS per submission (0: no cap)
   std::vector<std::string> formats;  // besides report.json: "text", ...
   bool force = false;                // regrade submissions that already have a result
@@ -56,6 +65,8 @@ struct GradeOneOptions {
   // CheckOptions::parallel off. The runner always asks for it: a grade's parallelism is across
   // submissions, and each child keeps to one thread and one GL context under its caps.
   bool serial = false;
+  // The most seconds the student's program may spend drawing (gl/draw_clock.h); 0: no limit.
+  double draw_limit_s = 0;
 };
 int run_grade_one(const GradeOneOptions& options);
 

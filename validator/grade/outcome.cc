@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "grade/result.h"
+#include "grade/protocol.h"
 #include "grade/sandbox.h"
 
 namespace fiatlux::grade {
@@ -52,16 +53,18 @@ ChildRecords parse_records(const std::string& out) {
     auto j = nlohmann::json::parse(out.begin() + static_cast<std::ptrdiff_t>(pos),
                                    out.begin() + static_cast<std::ptrdiff_t>(nl), nullptr, false);
     pos = nl + 1;
-    if (!j.is_object() || !j.contains("record") || !j["record"].is_string()) continue;
-    const std::string kind = j["record"];
-    if (kind == "lint" && j.contains("lint")) rec.lint = j["lint"];
-    if (kind == "report" && j.contains("report") && j["report"].is_object())
+    using namespace protocol;
+    if (!j.is_object() || !j.contains(kRecord) || !j[kRecord].is_string()) continue;
+    const std::string kind = j[kRecord];
+    if (kind == kLint && j.contains("lint")) rec.lint = j["lint"];
+    if (kind == kReport && j.contains("report") && j["report"].is_object())
       rec.report = j["report"];
-    if (kind == "file" && get_string(j, "name") != "" && j.contains("content") &&
+    if (kind == kFile && get_string(j, "name") != "" && j.contains("content") &&
         j["content"].is_string())
       rec.files[j["name"].get<std::string>()] = j["content"].get<std::string>();
-    if (kind == "done") rec.done = true;
-    if (kind == "oom") rec.oom = true;
+    if (kind == kDone) rec.done = true;
+    if (kind == kOom) rec.oom = true;
+    if (kind == kDrawLimit) rec.draw_limit_s = std::max(get_number(j, "limit_s"), 1e-9);
   }
   return rec;
 }
@@ -70,13 +73,17 @@ Failure failure_reason(const ChildEnd& end, const ChildRecords& rec, const Grade
   if (end.interrupted) return {"interrupted", true};
   if (!end.spawn_error.empty()) return {"cannot start the grader: " + end.spawn_error, true};
   if (rec.done && rec.report && !end.output_overflow) return {};
-  if (end.timed_out) return {"timed out after " + seconds_text(s.timeout_s), false};
+  if (end.timed_out)
+    return {"fiatlux's own work on this submission ran past its " + seconds_text(s.wall_limit_s) +
+                " safety limit (not the student's doing: the shader's draws stayed within the " +
+                seconds_text(s.timeout_s) + " limit)",
+            false};
   if (end.output_overflow) return {"wrote too much output", false};
   const int st = end.wait_status;
   const bool signaled = WIFSIGNALED(st);
   const int sig = signaled ? WTERMSIG(st) : 0;
   const std::string memory = "over the " + std::to_string(s.memory_mb) + " MB memory cap";
-  if (rec.oom || (WIFEXITED(st) && WEXITSTATUS(st) == 4)) return {memory, false};
+  if (rec.oom || (WIFEXITED(st) && WEXITSTATUS(st) == protocol::kChildOom)) return {memory, false};
   if (sig == SIGXCPU || (sig == SIGKILL && s.cpu_cap_s > 0 && end.cpu_s >= s.cpu_cap_s))
     return {"over the " + std::to_string(s.cpu_cap_s) + " s CPU-time cap", false};
   const bool near_cap =
@@ -95,9 +102,19 @@ Decided decide(const ChildEnd& end, const GradeSettings& settings,
                const report::ReportContext& context) {
   const ChildRecords rec = parse_records(end.out);
   Decided d;
+  if (rec.draw_limit_s > 0 && !end.interrupted) {  // the student's: their shader did not finish
+    const DiagnosticSink lint = rec.lint ? diagnostics_from_json(*rec.lint) : DiagnosticSink{};
+    d.result = draw_limit_result(unrendered, rec.draw_limit_s, lint);
+    d.report = make_report(d.result, context.points);
+    d.report["draw_limit_s"] = rec.draw_limit_s;
+    d.report["fail_reason"] = draw_limit_message(rec.draw_limit_s);
+    for (auto& [name, content] : render_formats(d.result, formats, context)) d.files[name] = content;
+    return d;
+  }
   const Failure failure = failure_reason(end, rec, settings);
   d.error = failure.reason;
   d.ours = failure.ours;
+  d.wall_limit = end.timed_out && !end.interrupted;
   if (d.error.empty()) {
     d.from_child = true;
     d.report = *rec.report;

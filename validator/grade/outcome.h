@@ -20,6 +20,7 @@ struct ChildRecords {
   std::map<std::string, std::string> files;
   bool done = false;
   bool oom = false;
+  double draw_limit_s = 0;  // > 0: the "draw_limit" record came, with this limit
 };
 
 // Parses the protocol's lines; a line that is not a record (a torn last line) is ignored.
@@ -28,7 +29,7 @@ ChildRecords parse_records(const std::string& out);
 struct ChildEnd {
   std::string out;               // everything the child wrote to stdout
   bool output_overflow = false;  // it wrote more than the parent keeps
-  bool timed_out = false;        // the parent killed it at the wall-clock deadline
+  bool timed_out = false;        // the parent killed it at the wall-clock safety limit
   bool interrupted = false;      // the parent killed it because the run was stopped
   int wait_status = 0;           // from waitpid
   double cpu_s = 0;              // user + system time, from wait4
@@ -38,7 +39,8 @@ struct ChildEnd {
 };
 
 struct GradeSettings {
-  double timeout_s = 10;
+  double timeout_s = 10;      // the student's draw time (the child enforces it)
+  double wall_limit_s = 60;   // the whole child's wall clock (the parent enforces it)
   int memory_mb = 2048;
   int cpu_cap_s = 0;
 };
@@ -53,6 +55,9 @@ struct Decided {
   // the check found no GL driver): not a result. The submission stays pending and the batch
   // exits 3; a rerun grades it.
   bool ours = false;
+  // The parent stopped the child at the wall-clock safety limit: fiatlux's own work ran long (a
+  // loaded machine, a slow driver). The runner grades such a submission once more, alone.
+  bool wall_limit = false;
 };
 
 // Why a child that did not complete failed, in the words of the summary ("" if it completed), and

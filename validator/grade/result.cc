@@ -3,6 +3,7 @@
 #include "grade/grade.h"
 #include "common/strings.h"
 #include "grade/json_get.h"
+#include "grade/outcome.h"
 #include "report/check_report.h"
 #include "report/gradescope.h"
 #include "report/html_report.h"
@@ -29,9 +30,9 @@ Severity severity_from(const std::string& s) {
 // What a student can do about a submission that could not be graded.
 const char* hint_for(const std::string& error) {
   auto has = [&](const char* s) { return error.find(s) != std::string::npos; };
-  if (has("timed out") || has("CPU-time"))
-    return "hint: the shaders ran past the time limit: look for a loop whose condition never "
-           "turns false, or one that runs millions of times per pixel";
+  if (has("safety limit") || has("CPU-time"))
+    return "hint: this is the grader's limit, not a judgement of the shaders: the course staff "
+           "can regrade it (fiatlux grade --retry-errors)";
   if (has("memory cap"))
     return "hint: compiling or running the shaders took too much memory: look for a huge array "
            "or a macro that expands without end";
@@ -75,6 +76,24 @@ check::CheckResult error_result(const check::CheckResult& tmpl, const std::strin
   }
   r.notes.push_back("not graded: " + error);
   if (const char* hint = hint_for(error)) r.notes.push_back(hint);
+  return r;
+}
+
+std::string draw_limit_message(double limit_s) {
+  return "your shader did not finish drawing within the " + seconds_text(limit_s) +
+         " limit: is there a loop that never ends, or one that runs millions of times per pixel?";
+}
+
+check::CheckResult draw_limit_result(const check::CheckResult& tmpl, double limit_s,
+                                     const DiagnosticSink& lint) {
+  const std::string why = draw_limit_message(limit_s);
+  check::CheckResult r;
+  r.verdict = "fail";
+  r.lint.diagnostics = lint;
+  r.terms = tmpl.terms;
+  for (auto& t : r.terms)
+    if (t.status == check::TermStatus::Fail) t.notes = {why};
+  r.notes.push_back(why);
   return r;
 }
 

@@ -28,6 +28,13 @@ check::CheckResult unrendered_template(const spec::Spec& spec);
 check::CheckResult error_result(const check::CheckResult& tmpl, const std::string& error,
                                 const DiagnosticSink& lint, bool ours = false);
 
+// A submission whose shader did not finish drawing within `limit_s` seconds of draw time: the
+// student's fail, scored 0, every term failed with the reason (and what lint found kept). Not an
+// error: the grader did its work, the shader did not end.
+check::CheckResult draw_limit_result(const check::CheckResult& tmpl, double limit_s,
+                                     const DiagnosticSink& lint);
+std::string draw_limit_message(double limit_s);
+
 // report.json: the check JSON plus "score", "max_score" and "score_items" (report::score_check
 // with the spec's "points"). The measured cost (cost.fragment's wall_ms_per_mpixel and
 // query_ms_per_mpixel) moves into "timings" (fragment_wall_ms_per_mpixel, ...), the one object

@@ -22,6 +22,7 @@ const std::string kLint =
 GradeSettings settings() {
   GradeSettings s;
   s.timeout_s = 10;
+  s.wall_limit_s = 60;
   s.memory_mb = 2048;
   s.cpu_cap_s = 21;
   return s;
@@ -61,7 +62,7 @@ TEST(Failure, EachWayAChildCanEnd) {
   EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason, "the GL driver crashed (SIGSEGV)");
   e.timed_out = true;
   e.wait_status = signaled(SIGKILL);
-  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason, "timed out after 10 s");
+  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason, "fiatlux's own work on this submission ran past its 60 s safety limit (not the student's doing: the shader's draws stayed within the 10 s limit)");
   e.timed_out = false;
   e.out = kLint + R"({"record":"oom"})"
                   "\n";
@@ -104,9 +105,10 @@ TEST(Decide, AnErrorKeepsWhatLintFoundAndScoresZeroOfTheFullTotal) {
   e.wait_status = signaled(SIGKILL);
   auto d = decide(e, settings(), tmpl, {"text"}, {});
   EXPECT_FALSE(d.from_child);
-  EXPECT_EQ(d.error, "timed out after 10 s");
+  EXPECT_TRUE(d.wall_limit);  // the runner grades it once more, alone
+  EXPECT_EQ(d.error, "fiatlux's own work on this submission ran past its 60 s safety limit (not the student's doing: the shader's draws stayed within the 10 s limit)");
   EXPECT_EQ(d.report["verdict"], "error");
-  EXPECT_EQ(d.report["error"], "timed out after 10 s");
+  EXPECT_EQ(d.report["error"], "fiatlux's own work on this submission ran past its 60 s safety limit (not the student's doing: the shader's draws stayed within the 10 s limit)");
   // The writers see a failed submission, not a broken grader ("tell the course staff").
   EXPECT_EQ(d.result.verdict, "fail");
   EXPECT_EQ(d.report["error_stage"], "render");
@@ -117,7 +119,43 @@ TEST(Decide, AnErrorKeepsWhatLintFoundAndScoresZeroOfTheFullTotal) {
   ASSERT_TRUE(d.files.count("report.txt"));
   EXPECT_NE(d.files["report.txt"].find("shader.frag:3:7: warning: m [uniform-unused]"),
             std::string::npos);
-  EXPECT_NE(d.files["report.txt"].find("error: timed out after 10 s"), std::string::npos);
+  EXPECT_NE(d.files["report.txt"].find("error: fiatlux's own work on this submission ran past"),
+            std::string::npos);
+}
+
+// The child's watchdog ended it at the draw limit: the student's fail, not an error, scored 0
+// with every term failed, the lint kept, and the reason in every format.
+TEST(Decide, AShaderThatNeverFinishesDrawingFailsWithTheReason) {
+  check::CheckResult tmpl;
+  tmpl.terms.resize(2);
+  tmpl.terms[0].id = "diffuse";
+  tmpl.terms[0].status = check::TermStatus::Fail;
+  tmpl.terms[1].id = "ambient";
+  tmpl.terms[1].status = check::TermStatus::Fail;
+  ChildEnd e;
+  e.out = kLint + R"({"record":"draw_limit","limit_s":10,"spent_s":10.02})"
+                  "\n";
+  e.wait_status = exited(5);
+  EXPECT_EQ(parse_records(e.out).draw_limit_s, 10.0);
+  auto d = decide(e, settings(), tmpl, {"text"}, {});
+  EXPECT_FALSE(d.ours);
+  EXPECT_FALSE(d.wall_limit);
+  EXPECT_EQ(d.error, "");
+  EXPECT_EQ(d.result.verdict, "fail");
+  EXPECT_EQ(d.report["verdict"], "fail");
+  EXPECT_FALSE(d.report.contains("error"));
+  EXPECT_EQ(d.report["draw_limit_s"], 10.0);
+  const std::string why = d.report["fail_reason"];
+  EXPECT_NE(why.find("did not finish drawing within the 10 s limit"), std::string::npos) << why;
+  EXPECT_EQ(d.report["score"], 0.0);
+  EXPECT_EQ(d.report["max_score"], 3.0);
+  EXPECT_EQ(d.report["lint"]["warnings"], 1);
+  for (const auto& t : d.result.terms) EXPECT_EQ(t.notes, std::vector<std::string>{why}) << t.id;
+  ASSERT_TRUE(d.files.count("report.txt"));
+  EXPECT_NE(d.files["report.txt"].find("did not finish drawing"), std::string::npos);
+  // Stopped by the run's own signal, the record is not the student's result.
+  e.interrupted = true;
+  EXPECT_TRUE(decide(e, settings(), tmpl, {"text"}, {}).ours);
 }
 
 TEST(Decide, TheGradersOwnFailureIsNotAResult) {

@@ -123,8 +123,11 @@ TEST(Sandbox, TheDeadlineKillsTheWholeGroup) {
   const std::string st = proc_state(grandchild);
   EXPECT_TRUE(st == "gone" || st == "Z") << "the background sleep survived: " << st;
   GradeSettings gs;
-  gs.timeout_s = 0.5;
-  EXPECT_EQ(failure_reason(e, parse_records(e.out), gs).reason, "timed out after 0.5 s");
+  gs.timeout_s = 0.1;
+  gs.wall_limit_s = 0.5;
+  EXPECT_EQ(failure_reason(e, parse_records(e.out), gs).reason,
+            "fiatlux's own work on this submission ran past its 0.5 s safety limit (not the "
+            "student's doing: the shader's draws stayed within the 0.1 s limit)");
 }
 
 TEST(Sandbox, ACrashIsTheChildsResult) {
