@@ -21,6 +21,15 @@ namespace fiatlux::check {
 enum class TermStatus { Pass, Fail, Skipped };
 const char* term_status_name(TermStatus s);
 
+// A substitution rule that describes a failing term no catalogued mistake explains
+// (check/substitutions.h): "likely", with the share of the term's samples it fits.
+struct Likely {
+  std::string rule;      // the rule's id
+  std::string sentence;  // in the student's terms, with the light kind when it is one light's
+  double share = 0.0;    // of the term's decided samples, the share it fits (≥ kLikelyShare)
+  int samples = 0;       // the term's decided samples
+};
+
 // What the diagnosis concluded for a failing term (filled by diagnose.cc).
 struct Diagnosis {
   std::vector<std::string> mistakes;  // ids that explain the output (equivalents together)
@@ -28,6 +37,7 @@ struct Diagnosis {
   double residual = 0.0;              // the best fit's worst error / bound (≤ 1 fits)
   std::string closest;                // when unexplained: the closest entry
   std::map<std::string, double> fitted;  // e.g. "attenuation_exponent": 1.0
+  std::optional<Likely> likely;          // when unexplained: the substitution rule that fits best
   bool explained() const { return !mistakes.empty(); }
 };
 

@@ -1,4 +1,5 @@
 #include "check/diagnose.h"
+#include "check/substitutions.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +18,9 @@ namespace {
 // the search is bounded by work, never by time, so the same output gets the same diagnosis on
 // any machine at any load. The catalogue's ~30 entries need about 30 + 90 + 435 for a term.
 constexpr int kHypothesisBudget = 1200;
+// And at most this many substitution rules (with their one-light forms) for a term that nothing
+// in the catalogue explains (substitutions.h).
+constexpr int kLikelyBudget = 64;
 
 
 Fit fit_all(const std::vector<const Observation*>& obs, const Hypothesis& h,
@@ -97,13 +101,36 @@ void add_fitted(probes::Term term, const spec::Spec& spec,
       mine.push_back(o);
   if (term == probes::Term::Specular && (d.mistakes.empty() || relevant_to(d.mistakes, "blinn"))) {
     // The shininess the measured highlight fits, per probe: "your highlight fits shininess 16".
+    // One value across probes that set different shininesses is a constant in the shader.
+    std::vector<std::pair<double, double>> fits;  // wanted, fitted
     for (const auto* o : mine) {
       auto a = fitted_shininess(*o);
       if (!a) continue;
       const double want = o->probe->scene.material.shininess;
       d.fitted["shininess_" + fmt(want)] = *a;
-      if (std::abs(*a - want) > 0.05 * want)
-        d.explanation += "; at shininess " + fmt(want) + " your highlight fits shininess " + fmt(*a);
+      fits.emplace_back(want, *a);
+    }
+    // The median fit, and the probes that agree with it within 5 %: two thirds of them, set to
+    // different shininesses, make a constant.
+    std::vector<double> got;
+    for (const auto& f : fits) got.push_back(f.second);
+    std::sort(got.begin(), got.end());
+    const double median = got.empty() ? 0.0 : got[got.size() / 2];
+    std::set<double> agreeing_wants;
+    size_t agreeing = 0;
+    for (const auto& [want, a] : fits)
+      if (std::abs(a - median) <= 0.05 * median) {
+        ++agreeing;
+        agreeing_wants.insert(want);
+      }
+    if (agreeing_wants.size() >= 2 && 3 * agreeing >= 2 * fits.size()) {
+      d.fitted["shininess_constant"] = median;
+      d.explanation += "; your highlight keeps shininess " + fmt(median) +
+                       " whatever the material's shininess is set to (a constant in the shader?)";
+    } else {
+      for (const auto& [want, a] : fits)
+        if (std::abs(a - want) > 0.05 * want)
+          d.explanation += "; at shininess " + fmt(want) + " your highlight fits shininess " + fmt(a);
     }
   }
   if (term == probes::Term::Attenuation && relevant_to(d.mistakes, "attenuation")) {
@@ -255,12 +282,66 @@ std::string candidate_key(const Candidate& c) {
 }
 using Verdicts = std::map<std::string, bool>;
 
+// The light kinds (bit 0 directional, 1 point, 2 spot) whose contribution a hypothesis changes.
+constexpr unsigned kDir = 1, kPoint = 2, kSpot = 4, kEvery = 7;
+unsigned kinds_changed(const Hypothesis& h) {
+  using D = model::Deviation;
+  unsigned kinds = 0;
+  if (h.input != InputDeviation::None || h.first_element_only) kinds = kEvery;
+  for (D d : h.variant.deviations()) {
+    switch (d) {
+      case D::kLightDirSign:
+      case D::kDirNotNormalized: kinds |= kDir; break;
+      case D::kAttenuationMissing:
+      case D::kAttenuationLinear:
+      case D::kAttenuationOnAmbient:
+      case D::kAmbientNotAttenuated:
+      case D::kAttenuationSquared:
+      case D::kAttenuationTermsSwapped: kinds |= kPoint | kSpot; break;
+      case D::kCutoffCosine:
+      case D::kCutoffDegrees:
+      case D::kSpotExponentMissing:
+      case D::kSpotDirSign:
+      case D::kSpotDirNotNormalized:
+      case D::kCutoffNotConverted:
+      case D::kCutoffCosineAsAngle:
+      case D::kSpotEdgeHard:
+      case D::kSpotIntensityUnclamped:
+      case D::kConeInverted:
+      case D::kConeFullAngle: kinds |= kSpot; break;
+      default: kinds = kEvery;
+    }
+  }
+  switch (h.scope) {
+    case Scope::AllLights: return kinds;
+    case Scope::Directional: return kinds & kDir;
+    case Scope::Point: return kinds & kPoint;
+    case Scope::Spot: return kinds & kSpot;
+  }
+  return kinds;
+}
+
+// The light kinds that light an observation's scene; with `off_too`, every kind it holds.
+unsigned kinds_lit(const Observation& o, bool off_too) {
+  const model::Scene& scene = o.probe ? o.probe->scene : o.mesh->scene;
+  unsigned kinds = 0;
+  for (const auto& l : scene.dir_lights) kinds |= (l.on || off_too) ? kDir : 0;
+  for (const auto& l : scene.point_lights) kinds |= (l.on || off_too) ? kPoint : 0;
+  for (const auto& l : scene.spot_lights) kinds |= (l.on || off_too) ? kSpot : 0;
+  return kinds;
+}
+
 bool refuted(const Candidate& c, const std::vector<const Observation*>& passing,
              const EvalSettings& settings) {
   const Hypothesis h = hypothesis_of(c);
   EvalSettings quick = settings;
   quick.stop_at_first_failure = true;
+  const unsigned changed = kinds_changed(h);
+  const bool off_too = h.variant.has(model::Deviation::kLightOnIgnored);
   for (const auto* o : passing) {
+    // The hypothesis predicts the exact model wherever it changes no light of the scene, and the
+    // exact model fits a passing term's probes: nothing to learn there.
+    if ((changed & kinds_lit(*o, off_too)) == 0) continue;
     const Fit f = evaluate(*o, h, quick);
     if (f.decidable > 0 && f.failed > 0) return true;
   }
@@ -472,6 +553,32 @@ bool said_degenerate(const std::vector<Observation>& obs, std::vector<TermResult
   return true;
 }
 
+// The diagnosis of a term the kept candidates explain: every mistake they name (equivalents
+// together), the first candidate's explanation and hint, and the worst residual.
+void name_mistakes(const std::vector<Candidate>& kept, Diagnosis& d) {
+  const auto& first = kept.front();
+  for (const auto& c : kept) {
+    for (const auto* e : {c.entry, c.second}) {
+      if (!e || e->accepted) continue;
+      if (std::find(d.mistakes.begin(), d.mistakes.end(), e->id) == d.mistakes.end())
+        d.mistakes.push_back(e->id);
+    }
+    d.residual = std::max(d.residual, c.fit.max_ratio);
+  }
+  d.explanation = scoped(first.entry->explanation, first.scope);
+  d.hint = first.entry->hint;
+  if (first.second) {
+    d.explanation += "; and " + first.second->explanation;
+    if (!first.second->hint.empty()) d.hint += (d.hint.empty() ? "" : "; ") + first.second->hint;
+  }
+  if (d.mistakes.size() > 1 && !first.second) {
+    d.explanation += " (equivalent on these probes:";
+    for (size_t i = 1; i < d.mistakes.size(); ++i) d.explanation += " " + d.mistakes[i];
+    d.explanation += ")";
+  }
+  d.explanation += ", to within " + fmt(d.residual, 2) + " of the tolerance at every sample";
+}
+
 }  // namespace
 
 void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
@@ -530,28 +637,7 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
     for (const auto& c : candidates)
       if (explains[c.entry->id] == best || c.second) kept.push_back(c);
     if (!kept.empty()) {
-      const auto& first = kept.front();
-      for (const auto& c : kept) {
-        for (const auto* e : {c.entry, c.second}) {
-          if (!e || e->accepted) continue;
-          if (std::find(d.mistakes.begin(), d.mistakes.end(), e->id) == d.mistakes.end())
-            d.mistakes.push_back(e->id);
-        }
-        d.residual = std::max(d.residual, c.fit.max_ratio);
-      }
-      d.explanation = scoped(first.entry->explanation, first.scope);
-      d.hint = first.entry->hint;
-      if (first.second) {
-        d.explanation += "; and " + first.second->explanation;
-        if (!first.second->hint.empty())
-          d.hint += (d.hint.empty() ? "" : "; ") + first.second->hint;
-      }
-      if (d.mistakes.size() > 1 && !first.second) {
-        d.explanation += " (equivalent on these probes:";
-        for (size_t i = 1; i < d.mistakes.size(); ++i) d.explanation += " " + d.mistakes[i];
-        d.explanation += ")";
-      }
-      d.explanation += ", to within " + fmt(d.residual, 2) + " of the tolerance at every sample";
+      name_mistakes(kept, d);
     } else {
       // No name explains every sample: the residual is described, not the nearest name.
       d.explanation = "no known mistake explains this term: " +
@@ -562,6 +648,12 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
         d.residual = c.fit.max_ratio;
       }
       d.hint = "compare this term's code with the formula in the assignment";
+      d.likely = likely_substitution(term->id, observed[term], passing, by_term, residuals,
+                                     settings, kLikelyBudget);
+      if (d.likely) {
+        d.explanation += ". Likely: " + d.likely->sentence;
+        d.hint = substitution_hint(d.likely->rule);
+      }
     }
     add_fitted(kinds[term], spec, observed[term], d);
     term->diagnosis = std::move(d);

@@ -27,15 +27,24 @@ void shade_common(const Conventions& conv, const Material& m, const glm::dvec3& 
   t.spec_dir = half ? half_vector(t.l, v) : reflection(t.l, n, variant);
   t.spec_cos = glm::dot(half ? n : v, t.spec_dir);
   if (!t.contributes) return;  // the terms stay 0
-  t.ambient = ambient_term(m.ambient, l_a, variant) * t.ambient_attenuation;
+  // The substitution rules swap one input of a term for another (variant.h).
+  const glm::dvec3& k_amb = variant.has(D::kAmbientUsesKd) ? m.diffuse : m.ambient;
+  const glm::dvec3& k_spec = variant.has(D::kSpecularUsesKd) ? m.diffuse : m.specular;
+  const glm::dvec3& l_spec = variant.has(D::kSpecularUsesLightDiffuse) ? l_d : l_s;
+  const double diffuse_cos = variant.has(D::kDiffuseTowardEye) ? glm::dot(n, v) : t.n_dot_l;
+  t.ambient = ambient_term(k_amb, l_a, variant) * t.ambient_attenuation;
   if (conv.ambient_in_cone) t.ambient = gated(t.cone.in_cone, t.ambient * t.cone.factor);
   // The cone gates diffuse and specular as the shader's `if` does; the factor is 1 for
   // non-spot lights.
   const double scale = t.attenuation * t.cone.factor;
-  t.diffuse = gated(t.cone.in_cone, diffuse_term(m.diffuse, l_d, t.n_dot_l, variant) * scale);
+  if (!variant.has(D::kDiffuseMissing))
+    t.diffuse = gated(t.cone.in_cone, diffuse_term(m.diffuse, l_d, diffuse_cos, variant) * scale);
+  if (variant.has(D::kSpecularMissing)) return;
+  const double extra = variant.has(D::kSpecularTimesNdotl) ? std::max(0.0, t.n_dot_l) : 1.0;
   t.specular =
       gated(t.cone.in_cone,
-            specular_term(m.specular, l_s, t.spec_cos, m.shininess, t.n_dot_l, variant) * scale);
+            specular_term(k_spec, l_spec, t.spec_cos, m.shininess, t.n_dot_l, variant) * scale *
+                extra);
 }
 
 }  // namespace
@@ -101,7 +110,9 @@ bool deviation_applies(Deviation d, const Conventions& conv) {
     case D::kAttenuationOnAmbient: return !conv.ambient_attenuated;
     case D::kAmbientNotAttenuated: return conv.ambient_attenuated;
     case D::kCutoffCosine:
-    case D::kCutoffDegrees: return hard && conv.cutoff_units == CutoffUnits::kRadians;
+    case D::kCutoffDegrees:
+    case D::kConeInverted:
+    case D::kConeFullAngle: return hard && conv.cutoff_units == CutoffUnits::kRadians;
     case D::kCutoffNotConverted: return hard && conv.cutoff_units == CutoffUnits::kDegrees;
     case D::kCutoffCosineAsAngle: return hard && conv.cutoff_units == CutoffUnits::kCosine;
     case D::kSpotEdgeHard:
@@ -225,8 +236,10 @@ SpotCone spot_cone(const glm::dvec3& axis, const glm::dvec3& l, double cutoff, d
   cone.cos_angle = glm::dot(s, variant.has(D::kSpotDirSign) ? l : -l);
   cone.angle = std::acos(std::clamp(cone.cos_angle, -1.0, 1.0));
   cone.threshold = variant.has(D::kCutoffDegrees) ? cutoff * std::numbers::pi / 180.0 : cutoff;
+  if (variant.has(D::kConeFullAngle)) cone.threshold /= 2.0;
   cone.in_cone = variant.has(D::kCutoffCosine) ? cone.cos_angle >= cone.threshold
                                                : cone.angle <= cone.threshold;
+  if (variant.has(D::kConeInverted)) cone.in_cone = !cone.in_cone;
   if (!cone.in_cone) {
     cone.factor = 0.0;
   } else {
@@ -288,7 +301,9 @@ Shading shade(const Scene& scene, const Surface& surface, const Variant& variant
     out.lights.push_back(t);
   }
 
-  if (conv.global_ambient) out.ambient = ambient_term(m.ambient, scene.global_ambient, variant);
+  if (conv.global_ambient)
+    out.ambient = ambient_term(variant.has(D::kAmbientUsesKd) ? m.diffuse : m.ambient,
+                               scene.global_ambient, variant);
   for (const LightTerms& t : out.lights) {
     out.ambient += t.ambient;
     out.diffuse += t.diffuse;

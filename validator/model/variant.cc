@@ -58,6 +58,23 @@ constexpr DeviationInfo kInfo[] = {
      "the directional light's dir used without normalize()", false},
     {Deviation::kSpotDirNotNormalized, "spot_dir_not_normalized",
      "the spot light's axis used without normalize()", false},
+    {Deviation::kAmbientUsesKd, "ambient_uses_kd", "ambient = k_d L_a (k_d where k_a was meant)",
+     false},
+    {Deviation::kSpecularUsesKd, "specular_uses_kd",
+     "specular = k_d L_s max(0, r.v)^a (k_d where k_s was meant)", false},
+    {Deviation::kSpecularUsesLightDiffuse, "specular_uses_light_diffuse",
+     "specular = k_s L_d max(0, r.v)^a (the light's diffuse colour where its specular was meant)",
+     false},
+    {Deviation::kDiffuseTowardEye, "diffuse_toward_eye",
+     "diffuse = k_d L_d max(0, n.v) (the direction to the eye where the light's was meant)", false},
+    {Deviation::kSpecularTimesNdotl, "specular_times_ndotl",
+     "specular multiplied by max(0, n.l)", false},
+    {Deviation::kDiffuseMissing, "diffuse_missing", "no diffuse term", false},
+    {Deviation::kSpecularMissing, "specular_missing", "no specular term", false},
+    {Deviation::kConeInverted, "cone_inverted",
+     "the spot cone inverted: lit outside the cutoff, dark inside", false},
+    {Deviation::kConeFullAngle, "cone_full_angle",
+     "the cutoff taken as the cone's full angle: acos(s.(-l)) <= cutoff / 2", false},
 };
 static_assert(std::size(kInfo) == kDeviationCount, "one DeviationInfo per Deviation");
 

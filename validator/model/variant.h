@@ -103,6 +103,29 @@ enum class Deviation : std::uint8_t {
   // Spot lights: the axis ŝ = dir without normalize(): ŝ·(−l) is scaled by |dir| in both the cone
   // test and the (ŝ·(−l))^e factor.
   kSpotDirNotNormalized,
+
+  // Substitution rules (check/substitutions.cc, docs/MODEL.md): the model with one of a term's
+  // inputs or factors replaced by another quantity a student may have written instead. The
+  // diagnosis offers them, marked "likely", only where no catalogued mistake explains a term.
+  // ambient = k_d·L_a: the material's diffuse colour where its ambient was meant.
+  kAmbientUsesKd,
+  // specular = k_d·L_s·(r·v)^α: the material's diffuse colour where its specular was meant.
+  kSpecularUsesKd,
+  // specular = k_s·L_d·(r·v)^α: the light's diffuse colour where its specular was meant.
+  kSpecularUsesLightDiffuse,
+  // diffuse = k_d·L_d·max(0, n·v): the direction to the eye where the light's was meant.
+  kDiffuseTowardEye,
+  // specular = k_s·L_s·max(0, r·v)^α·max(0, n·l): an extra n·l factor.
+  kSpecularTimesNdotl,
+  // No diffuse term (k_d·L_d·max(0, n·l) never added).
+  kDiffuseMissing,
+  // No specular term.
+  kSpecularMissing,
+  // Hard cone in radians: lit outside the cutoff and dark inside (acos(ŝ·(−l)) > cutoff).
+  kConeInverted,
+  // Hard cone in radians: the cutoff taken as the cone's full angle, in the cone when
+  // acos(ŝ·(−l)) ≤ cutoff/2.
+  kConeFullAngle,
   kCount
 };
 

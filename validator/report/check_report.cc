@@ -66,6 +66,10 @@ nlohmann::json check_json(const check::CheckResult& r) {
                         {"hint", d.hint},
                         {"fitted", fitted}};
       if (!d.closest.empty()) j["diagnosis"]["closest"] = d.closest;
+      if (d.likely)
+        j["diagnosis"]["likely"] = {{"rule", d.likely->rule},
+                                    {"share", d.likely->share},
+                                    {"samples", d.likely->samples}};
     }
     terms.push_back(std::move(j));
   }

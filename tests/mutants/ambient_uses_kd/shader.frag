@@ -1,5 +1,5 @@
 #version 330 core
-// fiatlux-mutant: term=ambient mistake=unexplained
+// fiatlux-mutant: term=ambient mistake=unexplained likely=ambient_uses_kd
 // A correct solution written the way many students structure it: one function per light type.
 in vec3 FragPos;
 in vec3 Normal;

@@ -1,5 +1,5 @@
 #version 330 core
-// fiatlux-mutant: term=specular mistake=unexplained
+// fiatlux-mutant: term=specular mistake=unexplained likely=specular_uses_light_diffuse
 // Student O: a "light colour" helper that returns the light's diffuse colour, reused for the highlight.
 in VertexOut { vec3 pos; vec3 nrm; } fi;
 out vec4 FragColor;

@@ -1,5 +1,5 @@
 #version 330 core
-// fiatlux-mutant: term=spot mistake=unexplained
+// fiatlux-mutant: term=spot mistake=unexplained likely=lit_missing
 // A correct solution written the way many students structure it: one function per light type.
 in vec3 FragPos;
 in vec3 Normal;

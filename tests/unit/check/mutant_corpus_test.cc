@@ -27,11 +27,16 @@ struct Case {
   std::string spec = (kSource / "specs/cse167.json").string();
   bool correct = false;
   std::string term, mistake, variant;  // mistake "unexplained": the term fails, nothing named
+  // With "unexplained": the substitution rule that must describe it as likely ("" for none).
+  std::string likely;
+  // With "unexplained": a quantity the diagnosis must have fitted (Diagnosis::fitted), e.g.
+  // "shininess_constant" for a shader that hard-codes its shininess.
+  std::string fitted;
 };
 
 void scan(const fs::path& corpus, const std::string& prefix, const std::string& spec,
           std::vector<Case>& out) {
-  static const std::regex mutant(R"(// fiatlux-mutant: term=(\w+) mistake=(\w+))");
+  static const std::regex mutant(R"(// fiatlux-mutant: term=(\w+) mistake=(\w+)(?: likely=(\w+))?(?: fitted=(\w+))?)");
   static const std::regex correct(R"(// fiatlux-correct: .*?(variant=(\w+))?\s*$)");
   for (const auto& e : fs::directory_iterator(corpus)) {
     if (!e.is_directory() || !fs::exists(e.path() / "shader.frag")) continue;
@@ -47,6 +52,8 @@ void scan(const fs::path& corpus, const std::string& prefix, const std::string& 
     if (std::regex_search(line, m, mutant)) {
       c.term = m[1];
       c.mistake = m[2];
+      c.likely = m[3];
+      c.fitted = m[4];
     } else if (std::regex_search(line, m, correct)) {
       c.correct = true;
       c.variant = m[2];
@@ -123,9 +130,21 @@ TEST_P(Mutants, FailsTheStatedTermWithTheStatedMistake) {
     const bool named = term->diagnosis && term->diagnosis->explained();
     EXPECT_FALSE(named) << c.term << " was given a name that cannot explain it: "
                         << term->diagnosis->explanation;
-    if (!named) ++tally.named;
+    const auto& likely = term->diagnosis ? term->diagnosis->likely : std::nullopt;
+    const std::string got = likely ? likely->rule : "";
+    EXPECT_EQ(got, c.likely) << c.term << ": " << (term->diagnosis ? term->diagnosis->explanation : "");
+    if (!c.fitted.empty()) {
+      ASSERT_TRUE(term->diagnosis.has_value());
+      EXPECT_TRUE(term->diagnosis->fitted.count(c.fitted))
+          << c.term << " has no fitted " << c.fitted << ": " << term->diagnosis->explanation;
+    }
+    if (!named && got == c.likely) ++tally.named;
     return;
   }
+  // A catalogued mistake is named, never described by a substitution rule instead.
+  for (const auto& t : r.terms)
+    if (t.diagnosis && t.diagnosis->explained())
+      EXPECT_FALSE(t.diagnosis->likely.has_value()) << t.id << " of " << c.name;
   ASSERT_TRUE(term->diagnosis.has_value());
   const auto& named = term->diagnosis->mistakes;
   const bool right = std::find(named.begin(), named.end(), c.mistake) != named.end();

@@ -31,7 +31,11 @@ TEST(DeviationIds, AreExactlyModelMdsFormulaIdsPlusTheAcceptedVariant) {
       "attenuation_terms_swapped", "cutoff_not_converted", "cutoff_cosine_as_angle",
       "spot_edge_hard", "spot_intensity_unclamped",
       // A direction uniform used without normalize() (probes set non-unit lengths).
-      "dir_not_normalized", "spot_dir_not_normalized"};
+      "dir_not_normalized", "spot_dir_not_normalized",
+      // The substitution rules (check/substitutions.cc): one input or factor swapped.
+      "ambient_uses_kd", "specular_uses_kd",
+      "specular_uses_light_diffuse", "diffuse_toward_eye", "specular_times_ndotl",
+      "diffuse_missing", "specular_missing", "cone_inverted", "cone_full_angle"};
   std::set<std::string> got;
   for (Deviation d : all_deviations()) {
     const std::string id = deviation_id(d);
@@ -192,6 +196,32 @@ std::vector<FlagCase> flag_cases() {
     below.scene.eye = dvec3(-3, 0, -4);
     cases.push_back({D::kSpecularGatedByNdotl, below, with_dir(dvec3(-0.6, 0, -0.8))});
   }
+  // --- The substitution rules: each swaps one input, so materials and lights need colours that
+  // differ where it swaps, and agree (or vanish) in the insensitive sample ---
+  {
+    Sample tinted = with_dir(dvec3(-0.6, 0, -0.8));
+    tinted.scene.material.diffuse = dvec3(0.3, 0.6, 0.9);
+    cases.push_back({D::kAmbientUsesKd, tinted, with_dir(dvec3(-0.6, 0, -0.8))});
+    cases.push_back({D::kSpecularUsesKd, tinted, with_dir(dvec3(-0.6, 0, -0.8))});
+    Sample spec_colour = with_dir(dvec3(-0.6, 0, -0.8));
+    spec_colour.scene.dir_lights[0].specular = dvec3(0.2);
+    cases.push_back({D::kSpecularUsesLightDiffuse, spec_colour, with_dir(dvec3(-0.6, 0, -0.8))});
+    // The eye straight above the normal and the light from the side: n·v = 1, n·l = 0.8; with
+    // the light straight above too, n·v = n·l.
+    cases.push_back({D::kDiffuseTowardEye, with_dir(dvec3(-0.6, 0, -0.8)), with_dir(dvec3(0, 0, -1))});
+    // n·l = 0.8 scales the specular; with the light straight above, n·l = 1.
+    cases.push_back({D::kSpecularTimesNdotl, with_dir(dvec3(-0.6, 0, -0.8)), with_dir(dvec3(0, 0, -1))});
+    Sample no_diffuse = with_dir(dvec3(-0.6, 0, -0.8));
+    no_diffuse.scene.material.diffuse = dvec3(0);
+    cases.push_back({D::kDiffuseMissing, with_dir(dvec3(-0.6, 0, -0.8)), no_diffuse});
+    Sample no_specular = with_dir(dvec3(-0.6, 0, -0.8));
+    no_specular.scene.material.specular = dvec3(0);
+    cases.push_back({D::kSpecularMissing, with_dir(dvec3(-0.6, 0, -0.8)), no_specular});
+  }
+  // cutoff 0.5 rad: on the axis the inverted cone is dark; a spot with only ambient does not care.
+  cases.push_back({D::kConeInverted, with_spot(0.0, 0.5, 2.0), with_spot(0.0, 0.5, 2.0, false)});
+  // 0.4 rad is inside 0.5 but outside 0.25; on the axis both are in.
+  cases.push_back({D::kConeFullAngle, with_spot(0.4, 0.5, 2.0), with_spot(0.0, 0.5, 2.0)});
   // --- Deviations of the other conventions (each sample carries the convention it needs) ---
   auto conv = [](Sample s, auto&& change) {
     change(s.scene.conventions);
