@@ -46,6 +46,7 @@ struct LintOptions {
   PairOptions pair;
   std::string format = "text";
   std::vector<std::string> host;  // --host: C++ files or folders to cross-check (lint --host)
+  std::vector<std::string> host_pairs;  // --host-pair VERT,FRAG: the project's other programs
 };
 void add_lint_command(CLI::App& app, LintOptions& opts);
 int run_lint_command(const LintOptions& opts);

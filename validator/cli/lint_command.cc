@@ -23,12 +23,41 @@ void add_lint_command(CLI::App& app, LintOptions& opts) {
                   "github (GitHub Actions annotations)")
       ->check(CLI::IsMember({"text", "json", "sarif", "github"}));
   cmd->add_option("--host", opts.host,
-                  "C++ sources (files, or folders walked for .cpp .cc .cxx .h .hpp) whose uniform "
-                  "and attribute lookups are checked against the shaders and the spec");
+                  "Host sources (files, or folders walked for C++ .cpp .cc .cxx .h .hpp, Rust .rs, "
+                  "JavaScript/TypeScript .js .mjs .ts .tsx .jsx, Python .py) whose uniform and "
+                  "attribute lookups are checked against the shaders and the spec");
+  cmd->add_option("--host-pair", opts.host_pairs,
+                  "VERT,FRAG: another shader program of the project (repeatable). With --host, a "
+                  "lookup of that program is not judged against this pair, and a name it declares "
+                  "is never an error here");
   cmd->footer(
       "Exit status: 0 no errors (warnings allowed), 1 errors in the shaders (or, with --host, in "
       "the host code's lookups), 2 bad usage or unreadable input.");
 }
+
+namespace {
+
+// The --host-pair pairs, compiled (their own diagnostics are not this pair's: dropped).
+Expected<std::vector<hostlint::OtherPair>> load_host_pairs(const std::vector<std::string>& pairs) {
+  std::vector<hostlint::OtherPair> out;
+  for (const auto& p : pairs) {
+    const size_t comma = p.find(',');
+    if (comma == std::string::npos || comma == 0 || comma + 1 == p.size() ||
+        p.find(',', comma + 1) != std::string::npos) {
+      return make_error(ErrorKind::Usage, "--host-pair '" + p + "' is not VERT,FRAG", {},
+                        "name the vertex and the fragment shader, separated by a comma");
+    }
+    auto vs = load_text_file(p.substr(0, comma), "vertex shader (--host-pair)");
+    if (!vs) return vs.error();
+    auto fs = load_text_file(p.substr(comma + 1), "fragment shader (--host-pair)");
+    if (!fs) return fs.error();
+    DiagnosticSink ignored;
+    out.push_back({vs->path, fs->path, frontend::compile(*vs, *fs, ignored)});
+  }
+  return out;
+}
+
+}  // namespace
 
 int run_lint_command(const LintOptions& opts) {
   auto pair = load_pair(opts.pair);
@@ -38,15 +67,19 @@ int run_lint_command(const LintOptions& opts) {
   const auto* fs = &pair->fragment;
 
   std::vector<SourceFile> host;
+  hostlint::HostLintOptions host_options{vs->path, fs->path, {}, vs->text, fs->text};
   if (!opts.host.empty()) {
     auto loaded = hostlint::load_host_sources(opts.host);
     if (!loaded) return report_error(loaded.error());
     host = std::move(*loaded);
+    auto others = load_host_pairs(opts.host_pairs);
+    if (!others) return report_error(others.error());
+    host_options.others = std::move(*others);
   }
 
   auto result = lint::run_lint(*spec, *vs, *fs);
   if (!opts.host.empty()) {
-    hostlint::run_host_lint(*spec, result.compiled, host, result.diagnostics);
+    hostlint::run_host_lint(*spec, result.compiled, host, result.diagnostics, host_options);
     result.diagnostics.sort();
   }
   if (opts.format == "json") {

@@ -27,6 +27,10 @@ std::string with_article(const std::string& type) {
 
 // What a lookup that finds nothing means, said for the call that made it.
 std::string consequence(const Lookup& l) {
+  if (l.via == "uniform!") return "glium finds no uniform of that name and the value goes nowhere";
+  if (l.via == "ShaderMaterial.uniforms")
+    return "three.js finds no uniform of that name and the value goes nowhere";
+  if (l.via == "program[]") return "moderngl raises a KeyError for it";
   if (l.kind == LookupKind::Attribute) {
     return l.gl_lookup ? l.via + " returns -1 and the attribute gets no data"
                        : l.via + " binds nothing";
@@ -46,22 +50,49 @@ std::string or_list(const std::vector<std::string>& names) {
 
 void FileChecker::run(const HostScan& scan) {
   if (compiled_.ok()) {
+    std::vector<Judge> judged;
     for (const auto& l : scan.lookups) {
-      if (l.name.state != HostName::State::Resolved) continue;
+      judged.push_back(l.name.state == HostName::State::Resolved ? judge(l) : Judge::No);
+      if (judged.back() == Judge::No) continue;
       if (l.kind == LookupKind::Uniform) {
-        uniform(l);
+        uniform(l, judged.back() == Judge::Own);
       } else {
-        attribute(l);
+        attribute(l, judged.back() == Judge::Own);
       }
     }
     for (const auto& s : scan.sets) {
-      if (s.lookup < 0) continue;
+      if (s.lookup < 0 || context_.names_only) continue;
       const Lookup& l = scan.lookups[static_cast<size_t>(s.lookup)];
-      if (l.kind == LookupKind::Uniform && l.name.state == HostName::State::Resolved) type(s, l);
+      if (l.kind == LookupKind::Uniform && judged[static_cast<size_t>(s.lookup)] != Judge::No)
+        type(s, l);
     }
   }
+  unresolved(scan);
+  per_frame(scan);
+}
+
+FileChecker::Judge FileChecker::judge(const Lookup& l) const {
+  switch (context_.programs.fit(l)) {
+    case ProgramFit::Own:
+      return Judge::Own;
+    case ProgramFit::Other:
+      return Judge::No;
+    case ProgramFit::Unknown:
+      break;
+  }
+  for (const auto& other : context_.others) {  // a name of another pair: its lookup, most likely
+    const auto& r = other.compiled.reflection;
+    if (l.kind == LookupKind::Uniform && !match_uniforms(r, l.name.pattern).empty()) return Judge::No;
+    for (const auto& a : r.attributes)
+      if (l.kind == LookupKind::Attribute && index_glob(l.name.pattern, a.name)) return Judge::No;
+  }
+  return Judge::ByName;
+}
+
+void FileChecker::unresolved(const HostScan& scan) {
   for (const auto& l : scan.lookups) {
     if (l.name.state != HostName::State::Unresolved) continue;
+    if (context_.programs.fit(l) == ProgramFit::Other) continue;
     std::string msg =
         "fiatlux cannot check the name " + l.via + " is given: it is built at run time";
     if (!l.name.from.empty()) msg += " from " + l.name.from;
@@ -72,12 +103,11 @@ void FileChecker::run(const HostScan& scan) {
                "std::to_string(i) + \"].pos\", so that they can be checked; or check this one by "
                "hand against the shaders");
   }
-  per_frame(scan);
 }
 
-void FileChecker::uniform(const Lookup& l) {
+void FileChecker::uniform(const Lookup& l, bool own) {
   const auto matches = match_uniforms(compiled_.reflection, l.name.pattern);
-  if (matches.empty()) return undeclared(l);
+  if (matches.empty()) return undeclared(l, own);
   for (const auto& m : matches)
     if (m.uniform->live) return;
   sink_.warning("host-name-inactive", l.where,
@@ -87,14 +117,14 @@ void FileChecker::uniform(const Lookup& l) {
                 "the value the host sets goes nowhere");
 }
 
-void FileChecker::attribute(const Lookup& l) {
+void FileChecker::attribute(const Lookup& l, bool own) {
   std::vector<std::string> names;
   for (const auto& a : compiled_.reflection.attributes) {
     if (index_glob(l.name.pattern, a.name)) return;
     names.push_back(a.name);
   }
   auto near = closest_names(display_name(l.name.pattern), names, 2);
-  if (near.empty()) {
+  if (near.empty() && !own) {
     sink_.warning(
         "host-name-undeclared", l.where,
         "the vertex shader declares no input " + quoted(l.name.pattern) +
@@ -105,16 +135,16 @@ void FileChecker::attribute(const Lookup& l) {
   sink_.error(
       "host-name-undeclared", l.where,
       "the vertex shader declares no input " + quoted(l.name.pattern) + ": " + consequence(l),
-      "did you mean " + or_list(near) + "?");
+      near.empty() ? "use the name of an 'in' variable of the vertex shader"
+                   : "did you mean " + or_list(near) + "?");
 }
 
-void FileChecker::undeclared(const Lookup& l) {
-  const auto& declared = compiled_.reflection.uniforms;
+// A struct or an array of structs: GL gives locations to the members only.
+bool FileChecker::whole_struct(const Lookup& l) {
   const std::string& p = l.name.pattern;
-  // A struct or an array of structs: GL gives locations to the members only.
   std::vector<std::string> members;
   bool array = false;
-  for (const auto& u : declared) {
+  for (const auto& u : compiled_.reflection.uniforms) {
     for (size_t k = 1; k < u.name.size() && members.size() < 3; ++k) {
       if ((u.name[k] == '.' || u.name[k] == '[') && index_glob(p, u.name.substr(0, k))) {
         if (members.empty()) array = u.name[k] == '[';
@@ -123,40 +153,47 @@ void FileChecker::undeclared(const Lookup& l) {
       }
     }
   }
-  if (!members.empty()) {
-    sink_.error("host-name-undeclared", l.where,
-                quoted(p) + " is " + (array ? "an array of structs" : "a struct") +
-                    ", which has no location: " + consequence(l),
-                "look up each member by its full name: " + or_list(members));
-    return;
-  }
-  // An index past the end of an array.
-  if (const std::string any = any_index(p); any != p) {
-    const auto elements = match_uniforms(compiled_.reflection, any);
-    if (!elements.empty()) {
-      const auto* first = elements.front().uniform;
-      const std::string range =
-          elements.front().element >= 0
-              ? quoted(first->name) + " with " + std::to_string(first->type.array_size) +
-                    " elements"
-              : quoted(first->name) + " to " + quoted(elements.back().uniform->name);
-      sink_.error("host-name-undeclared", l.where,
-                  quoted(p) + " is past the end of its array (the shaders declare " + range +
-                      "): " + consequence(l),
-                  "array indices run from 0 to the size - 1: check the index or the loop bound");
-      return;
-    }
-  }
+  if (members.empty()) return false;
+  sink_.error("host-name-undeclared", l.where,
+              quoted(p) + " is " + (array ? "an array of structs" : "a struct") +
+                  ", which has no location: " + consequence(l),
+              "look up each member by its full name: " + or_list(members));
+  return true;
+}
+
+bool FileChecker::past_end(const Lookup& l) {
+  const std::string& p = l.name.pattern;
+  const std::string any = any_index(p);
+  if (any == p) return false;
+  const auto elements = match_uniforms(compiled_.reflection, any);
+  if (elements.empty()) return false;
+  const auto* first = elements.front().uniform;
+  const std::string range =
+      elements.front().element >= 0
+          ? quoted(first->name) + " with " + std::to_string(first->type.array_size) + " elements"
+          : quoted(first->name) + " to " + quoted(elements.back().uniform->name);
+  sink_.error("host-name-undeclared", l.where,
+              quoted(p) + " is past the end of its array (the shaders declare " + range +
+                  "): " + consequence(l),
+              "array indices run from 0 to the size - 1: check the index or the loop bound");
+  return true;
+}
+
+std::string FileChecker::nearest(const std::string& p) const {
   const bool pattern = p.find(kWild) != std::string::npos;
-  std::vector<std::string> candidates;
-  for (const auto& u : declared) {
-    std::string c = pattern ? any_index(u.name) : u.name;
-    if (std::find(candidates.begin(), candidates.end(), c) == candidates.end())
-      candidates.push_back(c);
+  std::vector<std::string> shown_candidates;
+  for (const auto& u : compiled_.reflection.uniforms) {
+    const std::string c = display_name(pattern ? any_index(u.name) : u.name);
+    if (std::find(shown_candidates.begin(), shown_candidates.end(), c) == shown_candidates.end())
+      shown_candidates.push_back(c);
   }
   const std::string shown = display_name(p);
-  std::vector<std::string> shown_candidates;
-  for (const auto& c : candidates) shown_candidates.push_back(display_name(c));
+  // An abbreviation of one declared name ("pointLight.atten" of "pointLight.attenuation").
+  std::vector<std::string> longer;
+  for (const auto& c : shown_candidates)
+    if (c.size() > shown.size() && c.compare(0, shown.size(), shown) == 0) longer.push_back(c);
+  if (longer.size() == 1 && shown.size() - shown.find_last_of(".]") > 3)
+    return "did you mean " + quoted(longer.front()) + "?";
   auto near = closest_names(shown, shown_candidates, 2);
   if (near.size() > 1 && edit_distance_icase(near[1], shown) > edit_distance_icase(near[0], shown))
     near.resize(1);       // one clearly best: name only that one
@@ -171,21 +208,28 @@ void FileChecker::undeclared(const Lookup& l) {
     for (const auto& c : shown_candidates)
       if (near.size() < 2 && lint::near_name(shown, c)) near.push_back(c);
   }
-  std::string hint;
-  if (!near.empty()) {
-    hint = "did you mean " + or_list(near) + "?";
-    if (to_lower(near.front()) == to_lower(shown)) hint += " (GLSL names are case-sensitive)";
-  }
+  if (near.empty()) return "";
+  std::string hint = "did you mean " + or_list(near) + "?";
+  if (to_lower(near.front()) == to_lower(shown)) hint += " (GLSL names are case-sensitive)";
+  return hint;
+}
+
+void FileChecker::undeclared(const Lookup& l, bool own) {
+  if (whole_struct(l) || past_end(l)) return;
+  const std::string& p = l.name.pattern;
+  std::string hint = nearest(p);
   for (const auto& e : expected_) {
     if (!index_glob(p, e.name)) continue;
     hint += std::string(hint.empty() ? "" : "; ") + quoted(e.name) + " is the spec's name for " +
             e.role + ": the shaders must declare it (see the shader diagnostics)";
     break;
   }
-  // Nothing like it in the shaders or the spec: most likely another shader program's uniform.
+  // Nothing like it in the shaders or the spec, and no program known: most likely another
+  // shader program's uniform.
   const auto root = [](const std::string& n) { return n.substr(0, n.find_first_of(".[")); };
-  bool related = !hint.empty();
-  for (const auto& u : declared) related = related || root(u.name) == root(shown);
+  const std::string shown = display_name(p);
+  bool related = own || !hint.empty();
+  for (const auto& u : compiled_.reflection.uniforms) related = related || root(u.name) == root(shown);
   for (const auto& e : expected_) related = related || root(e.name) == root(shown);
   if (!related) {
     sink_.warning(

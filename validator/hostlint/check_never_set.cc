@@ -4,24 +4,37 @@
 
 #include "hostlint/preprocess.h"
 #include "hostlint/check.h"
+#include "hostlint/declarations.h"
 #include "hostlint/hostlint.h"
 #include "hostlint/match.h"
 
 namespace fiatlux::hostlint {
 namespace {
 
-bool looked_up(const std::string& name, const std::vector<HostScan>& scans) {
+// Whether a lookup of the pair's program (or of an unknown one) can reach `name`: by its name, by
+// a pattern, by a name partly built at run time, or, in a file where a name could not be read at
+// all, by a string literal of that file (a table of names).
+bool looked_up(const std::string& name, const std::vector<HostScan>& scans,
+               const ProgramIndex& programs) {
   for (const auto& scan : scans) {
+    bool unreadable = false;
     for (const auto& l : scan.lookups) {
-      if (l.kind != LookupKind::Uniform) continue;
+      if (l.kind != LookupKind::Uniform || programs.fit(l) == ProgramFit::Other) continue;
       if (l.name.state == HostName::State::Resolved && index_glob(l.name.pattern, name))
         return true;
+      if (l.name.state != HostName::State::Unresolved) continue;
+      unreadable = unreadable || l.name.pattern.find_first_not_of(kWild) == std::string::npos;
       // A name partly built at run time ("*.pos") may be this one: no warning on a guess.
-      if (l.name.state == HostName::State::Unresolved &&
-          l.name.pattern.find_first_not_of(kWild) != std::string::npos &&
+      if (l.name.pattern.find_first_not_of(kWild) != std::string::npos &&
           loose_glob(l.name.pattern, name))
         return true;
     }
+    if (!unreadable) continue;
+    std::set<std::string> looked_up_names;  // judged as lookups already, with their program
+    for (const auto& l : scan.lookups) looked_up_names.insert(l.name.pattern);
+    for (const auto& text : scan.literals)
+      if (!looked_up_names.count(text) && (text == name || index_glob(any_index(text), name)))
+        return true;
   }
   return false;
 }
@@ -41,13 +54,15 @@ std::string owner(const std::string& role) { return role.substr(0, role.find("'s
 
 }  // namespace
 
-void check_never_set(const std::vector<lint::ExpectedUniform>& expected,
-                     const frontend::CompileResult& compiled, const std::vector<HostScan>& scans,
+void check_never_set(const HostContext& context, const std::vector<HostScan>& scans,
                      DiagnosticSink& sink) {
+  const auto& expected = context.expected;
+  const auto& compiled = context.compiled;
   int unreadable = 0;
   for (const auto& scan : scans)
     for (const auto& l : scan.lookups)
-      if (l.kind == LookupKind::Uniform && l.name.state == HostName::State::Unresolved)
+      if (l.kind == LookupKind::Uniform && l.name.state == HostName::State::Unresolved &&
+          context.programs.fit(l) != ProgramFit::Other)
         ++unreadable;
   const std::string caveat =
       unreadable == 0 ? ""
@@ -61,7 +76,7 @@ void check_never_set(const std::vector<lint::ExpectedUniform>& expected,
   std::map<std::string, int> total, unset;
   std::vector<const lint::ExpectedUniform*> missing;
   for (const auto& e : expected) {
-    const bool set = looked_up(e.name, scans);
+    const bool set = looked_up(e.name, scans, context.programs);
     for (const auto& key : std::set<std::string>{instance(e.name), root(e.name)}) {
       ++total[key];
       if (!set) ++unset[key];
@@ -101,16 +116,37 @@ void check_never_set(const std::vector<lint::ExpectedUniform>& expected,
 
 void run_host_lint(const spec::Spec& spec, const frontend::CompileResult& compiled,
                    const std::vector<SourceFile>& host, DiagnosticSink& sink) {
-  const ScanOptions options{spec.host.uniform_setters};
+  run_host_lint(spec, compiled, host, sink, HostLintOptions{});
+}
+
+void run_host_lint(const spec::Spec& spec, const frontend::CompileResult& compiled,
+                   const std::vector<SourceFile>& host, DiagnosticSink& sink,
+                   const HostLintOptions& options) {
   const auto expected = lint::expected_uniforms(spec);
-  FileChecker checker(compiled, expected, sink);
-  std::vector<HostScan> scans;
-  for (const auto& file : host) {
-    scans.push_back(scan_host(file, options));
-    checker.run(scans.back());
-    if (const auto& at = scans.back().over_budget)
+  const auto scans = scan_project(host, ScanOptions{spec.host.uniform_setters, {}});
+  const ProgramIndex programs(scans, options);
+  // A pair that does not compile: its names as its declarations give them.
+  frontend::CompileResult readable;
+  const SourceFile vs{options.vertex, options.vertex_text};
+  const SourceFile fs{options.fragment, options.fragment_text};
+  // Only when each stage that fails still declares uniforms: a stage with nothing readable would
+  // make every name of it look undeclared.
+  const bool names_only =
+      !compiled.ok() && !fs.text.empty() &&
+      (compiled.vertex_ok || !declared_names(vs, SourceFile{}).uniforms.empty()) &&
+      (compiled.fragment_ok || !declared_names(SourceFile{}, fs).uniforms.empty());
+  if (names_only) {
+    readable.vertex_ok = readable.fragment_ok = readable.linked = true;
+    readable.reflection = declared_names(vs, fs);
+  }
+  const HostContext context{names_only ? readable : compiled, expected, programs, options.others,
+                            names_only};
+  FileChecker checker(context, sink);
+  for (const auto& scan : scans) {
+    checker.run(scan);
+    if (const auto& at = scan.over_budget)
       sink.warning("host-macro-budget", *at,
-                   "expanding macro '" + scans.back().over_budget_macro + "' here passes the host "
+                   "expanding macro '" + scan.over_budget_macro + "' here passes the host "
                    "scanner's budget (" + std::to_string(kMaxHostExpansionTokens) +
                        " tokens from macro bodies, or " + std::to_string(kMaxHostMacroDepth) +
                        " levels deep): no macro is expanded from here on, so uniform names built "
@@ -118,7 +154,7 @@ void run_host_lint(const spec::Spec& spec, const frontend::CompileResult& compil
                    "docs/LIMITS.md: define the names as plain string literals, or pass fewer "
                    "files with such macros to --host");
   }
-  check_never_set(expected, compiled, scans, sink);
+  check_never_set(context, scans, sink);
 }
 
 }  // namespace fiatlux::hostlint

@@ -19,8 +19,9 @@
 
 namespace fiatlux::hostlint {
 
-// The C++ sources named by `paths`: files as given; folders walked recursively for .cpp .cc .cxx .h
-// .hpp (hidden folders and CMakeFiles skipped), sorted; each file once. Files go through
+// The host sources named by `paths`: files as given; folders walked recursively for C++ (.cpp .cc
+// .cxx .h .hpp), Rust (.rs), JavaScript / TypeScript (.js .mjs .ts .tsx .jsx) and Python (.py)
+// (hidden folders, CMakeFiles, node_modules and target skipped), sorted; each file once. Files go through
 // load_text_file with a 4 MiB limit (an empty file is fine). A missing or unreadable path, or a
 // folder without C++ sources, is an Error naming it.
 Expected<std::vector<SourceFile>> load_host_sources(const std::vector<std::string>& paths);
@@ -30,6 +31,26 @@ Expected<std::vector<SourceFile>> load_host_sources(const std::vector<std::strin
 // set is incomplete. Diagnostics are appended unsorted; the caller sorts the sink.
 void run_host_lint(const spec::Spec& spec, const frontend::CompileResult& compiled,
                    const std::vector<SourceFile>& host, DiagnosticSink& sink);
+
+// Another shader pair of the project (`--host-pair VERT,FRAG`), compiled: the lookups of its
+// program are not judged against the linted pair, and a name it declares is never an error there.
+struct OtherPair {
+  std::string vertex, fragment;  // paths
+  frontend::CompileResult compiled;
+};
+
+// What ties the host's lookups to programs: the linted pair's shader paths (a program the host
+// builds from these files is the pair's own) and the project's other pairs.
+struct HostLintOptions {
+  std::string vertex, fragment;
+  std::vector<OtherPair> others;
+  // The pair's texts: when it does not compile, the names are read from its declarations.
+  std::string vertex_text, fragment_text;
+};
+
+void run_host_lint(const spec::Spec& spec, const frontend::CompileResult& compiled,
+                   const std::vector<SourceFile>& host, DiagnosticSink& sink,
+                   const HostLintOptions& options);
 
 // The host rules, by stable id (the shader lint's are lint::rule_catalog()).
 const std::vector<lint::RuleInfo>& rule_catalog();

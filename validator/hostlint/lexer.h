@@ -32,4 +32,18 @@ struct Token {
 
 std::vector<Token> tokenize(std::string_view text);
 
+// The languages of host code, by a file's extension: .rs Rust; .js .mjs .cjs .jsx .ts .tsx .mts
+// JavaScript / TypeScript; .py Python; anything else C++.
+enum class HostLanguage { Cpp, Rust, JavaScript, Python };
+HostLanguage language_of(std::string_view path);
+
+// A Rust, JavaScript or Python file as the tokens of the C++ scanner (lexer_langs.cc): strings
+// decoded (r#"..."#, c"...", b'...', '''...'''), an interpolated string (`a[${i}]`, f"a[{i}]") as
+// the `+` of its parts, comments dropped; Python's blocks as braces and its line ends as `;`.
+std::vector<Token> tokenize_script(HostLanguage lang, std::string_view text);
+// Each language's lookups in the C names the scanner reads (lang_rewrite.cc): gl::Uniform3f and
+// gl.uniform3f as glUniform3f, CString::new(x).unwrap().as_ptr() as x, glium's uniform!{ a: v },
+// three.js's `uniforms: { a: { value } }` and moderngl's prog["a"] as lookups of "a".
+std::vector<Token> rewrite_for_scanner(HostLanguage lang, std::vector<Token> tokens);
+
 }  // namespace fiatlux::hostlint

@@ -14,6 +14,9 @@ constexpr std::array<std::string_view, 18> kNotFunctions = {
     "if",     "for",     "while",    "switch",   "catch",         "return",
     "sizeof", "alignof", "decltype", "noexcept", "static_assert", "throw",
     "new",    "delete",  "typeid",   "alignas",  "__attribute__", "__declspec"};
+// Keywords before a call that opens a Python block.
+constexpr std::array<std::string_view, 9> kBeforeBlock = {"if",  "elif", "while", "in",    "not",
+                                                          "and", "or",   "with",  "assert"};
 // Qualifiers between a function's ) and its body.
 constexpr std::array<std::string_view, 7> kQualifiers = {
     "const", "volatile", "noexcept", "override", "final", "mutable", "throw"};
@@ -32,6 +35,7 @@ HostScan Scanner::run() {
     for (int l : it->second) names.insert(out_.lookups[static_cast<size_t>(l)].name.pattern);
     if (names.size() == 1) out_.sets[set].lookup = it->second.front();
   }
+  out_.literals.assign(literals_.begin(), literals_.end());
   return std::move(out_);
 }
 
@@ -43,13 +47,16 @@ size_t Scanner::step(size_t i) {
     open_brace(i);
   } else if (ts_.punct(i, "}")) {
     if (!scopes_.empty()) {
-      if (scopes_.back().function_body) fn_.reset();
+      if (scopes_.back().function_body) leave_function();
       scopes_.pop_back();
     }
+  } else if (ts_.at(i).kind == TokenKind::String) {
+    if (literals_.size() < 4096) literals_.insert(ts_.at(i).text);
+    if (is_shader_path(ts_.at(i).text)) program_path(i);
   } else if (ts_.punct(i, "=") || ts_.punct(i, "+=")) {
     assignment(i);
   } else if (ts_.punct(i, "[") && fn_ && ts_.punct(ts_.partner(i) + 1, "(")) {
-    add_params(ts_.partner(i) + 1, *fn_);  // a lambda's parameters
+    add_params(ts_.partner(i) + 1, *fn_, false);  // a lambda's parameters
   } else if (ts_.ident(i)) {
     if (!fn_) {
       if (size_t body = function_body(i); body != npos) {
@@ -104,7 +111,9 @@ void Scanner::store_string(const std::string& key, const StrValue& v) {
 // Where the body of a function defined at i begins, or npos when i does not define one.
 size_t Scanner::function_body(size_t i) const {
   if (!ts_.punct(i + 1, "(") || one_of(ts_.at(i).text, kNotFunctions)) return npos;
-  if (ts_.punct(i - 1, ".") || ts_.punct(i - 1, "->")) return npos;
+  if (ts_.punct(i - 1, ".") || ts_.punct(i - 1, "->") || ts_.punct(i - 1, "=")) return npos;
+  // Python's `if ready():` / `for x in items():` read as `if ready() {`.
+  if (ts_.ident(i - 1) && one_of(ts_.at(i - 1).text, kBeforeBlock)) return npos;
   size_t k = ts_.partner(i + 1) + 1;
   for (;;) {
     if (ts_.ident(k) && one_of(ts_.at(k).text, kQualifiers)) {
@@ -135,23 +144,42 @@ size_t Scanner::function_body(size_t i) const {
   return npos;
 }
 
-void Scanner::add_params(size_t open, Function& f) const {
+void Scanner::add_params(size_t open, Function& f, bool own) const {
   for (auto [b, e] : ts_.args(open)) {
     for (size_t k = b; k < e; ++k) {
       if (ts_.punct(k, "=")) e = k;
     }
-    for (size_t k = e; k-- > b;) {
-      if (ts_.ident(k)) {
-        f.params.insert(ts_.at(k).text);
-        break;
+    // `name: Type` (Rust, TypeScript, Python): the name first; C++: the name last.
+    size_t name = npos, type_b = b, type_e = e;
+    for (size_t k = b + 1; k < e && name == npos; ++k) {
+      if (ts_.punct(k, ":") && ts_.ident(k - 1)) {
+        name = k - 1;
+        type_b = k + 1;
       }
     }
+    for (size_t k = e; name == npos && k-- > b;) {
+      if (ts_.ident(k)) {
+        name = k;
+        type_e = k;
+      }
+    }
+    if (name == npos) continue;
+    f.params.insert(ts_.at(name).text);
+    // A method's receiver (Rust's &self, Python's self) is not one of its callers' arguments.
+    const bool self_param = ts_.at(name).text == "self" && b == ts_.args(open).front().first;
+    if (!own || self_param) continue;
+    std::vector<std::string> words;
+    for (size_t k = type_b; k < type_e; ++k)
+      if (ts_.ident(k)) words.push_back(ts_.at(k).text);
+    f.param_list.push_back(ts_.at(name).text);
+    f.param_types.push_back(simple_type(words));
   }
 }
 
 void Scanner::enter_function(size_t i) {
   Function f;
   f.name = ts_.at(i).text;
+  f.where = ts_.where(i);
   if (ts_.punct(i - 1, "~")) f.name = "~" + f.name;
   size_t k = ts_.punct(i - 1, "~") ? i - 1 : i;
   const bool qualified = ts_.punct(k - 1, "::");
@@ -166,7 +194,9 @@ void Scanner::enter_function(size_t i) {
       break;
     }
   }
-  add_params(i + 1, f);
+  add_params(i + 1, f, true);
+  f.first_lookup = out_.lookups.size();
+  f.first_set = out_.sets.size();
   if (per_frame_name(ts_.at(i).text)) {
     out_.frames.push_back({"'" + f.name + "' runs every frame (by its name)", ts_.where(i)});
     f.frame = static_cast<int>(out_.frames.size()) - 1;

@@ -7,9 +7,11 @@
 namespace fiatlux::hostlint::detail {
 namespace {
 
-// Identifiers after which a name( is still a call.
-constexpr std::array<std::string_view, 7> kBeforeCall = {"return",   "else",  "do",  "co_return",
-                                                         "co_yield", "throw", "case"};
+// Identifiers after which a name( is still a call: C++'s, and Python's, JavaScript's and Rust's
+// keywords before an expression.
+constexpr std::array<std::string_view, 20> kBeforeCall = {
+    "return", "else", "do",  "co_return", "co_yield", "throw",  "case",  "if",    "elif", "while",
+    "not",    "and",  "or",  "in",        "assert",   "await",  "yield", "unsafe", "match", "of"};
 std::optional<int> int_literal(const TokenStream& ts, Range r) {
   if (r.second != r.first + 1 || ts.at(r.first).kind != TokenKind::Number) return std::nullopt;
   const std::string& s = ts.at(r.first).text;
@@ -38,6 +40,11 @@ std::optional<LookupSpec> Scanner::lookup_spec(const std::string& id) const {
     return LookupSpec{LookupKind::Attribute, 1, true};
   if (id == "glBindAttribLocation" || id == "glBindAttribLocationARB")
     return LookupSpec{LookupKind::Attribute, 2, false};
+  // Other languages' lookups by name, rewritten so (lexer.h): glium, three.js, moderngl.
+  if (id == "uniform!" || id == "ShaderMaterial.uniforms" || id == "program[]")
+    return LookupSpec{LookupKind::Uniform, 0, false};
+  for (const auto& found : opts_.wrappers)
+    if (found.name == id) return LookupSpec{LookupKind::Uniform, found.name_param, false, &found};
   const auto& w = opts_.uniform_setters;
   if (std::find(w.begin(), w.end(), id) != w.end())
     return LookupSpec{LookupKind::Uniform, -1, false};
@@ -51,7 +58,17 @@ int Scanner::lookup_for(size_t i) {
   if (!spec || !ts_.punct(i + 1, "(") || !is_call_site(i)) return -1;
   const auto args = ts_.args(i + 1);
   std::optional<Range> arg;
-  if (spec->arg >= 0) {
+  if (spec->wrapper) {
+    // A wrapper found by its body: its name argument, when it is text or a parameter passed on
+    // (any other call of a function of that name is not a lookup).
+    const size_t n = static_cast<size_t>(spec->arg);
+    if (n < args.size()) {
+      const StrValue v = eval_string(ts_, args[n], *this);
+      const std::string key = chain_key(ts_, args[n]);
+      const bool location = locations().count(key) || file_locations_.count(key);
+      if (v.literal || v.whole_param || (!key.empty() && !location)) arg = args[n];
+    }
+  } else if (spec->arg >= 0) {
     if (args.size() > static_cast<size_t>(spec->arg)) arg = args[static_cast<size_t>(spec->arg)];
   } else {
     for (const auto& a : args)
@@ -74,10 +91,14 @@ int Scanner::lookup_for(size_t i) {
   l.name = classify(eval_string(ts_, *arg, *this));
   l.where = ts_.where(arg->first);
   l.frame = current_frame();
+  set_program(l, i, *spec, args);
   out_.lookups.push_back(std::move(l));
   const int index = static_cast<int>(out_.lookups.size()) - 1;
   lookup_at_[i] = index;
-  if (spec->arg < 0) {
+  if (spec->wrapper) {
+    if (auto g = wrapper_setter(ts_.at(i).text, args))
+      out_.sets.push_back({ts_.at(i).text, *g, index, std::nullopt, ts_.where(i)});
+  } else if (spec->arg < 0) {
     if (auto g = parse_typed_setter(ts_.at(i).text))
       out_.sets.push_back({ts_.at(i).text, *g, index, std::nullopt, ts_.where(i)});
   }
@@ -102,6 +123,7 @@ void Scanner::call(size_t i) {
   } else if (auto g = parse_gl_uniform(id)) {
     if (is_call_site(i)) gl_set(i, *g, id.rfind("glProgramUniform", 0) == 0);
   } else {
+    program_call(i);
     copy_into(i);
   }
 }

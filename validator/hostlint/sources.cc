@@ -12,8 +12,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool is_cpp_source(const fs::path& p) {
-  static const std::set<std::string> exts = {".cpp", ".cc", ".cxx", ".h", ".hpp"};
+bool is_host_source(const fs::path& p) {
+  static const std::set<std::string> exts = {".cpp", ".cc",  ".cxx", ".h",   ".hpp",
+                                             ".rs",  ".js",  ".mjs", ".cjs", ".jsx",
+                                             ".ts",  ".tsx", ".mts", ".py"};
   return exts.count(to_lower(p.extension().string())) > 0;
 }
 
@@ -34,17 +36,21 @@ Expected<std::vector<std::string>> walk(const std::string& folder) {
     const std::string name = p.filename().string();
     std::error_code type_ec;
     if (it->is_directory(type_ec)) {
-      // Tool and build folders hold no student code (.git, .vs, CMakeFiles).
-      if (name.empty() || name[0] == '.' || name == "CMakeFiles") it.disable_recursion_pending();
+      // Tool and build folders hold no student code (.git, .vs, CMakeFiles, node_modules, target).
+      if (name.empty() || name[0] == '.' || name == "CMakeFiles" || name == "node_modules" ||
+          name == "target" || name == "__pycache__")
+        it.disable_recursion_pending();
       continue;
     }
-    if (is_cpp_source(p)) found.push_back(p.string());
+    if (is_host_source(p)) found.push_back(p.string());
   }
   if (ec) return folder_error(folder, ec);
   std::sort(found.begin(), found.end());
   if (found.empty()) {
     return make_error(ErrorKind::Input,
-                      "host folder '" + folder + "' holds no C++ sources (.cpp .cc .cxx .h .hpp)",
+                      "host folder '" + folder + "' holds no host sources (C++ .cpp .cc .cxx .h "
+                      ".hpp, Rust .rs, JavaScript/TypeScript .js .mjs .cjs .jsx .ts .tsx .mts, "
+                      "Python .py)",
                       {}, "name the host files, or a folder that holds them");
   }
   return found;

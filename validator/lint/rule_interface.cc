@@ -1,11 +1,35 @@
 // varying-bool, varying-not-flat, varying-mismatch, varying-unfed, fragment-output(-extra):
 // the stage interface rules both compilers miss or explain badly.
+#include <cctype>
+
 #include "lint/rules.h"
 
 namespace fiatlux::lint {
 namespace {
 
 using frontend::InterfaceVar;
+
+// GLSL 1.10 to 1.40, 1.50 compatibility and ES 1.00 have the built-in outputs gl_FragColor and
+// gl_FragData: a fragment shader there that writes one has its colour output.
+bool writes_legacy_output(const SourceFile& fragment) {
+  const auto v = frontend::find_version(fragment);
+  const int number = v.number == 0 ? 110 : v.number;
+  const bool legacy = number == 100 || number < 150 || (number == 150 && v.profile == "compatibility");
+  if (!legacy) return false;
+  for (const char* name : {"gl_FragColor", "gl_FragData"}) {
+    const std::string n = name;
+    for (size_t at = fragment.text.find(n); at != std::string::npos;
+         at = fragment.text.find(n, at + 1)) {
+      const size_t end = at + n.size();
+      const auto word = [&](size_t i) {
+        const char c = fragment.text[i];
+        return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+      };
+      if ((at == 0 || !word(at - 1)) && (end >= fragment.text.size() || !word(end))) return true;
+    }
+  }
+  return false;
+}
 
 class InterfaceRule : public Rule {
  public:
@@ -55,7 +79,7 @@ class InterfaceRule : public Rule {
       }
     }
     if (in.compiled.fragment_ok) {
-      if (r.fragment_outputs.empty()) {
+      if (r.fragment_outputs.empty() && !writes_legacy_output(in.fragment)) {
         sink.error("fragment-output", Location{in.fragment.path, 1, 1},
                    "the fragment shader declares no output, so it writes no colour",
                    "declare 'out vec4 color;' and assign it in main()");

@@ -28,20 +28,28 @@ SourceFile read(const std::string& rel) {
 // Every host diagnostic of the pair and host files (paths under the source tree), sorted. Checks on
 // the way that each carries its catalogue severity.
 DiagnosticSink host_lint(const Pair& pair, const std::vector<std::string>& host,
-                         const std::string& fragment_text = "") {
+                         const std::string& fragment_text = "",
+                         const std::vector<Pair>& other_pairs = {}) {
   auto spec = spec::load_spec(kSource + "/" + pair.spec);
   EXPECT_TRUE(spec.ok()) << (spec.ok() ? "" : spec.error().format());
   SourceFile fs = read(pair.fragment);
   if (!fragment_text.empty()) fs.text = fragment_text;
   DiagnosticSink shader;
-  const auto compiled = frontend::compile(read(pair.vertex), fs, shader);
+  const SourceFile vs = read(pair.vertex);
+  const auto compiled = frontend::compile(vs, fs, shader);
+  HostLintOptions options{vs.path, fs.path, {}, vs.text, fs.text};
+  for (const auto& o : other_pairs) {
+    DiagnosticSink ignored;
+    const SourceFile ovs = read(o.vertex), ofs = read(o.fragment);
+    options.others.push_back({ovs.path, ofs.path, frontend::compile(ovs, ofs, ignored)});
+  }
   std::vector<std::string> paths;
   for (const auto& h : host) paths.push_back(kSource + "/" + h);
   auto files = load_host_sources(paths);
   EXPECT_TRUE(files.ok()) << (files.ok() ? "" : files.error().format());
   DiagnosticSink out;
   if (!spec.ok() || !files.ok()) return out;
-  run_host_lint(*spec, compiled, *files, out);
+  run_host_lint(*spec, compiled, *files, out, options);
   out.sort();
   for (const auto& d : out.items()) {
     const auto* rule = find_rule(d.rule);
@@ -242,10 +250,26 @@ TEST(HostRules, AHostThatFollowsTheSpecAgainstAShaderThatDoesNot) {
             "shader diagnostics)");
 }
 
-TEST(HostRules, ShadersThatDoNotCompileAreNotUsedForNames) {
-  auto s = host_lint(kReference, {"tests/hostlint/slides_misspelt/DirectionalLight.cpp"},
-                     "#version 330 core\nvoid main() { nope }\n");
-  EXPECT_EQ(in(s, "DirectionalLight.cpp"), V{});
+TEST(HostRules, ShadersThatDoNotCompileAreCheckedByTheirDeclarations) {
+  // A compile error at the end: the names are read from the declarations, so the misspelt host
+  // names show with the compile error.
+  const std::string broken = read(kReference.fragment).text + "\nvoid broken() { nope }\n";
+  auto s = host_lint(kReference, {"tests/hostlint/slides_misspelt/DirectionalLight.cpp"}, broken);
+  EXPECT_EQ(in(s, "DirectionalLight.cpp"),
+            (V{"host-name-undeclared 8:5", "host-name-undeclared 11:5"}));
+  EXPECT_EQ(at(s, "DirectionalLight.cpp", 11, 5).hint, "did you mean 'dirLight.dir'?");
+  // Struct members, arrays of structs and basic arrays all read; no type is judged.
+  auto arrays = host_lint(kArrays, {"tests/hostlint/rules/loops.cpp"},
+                          read(kArrays.fragment).text + "\n}\n");
+  EXPECT_EQ(in(arrays, "loops.cpp"), (V{"host-name-undeclared 20:25", "host-name-undeclared 23:21",
+                                        "host-name-undeclared 27:47"}));
+  auto types = host_lint(kArrays, {"tests/hostlint/rules/types.cpp"},
+                         read(kArrays.fragment).text + "\n}\n");
+  EXPECT_EQ(in(types, "types.cpp"), V{});
+  // Nothing readable: nothing is judged against it.
+  auto none = host_lint(kReference, {"tests/hostlint/slides_misspelt/DirectionalLight.cpp"},
+                        "#version 330 core\nvoid main() { nope }\n");
+  EXPECT_EQ(in(none, "DirectionalLight.cpp"), V{});
 }
 
 TEST(HostRules, CatalogueIdsAreUniqueAndApartFromTheShaderLints) {
@@ -273,6 +297,155 @@ TEST(HostRules, AMacroBombIsScannedWithinTheBudgetAndSaysWhere) {
   EXPECT_FALSE(scan.over_budget_macro.empty());
   const auto small = scan_host(SourceFile{"small.cpp", "#define N \"dirLight.on\"\nvoid f(unsigned p) { glGetUniformLocation(p, N); }\n"}, ScanOptions{});
   EXPECT_FALSE(small.over_budget.has_value());
+}
+
+}  // namespace
+}  // namespace fiatlux::hostlint
+
+namespace fiatlux::hostlint {
+namespace {
+
+const Pair kParticles{"specs/cse167.json", "tests/hostlint/shaders/particle.vert",
+                      "tests/hostlint/shaders/particle.frag"};
+
+// The messages of the findings that judge a name or a type (not the notes that list names).
+std::vector<std::string> judged_messages(const DiagnosticSink& s) {
+  std::vector<std::string> out;
+  for (const auto& d : s.items())
+    if (d.rule == "host-name-undeclared" || d.rule == "host-uniform-type" ||
+        d.rule == "host-name-inactive")
+      out.push_back(d.message);
+  return out;
+}
+
+bool mentions(const std::vector<std::string>& messages, const std::string& name) {
+  for (const auto& m : messages)
+    if (m.find("'" + name + "'") != std::string::npos) return true;
+  return false;
+}
+
+// A C++ project: a shader class whose setters are found by their bodies, a renderer with four
+// programs (lit, particles, skybox, axes), each lookup judged against its own program's pair.
+TEST(HostProjects, CppRendererWithFourPrograms) {
+  const std::string dir = "tests/hostlint/projects/renderer";
+  auto s = host_lint(kReference, {dir});
+  EXPECT_EQ(in(s, "Renderer.cpp"),
+            (V{"host-name-unresolved 17:27", "host-name-undeclared 50:18",
+               "host-name-undeclared 55:18", "host-uniform-type 69:5",
+               "host-lookup-per-frame 69:56", "host-uniform-type 70:12",
+               "host-name-undeclared 71:27", "host-lookup-per-frame 93:51",
+               "host-name-undeclared 98:48"}));
+  EXPECT_EQ(in(s, "ShaderProgram.cpp"), V{});  // the wrappers' own bodies pass the name on
+  EXPECT_EQ(in(s, "ShaderProgram.h"), V{});
+  // A member written atten in C++ and attenuation in GLSL, through a found wrapper.
+  EXPECT_EQ(at(s, "Renderer.cpp", 50, 18).message,
+            "the shaders declare no uniform 'pointLight.atten': SetUniform gets location -1 and "
+            "sets nothing");
+  EXPECT_EQ(at(s, "Renderer.cpp", 50, 18).hint, "did you mean 'pointLight.attenuation'?");
+  // The overload SetUniform(const std::string&, float), told by its argument 2.0f.
+  EXPECT_EQ(at(s, "Renderer.cpp", 70, 12).message,
+            "SetUniform sets a float, but 'pointLight.pos' is a vec3: the call fails with "
+            "GL_INVALID_OPERATION and the uniform keeps its old value");
+  EXPECT_EQ(at(s, "Renderer.cpp", 69, 5).message,
+            "glUniformMatrix4fv sets a mat4, but 'eye' is a vec3: the call fails with "
+            "GL_INVALID_OPERATION and the uniform keeps its old value");
+  // The lit program's own lookup of a name it lacks is an error, like the pair's names or not.
+  EXPECT_EQ(at(s, "Renderer.cpp", 71, 27).severity, Severity::Error);
+  // tint(GLuint program, ...): a program only known as a parameter, a name like nothing here.
+  EXPECT_EQ(at(s, "Renderer.cpp", 98, 48).severity, Severity::Warning);
+  // The particles', skybox's and axes' uniforms are not judged against the lit pair.
+  const auto judged = judged_messages(s);
+  for (const char* other : {"color", "pointSize", "skyView", "axisColor", "spotLight.exponent"})
+    EXPECT_FALSE(mentions(judged, other)) << other;
+  // Never set: material.* is set through a table of names; spotLight.exponent only by the
+  // particles' program, which is not the lit one's.
+  EXPECT_EQ(in(s, "shader.frag"), (V{"host-uniform-never-set 30:11",
+                                     "host-uniform-never-set 37:11",
+                                     "host-uniform-never-set 38:11"}));
+  EXPECT_EQ(at(s, "shader.frag", 38, 11).message,
+            "no host code sets 'spotLight.exponent' (the spot light's exponent): it reads as zero");
+  EXPECT_EQ(in(s, "shader.vert"), V{});
+
+  // With the particles' pair named, a name it declares is no finding even where the program is
+  // unknown (tint's "eyeTint").
+  auto with = host_lint(kReference, {dir}, "", {kParticles});
+  auto expected = in(s, "Renderer.cpp");
+  expected.pop_back();
+  EXPECT_EQ(in(with, "Renderer.cpp"), expected);
+}
+
+TEST(HostProjects, WrappersAreFoundByTheirBodies) {
+  std::vector<SourceFile> files;
+  for (const char* f : {"include/ShaderProgram.h", "src/ShaderProgram.cpp", "src/Renderer.cpp"})
+    files.push_back(read(std::string("tests/hostlint/projects/renderer/") + f));
+  std::set<std::string> found;
+  for (const auto& scan : scan_project(files, ScanOptions{}))
+    for (const auto& w : scan.wrappers)
+      found.insert(w.name + "(" + std::to_string(w.name_param) + ", " + w.value_type + ") " +
+                   (w.setter ? describe(*w.setter) : "no type"));
+  EXPECT_EQ(found, (std::set<std::string>{
+                       "SetUniform(0, float) a float", "SetUniform(0, mat4) a mat4",
+                       "SetUniform(0, vec3) a vec3", "SetUniformInt(0, int) an int (or a bool)",
+                       "location(0, ) no type", "setFlag(0, bool) an int (or a bool)",
+                       "setUniform4Vec(0, vec4) a vec4"}));
+  // A free function taking the program first: the name is its second parameter.
+  const auto scans = scan_project(
+      {SourceFile{"u.cpp",
+                  "void setVec(GLuint p, const char* n, const float* v) {\n"
+                  "  glUniform3fv(glGetUniformLocation(p, n), 1, v);\n}\n"
+                  "void draw(GLuint lit) { setVec(lit, \"eye\", e); }\n"}},
+      ScanOptions{});
+  ASSERT_EQ(scans.front().wrappers.size(), 1u);
+  EXPECT_EQ(scans.front().wrappers.front().program_param, 0);
+  EXPECT_EQ(scans.front().wrappers.front().name_param, 1);
+  ASSERT_EQ(scans.front().lookups.size(), 2u);
+  EXPECT_EQ(scans.front().lookups[1].name.pattern, "eye");
+  EXPECT_EQ(scans.front().lookups[1].program, "lit");
+}
+
+TEST(HostProjects, RustHost) {
+  auto s = host_lint(kReference, {"tests/hostlint/projects/rust"});
+  EXPECT_EQ(in(s, "scene.rs"),
+            (V{"host-lookup-per-frame 21:61", "host-name-undeclared 25:60",
+               "host-uniform-type 27:17", "host-name-unresolved 30:64",
+               "host-name-undeclared 41:71", "host-name-undeclared 41:88"}));
+  EXPECT_EQ(at(s, "scene.rs", 25, 60).hint, "did you mean 'dirLight.dir'?");  // CString::new
+  EXPECT_EQ(at(s, "scene.rs", 27, 17).hint, "use glUniform1f");
+  EXPECT_EQ(at(s, "scene.rs", 41, 71).message,
+            "'pointLight' is a struct, which has no location: glium finds no uniform of that name "
+            "and the value goes nowhere");
+  EXPECT_FALSE(mentions(judged_messages(s), "skybox"));  // the skybox's program
+}
+
+TEST(HostProjects, JavaScriptAndTypeScriptHost) {
+  auto s = host_lint(kReference, {"tests/hostlint/projects/webgl"});
+  EXPECT_EQ(in(s, "main.js"),
+            (V{"host-name-undeclared 10:40", "host-name-unresolved 14:45",
+               "host-lookup-per-frame 22:48", "host-uniform-type 23:6",
+               "host-name-undeclared 24:47"}));
+  EXPECT_EQ(at(s, "main.js", 14, 45).message,
+            "fiatlux cannot check the name glGetUniformLocation is given: it is built at run time "
+            "from 'member' ('pointLight.*')");
+  EXPECT_EQ(in(s, "materials.ts"), (V{"host-name-undeclared 9:7", "host-name-undeclared 16:21"}));
+  EXPECT_EQ(at(s, "materials.ts", 9, 7).hint, "did you mean 'dirLight.dir'?");
+  EXPECT_EQ(at(s, "materials.ts", 16, 21).hint,
+            "did you mean 'eye'? (GLSL names are case-sensitive)");
+  EXPECT_FALSE(mentions(judged_messages(s), "color"));  // the particles' program
+}
+
+TEST(HostProjects, PythonHost) {
+  auto s = host_lint(kReference, {"tests/hostlint/projects/python"});
+  EXPECT_EQ(in(s, "renderer.py"),
+            (V{"host-name-undeclared 13:52", "host-name-unresolved 16:56",
+               "host-uniform-type 17:9", "host-lookup-per-frame 21:53"}));
+  EXPECT_EQ(at(s, "renderer.py", 13, 52).hint, "did you mean 'spotLight.cutoff'?");
+  EXPECT_EQ(at(s, "renderer.py", 21, 53).message,
+            "'Renderer::draw_axes' runs every frame (by its name) and looks up 2 locations each "
+            "time: 'axisColor', 'axisWidth'");
+  // moderngl's prog["..."]; a dict's ["..."] is not a lookup.
+  EXPECT_EQ(in(s, "viewer.py"), V{"host-name-undeclared 8:10"});
+  EXPECT_EQ(at(s, "viewer.py", 8, 10).message,
+            "the shaders declare no uniform 'pointLight.atten': moderngl raises a KeyError for it");
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ namespace {
 
 HostScan scan(const std::string& text) {
   return scan_host(SourceFile{"host.cpp", text},
-                   ScanOptions{spec::HostConventions{}.uniform_setters});
+                   ScanOptions{spec::HostConventions{}.uniform_setters, {}});
 }
 
 // "R:name@line:col" per lookup (R resolved, P passthrough, U unresolved; * for an index).

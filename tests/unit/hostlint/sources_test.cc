@@ -48,9 +48,19 @@ TEST(HostSources, UnreadablePathsAreInputErrorsNamingThem) {
       << missing.error().format();
   auto empty_folder = load_host_sources({kSource + "/tests/hostlint/shaders"});
   ASSERT_FALSE(empty_folder.ok());
-  EXPECT_EQ(empty_folder.error().message, "host folder '" + kSource +
-                                              "/tests/hostlint/shaders' holds no C++ sources "
-                                              "(.cpp .cc .cxx .h .hpp)");
+  EXPECT_EQ(empty_folder.error().message,
+            "host folder '" + kSource +
+                "/tests/hostlint/shaders' holds no host sources (C++ .cpp .cc .cxx .h .hpp, Rust "
+                ".rs, JavaScript/TypeScript .js .mjs .cjs .jsx .ts .tsx .mts, Python .py)");
+}
+
+TEST(HostSources, FoldersHoldOtherHostLanguagesToo) {
+  for (const auto& [folder, count] : std::vector<std::pair<std::string, size_t>>{
+           {"python", 2}, {"rust", 1}, {"webgl", 2}}) {
+    auto files = load_host_sources({kSource + "/tests/hostlint/projects/" + folder});
+    ASSERT_TRUE(files.ok()) << folder;
+    EXPECT_EQ(files->size(), count) << folder;
+  }
 }
 
 TEST(HostSources, AnEmptyFileIsFine) {

@@ -89,6 +89,21 @@ TEST(Lint, NoFragmentOutputIsAnError) {
   EXPECT_TRUE(r.diagnostics.has_rule("fragment-output"));
 }
 
+TEST(Lint, LegacyGlFragColorIsAFragmentOutput) {
+  SourceFile vs{"legacy.vert",
+                "#version 120\nattribute vec3 position;\nvoid main() { gl_Position = "
+                "vec4(position, 1.0); }\n"};
+  SourceFile fs{"legacy.frag", "#version 120\nvoid main() { gl_FragColor = vec4(1.0); }\n"};
+  EXPECT_FALSE(run_lint(default_spec(), vs, fs).diagnostics.has_rule("fragment-output"));
+  fs.text = "#version 150 compatibility\nvoid main() { gl_FragData[0] = vec4(1.0); }\n";
+  vs.text = "#version 150 compatibility\nin vec3 position;\nvoid main() { gl_Position = "
+            "vec4(position, 1.0); }\n";
+  EXPECT_FALSE(run_lint(default_spec(), vs, fs).diagnostics.has_rule("fragment-output"));
+  // A legacy shader that writes nothing still has no colour.
+  fs.text = "#version 120\nvoid main() { vec4 c = vec4(1.0); }\n";
+  EXPECT_TRUE(run_lint(default_spec(), vs, fs).diagnostics.has_rule("fragment-output"));
+}
+
 TEST(Lint, NearNameIsComponentWise) {
   EXPECT_TRUE(near_name("spotLight.cutoff", "spotLight.cutOff"));
   EXPECT_TRUE(near_name("pointLight.pos", "pointLights.pos"));

@@ -1,0 +1,8 @@
+#version 330 core
+uniform vec4 color;
+uniform vec3 eyeTint;
+out vec4 fragColor;
+void main()
+{
+    fragColor = color * vec4(eyeTint, 1.0);
+}
