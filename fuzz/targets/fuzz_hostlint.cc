@@ -1,5 +1,6 @@
-// Fuzz target: the host-code scanner and rules (`fiatlux lint --host`). The input is one C++ file,
-// checked against the reference shader pair (compiled once) and the default spec.
+// Fuzz target: the host-code scanner and rules (`fiatlux lint --host`). The input is one host
+// file (read as C++, Rust, JavaScript and Python in turn), checked against the reference shader
+// pair (compiled once) and the default spec.
 #include <fstream>
 #include <sstream>
 
@@ -33,11 +34,14 @@ const lint::LintResult& reference_pair() {
 int hostlint_one(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   if (!acceptable_text(text, limits::kMaxHostBytes, true)) return 0;
-  const std::vector<SourceFile> host{SourceFile{"fuzz.cpp", std::string(text)}};
-  DiagnosticSink sink;
-  hostlint::run_host_lint(default_spec(), reference_pair().compiled, host, sink);
-  sink.sort();
-  for (const auto& d : sink.items()) (void)d.where.str();
+  // The same bytes as each host language's file: every lexer meets them.
+  for (const char* name : {"fuzz.cpp", "fuzz.rs", "fuzz.js", "fuzz.py"}) {
+    const std::vector<SourceFile> host{SourceFile{name, std::string(text)}};
+    DiagnosticSink sink;
+    hostlint::run_host_lint(default_spec(), reference_pair().compiled, host, sink);
+    sink.sort();
+    for (const auto& d : sink.items()) (void)d.where.str();
+  }
   return 0;
 }
 

@@ -61,7 +61,23 @@ assert {(x["rule"], x["line"], x["column"]) for x in host if x["severity"] == "e
 ' && passes=$((passes + 1)) || { echo "FAIL: lint --host JSON"; fails=$((fails + 1)); }
 expect 2 "cannot read host source '$tmp/missing.cpp'" -- \
   "$bin" lint "$ref/shader.vert" "$ref/shader.frag" --host "$tmp/missing.cpp"
-expect 2 "holds no C++ sources" -- "$bin" lint "$ref/shader.vert" "$ref/shader.frag" --host "$hl/shaders"
+expect 2 "holds no host sources" -- "$bin" lint "$ref/shader.vert" "$ref/shader.frag" --host "$hl/shaders"
+# A project with several programs: each lookup against its own pair; --host-pair names another.
+expect 1 "did you mean 'pointLight.attenuation'?" -- \
+  "$bin" lint "$ref/shader.vert" "$ref/shader.frag" --host "$hl/projects/renderer"
+expect 1 "'eyeTint', nor one like it" -- \
+  "$bin" lint "$ref/shader.vert" "$ref/shader.frag" --host "$hl/projects/renderer"
+out=$("$bin" lint "$ref/shader.vert" "$ref/shader.frag" --host "$hl/projects/renderer" \
+  --host-pair "$hl/shaders/particle.vert,$hl/shaders/particle.frag")
+case "$out" in
+  *eyeTint*) echo "FAIL: --host-pair: a name the particles declare is still reported"; fails=$((fails + 1)) ;;
+  *"pointLight.atten'"*) passes=$((passes + 1)) ;;
+  *) echo "FAIL: --host-pair: the lit program's findings are gone"; fails=$((fails + 1)) ;;
+esac
+expect 2 "is not VERT,FRAG" -- "$bin" lint "$ref/shader.vert" "$ref/shader.frag" \
+  --host "$hl/projects/renderer" --host-pair "$hl/shaders/particle.vert"
+expect 1 "moderngl raises a KeyError" -- \
+  "$bin" lint "$ref/shader.vert" "$ref/shader.frag" --host "$hl/projects/python"
 printf '// \xff\n' >"$tmp/latin1.cpp"
 expect 2 "$tmp/latin1.cpp" -- "$bin" lint "$ref/shader.vert" "$ref/shader.frag" --host "$tmp/latin1.cpp"
 expect 0 "lint" -- "$bin" --help

@@ -9,8 +9,9 @@ const std::vector<lint::RuleInfo>& rule_catalog() {
        "glGetUniformLocation (or glGetAttribLocation, or a wrapper such as setVec3) returns -1 for "
        "a name the shaders do not declare, and every glUniform call with that location silently "
        "does nothing: the light stays black. Usually a misspelt member or a missing array index. "
-       "A name like nothing the shaders or the spec declare is a warning: probably another "
-       "shader program's."},
+       "Each lookup is judged against its own shader program's pair (docs/RULES.md): one of "
+       "another program is not judged, and where the program is unknown a name like nothing the "
+       "shaders or the spec declare is a warning, and one a --host-pair pair declares is none."},
       {"host-name-inactive", Severity::Warning,
        "The host looks up a uniform the driver optimises out",
        "The shaders declare the uniform but never use it in the output, so the linker drops it: "

@@ -15,8 +15,8 @@ namespace fiatlux::hostlint {
 namespace {
 
 const std::string kOtherProgram =
-    "if it belongs to another shader program, this is expected (lint that program with its own "
-    "shaders); ";
+    "if it belongs to another shader program, this is expected (name that program's pair with "
+    "--host-pair VERT,FRAG, or build it from its shader files where fiatlux can see it); ";
 
 std::string quoted(const std::string& pattern) { return "'" + display_name(pattern) + "'"; }
 

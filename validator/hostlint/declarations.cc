@@ -69,6 +69,7 @@ std::vector<Decl> members(const TokenStream& ts, size_t open) {
 
 void flatten(const Decl& d, const std::string& prefix, const Structs& structs, Location instance,
              int depth, frontend::Reflection& r) {
+  if (r.uniforms.size() >= 4096) return;  // a shader's worth; nested arrays of structs end here
   const std::string name = prefix + d.name;
   auto s = structs.find(d.type);
   if (s == structs.end() || depth > 4) {

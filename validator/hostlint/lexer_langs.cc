@@ -138,7 +138,10 @@ class ScriptLexer {
       size_t e = pos_;
       while (e < s_.size() && ident_char(s_[e])) ++e;
       const std::string id(s_.substr(pos_, e - pos_));
-      if (string_prefix(id, e)) return;
+      if (string_prefix(id, e)) {
+        tok_line_ = tok_col_ = 0;
+        return;
+      }
       advance(e - pos_);
       push(TokenKind::Identifier, id);
     } else if (std::isdigit(static_cast<unsigned char>(c))) {

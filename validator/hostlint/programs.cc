@@ -52,9 +52,15 @@ int shared_tail(const std::string& a, const std::string& b) {
 ProgramIndex::ProgramIndex(const std::vector<HostScan>& scans, const HostLintOptions& options) {
   pairs_.push_back({options.vertex, options.fragment});
   for (const auto& o : options.others) pairs_.push_back({o.vertex, o.fragment});
+  for (const auto& scan : scans) {
+    for (const auto& b : scan.programs) {
+      const int pair = pair_of(b);
+      builds_[member_key(b.key)].emplace_back(&b, pair);
+      own_built_ = own_built_ || pair == 0;
+    }
+  }
   for (const auto& scan : scans)
-    for (const auto& b : scan.programs) builds_.push_back(&b);
-  for (const auto* b : builds_) own_built_ = own_built_ || pair_of(*b) == 0;
+    for (const auto& l : scan.lookups) fits_[&l] = compute_fit(l);
 }
 
 int ProgramIndex::pair_of(const ProgramBuild& b) const {
@@ -76,23 +82,25 @@ int ProgramIndex::pair_of(const ProgramBuild& b) const {
 
 const ProgramBuild* ProgramIndex::build_for(const Lookup& l) const {
   for (std::string key = member_key(l.program); !key.empty(); key = parent(key)) {
-    const ProgramBuild* local = nullptr;
-    const ProgramBuild* any = nullptr;
+    const auto it = builds_.find(key);
+    if (it == builds_.end()) continue;
     std::set<int> pairs;
-    for (const auto* b : builds_) {
-      if (member_key(b->key) != key) continue;
-      if (b->function == l.function && b->where.file == l.where.file) local = b;
-      any = b;
-      pairs.insert(pair_of(*b));
+    for (const auto& [b, pair] : it->second) {
+      if (b->function == l.function && b->where.file == l.where.file) return b;
+      pairs.insert(pair);
     }
-    if (local) return local;
     // Elsewhere (a member set in init, a global): only when every build of that name agrees.
-    if (any) return !l.program_param && pairs.size() == 1 ? any : nullptr;
+    return !l.program_param && pairs.size() == 1 ? it->second.front().first : nullptr;
   }
   return nullptr;
 }
 
 ProgramFit ProgramIndex::fit(const Lookup& l) const {
+  const auto it = fits_.find(&l);
+  return it != fits_.end() ? it->second : compute_fit(l);
+}
+
+ProgramFit ProgramIndex::compute_fit(const Lookup& l) const {
   const ProgramBuild* b = build_for(l);
   if (!b) return ProgramFit::Unknown;
   const int pair = pair_of(*b);

@@ -3,6 +3,7 @@
 // each lookup's program expression matched to a build.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,10 +27,13 @@ class ProgramIndex {
   // 0: the linted pair, 1...: options.others in order, -1: none of them.
   int pair_of(const ProgramBuild& b) const;
   const ProgramBuild* build_for(const Lookup& l) const;
+  ProgramFit compute_fit(const Lookup& l) const;
 
   std::vector<std::vector<std::string>> pairs_;  // each pair's two paths
-  std::vector<const ProgramBuild*> builds_;
+  // The builds by the member they are kept in ("lit" of "this->lit"), with their pair_of.
+  std::map<std::string, std::vector<std::pair<const ProgramBuild*, int>>> builds_;
   bool own_built_ = false;  // some build is the linted pair's: the others are other programs
+  std::map<const Lookup*, ProgramFit> fits_;  // every scanned lookup's, worked out once
 };
 
 // How many trailing path components two paths share ("shaders/phong.vert" and

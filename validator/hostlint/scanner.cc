@@ -132,16 +132,22 @@ size_t Scanner::function_body(size_t i) const {
   if (ts_.punct(k, "{")) return k;
   if (ts_.ident(k, "try") && ts_.punct(k + 1, "{")) return k + 1;
   if (!ts_.punct(k, ":")) return npos;
+  const size_t colon = k;
   for (++k; k < ts_.size();) {  // a constructor's member initializers
     while (k < ts_.size() && !ts_.punct(k, "(") && !ts_.punct(k, "{") && !ts_.punct(k, ";")) ++k;
-    if (!ts_.is_open(k) || ts_.partner(k) >= ts_.size()) return npos;
+    if (!ts_.is_open(k) || ts_.partner(k) >= ts_.size()) break;
     k = ts_.partner(k) + 1;
     if (ts_.punct(k, "...")) ++k;
     if (ts_.punct(k, "{")) return k;
-    if (!ts_.punct(k, ",")) return npos;
+    if (!ts_.punct(k, ",")) break;
     ++k;
   }
-  return npos;
+  // TypeScript's return type: f(a: number): THREE.Material {
+  for (k = colon + 1; ts_.ident(k) || ts_.punct(k, ".") || ts_.punct(k, "<") ||
+                      ts_.punct(k, ">") || ts_.punct(k, "|") || ts_.punct(k, "[") ||
+                      ts_.punct(k, "]");)
+    ++k;
+  return k > colon + 1 && ts_.punct(k, "{") ? k : npos;
 }
 
 void Scanner::add_params(size_t open, Function& f, bool own) const {

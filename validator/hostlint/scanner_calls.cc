@@ -43,8 +43,8 @@ std::optional<LookupSpec> Scanner::lookup_spec(const std::string& id) const {
   // Other languages' lookups by name, rewritten so (lexer.h): glium, three.js, moderngl.
   if (id == "uniform!" || id == "ShaderMaterial.uniforms" || id == "program[]")
     return LookupSpec{LookupKind::Uniform, 0, false};
-  for (const auto& found : opts_.wrappers)
-    if (found.name == id) return LookupSpec{LookupKind::Uniform, found.name_param, false, &found};
+  if (auto found = wrappers_.find(id); found != wrappers_.end())
+    return LookupSpec{LookupKind::Uniform, found->second->name_param, false, found->second};
   const auto& w = opts_.uniform_setters;
   if (std::find(w.begin(), w.end(), id) != w.end())
     return LookupSpec{LookupKind::Uniform, -1, false};

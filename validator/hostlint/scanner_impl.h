@@ -67,6 +67,7 @@ class Scanner : public NameEnv {
   Scanner(const SourceFile& f, const ScanOptions& o) : Scanner(f, o, host_tokens(f)) {}
   Scanner(const SourceFile& f, const ScanOptions& o, Preprocessed pre)
       : ts_(f.path, std::move(pre.tokens)), opts_(o) {
+    for (const auto& w : o.wrappers) wrappers_.emplace(w.name, &w);
     if (pre.over_budget) {
       out_.over_budget = Location{f.path, pre.over_budget->line, pre.over_budget->column};
       out_.over_budget_macro = pre.over_budget->text;
@@ -135,6 +136,7 @@ class Scanner : public NameEnv {
   std::map<size_t, int> lookup_at_;       // a lookup call's token → its Lookup
   std::map<size_t, size_t> build_at_;     // a call's ( → its ProgramBuild (npos: not one)
   std::set<std::string> literals_;
+  std::multimap<std::string, const WrapperDef*> wrappers_;  // opts_.wrappers by name
   std::map<std::string, StrValue> file_strings_;
   std::map<std::string, int> file_locations_;
   std::map<std::string, std::vector<int>> all_locations_;  // every function's, for members

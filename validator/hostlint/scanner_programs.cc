@@ -199,8 +199,7 @@ void Scanner::record_wrapper() {
 std::optional<GlSetter> Scanner::wrapper_setter(const std::string& name,
                                                 const std::vector<Range>& args) {
   std::vector<const WrapperDef*> all, fit;
-  for (const auto& w : opts_.wrappers)
-    if (w.name == name) all.push_back(&w);
+  for (auto [it, end] = wrappers_.equal_range(name); it != end; ++it) all.push_back(it->second);
   for (const auto* w : all)
     if (w->arity == static_cast<int>(args.size())) fit.push_back(w);
   if (fit.empty()) fit = all;
@@ -235,7 +234,7 @@ std::string Scanner::type_of(Range r, size_t before) const {
     if (t.is_ident("true") || t.is_ident("false")) return "bool";
     if (t.kind != TokenKind::Identifier) return "";
     // Its declaration before the call: `const glm::vec3& lightPos`, `float shininess = 32.0f;`.
-    for (size_t k = before; k-- > 0 && before - k < 20000;) {
+    for (size_t k = before; k-- > 0 && before - k < 4000;) {
       if (!ts_.ident(k, t.text)) continue;
       std::vector<std::string> words;
       for (size_t w = k; w-- > 0;) {

@@ -134,3 +134,51 @@ TEST(Preprocess, HashInsideALineIsNotADirective) {
 
 }  // namespace
 }  // namespace fiatlux::hostlint
+
+namespace fiatlux::hostlint {
+namespace {
+
+std::string lex_as(HostLanguage lang, std::string_view text) {
+  return dump(tokenize_script(lang, text));
+}
+
+TEST(ScriptLexer, LanguageByExtension) {
+  EXPECT_EQ(language_of("src/scene.rs"), HostLanguage::Rust);
+  EXPECT_EQ(language_of("a/b.TS"), HostLanguage::JavaScript);
+  EXPECT_EQ(language_of("viewer.py"), HostLanguage::Python);
+  EXPECT_EQ(language_of("Shader.h"), HostLanguage::Cpp);
+}
+
+TEST(ScriptLexer, RustStringsAndGlCalls) {
+  EXPECT_EQ(lex_as(HostLanguage::Rust,
+                   "gl::GetUniformLocation(p, c\"eye\".as_ptr()); // x\nr#\"a\"b\"#"),
+            "I:gl@1:1 P:::@1:3 I:glGetUniformLocation@1:5 P:(@1:23 I:p@1:24 P:,@1:25 S:eye@1:27 "
+            "P:)@1:42 P:;@1:43 S:a\"b@2:1");
+  // CString::new(x).unwrap() is the string x; format! is format; a lifetime is not a literal.
+  EXPECT_EQ(lex_as(HostLanguage::Rust, "CString::new(format!(\"l[{}]\", i)).unwrap() 'a"),
+            "I:CString@1:1 P:::@1:8 I:string@1:10 P:(@1:13 I:format@1:14 P:(@1:21 S:l[{}]@1:22 "
+            "P:,@1:29 I:i@1:31 P:)@1:32 P:)@1:33 I:a@1:45");
+}
+
+TEST(ScriptLexer, JavaScriptTemplatesAndWebGl) {
+  EXPECT_EQ(lex_as(HostLanguage::JavaScript, "gl.uniform1f(l, `p[${i}].on`) /* c */"),
+            "I:gl@1:1 P:.@1:3 I:glUniform1f@1:4 P:(@1:13 I:l@1:14 P:,@1:15 P:(@1:17 S:p[@1:17 "
+            "P:+@1:17 I:i@1:17 P:+@1:17 S:].on@1:17 P:)@1:17 P:)@1:29");
+  EXPECT_EQ(lex_as(HostLanguage::JavaScript, "uniforms: { eye: { value: e }, 'a.b': { value: 1 } }"),
+            "I:uniforms@1:1 P::@1:9 P:(@1:11 I:ShaderMaterial.uniforms@1:13 P:(@1:13 S:eye@1:13 "
+            "P:)@1:13 P:,@1:32 I:ShaderMaterial.uniforms@1:32 P:(@1:32 S:a.b@1:32 P:)@1:32 "
+            "P:)@1:52");
+}
+
+TEST(ScriptLexer, PythonBlocksAndStrings) {
+  EXPECT_EQ(lex_as(HostLanguage::Python, "def f(self):\n    x = f\"a{i}\"  # c\ny = '''q'''\n"),
+            "I:def@1:1 I:f@1:5 P:(@1:6 I:self@1:7 P:)@1:11 P:{@2:5 I:x@2:5 P:=@2:7 P:(@2:9 "
+            "S:a@2:9 P:+@2:9 I:i@2:9 P:+@2:9 S:@2:9 P:)@2:9 P:;@3:1 P:}@3:1 I:y@3:1 P:=@3:3 "
+            "S:q@3:5 P:;@4:1");
+  EXPECT_EQ(lex_as(HostLanguage::Python, "p[\"eye\"].value = 1"),
+            "I:p@1:1 P:.@1:2 I:program[]@1:3 P:(@1:2 S:eye@1:3 P:)@1:8 P:.@1:9 I:value@1:10 "
+            "P:=@1:16 N:1@1:18 P:;@1:19");
+}
+
+}  // namespace
+}  // namespace fiatlux::hostlint

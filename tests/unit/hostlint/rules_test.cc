@@ -334,7 +334,7 @@ TEST(HostProjects, CppRendererWithFourPrograms) {
                "host-name-undeclared 55:18", "host-uniform-type 69:5",
                "host-lookup-per-frame 69:56", "host-uniform-type 70:12",
                "host-name-undeclared 71:27", "host-lookup-per-frame 93:51",
-               "host-name-undeclared 98:48"}));
+               "host-name-undeclared 98:48", "host-name-undeclared 99:47"}));
   EXPECT_EQ(in(s, "ShaderProgram.cpp"), V{});  // the wrappers' own bodies pass the name on
   EXPECT_EQ(in(s, "ShaderProgram.h"), V{});
   // A member written atten in C++ and attenuation in GLSL, through a found wrapper.
@@ -351,8 +351,10 @@ TEST(HostProjects, CppRendererWithFourPrograms) {
             "GL_INVALID_OPERATION and the uniform keeps its old value");
   // The lit program's own lookup of a name it lacks is an error, like the pair's names or not.
   EXPECT_EQ(at(s, "Renderer.cpp", 71, 27).severity, Severity::Error);
-  // tint(GLuint program, ...): a program only known as a parameter, a name like nothing here.
+  // tint(GLuint program, ...): a program only known as a parameter, judged by its names: like
+  // nothing here, a warning; like the material's members, an error.
   EXPECT_EQ(at(s, "Renderer.cpp", 98, 48).severity, Severity::Warning);
+  EXPECT_EQ(at(s, "Renderer.cpp", 99, 47).severity, Severity::Error);
   // The particles', skybox's and axes' uniforms are not judged against the lit pair.
   const auto judged = judged_messages(s);
   for (const char* other : {"color", "pointSize", "skyView", "axisColor", "spotLight.exponent"})
@@ -366,11 +368,11 @@ TEST(HostProjects, CppRendererWithFourPrograms) {
             "no host code sets 'spotLight.exponent' (the spot light's exponent): it reads as zero");
   EXPECT_EQ(in(s, "shader.vert"), V{});
 
-  // With the particles' pair named, a name it declares is no finding even where the program is
-  // unknown (tint's "eyeTint").
+  // With the particles' pair named, a name it declares is no finding where the program is
+  // unknown (tint's "eyeTint" and "material.tint"), error or not.
   auto with = host_lint(kReference, {dir}, "", {kParticles});
   auto expected = in(s, "Renderer.cpp");
-  expected.pop_back();
+  expected.resize(expected.size() - 2);
   EXPECT_EQ(in(with, "Renderer.cpp"), expected);
 }
 

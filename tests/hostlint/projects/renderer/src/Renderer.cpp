@@ -96,4 +96,5 @@ void Renderer::drawAxes()
 void tint(GLuint program, const glm::vec3& c)
 {
     glUniform3fv(glGetUniformLocation(program, "eyeTint"), 1, &c[0]);
+    glUniform4f(glGetUniformLocation(program, "material.tint"), c.x, c.y, c.z, 1.0f);
 }
