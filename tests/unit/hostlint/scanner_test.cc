@@ -241,3 +241,58 @@ TEST(GlTypes, TypedWrappers) {
 
 }  // namespace
 }  // namespace fiatlux::hostlint
+
+namespace fiatlux::hostlint {
+namespace {
+
+// "key=shaders" per program build, in order.
+std::string builds(const HostScan& s) {
+  std::string out;
+  for (const auto& b : s.programs) {
+    out += (out.empty() ? "" : " ") + b.key + "@" + b.function + "=";
+    for (size_t i = 0; i < b.shaders.size(); ++i) out += (i ? "," : "") + b.shaders[i];
+  }
+  return out;
+}
+
+TEST(ScannerPrograms, BuildsFromShaderFiles) {
+  EXPECT_EQ(builds(scan("Shader lit(\"a.vert\", \"a.frag\");\n"
+                        "void init() {\n"
+                        "  sky = new Shader(\"sky.vs\", \"sky.fs\");\n"
+                        "  fx = std::make_unique<Shader>(\"fx.vert\", \"fx.frag\");\n"
+                        "  axes = LoadShaders(\"shaders/axes.vsh\", \"shaders/axes.fsh\");\n"
+                        "  return Shader(\"no.vert\", \"no.frag\");\n"
+                        "}\n"
+                        "R::R() : pts(\"p.vert\", \"p.frag\") {}\n")),
+            "lit@=a.vert,a.frag sky@init=sky.vs,sky.fs fx@init=fx.vert,fx.frag "
+            "axes@init=shaders/axes.vsh,shaders/axes.fsh pts@R::R=p.vert,p.frag");
+  // A function that reads its files for glShaderSource and keeps glCreateProgram()'s result.
+  EXPECT_EQ(builds(scan("void R::initSky() {\n"
+                        "  std::string vs = readFile(\"sky.vert\");\n"
+                        "  m_sky = glCreateProgram();\n"
+                        "}\n")),
+            "vs@R::initSky=sky.vert m_sky@R::initSky=sky.vert");
+  // Inline GLSL and a bare extension are no paths.
+  EXPECT_EQ(builds(scan("auto s = Shader(\"#version 330\\nvoid main(){}\", \".frag\");")), "");
+}
+
+TEST(ScannerPrograms, ALookupsProgram) {
+  const auto s = scan("void draw(Shader& param) {\n"
+                      "  lit.setVec3(\"eye\", e);\n"
+                      "  glGetUniformLocation(m_sky->ID, \"sky\");\n"
+                      "  glUseProgram(axes);\n"
+                      "  glGetUniformLocation(ID, name);\n"
+                      "  setFloat(\"x\", 1.0f);\n"
+                      "  fx.use();\n"
+                      "  setFloat(\"y\", 1.0f);\n"
+                      "  param.setInt(\"z\", 1);\n"
+                      "}\n");
+  std::string got;
+  for (const auto& l : s.lookups)
+    got += (got.empty() ? "" : " ") + display_name(l.name.pattern) + "=" + l.program +
+           (l.program_param ? "(param)" : "");
+  EXPECT_EQ(got, "eye=lit sky=m_sky->ID *=ID x=axes y=fx z=param(param)");
+}
+
+}  // namespace
+}  // namespace fiatlux::hostlint
