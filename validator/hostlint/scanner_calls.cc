@@ -65,7 +65,8 @@ int Scanner::lookup_for(size_t i) {
     if (n < args.size()) {
       const StrValue v = eval_string(ts_, args[n], *this);
       const std::string key = chain_key(ts_, args[n]);
-      const bool location = locations().count(key) || file_locations_.count(key);
+      const bool location =
+          locations().count(key) || file_locations_.count(key) || all_locations_.count(key);
       if (v.literal || v.whole_param || (!key.empty() && !location)) arg = args[n];
     }
   } else if (spec->arg >= 0) {
