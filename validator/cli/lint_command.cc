@@ -1,9 +1,12 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <optional>
+#include <set>
 
 #include "cli/commands.h"
 #include "common/source.h"
+#include "gl/backend.h"
 #include "hostlint/hostlint.h"
 #include "lint/lint.h"
 #include "report/lint_report.h"
@@ -57,6 +60,18 @@ Expected<std::vector<hostlint::OtherPair>> load_host_pairs(const std::vector<std
   return out;
 }
 
+// The uniforms the GL driver keeps in the linked pair, when a driver is present (headless EGL or
+// OSMesa); nothing when none is, or the driver does not link the pair.
+std::optional<std::set<std::string>> driver_active(const SourceFile& vs, const SourceFile& fs) {
+  auto backend = gl::RenderBackend::create(gl::BackendKind::Auto);
+  if (!backend) return std::nullopt;
+  const auto build = (*backend)->build_program({vs.path, vs.text, fs.path, fs.text, {}});
+  if (!build.ok) return std::nullopt;
+  std::set<std::string> names;
+  for (const auto& u : build.uniforms) names.insert(u.name);
+  return names;
+}
+
 }  // namespace
 
 int run_lint_command(const LintOptions& opts) {
@@ -78,6 +93,7 @@ int run_lint_command(const LintOptions& opts) {
   }
 
   auto result = lint::run_lint(*spec, *vs, *fs);
+  if (!opts.host.empty() && result.compiled.ok()) host_options.driver_active = driver_active(*vs, *fs);
   if (!opts.host.empty()) {
     hostlint::run_host_lint(*spec, result.compiled, host, result.diagnostics, host_options);
     result.diagnostics.sort();

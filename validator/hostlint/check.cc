@@ -108,8 +108,19 @@ void FileChecker::unresolved(const HostScan& scan) {
 void FileChecker::uniform(const Lookup& l, bool own) {
   const auto matches = match_uniforms(compiled_.reflection, l.name.pattern);
   if (matches.empty()) return undeclared(l, own);
-  for (const auto& m : matches)
-    if (m.uniform->live) return;
+  bool used = false;
+  for (const auto& m : matches) {
+    if (m.uniform->live && driver_keeps(*m.uniform)) return;
+    used = used || m.uniform->live;
+  }
+  if (used) {  // glslang keeps it, the driver does not
+    sink_.warning("host-name-inactive", l.where,
+                  quoted(l.name.pattern) + " is used in the shaders, but the GL driver optimises " +
+                      "it out of the linked program: " + consequence(l),
+                  "its value cannot change the output (it is multiplied by zero, or feeds only "
+                  "what the driver proves unused): check the lighting term that reads it");
+    return;
+  }
   sink_.warning("host-name-inactive", l.where,
                 quoted(l.name.pattern) + " is declared but unused, so the compiler optimises it " +
                     "out: " + consequence(l),
@@ -137,6 +148,12 @@ void FileChecker::attribute(const Lookup& l, bool own) {
       "the vertex shader declares no input " + quoted(l.name.pattern) + ": " + consequence(l),
       near.empty() ? "use the name of an 'in' variable of the vertex shader"
                    : "did you mean " + or_list(near) + "?");
+}
+
+bool FileChecker::driver_keeps(const frontend::DeclaredUniform& u) const {
+  const auto* active = context_.driver_active;
+  if (!active || !*active) return true;
+  return (*active)->count(u.name) || (*active)->count(u.name + "[0]");
 }
 
 // A struct or an array of structs: GL gives locations to the members only.

@@ -22,6 +22,7 @@ struct HostContext {
   // `compiled` is the pair's declarations as read without the compiler (it does not compile):
   // only names are judged, not types.
   bool names_only = false;
+  const std::optional<std::set<std::string>>* driver_active = nullptr;  // HostLintOptions'
 };
 
 // host-name-undeclared, host-name-inactive, host-uniform-type, host-name-unresolved,
@@ -38,6 +39,7 @@ class FileChecker {
   enum class Judge { No, ByName, Own };
   Judge judge(const Lookup& l) const;
   void uniform(const Lookup& l, bool own);
+  bool driver_keeps(const frontend::DeclaredUniform& u) const;
   void attribute(const Lookup& l, bool own);
   void undeclared(const Lookup& l, bool own);
   bool whole_struct(const Lookup& l);  // reported: the name is a struct's

@@ -140,7 +140,7 @@ void run_host_lint(const spec::Spec& spec, const frontend::CompileResult& compil
     readable.reflection = declared_names(vs, fs);
   }
   const HostContext context{names_only ? readable : compiled, expected, programs, options.others,
-                            names_only};
+                            names_only, &options.driver_active};
   FileChecker checker(context, sink);
   for (const auto& scan : scans) {
     checker.run(scan);

@@ -7,6 +7,8 @@
 // shader lint's, at the host file's line and column.
 #pragma once
 
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -46,6 +48,10 @@ struct HostLintOptions {
   std::vector<OtherPair> others;
   // The pair's texts: when it does not compile, the names are read from its declarations.
   std::string vertex_text, fragment_text;
+  // The uniforms the GL driver keeps active in the linked pair ("dirLight.on", "weights[0]"),
+  // when a driver was asked: a name glslang counts as used but the driver drops is
+  // host-name-inactive too. Empty: no driver was asked.
+  std::optional<std::set<std::string>> driver_active;
 };
 
 void run_host_lint(const spec::Spec& spec, const frontend::CompileResult& compiled,

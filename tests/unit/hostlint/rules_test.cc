@@ -1,6 +1,7 @@
 // The host rules on the fixtures in tests/hostlint/: each finding by rule id and line:col.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <set>
 
 #include "hostlint/hostlint.h"
@@ -29,7 +30,8 @@ SourceFile read(const std::string& rel) {
 // the way that each carries its catalogue severity.
 DiagnosticSink host_lint(const Pair& pair, const std::vector<std::string>& host,
                          const std::string& fragment_text = "",
-                         const std::vector<Pair>& other_pairs = {}) {
+                         const std::vector<Pair>& other_pairs = {},
+                         const std::optional<std::set<std::string>>& driver_active = {}) {
   auto spec = spec::load_spec(kSource + "/" + pair.spec);
   EXPECT_TRUE(spec.ok()) << (spec.ok() ? "" : spec.error().format());
   SourceFile fs = read(pair.fragment);
@@ -37,7 +39,7 @@ DiagnosticSink host_lint(const Pair& pair, const std::vector<std::string>& host,
   DiagnosticSink shader;
   const SourceFile vs = read(pair.vertex);
   const auto compiled = frontend::compile(vs, fs, shader);
-  HostLintOptions options{vs.path, fs.path, {}, vs.text, fs.text};
+  HostLintOptions options{vs.path, fs.path, {}, vs.text, fs.text, driver_active};
   for (const auto& o : other_pairs) {
     DiagnosticSink ignored;
     const SourceFile ovs = read(o.vertex), ofs = read(o.fragment);
@@ -218,6 +220,24 @@ TEST(HostRules, NamesBuiltAtRunTime) {
 TEST(HostRules, InactiveUniform) {
   auto s = host_lint(kArrays, {"tests/hostlint/rules/inactive.cpp"});
   EXPECT_EQ(in(s, "inactive.cpp"), V{"host-name-inactive 4:48"});
+}
+
+// A member glslang counts as used but the driver drops: the driver's list of active uniforms
+// (here as a driver might give it, without spotLight.exponent) says so.
+TEST(HostRules, InactiveByTheDriver) {
+  DiagnosticSink shader;
+  const auto compiled = frontend::compile(read(kReference.vertex), read(kReference.fragment), shader);
+  std::set<std::string> active;
+  for (const auto& u : compiled.reflection.uniforms)
+    if (u.name != "spotLight.exponent") active.insert(u.name);
+  auto s = host_lint(kReference, {"tests/hostlint/complete"}, "", {}, active);
+  EXPECT_EQ(in(s, "Scene.cpp"), (V{"host-name-unresolved 36:24", "host-name-inactive 41:21"}));
+  EXPECT_EQ(at(s, "Scene.cpp", 41, 21).message,
+            "'spotLight.exponent' is used in the shaders, but the GL driver optimises it out of "
+            "the linked program: setFloat gets location -1 and sets nothing");
+  // No driver asked: glslang's word stands.
+  EXPECT_EQ(in(host_lint(kReference, {"tests/hostlint/complete"}), "Scene.cpp"),
+            V{"host-name-unresolved 36:24"});
 }
 
 TEST(HostRules, WrappersNamedInTheSpec) {
