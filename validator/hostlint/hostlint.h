@@ -1,10 +1,12 @@
-// The host lint (`fiatlux lint --host`): the C++ side of a submission checked against its shaders
-// and the spec. A scanner reads every uniform and attribute name the host code looks up
-// (glGetUniformLocation, glGetAttribLocation, glBindAttribLocation, the spec's wrapper functions
-// such as setVec3), names built in loops included, and the rules report a name the shaders do not
-// declare or optimise out, a required uniform no host code sets, a glUniform* call of the wrong
-// size or type, and lookups repeated every frame. Findings go into the same DiagnosticSink as the
-// shader lint's, at the host file's line and column.
+// The host lint (`fiatlux lint --host`): the host side of a submission (C++, Rust, JavaScript /
+// TypeScript, Python) checked against its shaders and the spec. A scanner reads every uniform and
+// attribute name the host code looks up (glGetUniformLocation, glGetAttribLocation,
+// glBindAttribLocation, the project's wrappers found by their bodies and the spec's, each
+// language's own forms), names built in loops included, and ties each lookup to the shader
+// program it belongs to; the rules report a name the pair does not declare or optimises out, a
+// required uniform no lookup of its program sets, a glUniform* call of the wrong size or type, and
+// lookups repeated every frame. Findings go into the same DiagnosticSink as the shader lint's, at
+// the host file's line and column.
 #pragma once
 
 #include <optional>
@@ -25,7 +27,7 @@ namespace fiatlux::hostlint {
 // .cxx .h .hpp), Rust (.rs), JavaScript / TypeScript (.js .mjs .ts .tsx .jsx) and Python (.py)
 // (hidden folders, CMakeFiles, node_modules and target skipped), sorted; each file once. Files go through
 // load_text_file with a 4 MiB limit (an empty file is fine). A missing or unreadable path, or a
-// folder without C++ sources, is an Error naming it.
+// folder without host sources, is an Error naming it.
 Expected<std::vector<SourceFile>> load_host_sources(const std::vector<std::string>& paths);
 
 // Checks the host code against the compiled pair and the spec. The shader-dependent rules

@@ -1,7 +1,8 @@
-// The scan of one C++ file: every uniform and attribute lookup (glGetUniformLocation,
-// glGetAttribLocation, glBindAttribLocation and the spec's wrapper functions), every call that sets
-// a uniform with a type (glUniform*, glProgramUniform*, setVec3-style wrappers) linked to the
-// lookup that named its location, and the scopes that run every frame.
+// The scan of one host file: every uniform and attribute lookup (glGetUniformLocation,
+// glGetAttribLocation, glBindAttribLocation, the wrapper functions, each language's forms), every
+// call that sets a uniform with a type (glUniform*, glProgramUniform*, typed wrappers) linked to
+// the lookup that named its location, the scopes that run every frame, the programs built from
+// shader files and the program each lookup names, and the wrappers the file defines.
 #pragma once
 
 #include <optional>
