@@ -82,7 +82,7 @@ int run_lint_command(const LintOptions& opts) {
   const auto* fs = &pair->fragment;
 
   std::vector<SourceFile> host;
-  hostlint::HostLintOptions host_options{vs->path, fs->path, {}, vs->text, fs->text};
+  hostlint::HostLintOptions host_options{vs->path, fs->path, {}, vs->text, fs->text, std::nullopt};
   if (!opts.host.empty()) {
     auto loaded = hostlint::load_host_sources(opts.host);
     if (!loaded) return report_error(loaded.error());
@@ -93,7 +93,8 @@ int run_lint_command(const LintOptions& opts) {
   }
 
   auto result = lint::run_lint(*spec, *vs, *fs);
-  if (!opts.host.empty() && result.compiled.ok()) host_options.driver_active = driver_active(*vs, *fs);
+  if (!opts.host.empty() && result.compiled.ok())
+    host_options.driver_active = driver_active(*vs, *fs);
   if (!opts.host.empty()) {
     hostlint::run_host_lint(*spec, result.compiled, host, result.diagnostics, host_options);
     result.diagnostics.sort();

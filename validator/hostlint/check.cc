@@ -82,7 +82,8 @@ FileChecker::Judge FileChecker::judge(const Lookup& l) const {
   }
   for (const auto& other : context_.others) {  // a name of another pair: its lookup, most likely
     const auto& r = other.compiled.reflection;
-    if (l.kind == LookupKind::Uniform && !match_uniforms(r, l.name.pattern).empty()) return Judge::No;
+    if (l.kind == LookupKind::Uniform && !match_uniforms(r, l.name.pattern).empty())
+      return Judge::No;
     for (const auto& a : r.attributes)
       if (l.kind == LookupKind::Attribute && index_glob(l.name.pattern, a.name)) return Judge::No;
   }
@@ -246,7 +247,8 @@ void FileChecker::undeclared(const Lookup& l, bool own) {
   const auto root = [](const std::string& n) { return n.substr(0, n.find_first_of(".[")); };
   const std::string shown = display_name(p);
   bool related = own || !hint.empty();
-  for (const auto& u : compiled_.reflection.uniforms) related = related || root(u.name) == root(shown);
+  for (const auto& u : compiled_.reflection.uniforms)
+    related = related || root(u.name) == root(shown);
   for (const auto& e : expected_) related = related || root(e.name) == root(shown);
   if (!related) {
     sink_.warning(

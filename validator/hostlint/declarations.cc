@@ -18,9 +18,9 @@ struct Decl {
 using Structs = std::map<std::string, std::vector<Decl>>;
 
 const std::set<std::string>& qualifiers() {
-  static const std::set<std::string> q = {"const",  "highp",     "mediump",   "lowp",   "flat",
-                                          "smooth", "noperspective", "centroid", "precise",
-                                          "invariant", "readonly", "writeonly"};
+  static const std::set<std::string> q = {"const",   "highp",     "mediump",       "lowp",
+                                          "flat",    "smooth",    "noperspective", "centroid",
+                                          "precise", "invariant", "readonly",      "writeonly"};
   return q;
 }
 

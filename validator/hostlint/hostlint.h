@@ -24,10 +24,10 @@
 namespace fiatlux::hostlint {
 
 // The host sources named by `paths`: files as given; folders walked recursively for C++ (.cpp .cc
-// .cxx .h .hpp), Rust (.rs), JavaScript / TypeScript (.js .mjs .ts .tsx .jsx) and Python (.py)
-// (hidden folders, CMakeFiles, node_modules and target skipped), sorted; each file once. Files go through
-// load_text_file with a 4 MiB limit (an empty file is fine). A missing or unreadable path, or a
-// folder without host sources, is an Error naming it.
+// .cxx .h .hpp), Rust (.rs), JavaScript / TypeScript (.js .mjs .cjs .jsx .ts .tsx .mts) and Python
+// (.py) (hidden folders, CMakeFiles, node_modules, target and __pycache__ skipped), sorted; each
+// file once. Files go through load_text_file with a 4 MiB limit (an empty file is fine). A missing
+// or unreadable path, or a folder without host sources, is an Error naming it.
 Expected<std::vector<SourceFile>> load_host_sources(const std::vector<std::string>& paths);
 
 // Checks the host code against the compiled pair and the spec. The shader-dependent rules

@@ -2,8 +2,8 @@
 // glGetUniformLocation, CString::new(x).unwrap().as_ptr() → the string x, format!(..) → format(..),
 // glium's uniform! { a: v, ... } → a lookup of "a". JavaScript: gl.getUniformLocation →
 // glGetUniformLocation, gl.uniform3fv → glUniform3fv, three.js's `uniforms: { a: { value } }` and
-// `material.uniforms.a` → lookups of "a". Python: "a[{}]".format(i) → format("a[{}]", i), moderngl's
-// prog["a"].value → a lookup of "a" on prog.
+// `material.uniforms.a` → lookups of "a". Python: "a[{}]".format(i) → format("a[{}]", i),
+// moderngl's prog["a"].value → a lookup of "a" on prog.
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -49,8 +49,8 @@ size_t object_keys(const std::vector<Token>& t, size_t open, const std::string& 
   for (size_t k = open + 1; k < close; ++k) {
     const bool key = (ident(t, k) || t[k].kind == TokenKind::String) && punct(t, k + 1, ":");
     // three.js sets a struct (or an array of them) from an object: { value: { on: true, ... } }.
-    const bool object = punct(t, k + 2, "{") && ident(t, k + 3, "value") &&
-                        punct(t, k + 4, ":") && (punct(t, k + 5, "{") || punct(t, k + 5, "["));
+    const bool object = punct(t, k + 2, "{") && ident(t, k + 3, "value") && punct(t, k + 4, ":") &&
+                        (punct(t, k + 5, "{") || punct(t, k + 5, "["));
     if (key && !object) {
       if (!first) out.push_back(like(t[k], TokenKind::Punct, ","));
       first = false;
@@ -70,9 +70,8 @@ size_t object_keys(const std::vector<Token>& t, size_t open, const std::string& 
 }
 
 std::string webgl_name(const std::string& method) {
-  static const std::set<std::string> calls = {
-      "getUniformLocation", "getAttribLocation", "bindAttribLocation", "useProgram",
-      "createProgram"};
+  static const std::set<std::string> calls = {"getUniformLocation", "getAttribLocation",
+                                              "bindAttribLocation", "useProgram", "createProgram"};
   const bool uniform = method.rfind("uniform", 0) == 0 && method.size() > 7 &&
                        (std::isdigit(static_cast<unsigned char>(method[7])) ||
                         method.rfind("uniformMatrix", 0) == 0);
@@ -85,9 +84,9 @@ std::string webgl_name(const std::string& method) {
 // Rust's conversions between a name and the pointer GL takes: `.unwrap()`, `.as_ptr()`,
 // `.expect("..")`, `as *const GLchar`.
 size_t skip_rust_conversion(const std::vector<Token>& t, size_t i) {
-  static const std::set<std::string> methods = {"unwrap", "as_ptr",  "as_c_str", "as_str",
-                                                "to_string", "to_owned", "into", "as_bytes",
-                                                "clone", "expect", "borrow"};
+  static const std::set<std::string> methods = {"unwrap",    "as_ptr",   "as_c_str", "as_str",
+                                                "to_string", "to_owned", "into",     "as_bytes",
+                                                "clone",     "expect",   "borrow"};
   if (punct(t, i, ".") && ident(t, i + 1) && methods.count(t[i + 1].text) && punct(t, i + 2, "("))
     return closing(t, i + 2) + 1;
   if (!ident(t, i, "as")) return i;
@@ -125,8 +124,8 @@ void rewrite_javascript(const std::vector<Token>& t, std::vector<Token>& out) {
     if (ident(t, i) && i > 0 && punct(t, i - 1, ".")) {
       if (std::string gl = webgl_name(tok.text); !gl.empty()) tok.text = gl;
     }
-    const bool table = ident(t, i, "uniforms") &&
-                       (punct(t, i + 1, ":") || punct(t, i + 1, "=")) && punct(t, i + 2, "{");
+    const bool table = ident(t, i, "uniforms") && (punct(t, i + 1, ":") || punct(t, i + 1, "=")) &&
+                       punct(t, i + 2, "{");
     if (table) {  // three.js: uniforms: { lightPos: { value: ... }, ... }
       out.push_back(tok);
       out.push_back(t[i + 1]);

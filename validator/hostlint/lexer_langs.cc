@@ -186,8 +186,9 @@ class ScriptLexer {
 
   void number() {
     size_t e = pos_;
-    while (e < s_.size() && (ident_char(s_[e]) || s_[e] == '.' ||
-                             ((s_[e] == '+' || s_[e] == '-') && (s_[e - 1] == 'e' || s_[e - 1] == 'E'))))
+    while (e < s_.size() &&
+           (ident_char(s_[e]) || s_[e] == '.' ||
+            ((s_[e] == '+' || s_[e] == '-') && (s_[e - 1] == 'e' || s_[e - 1] == 'E'))))
       ++e;
     if (e > pos_ + 1 && s_[e - 1] == '.') --e;  // 0..4 and 1.method()
     push(TokenKind::Number, std::string(s_.substr(pos_, e - pos_)));
@@ -248,8 +249,7 @@ void ScriptLexer::interpolation(std::string& text, size_t close_at) {
 
 void ScriptLexer::quoted(const std::string& prefix) {
   const bool raw = prefix.find('r') != std::string::npos;
-  const bool interpolated =
-      prefix.find('f') != std::string::npos || at(pos_) == '`';
+  const bool interpolated = prefix.find('f') != std::string::npos || at(pos_) == '`';
   size_t hashes = 0;
   while (raw && lang_ == HostLanguage::Rust && at(pos_) == '#') {
     ++hashes;

@@ -11,12 +11,12 @@ namespace detail {
 namespace {
 
 // Identifiers before `name(` that do not make it a declaration `Type name(...)`.
-constexpr std::array<std::string_view, 12> kNotTypes = {
-    "return", "else", "case", "new", "delete", "throw", "co_return", "goto", "in", "of", "await",
-    "yield"};
+constexpr std::array<std::string_view, 12> kNotTypes = {"return", "else",  "case",      "new",
+                                                        "delete", "throw", "co_return", "goto",
+                                                        "in",     "of",    "await",     "yield"};
 // Methods that make a program current: `lit.use()`.
-constexpr std::array<std::string_view, 8> kUses = {"use",      "Use",   "bind",       "Bind",
-                                                   "activate", "Activate", "useProgram", "UseProgram"};
+constexpr std::array<std::string_view, 8> kUses = {
+    "use", "Use", "bind", "Bind", "activate", "Activate", "useProgram", "UseProgram"};
 
 bool chain_link(const TokenStream& ts, size_t k) {
   return ts.punct(k, ".") || ts.punct(k, "->") || ts.punct(k, "::");
@@ -34,10 +34,11 @@ size_t chain_start(const TokenStream& ts, size_t last) {
 bool is_shader_path(const std::string& s) {
   if (s.size() < 4 || s.size() > 260) return false;
   for (char c : s)
-    if (std::isspace(static_cast<unsigned char>(c)) || c == ';' || c == '(' || c == '{') return false;
+    if (std::isspace(static_cast<unsigned char>(c)) || c == ';' || c == '(' || c == '{')
+      return false;
   static const std::array<std::string_view, 11> exts = {
-      ".vert", ".frag", ".vs", ".fs", ".vsh", ".fsh", ".glsl", ".vertex", ".fragment", ".vshader",
-      ".fshader"};
+      ".vert", ".frag",   ".vs",       ".fs",      ".vsh",    ".fsh",
+      ".glsl", ".vertex", ".fragment", ".vshader", ".fshader"};
   const std::string lower = to_lower(s);
   for (auto ext : exts) {
     if (lower.size() <= ext.size() + 0 || lower.compare(lower.size() - ext.size(), ext.size(), ext))
@@ -71,9 +72,8 @@ std::string Scanner::assigned_key(size_t b, size_t open) const {
   if (b == npos || b == 0) return "";
   if (b + 1 == open && ts_.ident(b)) {  // Shader lit("a.vert", ...), or : lit("a.vert", ...)
     const Token& prev = ts_.at(b - 1);
-    const bool declares =
-        (prev.kind == TokenKind::Identifier && !one_of(prev.text, kNotTypes)) ||
-        ts_.punct(b - 1, ">") || ts_.punct(b - 1, "*") || ts_.punct(b - 1, "&");
+    const bool declares = (prev.kind == TokenKind::Identifier && !one_of(prev.text, kNotTypes)) ||
+                          ts_.punct(b - 1, ">") || ts_.punct(b - 1, "*") || ts_.punct(b - 1, "&");
     const bool initializer = body_ != npos && (ts_.punct(b - 1, ":") || ts_.punct(b - 1, ","));
     if (declares || initializer) return ts_.at(b).text;
   }
@@ -151,7 +151,8 @@ void Scanner::set_program(Lookup& l, size_t i, const LookupSpec& spec,
   l.function = fn_ ? fn_->name : "";
   const std::string prefix = "parameter '";
   if (fn_ && l.name.state == HostName::State::Passthrough && l.name.from.rfind(prefix, 0) == 0) {
-    const std::string param = l.name.from.substr(prefix.size(), l.name.from.size() - prefix.size() - 1);
+    const std::string param =
+        l.name.from.substr(prefix.size(), l.name.from.size() - prefix.size() - 1);
     const auto& list = fn_->param_list;
     const auto at = std::find(list.begin(), list.end(), param);
     if (at != list.end()) l.param = static_cast<int>(at - list.begin());
@@ -160,8 +161,7 @@ void Scanner::set_program(Lookup& l, size_t i, const LookupSpec& spec,
 
 void Scanner::leave_function() {
   if (!fn_->created_program.empty() && !fn_->shader_paths.empty()) {
-    out_.programs.push_back(
-        {fn_->created_program, fn_->name, fn_->shader_paths, fn_->first_path});
+    out_.programs.push_back({fn_->created_program, fn_->name, fn_->shader_paths, fn_->first_path});
   }
   record_wrapper();
   fn_.reset();
@@ -179,7 +179,8 @@ void Scanner::record_wrapper() {
     w.name_param = l.param;
     const auto& list = f.param_list;
     if (l.program_param) {
-      const auto at = std::find(list.begin(), list.end(), l.program.substr(0, l.program.find_first_of(".-:")));
+      const auto at =
+          std::find(list.begin(), list.end(), l.program.substr(0, l.program.find_first_of(".-:")));
       if (at != list.end()) w.program_param = static_cast<int>(at - list.begin());
     }
     for (size_t p = static_cast<size_t>(l.param) + 1; p < list.size() && w.value_param < 0; ++p) {
@@ -205,8 +206,8 @@ std::optional<GlSetter> Scanner::wrapper_setter(const std::string& name,
   if (fit.empty()) fit = all;
   if (fit.size() > 1 && fit.front()->value_param >= 0 &&
       static_cast<size_t>(fit.front()->value_param) < args.size()) {
-    const std::string type = type_of(args[static_cast<size_t>(fit.front()->value_param)],
-                                     args.front().first);
+    const std::string type =
+        type_of(args[static_cast<size_t>(fit.front()->value_param)], args.front().first);
     std::vector<const WrapperDef*> typed;
     for (const auto* w : fit)
       if (!type.empty() && w->value_type == type) typed.push_back(w);
@@ -260,20 +261,20 @@ std::string Scanner::type_of(Range r, size_t before) const {
 }  // namespace detail
 
 std::string simple_type(const std::vector<std::string>& words) {
-  static const std::set<std::string> skip = {"const", "volatile", "std",  "glm",    "struct",
-                                             "class", "typename", "mut",  "dyn",    "impl",
-                                             "signed", "static",  "auto", "inline", "constexpr"};
+  static const std::set<std::string> skip = {"const",  "volatile", "std",  "glm",    "struct",
+                                             "class",  "typename", "mut",  "dyn",    "impl",
+                                             "signed", "static",   "auto", "inline", "constexpr"};
   std::string last;
   for (const auto& w : words)
     if (!skip.count(w)) last = w;
   const std::string t = to_lower(last);
   static const std::map<std::string, std::string> same = {
-      {"float", "float"}, {"double", "float"}, {"glfloat", "float"}, {"gldouble", "float"},
-      {"f32", "float"},   {"f64", "float"},    {"number", "float"},  {"int", "int"},
-      {"long", "int"},    {"short", "int"},    {"glint", "int"},     {"gluint", "int"},
-      {"unsigned", "int"}, {"uint", "int"},    {"i32", "int"},       {"u32", "int"},
-      {"size_t", "int"},  {"glsizei", "int"},  {"bool", "bool"},     {"glboolean", "bool"},
-      {"string", "string"}, {"string_view", "string"}, {"char", "string"}, {"str", "string"},
+      {"float", "float"},   {"double", "float"},       {"glfloat", "float"}, {"gldouble", "float"},
+      {"f32", "float"},     {"f64", "float"},          {"number", "float"},  {"int", "int"},
+      {"long", "int"},      {"short", "int"},          {"glint", "int"},     {"gluint", "int"},
+      {"unsigned", "int"},  {"uint", "int"},           {"i32", "int"},       {"u32", "int"},
+      {"size_t", "int"},    {"glsizei", "int"},        {"bool", "bool"},     {"glboolean", "bool"},
+      {"string", "string"}, {"string_view", "string"}, {"char", "string"},   {"str", "string"},
       {"qstring", "string"}};
   if (auto it = same.find(t); it != same.end()) return it->second;
   const size_t digit = t.find_first_of("234");

@@ -14,7 +14,8 @@ using frontend::InterfaceVar;
 bool writes_legacy_output(const SourceFile& fragment) {
   const auto v = frontend::find_version(fragment);
   const int number = v.number == 0 ? 110 : v.number;
-  const bool legacy = number == 100 || number < 150 || (number == 150 && v.profile == "compatibility");
+  const bool legacy =
+      number == 100 || number < 150 || (number == 150 && v.profile == "compatibility");
   if (!legacy) return false;
   for (const char* name : {"gl_FragColor", "gl_FragData"}) {
     const std::string n = name;

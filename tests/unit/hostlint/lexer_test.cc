@@ -164,7 +164,8 @@ TEST(ScriptLexer, JavaScriptTemplatesAndWebGl) {
   EXPECT_EQ(lex_as(HostLanguage::JavaScript, "gl.uniform1f(l, `p[${i}].on`) /* c */"),
             "I:gl@1:1 P:.@1:3 I:glUniform1f@1:4 P:(@1:13 I:l@1:14 P:,@1:15 P:(@1:17 S:p[@1:17 "
             "P:+@1:17 I:i@1:17 P:+@1:17 S:].on@1:17 P:)@1:17 P:)@1:29");
-  EXPECT_EQ(lex_as(HostLanguage::JavaScript, "uniforms: { eye: { value: e }, 'a.b': { value: 1 } }"),
+  EXPECT_EQ(lex_as(HostLanguage::JavaScript,
+                   "uniforms: { eye: { value: e }, 'a.b': { value: 1 } }"),
             "I:uniforms@1:1 P::@1:9 P:(@1:11 I:ShaderMaterial.uniforms@1:13 P:(@1:13 S:eye@1:13 "
             "P:)@1:13 P:,@1:32 I:ShaderMaterial.uniforms@1:32 P:(@1:32 S:a.b@1:32 P:)@1:32 "
             "P:)@1:52");

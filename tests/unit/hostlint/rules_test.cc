@@ -226,7 +226,8 @@ TEST(HostRules, InactiveUniform) {
 // (here as a driver might give it, without spotLight.exponent) says so.
 TEST(HostRules, InactiveByTheDriver) {
   DiagnosticSink shader;
-  const auto compiled = frontend::compile(read(kReference.vertex), read(kReference.fragment), shader);
+  const auto compiled =
+      frontend::compile(read(kReference.vertex), read(kReference.fragment), shader);
   std::set<std::string> active;
   for (const auto& u : compiled.reflection.uniforms)
     if (u.name != "spotLight.exponent") active.insert(u.name);
