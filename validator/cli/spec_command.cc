@@ -56,70 +56,36 @@ void print_notes(const char* what, const std::vector<draft::Note>& notes) {
 
 }  // namespace
 
-int run_spec_command(const SpecCommandOptions& opts) {
-  if (opts.from.size() != 2)
-    return report_error(make_error(ErrorKind::Usage, "--from takes two files: VERT FRAG"));
-  auto vs = load_text_file(opts.from[0], "vertex shader");
-  if (!vs) return report_error(vs.error());
-  auto fs = load_text_file(opts.from[1], "fragment shader");
-  if (!fs) return report_error(fs.error());
+namespace {
 
-  DiagnosticSink sink;
-  auto compiled = frontend::compile(*vs, *fs, sink);
-  if (!compiled.ok()) {
-    sink.sort();
-    std::cerr << report::lint_text(sink, {false});
-    std::cerr << "fiatlux: the reference solution does not compile: no spec drafted\n";
-    return kExitUsage;
-  }
-
+// The draft's options: --like, the solution's file names and text, the name (its folder's).
+draft::DraftOptions draft_options(const SpecCommandOptions& opts, const SourceFile& fs) {
   namespace fsys = std::filesystem;
   draft::DraftOptions dopt;
   dopt.like = opts.like;
   dopt.vertex_file = fsys::path(opts.from[0]).filename().string();
   dopt.fragment_file = fsys::path(opts.from[1]).filename().string();
-  dopt.fragment_source = fs->text;
+  dopt.fragment_source = fs.text;
   dopt.name = opts.name;
   if (dopt.name.empty()) {
     dopt.name = fsys::absolute(fsys::path(opts.from[0])).lexically_normal().parent_path().filename().string();
     if (dopt.name.empty()) dopt.name = "draft";
   }
-  const auto result = draft::draft_spec(compiled.reflection, dopt);
-  const std::string text = draft::format_spec(result.spec);
+  return dopt;
+}
 
-  print_notes("guess", result.guesses);
-  print_notes("not mapped", result.unmapped);
-  print_notes("missing", result.missing);
+bool to_stdout(const SpecCommandOptions& opts) { return opts.out.empty() || opts.out == "-"; }
 
-  if (opts.out.empty() || opts.out == "-") {
-    std::cout << text << std::flush;
-  } else if (auto written = report::write_file_atomic(opts.out, text); !written) {
-    return report_error(written.error());
-  }
-  const std::string where = opts.out.empty() || opts.out == "-" ? "the spec on stdout" : opts.out;
-  if (!result.complete()) {
-    std::cerr << "fiatlux: " << where << " is not a valid spec yet: " << result.missing.size()
-              << " required " << (result.missing.size() == 1 ? "entry" : "entries")
-              << " could not be mapped (the 'missing:' lines); add them by hand\n";
-    return kExitFail;
-  }
-  auto loaded = spec::parse_spec(opts.out.empty() || opts.out == "-" ? "<draft>" : opts.out, text);
-  if (!loaded) {
-    std::cerr << "fiatlux: internal error: the drafted spec does not load: " << loaded.error().format()
-              << "\n";
-    return kExitInternal;
-  }
-  std::cerr << "fiatlux: drafted " << where << ": " << result.guesses.size() << " guesses, "
-            << result.unmapped.size() << " uniforms not mapped\n";
-  if (opts.no_check) return kExitPass;
-
+// The solution checked under the loaded draft, its verdict said on stderr: the exit code.
+int check_under_draft(const SpecCommandOptions& opts, const spec::Spec& loaded, const SourceFile& vs,
+                      const SourceFile& fs) {
   auto kind = gl::parse_backend_kind(opts.backend);
   if (!kind) return report_error(kind.error());
   check::CheckOptions copt;
   copt.backend = *kind;
   copt.quality = *check::parse_quality(opts.quality);
   copt.cost = false;
-  const auto checked = check::run_check(*loaded, *vs, *fs, copt);
+  const auto checked = check::run_check(loaded, vs, fs, copt);
   if (checked.verdict == "error") {
     std::cerr << "check: skipped: no GL driver (" << checked.error
               << "); run 'fiatlux check --spec DRAFT' where one is\n";
@@ -151,6 +117,56 @@ int run_spec_command(const SpecCommandOptions& opts) {
   std::cerr << "\n  hint: a failing term usually means a wrong guess among the conventions above; "
                "fix it in the draft, or give --like\n";
   return kExitFail;
+}
+
+}  // namespace
+
+int run_spec_command(const SpecCommandOptions& opts) {
+  if (opts.from.size() != 2)
+    return report_error(make_error(ErrorKind::Usage, "--from takes two files: VERT FRAG"));
+  auto vs = load_text_file(opts.from[0], "vertex shader");
+  if (!vs) return report_error(vs.error());
+  auto fs = load_text_file(opts.from[1], "fragment shader");
+  if (!fs) return report_error(fs.error());
+
+  DiagnosticSink sink;
+  auto compiled = frontend::compile(*vs, *fs, sink);
+  if (!compiled.ok()) {
+    sink.sort();
+    std::cerr << report::lint_text(sink, {false});
+    std::cerr << "fiatlux: the reference solution does not compile: no spec drafted\n";
+    return kExitUsage;
+  }
+
+  const auto result = draft::draft_spec(compiled.reflection, draft_options(opts, *fs));
+  const std::string text = draft::format_spec(result.spec);
+
+  print_notes("guess", result.guesses);
+  print_notes("not mapped", result.unmapped);
+  print_notes("missing", result.missing);
+
+  if (to_stdout(opts)) {
+    std::cout << text << std::flush;
+  } else if (auto written = report::write_file_atomic(opts.out, text); !written) {
+    return report_error(written.error());
+  }
+  const std::string where = to_stdout(opts) ? "the spec on stdout" : opts.out;
+  if (!result.complete()) {
+    std::cerr << "fiatlux: " << where << " is not a valid spec yet: " << result.missing.size()
+              << " required " << (result.missing.size() == 1 ? "entry" : "entries")
+              << " could not be mapped (the 'missing:' lines); add them by hand\n";
+    return kExitFail;
+  }
+  auto loaded = spec::parse_spec(to_stdout(opts) ? "<draft>" : opts.out, text);
+  if (!loaded) {
+    std::cerr << "fiatlux: internal error: the drafted spec does not load: " << loaded.error().format()
+              << "\n";
+    return kExitInternal;
+  }
+  std::cerr << "fiatlux: drafted " << where << ": " << result.guesses.size() << " guesses, "
+            << result.unmapped.size() << " uniforms not mapped\n";
+  if (opts.no_check) return kExitPass;
+  return check_under_draft(opts, *loaded, *vs, *fs);
 }
 
 }  // namespace fiatlux::cli

@@ -148,18 +148,30 @@ std::string normalize_name(const std::string& name) {
   return n;
 }
 
-DraftResult draft_spec(const frontend::Reflection& reflection, const DraftOptions& options) {
-  DraftResult out;
-  auto guess = [&](std::string m, Location w = {}) { out.guesses.push_back({std::move(m), w}); };
+namespace {
 
-  std::vector<Group> groups = group_uniforms(reflection);
+// A struct uniform that is no light: the material when it looks like one (the first such),
+// otherwise noted with the reason.
+void take_material_or_note(DraftState& d, Group& g, const MemberMap& mm) {
+  const std::string nn = lower(g.name);
+  const bool material_like = mm.by_semantic.count("shininess") || contains(nn, "material") ||
+                             contains(nn, "mtl") || normalize_name(g.name) == "mat";
+  if (material_like && !d.material) {
+    d.material = &g;
+    d.material_map = mm;
+  } else {
+    d.not_light_reason[&g] = material_like
+                                 ? "a second material: the model has one (the material is '" +
+                                       d.material->name + "')"
+                                 : "a struct with no position, direction or cutoff member is no "
+                                   "light, and without a shininess it is no material";
+  }
+}
 
-  // --- lights and the material: the struct uniforms ---
-  std::vector<LightCandidate> lights;
-  Group* material = nullptr;
-  MemberMap material_map;
-  std::map<const Group*, std::string> not_light_reason;
-  for (auto& g : groups) {
+// Lights and the material: the struct uniforms, a light's kind told by its members (a cutoff:
+// spot; a position alone: point; a direction alone: directional; both: spot when named so).
+void map_structs(DraftState& d) {
+  for (auto& g : d.groups) {
     if (!g.is_struct) continue;
     MemberMap lm = map_members(g, light_member_synonyms(), all_light_types());
     MemberMap mm = map_members(g, material_member_synonyms(), material_types());
@@ -175,201 +187,244 @@ DraftResult draft_spec(const frontend::Reflection& reflection, const DraftOption
     else if (pos && dir) {
       if (contains(nn, "spot")) kind = LightKind::Spot, by_name = true;
       else
-        not_light_reason[&g] = "a struct with both a position and a direction but no cutoff-like "
-                               "member is none of the model's lights";
+        d.not_light_reason[&g] = "a struct with both a position and a direction but no cutoff-like "
+                                 "member is none of the model's lights";
     }
     if (kind) {
-      lights.push_back({*kind, &g, lm, by_name});
+      d.lights.push_back({*kind, &g, lm, by_name});
       continue;
     }
-    if (not_light_reason.count(&g)) continue;
-    const bool material_like = mm.by_semantic.count("shininess") || contains(nn, "material") ||
-                               contains(nn, "mtl") || normalize_name(g.name) == "mat";
-    if (material_like && !material) {
-      material = &g;
-      material_map = mm;
-    } else {
-      not_light_reason[&g] = material_like
-                                 ? "a second material: the model has one (the material is '" +
-                                       material->name + "')"
-                                 : "a struct with no position, direction or cutoff member is no "
-                                   "light, and without a shininess it is no material";
-    }
+    if (d.not_light_reason.count(&g)) continue;
+    take_material_or_note(d, g, mm);
   }
+}
 
-  // One light per kind: the first, or the one whose instance name says the kind.
-  std::map<LightKind, LightCandidate*> chosen;
-  for (auto& l : lights) {
-    auto it = chosen.find(l.kind);
-    if (it == chosen.end()) {
-      chosen[l.kind] = &l;
+// One light per kind: the first, or the one whose instance name says the kind.
+void choose_lights(DraftState& d) {
+  for (auto& l : d.lights) {
+    auto it = d.chosen.find(l.kind);
+    if (it == d.chosen.end()) {
+      d.chosen[l.kind] = &l;
       continue;
     }
     const bool named = contains(lower(l.group->name), kind_word(l.kind));
     const bool other_named = contains(lower(it->second->group->name), kind_word(l.kind));
     LightCandidate* loser = &l;
     if (named && !other_named) loser = it->second, it->second = &l;
-    guess(std::string("two ") + spec::light_kind_name(l.kind) + " lights: took '" +
-              it->second->group->name + "', left out '" + loser->group->name + "'",
-          loser->group->where);
-    not_light_reason[loser->group] = std::string("a second ") + spec::light_kind_name(l.kind) +
-                                     " light: the spec has one entry per kind (an array of "
-                                     "structs holds several)";
+    d.guess(std::string("two ") + spec::light_kind_name(l.kind) + " lights: took '" +
+                it->second->group->name + "', left out '" + loser->group->name + "'",
+            loser->group->where);
+    d.not_light_reason[loser->group] = std::string("a second ") + spec::light_kind_name(l.kind) +
+                                       " light: the spec has one entry per kind (an array of "
+                                       "structs holds several)";
   }
-  for (auto& [kind, l] : chosen) {
+  for (auto& [kind, l] : d.chosen) {
     l->group->used = true;
     const char* how = l->by_name_only ? " (from its name)" : "";
     std::string why = kind == LightKind::Spot      ? "it has a cutoff-like member"
                       : kind == LightKind::Point ? "it has a position and no direction"
                                                  : "it has a direction and no position";
     if (l->by_name_only) why = "its name says spot; it has no cutoff-like member";
-    if (l->by_name_only) guess("'" + l->group->name + "' is the spot light" + how + ": " + why,
-                               l->group->where);
+    if (l->by_name_only) d.guess("'" + l->group->name + "' is the spot light" + how + ": " + why,
+                                 l->group->where);
   }
-  if (material) material->used = true;
+  if (d.material) d.material->used = true;
+}
 
-  // --- conventions ---
-  ordered_json conv;
-  const bool like = !options.like.empty();
-  auto has_member = [&](LightKind k, const char* semantic) {
-    auto it = chosen.find(k);
-    return it != chosen.end() && it->second->members.by_semantic.count(semantic) > 0;
-  };
-  bool any_ambient = false, any_quadratic = false, any_single = false;
-  for (auto& [kind, l] : chosen) {
-    any_ambient = any_ambient || l->members.by_semantic.count("ambient");
+// What the chosen lights' members say about the conventions.
+struct MemberEvidence {
+  bool any_ambient = false;    // some light has an ambient colour
+  bool any_quadratic = false;  // some light has constant/linear/quadratic
+  bool any_single = false;     // some light has a single attenuation member
+  bool smooth = false;         // the spot has an outer cutoff
+};
+
+MemberEvidence member_evidence(const DraftState& d) {
+  MemberEvidence e;
+  for (auto& [kind, l] : d.chosen) {
+    e.any_ambient = e.any_ambient || l->members.by_semantic.count("ambient");
     if (kind == LightKind::Directional) continue;
     const bool q = l->members.by_semantic.count("constant") || l->members.by_semantic.count("linear") ||
                    l->members.by_semantic.count("quadratic");
-    any_quadratic = any_quadratic || q;
-    any_single = any_single || l->members.by_semantic.count("attenuation");
+    e.any_quadratic = e.any_quadratic || q;
+    e.any_single = e.any_single || l->members.by_semantic.count("attenuation");
   }
-  const bool smooth = has_member(LightKind::Spot, "outer_cutoff");
-  // The global ambient: a top-level vec3 named like an ambient light, when no light has one.
-  Group* global_ambient = nullptr;
-  if (!any_ambient && !chosen.empty()) {
-    for (auto& g : groups) {
-      if (g.is_struct || g.used || g.type.array_size != 0 || g.type.name != "vec3") continue;
-      if (match_score(g.name, kGlobalAmbient) > 0) {
-        global_ambient = &g;
-        break;
-      }
-    }
-  }
+  auto spot = d.chosen.find(LightKind::Spot);
+  e.smooth = spot != d.chosen.end() && spot->second->members.by_semantic.count("outer_cutoff") > 0;
+  return e;
+}
 
-  // What the text says (source_hints.h), for the conventions names cannot tell.
+// The global ambient: a top-level vec3 named like an ambient light, when no light has one.
+Group* find_global_ambient(DraftState& d, const MemberEvidence& e) {
+  if (e.any_ambient || d.chosen.empty()) return nullptr;
+  for (auto& g : d.groups) {
+    if (g.is_struct || g.used || g.type.array_size != 0 || g.type.name != "vec3") continue;
+    if (match_score(g.name, kGlobalAmbient) > 0) return &g;
+  }
+  return nullptr;
+}
+
+// The names the fragment shader's text is read for (source_hints.h).
+HintNames hint_names(DraftState& d) {
   HintNames hn;
   auto member_name = [&](LightKind k, const char* semantic) -> std::string {
-    auto it = chosen.find(k);
-    if (it == chosen.end()) return {};
+    auto it = d.chosen.find(k);
+    if (it == d.chosen.end()) return {};
     auto m = it->second->members.by_semantic.find(semantic);
     return m == it->second->members.by_semantic.end() ? std::string() : m->second->name;
   };
-  for (auto& [kind, l] : chosen) {
+  for (auto& [kind, l] : d.chosen) {
     for (const char* s : {"ambient"})
       if (auto n = member_name(kind, s); !n.empty()) hn.ambient.push_back(n);
     for (const char* s : {"attenuation", "constant", "linear", "quadratic"})
       if (auto n = member_name(kind, s); !n.empty()) hn.attenuation.push_back(n);
     if (kind != LightKind::Directional) hn.other_lights.push_back(l->group->name);
   }
-  if (global_ambient) hn.ambient.push_back(global_ambient->name);
+  if (d.global_ambient) hn.ambient.push_back(d.global_ambient->name);
   for (const char* s : {"cutoff", "outer_cutoff", "exponent"})
     if (auto n = member_name(LightKind::Spot, s); !n.empty()) hn.cone.push_back(n);
   for (const char* s : {"cutoff", "outer_cutoff"})
     if (auto n = member_name(LightKind::Spot, s); !n.empty()) hn.cutoff.push_back(n);
-  if (chosen.count(LightKind::Directional)) {
-    hn.directional = chosen[LightKind::Directional]->group->name;
+  if (d.chosen.count(LightKind::Directional)) {
+    hn.directional = d.chosen[LightKind::Directional]->group->name;
     hn.direction = member_name(LightKind::Directional, "direction");
   }
-  const SourceHints hints = options.fragment_source.empty()
-                                ? SourceHints{}
-                                : read_source_hints(options.fragment_source, hn);
+  return hn;
+}
 
-  if (like) {
-    conv = conventions_like(options.like);
-  } else {
-    // The family the members resemble gives the defaults; the text overrides them.
-    const bool lo_family = any_quadratic || smooth;
-    const std::string family = lo_family ? "learnopengl" : "cse167";
-    auto say = [&](const std::string& key, const std::string& value, const std::string& why) {
-      auto e = hints.evidence.find(key);
-      guess("conventions." + key + " = " + value + ": " +
-            (e != hints.evidence.end() ? e->second : why));
-    };
-    auto text_or = [&](const std::optional<bool>& hint, bool fallback) { return hint.value_or(fallback); };
-    const bool toward_scene = text_or(hints.dir_toward_scene, true);
+// Conventions read without --like: the family the members resemble gives the defaults, the
+// fragment shader's text overrides them; each one said as a guess, with its evidence.
+class ConventionGuesser {
+ public:
+  ConventionGuesser(DraftState& d, const MemberEvidence& e, const SourceHints& hints)
+      : d_(d), e_(e), hints_(hints), lo_family_(e.any_quadratic || e.smooth),
+        family_(lo_family_ ? "learnopengl" : "cse167") {}
+
+  void run() {
+    lights();
+    ambient_and_specular();
+  }
+
+ private:
+  void say(const std::string& key, const std::string& value, const std::string& why) {
+    auto e = hints_.evidence.find(key);
+    d_.guess("conventions." + key + " = " + value + ": " +
+             (e != hints_.evidence.end() ? e->second : why));
+  }
+
+  // directional_dir, spot_dir, cutoff_units, cone, attenuation.
+  void lights() {
+    ordered_json& conv = d_.conv;
+    const bool smooth = e_.smooth;
+    const bool toward_scene = hints_.dir_toward_scene.value_or(true);
     conv["directional_dir"] = toward_scene ? "toward_scene" : "toward_light";
-    if (chosen.count(LightKind::Directional))
+    if (d_.chosen.count(LightKind::Directional))
       say("directional_dir", conv["directional_dir"],
-          hints.dir_toward_scene ? "the fragment shader " +
-                                       std::string(toward_scene ? "negates" : "does not negate") +
-                                       " the directional light's direction"
-                                 : "the direction's sign cannot be read from its name");
+          hints_.dir_toward_scene ? "the fragment shader " +
+                                        std::string(toward_scene ? "negates" : "does not negate") +
+                                        " the directional light's direction"
+                                  : "the direction's sign cannot be read from its name");
     conv["spot_dir"] = "away_from_light";
-    std::string units = hints.cutoff_units.value_or(smooth ? "cosine" : "radians");
+    std::string units = hints_.cutoff_units.value_or(smooth ? "cosine" : "radians");
     conv["cutoff_units"] = units;
-    if (chosen.count(LightKind::Spot))
+    if (d_.chosen.count(LightKind::Spot))
       say("cutoff_units", units,
-          hints.cutoff_units ? "how the fragment shader uses the cutoff"
-                             : std::string("radians, degrees or a cosine cannot be read from a name; ") +
-                                   (smooth ? "an outer cutoff usually comes as cosines"
-                                           : "the slides' radians"));
+          hints_.cutoff_units ? "how the fragment shader uses the cutoff"
+                              : std::string("radians, degrees or a cosine cannot be read from a name; ") +
+                                    (smooth ? "an outer cutoff usually comes as cosines"
+                                            : "the slides' radians"));
     conv["cone"] = smooth ? "smooth" : "hard";
-    std::string law = any_quadratic ? "quadratic" : "inverse_c_d2";
+    std::string law = e_.any_quadratic ? "quadratic" : "inverse_c_d2";
     conv["attenuation"] = law;
-    if (any_quadratic && any_single)
-      guess("conventions.attenuation = quadratic: some light has constant/linear/quadratic, "
-            "another a single attenuation member");
-    else if (any_single)
+    if (e_.any_quadratic && e_.any_single)
+      d_.guess("conventions.attenuation = quadratic: some light has constant/linear/quadratic, "
+               "another a single attenuation member");
+    else if (e_.any_single)
       say("attenuation", law, "one attenuation member: 1/(c d^2) as in the slides, not 1/(c d)");
-    const bool att_ambient = text_or(hints.ambient_attenuated, lo_family);
+  }
+
+  // ambient_attenuated, ambient_cut_by_cone, specular, light_space, ambient, final_clamp.
+  void ambient_and_specular() {
+    ordered_json& conv = d_.conv;
+    const bool att_ambient = hints_.ambient_attenuated.value_or(lo_family_);
     conv["ambient_attenuated"] = att_ambient;
-    if (any_quadratic || any_single)
+    if (e_.any_quadratic || e_.any_single)
       say("ambient_attenuated", att_ambient ? "true" : "false",
-          hints.ambient_attenuated ? "from the fragment shader's products"
-                                   : "not visible in the text; " + family + "'s default");
-    const bool cut_ambient = text_or(hints.ambient_cut_by_cone, lo_family);
+          hints_.ambient_attenuated ? "from the fragment shader's products"
+                                    : "not visible in the text; " + family_ + "'s default");
+    const bool cut_ambient = hints_.ambient_cut_by_cone.value_or(lo_family_);
     conv["ambient_cut_by_cone"] = cut_ambient;
-    if (chosen.count(LightKind::Spot))
+    if (d_.chosen.count(LightKind::Spot))
       say("ambient_cut_by_cone", cut_ambient ? "true" : "false",
-          hints.ambient_cut_by_cone ? "from the fragment shader's products and cone test"
-                                    : "not visible in the text; " + family + "'s default");
-    const bool blinn = hints.blinn_phong.value_or(false);
+          hints_.ambient_cut_by_cone ? "from the fragment shader's products and cone test"
+                                     : "not visible in the text; " + family_ + "'s default");
+    const bool blinn = hints_.blinn_phong.value_or(false);
     conv["specular"] = blinn ? "blinn_phong" : "phong";
     say("specular", conv["specular"],
-        hints.blinn_phong ? (blinn ? "a half vector normalize(l + v) in a dot product"
-                                   : "the fragment shader reflects")
-                          : "nothing in the text says; Phong");
+        hints_.blinn_phong ? (blinn ? "a half vector normalize(l + v) in a dot product"
+                                    : "the fragment shader reflects")
+                           : "nothing in the text says; Phong");
     conv["light_space"] = "world";
-    conv["ambient"] = global_ambient ? "global" : "per_light";
-    if (global_ambient)
-      say("ambient", "global", "no light has an ambient member and '" + global_ambient->name +
+    conv["ambient"] = d_.global_ambient ? "global" : "per_light";
+    if (d_.global_ambient)
+      say("ambient", "global", "no light has an ambient member and '" + d_.global_ambient->name +
                                    "' is a vec3 named like an ambient light");
     conv["final_clamp"] = "allowed";
   }
-  const spec::Conventions conventions = to_conventions(conv);
-  if (!conventions.global_ambient) global_ambient = nullptr;
-  if (global_ambient) global_ambient->used = true;
+
+  DraftState& d_;
+  const MemberEvidence& e_;
+  const SourceHints& hints_;
+  const bool lo_family_;
+  const std::string family_;
+};
+
+// A --like convention the text contradicts is worth a look.
+void note_like_contradictions(DraftState& d, const SourceHints& hints) {
+  const spec::Conventions& conventions = d.conventions;
+  auto contradict = [&](const std::optional<bool>& hint, bool have, const std::string& key) {
+    if (hint && *hint != have)
+      d.guess("conventions." + key + " is --like " + d.options.like + "'s " + (have ? "true" : "false") +
+              ", but the fragment shader's text suggests " + (*hint ? "true" : "false"));
+  };
+  contradict(hints.ambient_attenuated, conventions.ambient_attenuated, "ambient_attenuated");
+  if (d.chosen.count(LightKind::Spot))
+    contradict(hints.ambient_cut_by_cone, conventions.ambient_cut_by_cone, "ambient_cut_by_cone");
+  if (d.chosen.count(LightKind::Directional))
+    contradict(hints.dir_toward_scene, conventions.dir_light_dir_toward_scene, "directional_dir (toward_scene)");
+  contradict(hints.blinn_phong, conventions.blinn_phong, "specular (blinn_phong)");
+}
+
+}  // namespace
+
+DraftResult draft_spec(const frontend::Reflection& reflection, const DraftOptions& options) {
+  DraftResult out;
+  DraftState d(reflection, options, out);
+  d.groups = group_uniforms(reflection);
+
+  // --- lights and the material: the struct uniforms ---
+  map_structs(d);
+  choose_lights(d);
+
+  // --- conventions ---
+  const bool like = !options.like.empty();
+  const MemberEvidence evidence = member_evidence(d);
+  d.global_ambient = find_global_ambient(d, evidence);
+  // What the text says (source_hints.h), for the conventions names cannot tell.
+  const HintNames hn = hint_names(d);
+  const SourceHints hints = options.fragment_source.empty()
+                                ? SourceHints{}
+                                : read_source_hints(options.fragment_source, hn);
+  if (like) d.conv = conventions_like(options.like);
+  else ConventionGuesser(d, evidence, hints).run();
+  d.conventions = to_conventions(d.conv);
+  if (!d.conventions.global_ambient) d.global_ambient = nullptr;
+  if (d.global_ambient) d.global_ambient->used = true;
 
   // --- the spec, in the bundled specs' order (spec_writer.cc) ---
-  Mapping mapped{groups, chosen, material, material_map, not_light_reason, conv, conventions,
-                 global_ambient};
-  write_spec(mapped, reflection, options, out);
+  write_spec(d);
 
-  if (like) {
-    // A --like convention the text contradicts is worth a look.
-    auto contradict = [&](const std::optional<bool>& hint, bool have, const std::string& key) {
-      if (hint && *hint != have)
-        guess("conventions." + key + " is --like " + options.like + "'s " + (have ? "true" : "false") +
-              ", but the fragment shader's text suggests " + (*hint ? "true" : "false"));
-    };
-    contradict(hints.ambient_attenuated, conventions.ambient_attenuated, "ambient_attenuated");
-    if (chosen.count(LightKind::Spot))
-      contradict(hints.ambient_cut_by_cone, conventions.ambient_cut_by_cone, "ambient_cut_by_cone");
-    if (chosen.count(LightKind::Directional))
-      contradict(hints.dir_toward_scene, conventions.dir_light_dir_toward_scene, "directional_dir (toward_scene)");
-    contradict(hints.blinn_phong, conventions.blinn_phong, "specular (blinn_phong)");
-  }
+  if (like) note_like_contradictions(d, hints);
   return out;
 }
 

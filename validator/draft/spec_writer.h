@@ -1,6 +1,7 @@
-// The drafted spec written out in the bundled specs' order (spec_writer.cc), from what
-// draft_spec (draft.cc) mapped: the uniforms regrouped, the lights and material it chose, the
-// conventions it settled on. Missing, unmapped and guessed items go to the DraftResult's lists.
+// What draft_spec (draft.cc) has mapped, held in one place: the uniforms regrouped, the lights
+// and material it chose, the conventions it settled on, and the notes it makes on the way.
+// draft_spec owns it and fills it step by step; write_spec (spec_writer.cc) writes the spec from
+// it in the bundled specs' order. Missing, unmapped and guessed items go to the result's lists.
 #pragma once
 
 #include <map>
@@ -12,18 +13,38 @@
 
 namespace fiatlux::draft::detail {
 
-struct Mapping {
-  std::vector<Group>& groups;  // `used` is set on what the spec takes
-  std::map<spec::LightKind, LightCandidate*>& chosen;
-  Group* material;
-  const MemberMap& material_map;
-  const std::map<const Group*, std::string>& not_light_reason;
-  const nlohmann::ordered_json& conv;
-  const spec::Conventions& conventions;
-  Group* global_ambient;
+struct DraftState {
+  DraftState(const frontend::Reflection& r, const DraftOptions& o, DraftResult& result)
+      : reflection(r), options(o), out(result) {}
+  DraftState(const DraftState&) = delete;  // the pointers below point into `groups`, `lights`
+  DraftState& operator=(const DraftState&) = delete;
+
+  const frontend::Reflection& reflection;
+  const DraftOptions& options;
+  DraftResult& out;
+
+  std::vector<Group> groups;           // `used` is set on what the spec takes
+  std::vector<LightCandidate> lights;  // every struct taken for a light
+  std::map<spec::LightKind, LightCandidate*> chosen;  // one per kind, into `lights`
+  Group* material = nullptr;
+  MemberMap material_map;
+  std::map<const Group*, std::string> not_light_reason;  // why a struct is neither
+  Group* global_ambient = nullptr;  // a top-level vec3 taken for "ambient": "global"
+  nlohmann::ordered_json conv;      // the "conventions" block, in the bundled specs' key order
+  spec::Conventions conventions;    // the same, as the spec loader would read it
+
+  void guess(std::string message, Location where = {}) {
+    out.guesses.push_back({std::move(message), where});
+  }
+  void unmapped(std::string message, Location where = {}) {
+    out.unmapped.push_back({std::move(message), where});
+  }
+  void missing(std::string message, Location where = {}) {
+    out.missing.push_back({std::move(message), where});
+  }
 };
 
-void write_spec(Mapping& mapped, const frontend::Reflection& reflection, const DraftOptions& options,
-                DraftResult& out);
+// The spec JSON into d.out.spec; what it leaves out or lacks into d.out's lists.
+void write_spec(DraftState& d);
 
 }  // namespace fiatlux::draft::detail

@@ -92,6 +92,15 @@ class GlBackend : public RenderBackend {
   // gl_batch.cc: draws[begin, begin + count) into tiles of one framebuffer, `cols` per row.
   Status draw_tiles(const std::vector<BatchDraw>& draws, size_t begin, size_t count, int cols,
                     std::vector<BatchResult>& out, size_t* failed);
+  // Where each of draws[begin, begin + count) captures into the batch's feedback buffer (in
+  // floats, count + 1 offsets), and how many vertices capture.
+  std::vector<size_t> feedback_layout(const std::vector<BatchDraw>& draws, size_t begin,
+                                      size_t count, size_t* captured_vertices);
+  // One draw into its tile at (ox, oy), capturing `floats` at `feedback_from` when it has any.
+  Status draw_tile(const BatchDraw& draw, int ox, int oy, size_t feedback_from, size_t floats,
+                   BatchResult& out);
+  // The feedback buffer read back into `feedback`, checked against the vertices expected.
+  Status read_feedback(size_t captured_vertices, std::vector<float>& feedback);
 
   // gl_timing.cc: DrawCall::timed_repeats, after draw_current left its state bound.
   Expected<DrawTiming> time_draws(const DrawCall& call);

@@ -90,6 +90,83 @@ Expected<std::vector<BatchResult>> GlBackend::draw_batch(const std::vector<Batch
   return out;
 }
 
+namespace {
+
+// Each tile back into an image of its own, row 0 at the bottom as draw() returns it, with its
+// range of the batch's transform feedback.
+void split_tiles(const std::vector<float>& image, int width, int w, int h, int cols,
+                 const std::vector<float>& feedback, const std::vector<size_t>& feedback_at,
+                 size_t begin, size_t count, std::vector<BatchResult>& out) {
+  const size_t row = static_cast<size_t>(w) * 4;
+  for (size_t j = 0; j < count; ++j) {
+    Readback& r = out[begin + j].readback;
+    r.width = w;
+    r.height = h;
+    r.attachments.assign(1, std::vector<float>(row * static_cast<size_t>(h)));
+    const size_t ox = (j % static_cast<size_t>(cols)) * static_cast<size_t>(w);
+    const size_t oy = (j / static_cast<size_t>(cols)) * static_cast<size_t>(h);
+    for (size_t y = 0; y < static_cast<size_t>(h); ++y)
+      std::copy_n(&image[((oy + y) * static_cast<size_t>(width) + ox) * 4], row,
+                  &r.attachments[0][y * row]);
+    r.feedback.assign(feedback.begin() + static_cast<std::ptrdiff_t>(feedback_at[j]),
+                      feedback.begin() + static_cast<std::ptrdiff_t>(feedback_at[j + 1]));
+  }
+}
+
+}  // namespace
+
+std::vector<size_t> GlBackend::feedback_layout(const std::vector<BatchDraw>& draws, size_t begin,
+                                               size_t count, size_t* captured_vertices) {
+  std::vector<size_t> feedback_at(count + 1, 0);
+  *captured_vertices = 0;
+  for (size_t j = 0; j < count; ++j) {
+    const DrawCall& c = draws[begin + j].call;
+    const size_t floats = c.capture_feedback && c.vertex_count > 0
+                              ? static_cast<size_t>(programs_.at(c.program).feedback_floats) *
+                                    c.vertex_count
+                              : 0;
+    if (floats > 0) *captured_vertices += c.vertex_count;
+    feedback_at[j + 1] = feedback_at[j] + floats;
+  }
+  return feedback_at;
+}
+
+Status GlBackend::draw_tile(const BatchDraw& draw, int ox, int oy, size_t feedback_from,
+                            size_t floats, BatchResult& out) {
+  const DrawCall& c = draw.call;
+  Program& program = programs_.at(c.program);
+  for (const auto& [name, value] : draw.uniforms)
+    if (!set_uniform(c.program, name, value)) out.unset.push_back(name);
+  use_program(program.name);
+  if (Status s = bind_inputs(c); !s) return s;
+  gl_->Viewport(ox, oy, c.width, c.height);
+  gl_->Scissor(ox, oy, c.width, c.height);
+  if (c.vertex_count == 0) return ok_status();  // the cleared tile is the answer
+  if (floats > 0) {
+    gl_->BindBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, feedback_buffer_,
+                         static_cast<GLintptr>(feedback_from * sizeof(float)),
+                         static_cast<GLsizeiptr>(floats * sizeof(float)));
+    gl_->BeginTransformFeedback(GL_POINTS);
+  }
+  issue_draw(c);
+  if (floats > 0) gl_->EndTransformFeedback();
+  return check("glDrawArrays (in tiles)");
+}
+
+Status GlBackend::read_feedback(size_t captured_vertices, std::vector<float>& feedback) {
+  GLuint written = 0;
+  gl_->GetQueryObjectuiv(feedback_query_, GL_QUERY_RESULT, &written);
+  if (written != captured_vertices) {
+    return make_error(ErrorKind::Internal, "transform feedback wrote " + std::to_string(written) +
+                                               " of " + std::to_string(captured_vertices) +
+                                               " vertices");
+  }
+  gl_->BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback_buffer_);
+  gl_->GetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0,
+                        static_cast<GLsizeiptr>(feedback.size() * sizeof(float)), feedback.data());
+  return check("glGetBufferSubData (transform feedback)");
+}
+
 Status GlBackend::draw_tiles(const std::vector<BatchDraw>& draws, size_t begin, size_t count,
                              int cols, std::vector<BatchResult>& out, size_t* failed) {
   const DrawCall& first = draws[begin].call;
@@ -119,17 +196,8 @@ Status GlBackend::draw_tiles(const std::vector<BatchDraw>& draws, size_t begin, 
   if (Status s = bind_and_clear(width, height, first); !s) return fail(begin, s);
 
   // Transform feedback: one buffer, each draw capturing into its own range of it.
-  std::vector<size_t> feedback_at(count + 1, 0);
   size_t captured_vertices = 0;
-  for (size_t j = 0; j < count; ++j) {
-    const DrawCall& c = draws[begin + j].call;
-    const size_t floats = c.capture_feedback && c.vertex_count > 0
-                              ? static_cast<size_t>(programs_.at(c.program).feedback_floats) *
-                                    c.vertex_count
-                              : 0;
-    if (floats > 0) captured_vertices += c.vertex_count;
-    feedback_at[j + 1] = feedback_at[j] + floats;
-  }
+  const std::vector<size_t> feedback_at = feedback_layout(draws, begin, count, &captured_vertices);
   if (feedback_at[count] > 0) {
     gl_->BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback_buffer_);
     gl_->BufferData(GL_TRANSFORM_FEEDBACK_BUFFER,
@@ -140,28 +208,12 @@ Status GlBackend::draw_tiles(const std::vector<BatchDraw>& draws, size_t begin, 
   }
   gl_->Enable(GL_SCISSOR_TEST);
   for (size_t j = 0; j < count; ++j) {
-    const size_t k = begin + j;
-    const DrawCall& c = draws[k].call;
-    Program& program = programs_.at(c.program);
-    for (const auto& [name, value] : draws[k].uniforms)
-      if (!set_uniform(c.program, name, value)) out[k].unset.push_back(name);
-    use_program(program.name);
-    if (Status s = bind_inputs(c); !s) return fail(k, s);
     const int ox = static_cast<int>(j % static_cast<size_t>(cols)) * w;
     const int oy = static_cast<int>(j / static_cast<size_t>(cols)) * h;
-    gl_->Viewport(ox, oy, w, h);
-    gl_->Scissor(ox, oy, w, h);
-    if (c.vertex_count == 0) continue;  // the cleared tile is the answer
-    const size_t floats = feedback_at[j + 1] - feedback_at[j];
-    if (floats > 0) {
-      gl_->BindBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, feedback_buffer_,
-                           static_cast<GLintptr>(feedback_at[j] * sizeof(float)),
-                           static_cast<GLsizeiptr>(floats * sizeof(float)));
-      gl_->BeginTransformFeedback(GL_POINTS);
-    }
-    issue_draw(c);
-    if (floats > 0) gl_->EndTransformFeedback();
-    if (Status s = check("glDrawArrays (in tiles)"); !s) return fail(k, s);
+    if (Status s = draw_tile(draws[begin + j], ox, oy, feedback_at[j],
+                             feedback_at[j + 1] - feedback_at[j], out[begin + j]);
+        !s)
+      return fail(begin + j, s);
   }
   gl_->Disable(GL_SCISSOR_TEST);
   if (restore.query) gl_->EndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
@@ -174,36 +226,9 @@ Status GlBackend::draw_tiles(const std::vector<BatchDraw>& draws, size_t begin, 
   if (Status s = check("glReadPixels"); !s) return fail(begin, s);
   std::vector<float> feedback(feedback_at[count]);
   if (!feedback.empty()) {
-    GLuint written = 0;
-    gl_->GetQueryObjectuiv(feedback_query_, GL_QUERY_RESULT, &written);
-    if (written != captured_vertices) {
-      return fail(begin, make_error(ErrorKind::Internal,
-                                    "transform feedback wrote " + std::to_string(written) +
-                                        " of " + std::to_string(captured_vertices) +
-                                        " vertices"));
-    }
-    gl_->BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback_buffer_);
-    gl_->GetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0,
-                          static_cast<GLsizeiptr>(feedback.size() * sizeof(float)),
-                          feedback.data());
-    if (Status s = check("glGetBufferSubData (transform feedback)"); !s) return fail(begin, s);
+    if (Status s = read_feedback(captured_vertices, feedback); !s) return fail(begin, s);
   }
-
-  // Each tile back into an image of its own, row 0 at the bottom as draw() returns it.
-  const size_t row = static_cast<size_t>(w) * 4;
-  for (size_t j = 0; j < count; ++j) {
-    Readback& r = out[begin + j].readback;
-    r.width = w;
-    r.height = h;
-    r.attachments.assign(1, std::vector<float>(row * static_cast<size_t>(h)));
-    const size_t ox = (j % static_cast<size_t>(cols)) * static_cast<size_t>(w);
-    const size_t oy = (j / static_cast<size_t>(cols)) * static_cast<size_t>(h);
-    for (size_t y = 0; y < static_cast<size_t>(h); ++y)
-      std::copy_n(&image[((oy + y) * static_cast<size_t>(width) + ox) * 4], row,
-                  &r.attachments[0][y * row]);
-    r.feedback.assign(feedback.begin() + static_cast<std::ptrdiff_t>(feedback_at[j]),
-                      feedback.begin() + static_cast<std::ptrdiff_t>(feedback_at[j + 1]));
-  }
+  split_tiles(image, width, w, h, cols, feedback, feedback_at, begin, count, out);
   return ok_status();
 }
 

@@ -160,6 +160,235 @@ std::string Tolerance::reasons() const {
   return out;
 }
 
+namespace {
+
+// What every light's bounds share: the scene, the configuration, where the shader holds
+// positions and the errors of n and v.
+struct Frame {
+  const Scene& scene;
+  const Variant& variant;
+  const ToleranceConfig& cfg;
+  const Conventions& conv;
+  glm::dvec3 origin;    // lit in view space, positions are relative to the eye
+  glm::dvec3 p_shader;  // the sample as the shader holds it
+  double dv;            // error of v
+  double dn;            // error of n
+};
+
+// One light's inputs to its terms' bounds, filled step by step.
+struct LightErrors {
+  // The light's colours and geometry.
+  glm::dvec3 l_a = glm::dvec3(0.0), l_d = glm::dvec3(0.0), l_s = glm::dvec3(0.0);
+  const SpotLight* spot = nullptr;
+  double dl = 0.0;       // error of l
+  double rel_law = 0.0;  // relative error of the attenuation law
+  double dnl = 0.0;      // error of n·l
+  double dx = 0.0;       // error of the specular base
+  // Attenuation factors and their absolute errors.
+  double att = 0.0, datt = 0.0, aatt = 0.0, daatt = 0.0;
+  // The spot factor inside the cone and its error; whether the sample is near a hard edge.
+  double sf_in = 1.0, dsf_in = 0.0;
+  bool near_edge = false;
+};
+
+// What the lights add up to: the final bound's error, Σ|term| and the discontinuities.
+struct Sums {
+  glm::dvec3 delta_total = glm::dvec3(0.0);
+  glm::dvec3 magnitude = glm::dvec3(0.0);  // Σ|term|, for the rounding of the sum
+  double term_count = 0.0;
+  std::vector<glm::dvec3> jumps;  // discontinuities within reach; judged against the final bound
+};
+
+// The light's colours, the error of l and, for a positional light, that of its law.
+LightErrors light_inputs(const Frame& f, const LightTerms& t) {
+  const Scene& scene = f.scene;
+  const ToleranceConfig& cfg = f.cfg;
+  const Conventions& conv = f.conv;
+  LightErrors e;
+  e.dl = uniform_direction_error(cfg);
+  auto from_position = [&](const glm::dvec3& pos, const Attenuation& k) {
+    e.dl = direction_error(pos - f.origin, f.p_shader, cfg);
+    const bool defined = conv.attenuation == AttenuationLaw::kQuadratic || k.c > 0.0;
+    e.rel_law = law_relative_error(conv, k, difference_error(pos - f.origin, f.p_shader, cfg),
+                                   t.distance, f.variant) +
+                (defined ? 0.0 : kInf);
+  };
+  if (t.kind == LightKind::kDirectional) {
+    const DirLight& light = scene.dir_lights[t.index];
+    e.l_a = light.ambient;
+    e.l_d = light.diffuse;
+    e.l_s = light.specular;
+  } else if (t.kind == LightKind::kPoint) {
+    const PointLight& light = scene.point_lights[t.index];
+    e.l_a = light.ambient;
+    e.l_d = light.diffuse;
+    e.l_s = light.specular;
+    from_position(light.pos, {light.attenuation, light.constant, light.linear, light.quadratic});
+  } else {
+    const SpotLight* spot = e.spot = &scene.spot_lights[t.index];
+    e.l_a = spot->ambient;
+    e.l_d = spot->diffuse;
+    e.l_s = spot->specular;
+    from_position(spot->pos, {spot->attenuation, spot->constant, spot->linear, spot->quadratic});
+  }
+  return e;
+}
+
+// Error of the specular base: n·h through the half vector, else r·v.
+double specular_base_error(const Frame& f, const LightTerms& t, const glm::dvec3& v, double dl,
+                           Tolerance& out) {
+  const ToleranceConfig& cfg = f.cfg;
+  if (uses_half_vector(f.conv, f.variant)) {
+    const double m_lv = glm::length(t.l + v);
+    const double dh = m_lv > 0.0 ? (dl + f.dv + 2.0 * kU) / m_lv + cfg.normalize_ulps * kU : kInf;
+    if (!(dh <= cfg.degenerate_direction)) out.degenerate = true;
+    return f.dn + dh + 4.0 * kU;
+  }
+  return (3.0 * dl + 4.0 * f.dn + 16.0 * kU) + f.dv + 4.0 * kU;
+}
+
+// Attenuation factors and their absolute errors.
+void attenuation_errors(const Frame& f, const LightTerms& t, LightErrors& e) {
+  const Variant& variant = f.variant;
+  e.att = t.attenuation;
+  e.datt = (t.kind == LightKind::kDirectional || variant.has(D::kAttenuationMissing))
+               ? 0.0
+               : e.att * e.rel_law;
+  e.aatt = t.ambient_attenuation;
+  const bool ambient_attenuated = f.conv.ambient_attenuated
+                                      ? !variant.has(D::kAmbientNotAttenuated)
+                                      : variant.has(D::kAttenuationOnAmbient);
+  e.daatt = (t.kind != LightKind::kDirectional && ambient_attenuated) ? e.aatt * e.rel_law : 0.0;
+}
+
+// The smooth cone's factor. The ramp (cos − cos γ)/(cos φ − cos γ) is continuous; clamp is
+// 1-Lipschitz. cos φ and cos γ arrive as float uniforms or come from the shader's cos(), which
+// has no guarantee: acos_floor stands for it, as for the hard cone.
+void smooth_spot_factor(const Frame& f, const SpotCone& cone, double dcos, LightErrors& e,
+                        Tolerance& out) {
+  const ToleranceConfig& cfg = f.cfg;
+  const SpotLight* spot = e.spot;
+  const double ci = std::cos(spot->cutoff), co = std::cos(spot->outer_cutoff);
+  const double dci = kU * std::abs(ci) + std::sin(spot->cutoff) * cfg.acos_floor;
+  const double dco = kU * std::abs(co) + std::sin(spot->outer_cutoff) * cfg.acos_floor;
+  const double width = std::abs(ci - co);
+  const double ramp = (cone.cos_angle - co) / (ci - co);
+  const double dramp = width > 0.0 ? (dcos + dco + std::abs(ramp) * (dci + dco)) / width +
+                                         4.0 * kU * std::abs(ramp)
+                                   : kInf;
+  e.sf_in = cone.intensity;
+  e.dsf_in = dramp;
+  if (spot->has_exponent && !f.variant.has(D::kSpotExponentMissing)) {
+    const double pw = glsl_pow(std::max(0.0, cone.cos_angle), spot->exponent);
+    const PowError pe = pow_error(std::max(0.0, cone.cos_angle), dcos, spot->exponent, true);
+    e.dsf_in = std::abs(cone.intensity) * pe.abs + std::abs(pw) * dramp;
+    e.sf_in = cone.intensity * pw;
+    if (pe.undefined && cone.in_cone) out.glsl_undefined = true;
+  }
+}
+
+// The spot factor, in and at the edge of the cone.
+void spot_factor(const Frame& f, const LightTerms& t, LightErrors& e, Tolerance& out) {
+  const SpotLight* spot = e.spot;
+  if (!spot) return;
+  const ToleranceConfig& cfg = f.cfg;
+  const Variant& variant = f.variant;
+  const double safety = cfg.safety_factor;
+  const double dcos = uniform_direction_error(cfg) + e.dl + 4.0 * kU;
+  const SpotCone& cone = t.cone;
+  if (cone.smooth) {
+    smooth_spot_factor(f, cone, dcos, e, out);
+  } else if (variant.has(D::kCutoffCosine)) {
+    const double margin = safety * (dcos + kU * std::abs(cone.threshold));
+    e.near_edge = std::abs(cone.cos_angle - cone.threshold) <= margin;
+  } else {
+    const double dangle = acos_interval(cone.cos_angle, dcos);
+    const double margin =
+        safety * (dangle + 2.0 * kU * std::abs(cone.threshold)) + cfg.acos_floor;
+    e.near_edge = std::abs(cone.angle - cone.threshold) <= margin;
+    // acos of a float that rounds past ±1 is undefined (NaN on llvmpipe): a shader that does
+    // not clamp its argument may take either branch of the cone test there.
+    // (A cosine clearly beyond ±1, from an axis not normalised, is predicted as clamped.)
+    if (std::abs(1.0 - std::abs(cone.cos_angle)) <= safety * dcos) out.glsl_undefined = true;
+  }
+  if (!cone.smooth && spot->has_exponent && !variant.has(D::kSpotExponentMissing)) {
+    e.sf_in = glsl_pow(std::max(0.0, cone.cos_angle), spot->exponent);
+    const PowError pe = pow_error(std::max(0.0, cone.cos_angle), dcos, spot->exponent, true);
+    e.dsf_in = pe.abs;
+    if (pe.undefined && cone.in_cone) out.glsl_undefined = true;
+  }
+}
+
+// The light's three term bounds into tb, its share of the sums, and what appears or vanishes
+// when the cone or the n·l gate flips.
+void term_bounds(const Frame& f, const LightTerms& t, const LightErrors& e, TermBounds& tb,
+                 Sums& sums, Tolerance& out) {
+  const Variant& variant = f.variant;
+  const ToleranceConfig& cfg = f.cfg;
+  const double safety = cfg.safety_factor;
+  const Material& m = f.scene.material;
+  const SpotLight* spot = e.spot;
+  const double sf_in = e.sf_in, dsf_in = e.dsf_in, aatt = e.aatt, daatt = e.daatt;
+  const bool in_cone = t.cone.in_cone;
+
+  // Per-term values as the shader computes them, before the cone gate.
+  const glm::dvec3 c_a = m.ambient * e.l_a, c_d = m.diffuse * e.l_d, c_s = m.specular * e.l_s;
+  const double fd = variant.has(D::kDiffuseUnclamped) ? t.n_dot_l : std::max(0.0, t.n_dot_l);
+  const bool spec_clamped = !variant.has(D::kSpecularUnclamped);
+  const double base = spec_clamped ? std::max(0.0, t.spec_cos) : t.spec_cos;
+  const bool gated_off = variant.has(D::kSpecularGatedByNdotl) && !(t.n_dot_l > 0.0);
+  const double g = glsl_pow(base, m.shininess);
+  const PowError ge = pow_error(base, e.dx, m.shininess, spec_clamped);
+  if (ge.undefined && in_cone && !gated_off) out.glsl_undefined = true;
+
+  const double scale = e.att * sf_in;
+  const double dscale = e.att * dsf_in + sf_in * e.datt;
+  glm::dvec3 d_amb(0.0), d_diff(0.0), d_spec(0.0);
+  if (!variant.has(D::kAmbientMissing)) {
+    d_amb = glm::abs(t.ambient) * (4.0 * kU) + glm::abs(c_a) * daatt;
+    if (spot && f.conv.ambient_in_cone)
+      d_amb = in_cone ? glm::abs(t.ambient) * (5.0 * kU) +
+                            glm::abs(c_a) * (std::abs(sf_in) * daatt + std::abs(aatt) * dsf_in)
+                      : glm::dvec3(0.0);
+  }
+  if (in_cone) {
+    d_diff = glm::abs(c_d) * (std::abs(scale) * e.dnl + std::abs(fd) * dscale) +
+             glm::abs(t.diffuse) * (6.0 * kU);
+    if (!gated_off) {
+      d_spec = glm::abs(c_s) * (std::abs(scale) * ge.abs + std::abs(g) * dscale) +
+               glm::abs(t.specular) * (6.0 * kU);
+    }
+  }
+  // Float32's range (float_range.h): a flush may zero a term; a partial product may overflow.
+  const FloatRangeEffect fr = float_range(f.scene, t, fd, gated_off ? 0.0 : g, sf_in, in_cone);
+  d_amb += fr.flush_ambient, d_diff += fr.flush_diffuse, d_spec += fr.flush_specular;
+  if (fr.overflow) out.out_of_range = true;
+  tb.ambient = safety * d_amb + cfg.absolute_floor;
+  tb.diffuse = safety * d_diff + cfg.absolute_floor;
+  tb.specular = safety * d_spec + cfg.absolute_floor;
+  sums.delta_total += d_amb + d_diff + d_spec;
+  sums.magnitude += glm::abs(t.ambient) + glm::abs(t.diffuse) + glm::abs(t.specular);
+  sums.term_count += 3.0;
+  if (any_beyond_float(t.ambient) || any_beyond_float(t.diffuse) ||
+      any_beyond_float(t.specular)) {
+    out.out_of_range = true;
+  }
+
+  // Discontinuities: what appears or vanishes when the test flips.
+  const glm::dvec3 spec_ungated = c_s * g * scale;
+  if (spot && e.near_edge) {
+    glm::dvec3 jump = glm::abs(c_d * fd * scale + (gated_off ? glm::dvec3(0.0) : spec_ungated));
+    if (f.conv.ambient_in_cone) jump += glm::abs(c_a * aatt * sf_in);
+    sums.jumps.push_back(jump);
+  }
+  if (variant.has(D::kSpecularGatedByNdotl) && in_cone && std::abs(t.n_dot_l) <= safety * e.dnl &&
+      any_above(glm::abs(spec_ungated), tb.specular)) {
+    out.specular_gate_edge = true;
+  }
+}
+
+}  // namespace
+
 Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& shading,
                     const Variant& variant, const ToleranceConfig& given) {
   Tolerance out;
@@ -167,7 +396,6 @@ Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& s
   if (cfg.position_scale <= 0.0) cfg.position_scale = position_scale(scene, surface.p);
   const Conventions& conv = scene.conventions;
   out.lights.resize(shading.lights.size());
-  const double safety = cfg.safety_factor;
   const Material& m = scene.material;
   const double dn = cfg.normal_ulps * kU;
   // Positions as the shader holds them: lit in view space, every position is relative to the eye,
@@ -176,187 +404,31 @@ Tolerance tolerance(const Scene& scene, const Surface& surface, const Shading& s
   const glm::dvec3 p_shader = surface.p - origin;
   const double dv = direction_error(scene.eye - origin, p_shader, cfg);
   if (!(dv <= cfg.degenerate_direction)) out.degenerate = true;
+  const Frame f{scene, variant, cfg, conv, origin, p_shader, dv, dn};
 
-  glm::dvec3 delta_total(0.0);
-  glm::dvec3 magnitude(0.0);  // Σ|term|, for the rounding of the sum
-  double term_count = 0.0;
-  std::vector<glm::dvec3> jumps;  // discontinuities within reach; judged against the final bound
-
+  Sums sums;
   for (std::size_t li = 0; li < shading.lights.size(); ++li) {
     const LightTerms& t = shading.lights[li];
     if (!t.contributes) continue;  // all three terms are exactly 0
-
-    // The light's colours and geometry.
-    glm::dvec3 l_a(0.0), l_d(0.0), l_s(0.0);
-    double dl = uniform_direction_error(cfg);
-    double rel_law = 0.0;
-    const SpotLight* spot = nullptr;
-    auto from_position = [&](const glm::dvec3& pos, const Attenuation& k) {
-      dl = direction_error(pos - origin, p_shader, cfg);
-      const bool defined = conv.attenuation == AttenuationLaw::kQuadratic || k.c > 0.0;
-      rel_law = law_relative_error(conv, k, difference_error(pos - origin, p_shader, cfg), t.distance,
-                                   variant) +
-                (defined ? 0.0 : kInf);
-    };
-    if (t.kind == LightKind::kDirectional) {
-      const DirLight& light = scene.dir_lights[t.index];
-      l_a = light.ambient;
-      l_d = light.diffuse;
-      l_s = light.specular;
-    } else if (t.kind == LightKind::kPoint) {
-      const PointLight& light = scene.point_lights[t.index];
-      l_a = light.ambient;
-      l_d = light.diffuse;
-      l_s = light.specular;
-      from_position(light.pos, {light.attenuation, light.constant, light.linear, light.quadratic});
-    } else {
-      spot = &scene.spot_lights[t.index];
-      l_a = spot->ambient;
-      l_d = spot->diffuse;
-      l_s = spot->specular;
-      from_position(spot->pos, {spot->attenuation, spot->constant, spot->linear, spot->quadratic});
-    }
-    if (!(dl <= cfg.degenerate_direction)) out.degenerate = true;
+    LightErrors e = light_inputs(f, t);
+    if (!(e.dl <= cfg.degenerate_direction)) out.degenerate = true;
     if (t.attenuation > kFloatRange || t.ambient_attenuation > kFloatRange) out.out_of_range = true;
-
-    const double dnl = dn + dl + 4.0 * kU;
-    double dx = 0.0;  // error of the specular base
-    if (uses_half_vector(conv, variant)) {
-      const double m_lv = glm::length(t.l + shading.v);
-      const double dh = m_lv > 0.0 ? (dl + dv + 2.0 * kU) / m_lv + cfg.normalize_ulps * kU : kInf;
-      if (!(dh <= cfg.degenerate_direction)) out.degenerate = true;
-      dx = dn + dh + 4.0 * kU;
-    } else {
-      dx = (3.0 * dl + 4.0 * dn + 16.0 * kU) + dv + 4.0 * kU;
-    }
-
-    // Attenuation factors and their absolute errors.
-    const double att = t.attenuation;
-    const double datt = (t.kind == LightKind::kDirectional || variant.has(D::kAttenuationMissing))
-                            ? 0.0
-                            : att * rel_law;
-    const double aatt = t.ambient_attenuation;
-    const bool ambient_attenuated = conv.ambient_attenuated
-                                        ? !variant.has(D::kAmbientNotAttenuated)
-                                        : variant.has(D::kAttenuationOnAmbient);
-    const double daatt =
-        (t.kind != LightKind::kDirectional && ambient_attenuated) ? aatt * rel_law : 0.0;
-
-    // The spot factor, in and at the edge of the cone.
-    double sf_in = 1.0, dsf_in = 0.0;
-    bool near_edge = false;
-    if (spot) {
-      const double dcos = uniform_direction_error(cfg) + dl + 4.0 * kU;
-      const SpotCone& cone = t.cone;
-      if (cone.smooth) {
-        // The ramp (cos − cos γ)/(cos φ − cos γ) is continuous; clamp is 1-Lipschitz. cos φ and
-        // cos γ arrive as float uniforms or come from the shader's cos(), which has no guarantee:
-        // acos_floor stands for it, as for the hard cone.
-        const double ci = std::cos(spot->cutoff), co = std::cos(spot->outer_cutoff);
-        const double dci = kU * std::abs(ci) + std::sin(spot->cutoff) * cfg.acos_floor;
-        const double dco = kU * std::abs(co) + std::sin(spot->outer_cutoff) * cfg.acos_floor;
-        const double width = std::abs(ci - co);
-        const double ramp = (cone.cos_angle - co) / (ci - co);
-        const double dramp = width > 0.0 ? (dcos + dco + std::abs(ramp) * (dci + dco)) / width +
-                                               4.0 * kU * std::abs(ramp)
-                                         : kInf;
-        sf_in = cone.intensity;
-        dsf_in = dramp;
-        if (spot->has_exponent && !variant.has(D::kSpotExponentMissing)) {
-          const double pw = glsl_pow(std::max(0.0, cone.cos_angle), spot->exponent);
-          const PowError pe = pow_error(std::max(0.0, cone.cos_angle), dcos, spot->exponent, true);
-          dsf_in = std::abs(cone.intensity) * pe.abs + std::abs(pw) * dramp;
-          sf_in = cone.intensity * pw;
-          if (pe.undefined && cone.in_cone) out.glsl_undefined = true;
-        }
-      } else if (variant.has(D::kCutoffCosine)) {
-        const double margin = safety * (dcos + kU * std::abs(cone.threshold));
-        near_edge = std::abs(cone.cos_angle - cone.threshold) <= margin;
-      } else {
-        const double dangle = acos_interval(cone.cos_angle, dcos);
-        const double margin =
-            safety * (dangle + 2.0 * kU * std::abs(cone.threshold)) + cfg.acos_floor;
-        near_edge = std::abs(cone.angle - cone.threshold) <= margin;
-        // acos of a float that rounds past ±1 is undefined (NaN on llvmpipe): a shader that does
-        // not clamp its argument may take either branch of the cone test there.
-        // (A cosine clearly beyond ±1, from an axis not normalised, is predicted as clamped.)
-        if (std::abs(1.0 - std::abs(cone.cos_angle)) <= safety * dcos) out.glsl_undefined = true;
-      }
-      if (!cone.smooth && spot->has_exponent && !variant.has(D::kSpotExponentMissing)) {
-        sf_in = glsl_pow(std::max(0.0, cone.cos_angle), spot->exponent);
-        const PowError pe = pow_error(std::max(0.0, cone.cos_angle), dcos, spot->exponent, true);
-        dsf_in = pe.abs;
-        if (pe.undefined && cone.in_cone) out.glsl_undefined = true;
-      }
-    }
-    const bool in_cone = t.cone.in_cone;
-
-    // Per-term values as the shader computes them, before the cone gate.
-    const glm::dvec3 c_a = m.ambient * l_a, c_d = m.diffuse * l_d, c_s = m.specular * l_s;
-    const double f = variant.has(D::kDiffuseUnclamped) ? t.n_dot_l : std::max(0.0, t.n_dot_l);
-    const bool spec_clamped = !variant.has(D::kSpecularUnclamped);
-    const double base = spec_clamped ? std::max(0.0, t.spec_cos) : t.spec_cos;
-    const bool gated_off = variant.has(D::kSpecularGatedByNdotl) && !(t.n_dot_l > 0.0);
-    const double g = glsl_pow(base, m.shininess);
-    const PowError ge = pow_error(base, dx, m.shininess, spec_clamped);
-    if (ge.undefined && in_cone && !gated_off) out.glsl_undefined = true;
-
-    const double scale = att * sf_in;
-    const double dscale = att * dsf_in + sf_in * datt;
-    TermBounds& tb = out.lights[li];
-    glm::dvec3 d_amb(0.0), d_diff(0.0), d_spec(0.0);
-    if (!variant.has(D::kAmbientMissing)) {
-      d_amb = glm::abs(t.ambient) * (4.0 * kU) + glm::abs(c_a) * daatt;
-      if (spot && conv.ambient_in_cone)
-        d_amb = in_cone ? glm::abs(t.ambient) * (5.0 * kU) +
-                              glm::abs(c_a) * (std::abs(sf_in) * daatt + std::abs(aatt) * dsf_in)
-                        : glm::dvec3(0.0);
-    }
-    if (in_cone) {
-      d_diff = glm::abs(c_d) * (std::abs(scale) * dnl + std::abs(f) * dscale) +
-               glm::abs(t.diffuse) * (6.0 * kU);
-      if (!gated_off) {
-        d_spec = glm::abs(c_s) * (std::abs(scale) * ge.abs + std::abs(g) * dscale) +
-                 glm::abs(t.specular) * (6.0 * kU);
-      }
-    }
-    // Float32's range (float_range.h): a flush may zero a term; a partial product may overflow.
-    const FloatRangeEffect fr = float_range(scene, t, f, gated_off ? 0.0 : g, sf_in, in_cone);
-    d_amb += fr.flush_ambient, d_diff += fr.flush_diffuse, d_spec += fr.flush_specular;
-    if (fr.overflow) out.out_of_range = true;
-    tb.ambient = safety * d_amb + cfg.absolute_floor;
-    tb.diffuse = safety * d_diff + cfg.absolute_floor;
-    tb.specular = safety * d_spec + cfg.absolute_floor;
-    delta_total += d_amb + d_diff + d_spec;
-    magnitude += glm::abs(t.ambient) + glm::abs(t.diffuse) + glm::abs(t.specular);
-    term_count += 3.0;
-    if (any_beyond_float(t.ambient) || any_beyond_float(t.diffuse) ||
-        any_beyond_float(t.specular)) {
-      out.out_of_range = true;
-    }
-
-    // Discontinuities: what appears or vanishes when the test flips.
-    const glm::dvec3 spec_ungated = c_s * g * scale;
-    if (spot && near_edge) {
-      glm::dvec3 jump = glm::abs(c_d * f * scale + (gated_off ? glm::dvec3(0.0) : spec_ungated));
-      if (conv.ambient_in_cone) jump += glm::abs(c_a * aatt * sf_in);
-      jumps.push_back(jump);
-    }
-    if (variant.has(D::kSpecularGatedByNdotl) && in_cone && std::abs(t.n_dot_l) <= safety * dnl &&
-        any_above(glm::abs(spec_ungated), tb.specular)) {
-      out.specular_gate_edge = true;
-    }
+    e.dnl = dn + e.dl + 4.0 * kU;
+    e.dx = specular_base_error(f, t, shading.v, e.dl, out);
+    attenuation_errors(f, t, e);
+    spot_factor(f, t, e, out);
+    term_bounds(f, t, e, out.lights[li], sums, out);
   }
 
   if (conv.global_ambient && !variant.has(D::kAmbientMissing)) {
     const glm::dvec3 a = glm::abs(m.ambient * scene.global_ambient);
-    delta_total += a * (3.0 * kU);
-    magnitude += a;
-    term_count += 1.0;
+    sums.delta_total += a * (3.0 * kU);
+    sums.magnitude += a;
+    sums.term_count += 1.0;
   }
-  delta_total += kU * term_count * magnitude;
-  out.bound = safety * delta_total + cfg.absolute_floor;
-  for (const glm::dvec3& jump : jumps) {
+  sums.delta_total += kU * sums.term_count * sums.magnitude;
+  out.bound = cfg.safety_factor * sums.delta_total + cfg.absolute_floor;
+  for (const glm::dvec3& jump : sums.jumps) {
     if (any_above(jump, out.bound)) out.cone_edge = true;
   }
   for (int i = 0; i < 3; ++i) {

@@ -126,49 +126,69 @@ PlotCounts plot_counts(const check::PlotSeries& s) {
   return c;
 }
 
-std::string plot_svg(const check::PlotSeries& s, const PlotOptions& o) {
-  const bool scatter = s.x_quantity == "expected";
-  Axis x, y;
-  x.log = y.log = s.x_quantity == "distance";
-  const double left = 52, right = o.width - 12.0, top = 26, bottom = o.height - 40.0;
-  x.px0 = left;
-  x.px1 = right;
-  y.px0 = bottom;
-  y.px1 = top;
+namespace {
 
-  // What is drawn: every decidable failing sample, and passing ones thinned to max_points.
-  std::vector<const check::PlotSample*> pass, fail;
+// The plot area and its two axes.
+struct Frame {
+  double left = 0, right = 0, top = 0, bottom = 0;
+  Axis x, y;
+};
+
+// What is drawn: every decidable failing sample, and passing ones thinned to max_points.
+struct Drawn {
+  std::vector<const check::PlotSample*> shown, fail;
+};
+
+Drawn drawn_samples(const check::PlotSeries& s, const PlotOptions& o) {
+  std::vector<const check::PlotSample*> pass;
+  Drawn d;
   for (const auto& p : s.samples) {
     if (!p.decidable || !finite(p.got)) continue;
-    (p.pass ? pass : fail).push_back(&p);
+    (p.pass ? pass : d.fail).push_back(&p);
   }
   const size_t stride =
       pass.size() > o.max_points ? (pass.size() + o.max_points - 1) / o.max_points : 1;
-  std::vector<const check::PlotSample*> shown;
-  for (size_t i = 0; i < pass.size(); i += stride) shown.push_back(pass[i]);
+  for (size_t i = 0; i < pass.size(); i += stride) d.shown.push_back(pass[i]);
+  return d;
+}
+
+// The frame's axes fitted to what is drawn; a scatter gets one square range for both.
+Frame fit_frame(const check::PlotSeries& s, const PlotOptions& o, const Drawn& drawn, bool scatter) {
+  Frame f;
+  f.x.log = f.y.log = s.x_quantity == "distance";
+  f.left = 52, f.right = o.width - 12.0, f.top = 26, f.bottom = o.height - 40.0;
+  f.x.px0 = f.left;
+  f.x.px1 = f.right;
+  f.y.px0 = f.bottom;
+  f.y.px1 = f.top;
   std::vector<double> xs, ys;
-  for (const auto* list : {&shown, &fail})
+  for (const auto* list : {&drawn.shown, &drawn.fail})
     for (const auto* p : *list) {
       xs.push_back(p->x);
       ys.push_back(y_of(s, *p, p->got));
       ys.push_back(y_of(s, *p, p->expected));
     }
-  fit_range(x, xs);
+  fit_range(f.x, xs);
   if (scatter) ys.insert(ys.end(), xs.begin(), xs.end());  // one square range for both axes
-  fit_range(y, ys);
-  if (scatter) x = Axis{y.lo, y.hi, y.log, left, right};
-  const double ylo_px = bottom, yclip = y.log ? y.lo : -INFINITY;
+  fit_range(f.y, ys);
+  if (scatter) f.x = Axis{f.y.lo, f.y.hi, f.y.log, f.left, f.right};
+  return f;
+}
 
-  auto dots = [&](const std::vector<const check::PlotSample*>& list, bool expected) {
-    std::string d;
-    for (const auto* p : list) {
-      const double yv = y_of(s, *p, expected ? p->expected : p->got);
-      const double py = yv > yclip ? y.map(yv) : ylo_px;
-      d += "M" + fmt("%.1f", x.map(p->x)) + " " + fmt("%.1f", py) + "h0";
-    }
-    return d;
-  };
+// One zero-length path segment per sample (a round dot), at its got or expected value.
+std::string dots(const check::PlotSeries& s, const Frame& f,
+                 const std::vector<const check::PlotSample*>& list, bool expected) {
+  const double ylo_px = f.bottom, yclip = f.y.log ? f.y.lo : -INFINITY;
+  std::string d;
+  for (const auto* p : list) {
+    const double yv = y_of(s, *p, expected ? p->expected : p->got);
+    const double py = yv > yclip ? f.y.map(yv) : ylo_px;
+    d += "M" + fmt("%.1f", f.x.map(p->x)) + " " + fmt("%.1f", py) + "h0";
+  }
+  return d;
+}
 
+std::string svg_open(const check::PlotSeries& s, const PlotOptions& o) {
   std::string svg =
       std::string("<svg ") +
       (o.standalone ? "xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(o.width) +
@@ -179,23 +199,36 @@ std::string plot_svg(const check::PlotSeries& s, const PlotOptions& o) {
       xml_escape(plot_y_label(s.x_quantity)) + " against " +
       xml_escape(plot_x_label(s.x_quantity)) + "\">";
   if (o.standalone) svg += std::string("<style>") + plot_css() + "</style>";
-  svg += "<rect class=\"frame\" x=\"" + fmt("%.0f", left) + "\" y=\"" + fmt("%.0f", top) +
-         "\" width=\"" + fmt("%.0f", right - left) + "\" height=\"" + fmt("%.0f", bottom - top) +
-         "\"/>";
-  for (double t : x.ticks()) {
-    const double px = x.map(t);
+  return svg;
+}
+
+// The frame, its grid lines and their tick labels.
+std::string grid(const Frame& f) {
+  const double left = f.left, right = f.right, top = f.top, bottom = f.bottom;
+  std::string svg = "<rect class=\"frame\" x=\"" + fmt("%.0f", left) + "\" y=\"" + fmt("%.0f", top) +
+                    "\" width=\"" + fmt("%.0f", right - left) + "\" height=\"" +
+                    fmt("%.0f", bottom - top) + "\"/>";
+  for (double t : f.x.ticks()) {
+    const double px = f.x.map(t);
     svg += "<line class=\"grid\" x1=\"" + fmt("%.1f", px) + "\" x2=\"" + fmt("%.1f", px) +
            "\" y1=\"" + fmt("%.0f", top) + "\" y2=\"" + fmt("%.0f", bottom) + "\"/>";
     svg += "<text class=\"tick\" x=\"" + fmt("%.1f", px) + "\" y=\"" + fmt("%.0f", bottom + 13) +
            "\" text-anchor=\"middle\">" + fmt("%g", t) + "</text>";
   }
-  for (double t : y.ticks()) {
-    const double py = y.map(t);
+  for (double t : f.y.ticks()) {
+    const double py = f.y.map(t);
     svg += "<line class=\"grid\" x1=\"" + fmt("%.0f", left) + "\" x2=\"" + fmt("%.0f", right) +
            "\" y1=\"" + fmt("%.1f", py) + "\" y2=\"" + fmt("%.1f", py) + "\"/>";
     svg += "<text class=\"tick\" x=\"" + fmt("%.0f", left - 4) + "\" y=\"" + fmt("%.1f", py + 3) +
            "\" text-anchor=\"end\">" + fmt("%g", t) + "</text>";
   }
+  return svg;
+}
+
+// A scatter's diagonal (got = expected) and the series' mark (the cutoff), when it is in range.
+std::string marks(const check::PlotSeries& s, const Frame& f, bool scatter) {
+  const Axis &x = f.x, &y = f.y;
+  std::string svg;
   if (scatter)
     svg += "<line class=\"diagonal\" x1=\"" + fmt("%.1f", x.map(x.lo)) + "\" y1=\"" +
            fmt("%.1f", y.map(x.lo)) + "\" x2=\"" + fmt("%.1f", x.map(x.hi)) + "\" y2=\"" +
@@ -203,22 +236,22 @@ std::string plot_svg(const check::PlotSeries& s, const PlotOptions& o) {
   if (std::isfinite(s.x_mark) && s.x_mark > x.lo && s.x_mark < x.hi) {
     const double px = x.map(s.x_mark);
     svg += "<line class=\"mark\" x1=\"" + fmt("%.1f", px) + "\" x2=\"" + fmt("%.1f", px) +
-           "\" y1=\"" + fmt("%.0f", top) + "\" y2=\"" + fmt("%.0f", bottom) + "\"/>";
+           "\" y1=\"" + fmt("%.0f", f.top) + "\" y2=\"" + fmt("%.0f", f.bottom) + "\"/>";
     svg += "<text class=\"tick mark-label\" x=\"" + fmt("%.1f", px + 3) + "\" y=\"" +
-           fmt("%.0f", top + 11) + "\">cutoff</text>";
+           fmt("%.0f", f.top + 11) + "\">cutoff</text>";
   }
-  if (!scatter)
-    svg += "<path class=\"dots expected\" d=\"" + dots(shown, true) + dots(fail, true) + "\"/>";
-  svg += "<path class=\"dots got\" d=\"" + dots(shown, false) + "\"/>";
-  svg += "<path class=\"dots failed\" d=\"" + dots(fail, false) + "\"/>";
-  svg += "<text class=\"label\" x=\"" + fmt("%.0f", (left + right) / 2) + "\" y=\"" +
-         std::to_string(o.height - 8) + "\" text-anchor=\"middle\">" +
-         xml_escape(plot_x_label(s.x_quantity)) + "</text>";
-  svg += "<text class=\"label\" transform=\"translate(12 " + fmt("%.0f", (top + bottom) / 2) +
+  return svg;
+}
+
+// The axes' labels and the legend along the top.
+std::string labels(const check::PlotSeries& s, const PlotOptions& o, const Frame& f, bool scatter) {
+  std::string svg = "<text class=\"label\" x=\"" + fmt("%.0f", (f.left + f.right) / 2) + "\" y=\"" +
+                    std::to_string(o.height - 8) + "\" text-anchor=\"middle\">" +
+                    xml_escape(plot_x_label(s.x_quantity)) + "</text>";
+  svg += "<text class=\"label\" transform=\"translate(12 " + fmt("%.0f", (f.top + f.bottom) / 2) +
          ") rotate(-90)\" text-anchor=\"middle\">" + xml_escape(plot_y_label(s.x_quantity)) +
          "</text>";
-  // The legend, along the top.
-  svg += "<g class=\"legend\" transform=\"translate(" + fmt("%.0f", left) + " 14)\">";
+  svg += "<g class=\"legend\" transform=\"translate(" + fmt("%.0f", f.left) + " 14)\">";
   double lx = 0;
   for (auto [cls, text] : {std::pair{"expected", "reference"}, std::pair{"got", "yours"},
                            std::pair{"failed", "outside tolerance"}}) {
@@ -228,8 +261,22 @@ std::string plot_svg(const check::PlotSeries& s, const PlotOptions& o) {
     svg += "<text class=\"tick\" x=\"" + fmt("%.0f", lx + 11) + "\" y=\"0\">" + text + "</text>";
     lx += 18 + 6.2 * static_cast<double>(std::string(text).size());
   }
-  svg += "</g></svg>";
-  return svg;
+  return svg + "</g>";
+}
+
+}  // namespace
+
+std::string plot_svg(const check::PlotSeries& s, const PlotOptions& o) {
+  const bool scatter = s.x_quantity == "expected";
+  const Drawn drawn = drawn_samples(s, o);
+  const Frame f = fit_frame(s, o, drawn, scatter);
+  std::string svg = svg_open(s, o) + grid(f) + marks(s, f, scatter);
+  if (!scatter)
+    svg += "<path class=\"dots expected\" d=\"" + dots(s, f, drawn.shown, true) +
+           dots(s, f, drawn.fail, true) + "\"/>";
+  svg += "<path class=\"dots got\" d=\"" + dots(s, f, drawn.shown, false) + "\"/>";
+  svg += "<path class=\"dots failed\" d=\"" + dots(s, f, drawn.fail, false) + "\"/>";
+  return svg + labels(s, o, f, scatter) + "</svg>";
 }
 
 }  // namespace fiatlux::report
