@@ -25,7 +25,7 @@ foreach(dir ${seam_dirs})
                        DISCOVERY_TIMEOUT 30)
 endforeach()
 
-foreach(sub spec lint e2e golden mutants grade integration)
+foreach(sub spec lint e2e golden mutants grade integration architecture)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -1,0 +1,28 @@
+# The seams' dependencies (docs/ARCHITECTURE.md, its ```dependencies block): every include between
+# seams under validator/ and probes/ must be an allowed edge. The fixture tree shows the check
+# fails, and names the file, the line and the edge, on a forbidden one; on a table with a cycle;
+# and on a row that breaks a `!` rule.
+set(check ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py)
+set(fixture ${CMAKE_CURRENT_SOURCE_DIR}/fixture)
+add_test(NAME architecture.includes_follow_the_table
+         COMMAND /usr/bin/python3 ${check} ${PROJECT_SOURCE_DIR})
+add_test(NAME architecture.forbidden_edge_fails
+         COMMAND /usr/bin/python3 ${check} ${fixture})
+add_test(NAME architecture.forbidden_edge_named
+         COMMAND /usr/bin/python3 ${check} ${fixture})
+add_test(NAME architecture.table_cycle_fails
+         COMMAND /usr/bin/python3 ${check} ${fixture} --doc ${fixture}/docs/CYCLE.md)
+add_test(NAME architecture.table_breaking_a_rule_fails
+         COMMAND /usr/bin/python3 ${check} ${fixture} --doc ${fixture}/docs/REACH.md)
+set_tests_properties(architecture.forbidden_edge_fails PROPERTIES WILL_FAIL TRUE)
+# The exit status is ignored by these (forbidden_edge_fails holds it): the message must name the
+# include's file:line and the edge, the cycle, the rule broken.
+set_tests_properties(architecture.forbidden_edge_named PROPERTIES PASS_REGULAR_EXPRESSION
+                     "validator/lint/rule\\.cc:3: lint -> gl \\(\"gl/backend\\.h\"\\) is not in the dependency table")
+set_tests_properties(architecture.table_cycle_fails PROPERTIES PASS_REGULAR_EXPRESSION
+                     "dependency table: a cycle common -> lint -> common")
+set_tests_properties(architecture.table_breaking_a_rule_fails PROPERTIES PASS_REGULAR_EXPRESSION
+                     "'lint' reaches 'gl', which the rule at line 7 forbids")
+set_tests_properties(architecture.includes_follow_the_table architecture.forbidden_edge_fails
+                     architecture.forbidden_edge_named architecture.table_cycle_fails
+                     architecture.table_breaking_a_rule_fails PROPERTIES LABELS "architecture")
