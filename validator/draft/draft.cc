@@ -52,12 +52,11 @@ ordered_json conventions_like(const std::string& like) {
 spec::Conventions to_conventions(const ordered_json& c) {
   spec::Conventions out;
   out.dir_light_dir_toward_scene = c.value("directional_dir", "toward_scene") == "toward_scene";
-  const std::string units = c.value("cutoff_units", "radians");
-  out.cutoff_units = units == "degrees"  ? spec::CutoffUnits::Degrees
-                     : units == "cosine" ? spec::CutoffUnits::Cosine
-                                         : spec::CutoffUnits::Radians;
+  out.cutoff_units =
+      spec::parse_cutoff_units(c.value("cutoff_units", "radians")).value_or(spec::CutoffUnits::Radians);
   out.smooth_cone = c.value("cone", "hard") == "smooth";
-  out.attenuation = c.value("attenuation", "inverse_c_d2");
+  out.set_attenuation(spec::parse_attenuation_law(c.value("attenuation", "inverse_c_d2"))
+                          .value_or(model::AttenuationLaw::kInverseCD2));
   out.ambient_attenuated = c.value("ambient_attenuated", false);
   out.ambient_cut_by_cone = c.value("ambient_cut_by_cone", false);
   out.lights_in_view_space = c.value("light_space", "world") == "view";

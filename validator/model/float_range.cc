@@ -72,10 +72,10 @@ FloatRangeEffect float_range(const Scene& scene, const LightTerms& t, double f, 
   const Material& m = scene.material;
   glm::dvec3 l_a(0.0), l_d(0.0), l_s(0.0);
   double c = 0.0;
-  if (t.kind == LightKind::kDirectional) {
+  if (t.kind == LightKind::Directional) {
     const DirLight& light = scene.dir_lights[t.index];
     l_a = light.ambient, l_d = light.diffuse, l_s = light.specular;
-  } else if (t.kind == LightKind::kPoint) {
+  } else if (t.kind == LightKind::Point) {
     const PointLight& light = scene.point_lights[t.index];
     l_a = light.ambient, l_d = light.diffuse, l_s = light.specular, c = light.attenuation;
   } else {
@@ -84,7 +84,7 @@ FloatRangeEffect float_range(const Scene& scene, const LightTerms& t, double f, 
   }
   // The divisor c·d·d of the attenuation, in the parts a shader multiplies.
   std::vector<double> divisors;
-  if (t.kind != LightKind::kDirectional && t.attenuation != 1.0) divisors = {c, t.distance, t.distance};
+  if (t.kind != LightKind::Directional && t.attenuation != 1.0) divisors = {c, t.distance, t.distance};
   const double sf = spot_factor;
   for (int i = 0; i < 3; ++i) {
     const Verdict va = judge({m.ambient[i], l_a[i]}, t.ambient_attenuation, {});

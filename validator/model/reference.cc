@@ -251,7 +251,7 @@ Shading shade(const Scene& scene, const Surface& surface, const Variant& variant
   for (std::size_t i = 0; i < scene.dir_lights.size(); ++i) {
     const DirLight& light = scene.dir_lights[i];
     LightTerms t;
-    t.kind = LightKind::kDirectional;
+    t.kind = LightKind::Directional;
     t.index = i;
     t.on = light.on;
     t.l = dir_light_vector(light.dir, variant);
@@ -261,7 +261,7 @@ Shading shade(const Scene& scene, const Surface& surface, const Variant& variant
   for (std::size_t i = 0; i < scene.point_lights.size(); ++i) {
     const PointLight& light = scene.point_lights[i];
     LightTerms t;
-    t.kind = LightKind::kPoint;
+    t.kind = LightKind::Point;
     t.index = i;
     t.on = light.on;
     t.l = point_light_vector(light.pos, surface.p);
@@ -275,7 +275,7 @@ Shading shade(const Scene& scene, const Surface& surface, const Variant& variant
   for (std::size_t i = 0; i < scene.spot_lights.size(); ++i) {
     const SpotLight& light = scene.spot_lights[i];
     LightTerms t;
-    t.kind = LightKind::kSpot;
+    t.kind = LightKind::Spot;
     t.index = i;
     t.on = light.on;
     t.l = point_light_vector(light.pos, surface.p);

@@ -153,11 +153,11 @@ SpotCone spot_cone(const Conventions& conv, const SpotLight& light, const glm::d
 
 // --- One sample ---------------------------------------------------------------------------------
 
-enum class LightKind { kDirectional, kPoint, kSpot };
+// LightKind (directional, point, spot): model/kinds.h.
 
 // One light's share of a sample, with every scalar factor that went into it.
 struct LightTerms {
-  LightKind kind = LightKind::kDirectional;
+  LightKind kind = LightKind::Directional;
   std::size_t index = 0;             // within the scene's vector of that kind
   bool on = true;                    // the light's flag
   bool contributes = true;           // on, or kLightOnIgnored; false: all three terms are 0

@@ -10,17 +10,15 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
+#include "model/kinds.h"
+
 namespace fiatlux::model {
 
 // The conventions a course's light model follows where courses differ (specs' "conventions";
 // docs/CONVENTIONS.md). The defaults are the CSE 167 slides'. Only what changes the formula is
 // here: how the host encodes a value (degrees, a cosine, a direction's sign, view space) is the
 // harness's business, and the model always works in world space with angles in radians.
-enum class AttenuationLaw {
-  kInverseCD2,    // 1/(c·d²) (the slides)
-  kInverseCD,     // 1/(c·d)
-  kQuadratic,     // 1/(k_c + k_l·d + k_q·d²) (OpenGL's fixed function, most tutorials)
-};
+// AttenuationLaw: model/kinds.h.
 enum class SpecularModel {
   kPhong,       // max(0, r·v)^α, r = reflect(−l, n)
   kBlinnPhong,  // max(0, n·h)^α, h = normalize(l + v)

@@ -213,12 +213,12 @@ LightErrors light_inputs(const Frame& f, const LightTerms& t) {
                                    t.distance, f.variant) +
                 (defined ? 0.0 : kInf);
   };
-  if (t.kind == LightKind::kDirectional) {
+  if (t.kind == LightKind::Directional) {
     const DirLight& light = scene.dir_lights[t.index];
     e.l_a = light.ambient;
     e.l_d = light.diffuse;
     e.l_s = light.specular;
-  } else if (t.kind == LightKind::kPoint) {
+  } else if (t.kind == LightKind::Point) {
     const PointLight& light = scene.point_lights[t.index];
     e.l_a = light.ambient;
     e.l_d = light.diffuse;
@@ -251,14 +251,14 @@ double specular_base_error(const Frame& f, const LightTerms& t, const glm::dvec3
 void attenuation_errors(const Frame& f, const LightTerms& t, LightErrors& e) {
   const Variant& variant = f.variant;
   e.att = t.attenuation;
-  e.datt = (t.kind == LightKind::kDirectional || variant.has(D::kAttenuationMissing))
+  e.datt = (t.kind == LightKind::Directional || variant.has(D::kAttenuationMissing))
                ? 0.0
                : e.att * e.rel_law;
   e.aatt = t.ambient_attenuation;
   const bool ambient_attenuated = f.conv.ambient_attenuated
                                       ? !variant.has(D::kAmbientNotAttenuated)
                                       : variant.has(D::kAttenuationOnAmbient);
-  e.daatt = (t.kind != LightKind::kDirectional && ambient_attenuated) ? e.aatt * e.rel_law : 0.0;
+  e.daatt = (t.kind != LightKind::Directional && ambient_attenuated) ? e.aatt * e.rel_law : 0.0;
 }
 
 // The smooth cone's factor. The ramp (cos − cos γ)/(cos φ − cos γ) is continuous; clamp is

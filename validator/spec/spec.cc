@@ -33,6 +33,42 @@ const char* light_kind_name(LightKind k) {
   return "directional";
 }
 
+const char* cutoff_units_name(CutoffUnits u) {
+  switch (u) {
+    case CutoffUnits::Radians: return "radians";
+    case CutoffUnits::Degrees: return "degrees";
+    case CutoffUnits::Cosine: return "cosine";
+  }
+  return "radians";
+}
+
+std::optional<CutoffUnits> parse_cutoff_units(const std::string& name) {
+  for (auto u : {CutoffUnits::Radians, CutoffUnits::Degrees, CutoffUnits::Cosine})
+    if (name == cutoff_units_name(u)) return u;
+  return std::nullopt;
+}
+
+const char* attenuation_law_name(model::AttenuationLaw law) {
+  switch (law) {
+    case model::AttenuationLaw::kInverseCD2: return "inverse_c_d2";
+    case model::AttenuationLaw::kInverseCD: return "inverse_c_d";
+    case model::AttenuationLaw::kQuadratic: return "quadratic";
+  }
+  return "inverse_c_d2";
+}
+
+std::optional<model::AttenuationLaw> parse_attenuation_law(const std::string& name) {
+  for (auto law : {model::AttenuationLaw::kInverseCD2, model::AttenuationLaw::kInverseCD,
+                   model::AttenuationLaw::kQuadratic})
+    if (name == attenuation_law_name(law)) return law;
+  return std::nullopt;
+}
+
+const std::vector<std::string>& attenuation_law_names() {
+  static const std::vector<std::string> names = {"inverse_c_d2", "inverse_c_d", "quadratic"};
+  return names;
+}
+
 const Field* StructUniform::member(const std::string& semantic) const {
   for (const auto& m : members)
     if (m.semantic == semantic) return &m;
@@ -79,7 +115,7 @@ std::vector<RequiredMember> required_members(LightKind kind, const Conventions& 
   m.push_back({"diffuse", GlslType::Vec3});
   m.push_back({"specular", GlslType::Vec3});
   if (kind != LightKind::Directional) {
-    if (c.attenuation == "quadratic") {
+    if (c.attenuation_law == model::AttenuationLaw::kQuadratic) {
       for (const char* k : {"constant", "linear", "quadratic"}) m.push_back({k, GlslType::Float});
     } else {
       m.push_back({"attenuation", GlslType::Float});

@@ -11,6 +11,7 @@
 
 #include "common/expected.h"
 #include "common/location.h"
+#include "model/kinds.h"
 
 namespace fiatlux::spec {
 
@@ -44,7 +45,8 @@ struct StructUniform {
   const Field* member(const std::string& semantic) const;
 };
 
-enum class LightKind { Directional, Point, Spot };
+// The model's kinds of light (model/kinds.h): one definition for the spec and the model.
+using LightKind = model::LightKind;
 const char* light_kind_name(LightKind k);  // "directional", "point", "spot"
 
 struct Light {
@@ -54,14 +56,31 @@ struct Light {
 
 // The model's conventions (docs/MODEL.md "Conventions"; docs/CONVENTIONS.md lists every option and
 // what it changes); the defaults are the CSE 167 slides'.
+// How the host gives the cone's angles. The model has its own CutoffUnits (model/scene.h, spelled
+// kRadians, ...): check/score.cc turns this one into it.
 enum class CutoffUnits { Radians, Degrees, Cosine };
+const char* cutoff_units_name(CutoffUnits u);  // "radians", "degrees", "cosine"
+std::optional<CutoffUnits> parse_cutoff_units(const std::string& name);  // nullopt: unknown
+// The attenuation laws by their spec names ("inverse_c_d2", "inverse_c_d", "quadratic"), the law
+// itself the model's (model/kinds.h).
+const char* attenuation_law_name(model::AttenuationLaw law);
+std::optional<model::AttenuationLaw> parse_attenuation_law(const std::string& name);  // nullopt: unknown
+const std::vector<std::string>& attenuation_law_names();
 struct Conventions {
   bool dir_light_dir_toward_scene = true;  // l = −normalize(dir); false: l = normalize(dir)
   bool spot_dir_away_from_light = true;    // ŝ points from the light into the scene
   CutoffUnits cutoff_units = CutoffUnits::Radians;  // how the host gives the cone's angles
   bool cutoff_is_half_angle = true;
   bool smooth_cone = false;  // "cone": "smooth": inner cutoff + outer_cutoff, clamped ramp
-  std::string attenuation = "inverse_c_d2";  // 1/(c·d²); "inverse_c_d"; "quadratic"
+  // The attenuation law, read once by the loader; `attenuation` is the same law by its spec name
+  // ("inverse_c_d2": 1/(c·d²); "inverse_c_d"; "quadratic"), for code that compares names.
+  // set_attenuation sets the two together.
+  model::AttenuationLaw attenuation_law = model::AttenuationLaw::kInverseCD2;
+  std::string attenuation = "inverse_c_d2";
+  void set_attenuation(model::AttenuationLaw law) {
+    attenuation_law = law;
+    attenuation = attenuation_law_name(law);
+  }
   bool ambient_attenuated = false;
   bool ambient_cut_by_cone = false;
   bool final_clamp_allowed = true;  // the shader may clamp its colour to [0, 1]

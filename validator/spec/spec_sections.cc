@@ -30,7 +30,7 @@ std::string convention_reason(const Conventions& c, const std::string& message) 
   auto about = [&](const char* key) {
     return message.find(std::string("key \"") + key + "\"") != std::string::npos;
   };
-  const bool quadratic = c.attenuation == "quadratic";
+  const bool quadratic = c.attenuation_law == model::AttenuationLaw::kQuadratic;
   if (about("ambient") && c.global_ambient)
     return "with \"ambient\": \"global\" in the conventions the lights have no ambient "
            "member: the top-level \"global_ambient\" uniform holds it";
@@ -69,11 +69,7 @@ Status load_conventions(const SpecReader& r, const json& j, const std::string& p
     return s;
   if (auto s = choice("spot_dir", {"away_from_light"}, [&](const std::string&) {}); !s) return s;
   if (auto s = choice("cutoff_units", {"radians", "degrees", "cosine"},
-                      [&](const std::string& v) {
-                        c.cutoff_units = v == "radians"   ? CutoffUnits::Radians
-                                         : v == "degrees" ? CutoffUnits::Degrees
-                                                          : CutoffUnits::Cosine;
-                      });
+                      [&](const std::string& v) { c.cutoff_units = *parse_cutoff_units(v); });
       !s)
     return s;
   if (auto s = choice("cone", {"hard", "smooth"},
@@ -93,8 +89,8 @@ Status load_conventions(const SpecReader& r, const json& j, const std::string& p
       !s)
     return s;
   if (auto s = choice("cutoff", {"half_angle"}, [&](const std::string&) {}); !s) return s;
-  if (auto s = choice("attenuation", {"inverse_c_d2", "inverse_c_d", "quadratic"},
-                      [&](const std::string& v) { c.attenuation = v; });
+  if (auto s = choice("attenuation", attenuation_law_names(),
+                      [&](const std::string& v) { c.set_attenuation(*parse_attenuation_law(v)); });
       !s)
     return s;
   if (auto s = choice("final_clamp", {"allowed", "forbidden"},

@@ -213,18 +213,18 @@ TEST(Shade, SumOverLightsWithBreakdown) {
   expect_vec_eq(dvec3(0, 0, 1), sh.v);
 
   const LightTerms& d = sh.lights[0];
-  EXPECT_EQ(d.kind, LightKind::kDirectional);
+  EXPECT_EQ(d.kind, LightKind::Directional);
   EXPECT_EQ(d.n_dot_l, 1.0);
   EXPECT_EQ(d.spec_cos, 1.0);
   EXPECT_EQ(d.distance, 0.0);
   EXPECT_EQ(d.attenuation, 1.0);
   const LightTerms& p = sh.lights[1];
-  EXPECT_EQ(p.kind, LightKind::kPoint);
+  EXPECT_EQ(p.kind, LightKind::Point);
   EXPECT_EQ(p.distance, 2.0);
   EXPECT_EQ(p.attenuation, 0.5);
   expect_vec_eq(dvec3(0, 0.125 + 0.25 + 0.125, 0), p.total());
   const LightTerms& s = sh.lights[2];
-  EXPECT_EQ(s.kind, LightKind::kSpot);
+  EXPECT_EQ(s.kind, LightKind::Spot);
   EXPECT_EQ(s.attenuation, 0.25);
   EXPECT_EQ(s.cone.cos_angle, 1.0);
   EXPECT_EQ(s.cone.angle, 0.0);

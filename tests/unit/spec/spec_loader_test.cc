@@ -50,6 +50,38 @@ TEST(SpecLoader, DefaultSpecMatchesTheModel) {
   EXPECT_EQ(spec->material.member("shininess")->where.line, 24);
 }
 
+TEST(SpecLoader, ConventionsAreReadIntoEnumsOnce) {
+  auto deflt = parse_spec("specs/x.json", default_text());
+  ASSERT_TRUE(deflt.ok()) << deflt.error().format();
+  EXPECT_EQ(deflt->conventions.attenuation_law, model::AttenuationLaw::kInverseCD2);
+  auto spec = parse_spec("specs/x.json", edited("\"attenuation\": \"inverse_c_d2\"",
+                                                "\"attenuation\": \"inverse_c_d\""));
+  ASSERT_TRUE(spec.ok()) << spec.error().format();
+  EXPECT_EQ(spec->conventions.attenuation_law, model::AttenuationLaw::kInverseCD);
+  EXPECT_EQ(spec->conventions.attenuation, "inverse_c_d");  // the name, kept beside the law
+  // An unknown law is an error at its value's file:line:col.
+  const std::string bad = error_of(edited("\"attenuation\": \"inverse_c_d2\"",
+                                          "\"attenuation\": \"inverse_d\""));
+  EXPECT_EQ(bad.rfind("specs/x.json:69:20: error: \"attenuation\" is \"inverse_d\", not one of "
+                      "\"inverse_c_d2\", \"inverse_c_d\", \"quadratic\"",
+                      0),
+            0u)
+      << bad;
+  // The names and the enums, both ways.
+  for (const std::string& name : attenuation_law_names()) {
+    auto law = parse_attenuation_law(name);
+    ASSERT_TRUE(law.has_value()) << name;
+    EXPECT_EQ(attenuation_law_name(*law), name);
+  }
+  EXPECT_FALSE(parse_attenuation_law("inverse_d").has_value());
+  for (const char* name : {"radians", "degrees", "cosine"}) {
+    auto units = parse_cutoff_units(name);
+    ASSERT_TRUE(units.has_value()) << name;
+    EXPECT_STREQ(cutoff_units_name(*units), name);
+  }
+  EXPECT_FALSE(parse_cutoff_units("furlongs").has_value());
+}
+
 TEST(SpecLoader, SyntaxErrorPointsAtTheBadCharacter) {
   EXPECT_EQ(error_of("{\n  \"name\": \"x\"\n  \"glsl\": {}\n}"),
             "specs/x.json:3:3: error: JSON syntax error while parsing object - unexpected string "
