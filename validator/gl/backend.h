@@ -14,7 +14,8 @@
 // No method throws; GL errors come back as Error values naming the call that failed.
 // Several backends may coexist in one thread (each call makes its own context current). create()
 // disables Mesa's on-disk shader cache unless MESA_SHADER_CACHE_DISABLE/_DIR is already set, so
-// behaviour and timings do not depend on the home directory. See gl/README.md for measurements.
+// behaviour and timings do not depend on the home directory. See validator/gl/README.md for
+// measurements.
 #pragma once
 
 #include <array>
