@@ -73,7 +73,7 @@ def sarif(d):
 def html(s):
     s = re.sub(r'data:[\w/+.-]+;base64,[A-Za-z0-9+/=]+', "data:<base64>", s)
     s = re.sub(r"<style>.*?</style>", "<style/>", s, flags=re.S)
-    s = re.sub(r'(<svg class="plot"[^>]*>).*?</svg>', r"\1</svg>", s, flags=re.S)
+    s = re.sub(r'(<svg class="plot[^"]*"[^>]*>).*?</svg>', r"\1</svg>", s, flags=re.S)
     s = re.sub(r'(<svg class="legend-bar"[^>]*>).*?</svg>', r"\1</svg>", s, flags=re.S)
     s = re.sub(r"fiatlux [0-9][\w.]*", "fiatlux <version>", s)
     s = re.sub(r"rendered by [^<]*", "rendered by <renderer>", s)

@@ -35,7 +35,23 @@ bad = [
     ("bad GLSL type", lambda s: s["transforms"]["eye"].update({"type": "vec33"})),
     ("member type the model cannot use", lambda s: s["material"]["members"]["shininess"].update({"type": "int"})),
     ("unknown variant", lambda s: s["accepted_variants"].append("reflect_by_foot")),
+    ("unknown scoring", lambda s: s.update({"scoring": "per_student"})),
+    ("unknown partial credit", lambda s: s.update({"partial": "pixels"})),
+    ("rounding without partial credit", lambda s: s.update({"partial_round_to": 0.5})),
+    ("zero rounding step", lambda s: s.update({"partial": "samples", "partial_round_to": 0})),
+    ("unknown rounding", lambda s: s.update({"partial": "samples", "partial_rounding": "sideways"})),
 ]
+good = [
+    ("per term scoring", lambda s: s.update({"scoring": "per_term"})),
+    ("partial credit rounded", lambda s: s.update({"partial": "samples", "partial_round_to": 0.5,
+                                                   "partial_rounding": "nearest"})),
+]
+for what, edit in good:
+    spec = json.loads(json.dumps(base))
+    edit(spec)
+    for e in validator.iter_errors(spec):
+        print(f"schema rejects a spec with {what}: {e.message}")
+        failures += 1
 for what, edit in bad:
     spec = json.loads(json.dumps(base))
     edit(spec)

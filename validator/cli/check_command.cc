@@ -96,14 +96,15 @@ int run_check_command(const CheckCommandOptions& opts) {
   context.vertex = &*vs;
   context.fragment = &*fs;
   context.points = spec->points;
+  context.scoring = spec->scoring;
   context.version = FIATLUX_VERSION;
   // Prints the summary, writes every output FILE, and gives the exit status.
   auto finish = [&](const check::CheckResult& result, bool crashed = false) {
-    if (to_stdout == 0) std::cout << report::check_text(result, {stdout_is_terminal()});
+    if (to_stdout == 0) std::cout << report::check_text(result, {stdout_is_terminal()}, context);
     for (const auto& [flag, file] : outputs) {
       if (file->empty()) continue;
       std::string text;
-      if (flag == "--json") text = report::check_json(result).dump(2) + "\n";
+      if (flag == "--json") text = report::check_json(result, context).dump(2) + "\n";
       if (flag == "--gradescope") text = report::gradescope_json(result, context).dump(2) + "\n";
       if (flag == "--prairielearn")
         text = report::prairielearn_json(result, context).dump() + "\n";

@@ -92,6 +92,13 @@ struct MergeCommandOptions {
 void add_merge_command(CLI::App& app, MergeCommandOptions& opts);
 int run_merge_command(const MergeCommandOptions& opts);
 
+// `explain OUT/NAME/report.json [TERM]` (explain_command.cc; grade/explain.h does the work).
+struct ExplainCommandOptions {
+  std::string report, term;
+};
+void add_explain_command(CLI::App& app, ExplainCommandOptions& opts);
+int run_explain_command(const ExplainCommandOptions& opts);
+
 // `spec init --from VERT FRAG` (spec_command.cc; validator/draft does the mapping).
 struct SpecCommandOptions {
   std::vector<std::string> from;  // VERT FRAG

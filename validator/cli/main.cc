@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   add_merge_command(app, merge);
   SpecCommandOptions spec;
   add_spec_command(app, spec);
+  ExplainCommandOptions explain;
+  add_explain_command(app, explain);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("grade-one")) return run_grade_one_command(grade_one);
     if (app.got_subcommand("merge")) return run_merge_command(merge);
     if (app.got_subcommand("spec")) return run_spec_command(spec);
+    if (app.got_subcommand("explain")) return run_explain_command(explain);
   } catch (const std::exception& e) {
     std::cerr << "fiatlux: internal error: " << e.what()
               << "\n  this is a bug in fiatlux, not in the shaders; please report it with the "

@@ -53,7 +53,7 @@ void emit_result(const check::CheckResult& result, const std::vector<std::string
   const check::CheckResult shown = without_measured_cost(result);
   for (auto& [name, content] : render_formats(shown, formats, context))
     emit({{"record", "file"}, {"name", name}, {"content", content}});
-  emit({{"record", "report"}, {"report", make_report(result, context.points)}});
+  emit({{"record", "report"}, {"report", make_report(result, context.points, context.scoring)}});
   emit({{"record", "done"}});
 }
 

@@ -109,7 +109,7 @@ Decided decide(const ChildEnd& end, const GradeSettings& settings,
   }
   const DiagnosticSink lint = rec.lint ? diagnostics_from_json(*rec.lint) : DiagnosticSink{};
   d.result = error_result(unrendered, d.error, lint, failure.ours);
-  d.report = make_report(d.result, context.points);
+  d.report = make_report(d.result, context.points, context.scoring);
   d.report["error_stage"] = rec.lint ? "render" : "lint";
   for (auto& [name, content] : render_formats(d.result, formats, context)) d.files[name] = content;
   return d;

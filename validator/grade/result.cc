@@ -79,15 +79,10 @@ check::CheckResult error_result(const check::CheckResult& tmpl, const std::strin
 }
 
 nlohmann::json make_report(const check::CheckResult& result,
-                           const std::map<std::string, double>& points) {
+                           const std::map<std::string, double>& points,
+                           const spec::Scoring& scoring) {
   nlohmann::json j = report::check_json(result);
-  const auto score = report::score_check(result, points);
-  nlohmann::json items = nlohmann::json::array();
-  for (const auto& it : score.items)
-    items.push_back({{"id", it.id},
-                     {"points", it.points},
-                     {"max_points", it.max_points},
-                     {"passed", it.passed}});
+  const auto score = report::score_check(result, points, scoring);
   if (!result.error.empty()) {
     j["verdict"] = "error";
     j["error"] = result.error;
@@ -104,9 +99,7 @@ nlohmann::json make_report(const check::CheckResult& result,
       fragment.erase(key);
     }
   }
-  j["score"] = score.points;
-  j["max_score"] = score.max_points;
-  j["score_items"] = std::move(items);
+  report::put_score_json(j, score);
   return j;
 }
 
@@ -176,6 +169,7 @@ report::ReportContext report_context(const spec::Spec& spec, const SourceFile* v
   c.vertex = vertex;
   c.fragment = fragment;
   c.points = spec.points;
+  c.scoring = spec.scoring;
   c.version = version;
   return c;
 }
@@ -187,7 +181,7 @@ std::vector<std::pair<std::string, std::string>> render_formats(
   for (const auto& f : formats) {
     std::string text;
     if (f == "text") {
-      text = report::check_text(result, {false});
+      text = report::check_text(result, {false}, context);
       // check_text prints the error of a grader's failure; a submission's failure leads with it.
       if (!result.error.empty() && result.verdict != "error")
         text = "error: " + visible_text(result.error) + "\n" + text;

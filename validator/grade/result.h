@@ -28,13 +28,14 @@ check::CheckResult unrendered_template(const spec::Spec& spec);
 check::CheckResult error_result(const check::CheckResult& tmpl, const std::string& error,
                                 const DiagnosticSink& lint, bool ours = false);
 
-// report.json: the check JSON plus "score", "max_score" and "score_items" (report::score_check
-// with the spec's "points"). The measured cost (cost.fragment's wall_ms_per_mpixel and
+// report.json: the check JSON plus "score", "max_score", "scoring" and "score_items"
+// (report::score_check with the spec's "points" and "scoring"). The measured cost (cost.fragment's wall_ms_per_mpixel and
 // query_ms_per_mpixel) moves into "timings" (fragment_wall_ms_per_mpixel, ...), the one object
 // that differs between two gradings of the same submission. A result with `error` set has verdict "error" here, whoever's fault:
 // the summary and the TA see every submission that was not graded as such.
 nlohmann::json make_report(const check::CheckResult& result,
-                           const std::map<std::string, double>& points);
+                           const std::map<std::string, double>& points,
+                           const spec::Scoring& scoring = {});
 
 // The result without what was measured rather than computed (the fragment's time per million
 // pixels): what the graded files show, so that two gradings of a submission write the same bytes.

@@ -261,7 +261,7 @@ int run_grade(const GradeOptions& o) {
   for (auto& [name, why] : refused) {
     Decided d;
     d.result = error_result(unrendered, why, {}, false);
-    d.report = make_report(d.result, context.points);
+    d.report = make_report(d.result, context.points, context.scoring);
     d.report["error_stage"] = "files";
     for (auto& [file, content] : render_formats(d.result, formats, context)) d.files[file] = content;
     save(name, d, 0.0);

@@ -4,6 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include <filesystem>
+
+#include "grade/dashboard.h"
+#include "grade/explain.h"
 #include "grade/files.h"
 #include "grade/json_get.h"
 #include "grade/names.h"
@@ -46,6 +50,28 @@ nlohmann::json ranked(const std::map<std::string, int>& counts, const char* key,
   return out;
 }
 
+// The bin of a score fraction: tenths, the last bin holding full marks only.
+int histogram_bin(const StudentRow& r) {
+  const double f = r.max_score > 0 ? r.score / r.max_score : 0.0;
+  if (f >= 1.0) return 10;
+  return std::clamp(static_cast<int>(std::floor(f * 10 + 1e-9)), 0, 9);
+}
+
+nlohmann::json histogram_json(const std::vector<int>& bins) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int i = 0; i < static_cast<int>(bins.size()); ++i)
+    out.push_back({{"from", i / 10.0},
+                   {"to", i < 10 ? (i + 1) / 10.0 : 1.0},
+                   {"students", bins[static_cast<size_t>(i)]}});
+  return out;
+}
+
+// Each ranked mistake with the names of the students who made it ("who").
+nlohmann::json with_students(nlohmann::json ranked, std::map<std::string, nlohmann::json>& who) {
+  for (auto& m : ranked) m["who"] = who[m["id"].get<std::string>()];
+  return ranked;
+}
+
 // The name as JSON holds it (names.h), and the flag when it is escaped.
 void put_name(nlohmann::json& j, const std::string& name) {
   bool escaped = false;
@@ -77,6 +103,7 @@ StudentRow row_from_report(const std::string& name, const nlohmann::json& rep) {
   if (rep.contains("mistakes") && rep["mistakes"].is_array())
     for (const auto& m : rep["mistakes"])
       if (m.is_string()) r.mistakes.push_back(m);
+  r.explain_page = explain_html(shown_name(name), rep);
   return r;
 }
 
@@ -88,6 +115,8 @@ nlohmann::json summary_json(const std::map<std::string, StudentRow>& rows,
   std::vector<std::string> term_order;
   std::map<std::string, std::pair<int, int>> terms;  // id → passed, scored
   std::map<std::string, int> mistakes, errors;
+  std::map<std::string, nlohmann::json> who;  // mistake → the students who made it
+  std::vector<int> histogram(11, 0);          // score fraction: [0, 0.1), ..., [0.9, 1), 1
   double total = 0, total_fraction = 0;
   for (const auto& [name, r] : rows) {
     nlohmann::json row = nlohmann::json::object();
@@ -107,7 +136,11 @@ nlohmann::json summary_json(const std::map<std::string, StudentRow>& rows,
       terms[id].first += ok ? 1 : 0;
       terms[id].second += 1;
     }
-    for (const auto& m : r.mistakes) mistakes[m]++;
+    for (const auto& m : r.mistakes) {
+      mistakes[m]++;
+      who[m].push_back(json_name(name));
+    }
+    histogram[histogram_bin(r)]++;
     if (!r.error.empty()) errors[r.error]++;
   }
   const int n = static_cast<int>(rows.size());
@@ -140,7 +173,8 @@ nlohmann::json summary_json(const std::map<std::string, StudentRow>& rows,
                         {"mean_score", n ? round4(total / n) : 0.0},
                         {"mean_fraction", n ? round4(total_fraction / n) : 0.0},
                         {"terms", term_rates},
-                        {"mistakes", ranked(mistakes, "id", n)},
+                        {"histogram", histogram_json(histogram)},
+                        {"mistakes", with_students(ranked(mistakes, "id", n), who)},
                         {"errors", ranked(errors, "error", n)}};
   nlohmann::json out = {{"class", cls},
                         {"students", students},
@@ -196,15 +230,45 @@ std::string summary_text(const nlohmann::json& sum) {
   return s;
 }
 
+namespace {
+
+// Each student's files for the dashboard's links, writing explain.html where it is stale.
+std::map<std::string, StudentLinks> student_pages(const std::string& out_dir,
+                                                  const std::map<std::string, StudentRow>& rows) {
+  namespace fs = std::filesystem;
+  std::map<std::string, StudentLinks> links;
+  for (const auto& [name, r] : rows) {
+    bool escaped = false;
+    const std::string shown = json_name(name, &escaped);
+    const std::string dir = out_dir + "/" + name;
+    std::error_code ec;
+    if (escaped || !fs::is_directory(dir, ec)) continue;
+    StudentLinks l;
+    for (const char* f : {"report.html", "report.txt", "report.json"})
+      if (l.report.empty() && fs::is_regular_file(dir + "/" + f, ec)) l.report = name + "/" + f;
+    const std::string page = dir + "/explain.html";
+    auto now = read_whole(page);
+    if ((now && *now == r.explain_page) || (!r.explain_page.empty() && write_atomic(page, r.explain_page)))
+      l.explain = name + "/explain.html";
+    links[shown] = l;
+  }
+  return links;
+}
+
+}  // namespace
+
 Status write_summary(const std::string& out_dir, const std::map<std::string, StudentRow>& rows,
                      const std::vector<std::string>& pending,
                      const std::vector<NotGraded>& not_graded) {
   // Every name is valid UTF-8 by now (names.h); replace is the backstop for any other string.
-  const std::string json = summary_json(rows, pending, not_graded)
-                               .dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+  const nlohmann::json summary = summary_json(rows, pending, not_graded);
+  const std::string json = summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
   auto st = write_atomic(out_dir + "/summary.json", json + "\n");
   if (!st) return st;
-  return write_atomic(out_dir + "/summary.csv", summary_csv(rows, pending, not_graded));
+  st = write_atomic(out_dir + "/summary.csv", summary_csv(rows, pending, not_graded));
+  if (!st) return st;
+  return write_atomic(out_dir + "/summary.html",
+                      dashboard_html(summary, student_pages(out_dir, rows)));
 }
 
 }  // namespace fiatlux::grade

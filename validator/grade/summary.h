@@ -22,6 +22,7 @@ struct StudentRow {
   std::vector<std::pair<std::string, bool>> terms;  // scored terms in order: id, passed
   std::vector<std::string> mistakes;
   std::string error;
+  std::string explain_page;  // NAME/explain.html (grade/explain.h), from the report
 };
 
 // The row of one report.json (the names and numbers the summary needs, nothing else).
@@ -44,7 +45,8 @@ std::string summary_csv(const std::map<std::string, StudentRow>& rows,
 // The few lines a TA reads on the terminal when the run ends.
 std::string summary_text(const nlohmann::json& summary);
 
-// OUT/summary.json and OUT/summary.csv, atomically.
+// OUT/summary.json, OUT/summary.csv and the dashboard OUT/summary.html (grade/dashboard.h),
+// atomically, and each graded student's OUT/NAME/explain.html where it is not already up to date.
 Status write_summary(const std::string& out_dir, const std::map<std::string, StudentRow>& rows,
                      const std::vector<std::string>& pending,
                      const std::vector<NotGraded>& not_graded = {});

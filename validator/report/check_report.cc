@@ -5,6 +5,8 @@
 
 #include "common/strings.h"
 #include "report/cost_report.h"
+#include "report/score.h"
+#include "report/term_text.h"
 
 namespace fiatlux::report {
 namespace {
@@ -15,12 +17,6 @@ nlohmann::json num(double v) {
 }
 
 nlohmann::json vec_json(const glm::dvec3& v) { return {num(v.x), num(v.y), num(v.z)}; }
-
-std::string short_num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -104,7 +100,39 @@ nlohmann::json check_json(const check::CheckResult& r) {
   return out;
 }
 
-std::string check_text(const check::CheckResult& r, const TextStyle& style) {
+namespace {
+
+// One term's lines: the status line, then for a failing term the mistake and its hint first, the
+// worst sample in short vectors, the notes, and how its points were decided (at most about six).
+std::string term_text(const check::TermResult& t, const TextStyle& style, const ScoreItem* item) {
+  char name[24];
+  std::snprintf(name, sizeof name, "%-17s", t.id.c_str());
+  if (t.status == check::TermStatus::Skipped)
+    return "  skip  " + std::string(name) + t.skipped_reason + "\n";
+  const bool ok = t.status == check::TermStatus::Pass;
+  const char* colour = style.color ? (ok ? "\033[1;32m" : "\033[1;31m") : "";
+  const char* reset = style.color ? "\033[0m" : "";
+  std::string s = std::string("  ") + colour + (ok ? "pass" : "FAIL") + reset + "  " + name;
+  if (t.fit.samples == 0 && !t.notes.empty()) {  // never rendered
+    s += visible_text(t.notes.front()) + "\n";
+  } else {
+    s += visible_text(term_summary(t)) + "\n";
+    if (!ok && t.diagnosis) {
+      const auto& d = *t.diagnosis;
+      s += "        " +
+           (d.explained() ? "mistake " + d.mistakes.front() : std::string("unexplained")) + ": " +
+           visible_text(d.explanation) + "\n";
+      if (!d.hint.empty()) s += "        hint: " + visible_text(d.hint) + "\n";
+    }
+    if (!ok && t.fit.worst && t.id != "position")
+      s += "        worst: " + visible_text(worst_words(*t.fit.worst)) + "\n";
+    for (const auto& n : t.notes) s += "        note: " + visible_text(n) + "\n";
+  }
+  if (item && !ok) s += "        points: " + visible_text(score_note(*item)) + "\n";
+  return s;
+}
+
+std::string text_with(const check::CheckResult& r, const TextStyle& style, const Score* score) {
   std::string s;
   if (!r.lint.diagnostics.items().empty()) s += lint_text(r.lint.diagnostics, style);
   for (const auto& d : r.driver.items()) s += diagnostic_line(d, style);
@@ -113,56 +141,41 @@ std::string check_text(const check::CheckResult& r, const TextStyle& style) {
     s += "renderer: " + r.renderer.renderer + " (" + r.renderer.backend + ", " +
          r.renderer.version + "); quality " + r.quality + ", JIT " + r.jit +
          (r.raster.empty() ? "" : ", rasteriser " + r.raster) + "\n";
-  const char* red = style.color ? "\033[1;31m" : "";
-  const char* green = style.color ? "\033[1;32m" : "";
-  const char* reset = style.color ? "\033[0m" : "";
   int pass = 0, fail = 0;
   for (const auto& t : r.terms) {
-    char name[24];
-    std::snprintf(name, sizeof name, "%-17s", t.id.c_str());
-    if (t.status == check::TermStatus::Skipped) {
-      s += "  skip  " + std::string(name) + t.skipped_reason + "\n";
-      continue;
-    }
-    const bool ok = t.status == check::TermStatus::Pass;
-    (ok ? pass : fail)++;
-    s += std::string("  ") + (ok ? green : red) + (ok ? "pass" : "FAIL") + reset + "  " + name;
-    if (t.fit.samples == 0 && !t.notes.empty()) {  // never rendered
-      s += visible_text(t.notes.front()) + "\n";
-      continue;
-    }
-    if (t.id == "position") {
-      s += std::to_string(t.fit.samples) + " samples, " + std::to_string(t.misplaced) +
-           " off their pixel\n";
-    } else {
-      s += std::to_string(t.fit.failed) + " of " + std::to_string(t.fit.decidable) +
-           " samples failed";
-      if (t.fit.undecidable) s += ", " + std::to_string(t.fit.undecidable) + " undecidable";
-      if (t.fit.nan) s += ", " + std::to_string(t.fit.nan) + " NaN";
-      if (t.fit.inf) s += ", " + std::to_string(t.fit.inf) + " Inf";
-      s += "; max error " + short_num(t.fit.max_abs_error) + "\n";
-    }
-    for (const auto& n : t.notes) s += "        note: " + visible_text(n) + "\n";
-    if (!ok && t.fit.worst) {
-      const auto& w = *t.fit.worst;
-      s += "        worst: probe " + w.probe + " pixel " + std::to_string(w.pixel) + ", p " +
-           vec_str(w.p) + " n " + vec_str(w.n) + "\n          expected " + vec_str(w.expected) +
-           "\n          got      " + vec_str(w.got) + "\n          bound    " + vec_str(w.bound) +
-           "\n";
-    }
-    if (t.diagnosis) {
-      const auto& d = *t.diagnosis;
-      s += "        " +
-           (d.explained() ? "mistake " + d.mistakes.front() : std::string("unexplained")) + ": " +
-           d.explanation + "\n";
-      if (!d.hint.empty()) s += "        hint: " + d.hint + "\n";
-    }
+    const ScoreItem* item = nullptr;
+    if (score)
+      for (const auto& i : score->items)
+        if (i.id == t.id) item = &i;
+    if (t.status != check::TermStatus::Skipped) (t.status == check::TermStatus::Pass ? pass : fail)++;
+    s += term_text(t, style, item);
   }
   for (const auto& n : r.notes) s += "note: " + visible_text(n) + "\n";
   s += cost_text(r.cost);
   if (r.verdict == "error") s += "error: " + visible_text(r.error) + "\n";
-  s += "Summary: " + std::to_string(pass) + " terms pass, " + std::to_string(fail) + " fail\n";
-  return s;
+  s += "Summary: " + std::to_string(pass) + " terms pass, " + std::to_string(fail) + " fail";
+  if (score)
+    s += "; " + points_str(score->points) + " of " + points_str(score->max_points) +
+         " points, scored " + scoring_words(score->rules);
+  return s + "\n";
+}
+
+}  // namespace
+
+std::string check_text(const check::CheckResult& r, const TextStyle& style) {
+  return text_with(r, style, nullptr);
+}
+
+std::string check_text(const check::CheckResult& r, const TextStyle& style,
+                       const ReportContext& context) {
+  const Score score = score_check(r, context);
+  return text_with(r, style, &score);
+}
+
+nlohmann::json check_json(const check::CheckResult& r, const ReportContext& context) {
+  nlohmann::json j = check_json(r);
+  put_score_json(j, score_check(r, context));
+  return j;
 }
 
 }  // namespace fiatlux::report

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/source.h"
+#include "spec/spec.h"
 
 namespace fiatlux::report {
 
@@ -15,6 +16,7 @@ struct ReportContext {
   const SourceFile* vertex = nullptr;      // for the source lines the HTML quotes; may be null
   const SourceFile* fragment = nullptr;
   std::map<std::string, double> points;  // the spec's "points": weights by term id
+  spec::Scoring scoring;                 // the spec's "scoring" and "partial" (report/score.h)
   std::string version;                   // fiatlux's
 };
 

@@ -23,7 +23,8 @@ nlohmann::json test(const std::string& name, double score, double max_score, boo
 }
 
 std::string overall_output(const check::CheckResult& r, const Score& s) {
-  std::string out = "**fiatlux**: " + verdict_line(r, s) + ".\n";
+  std::string out = "**fiatlux**: " + verdict_line(r, s) + ", scored " + scoring_words(s.rules) +
+                    ".\n";
   if (r.verdict == "error") {
     out +=
         "\nThis is not a problem with your submission: the autograder could not render. "
@@ -51,7 +52,7 @@ std::string overall_output(const check::CheckResult& r, const Score& s) {
 }  // namespace
 
 nlohmann::json gradescope_json(const check::CheckResult& r, const ReportContext& context) {
-  const Score score = score_check(r, context.points);
+  const Score score = score_check(r, context);
   nlohmann::json tests = nlohmann::json::array();
   const std::string findings = findings_text(r);
   const bool lint_ok = r.lint.errors() == 0 && r.driver.errors() == 0;
@@ -69,8 +70,10 @@ nlohmann::json gradescope_json(const check::CheckResult& r, const ReportContext&
       std::vector<std::string> tags = {item.id};
       if (t->diagnosis)
         for (const auto& m : t->diagnosis->mistakes) tags.push_back(m);
+      std::string output = "*Checks " + term_what(item.id) + ".*\n\n";
+      if (!item.passed) output += "**Points:** " + score_note(item) + "\n\n" + term_markdown(*t);
       tests.push_back(test(term_title(item.id), item.points, item.max_points, item.passed,
-                           "*Checks " + term_what(item.id) + ".*\n\n" + term_markdown(*t), tags));
+                           output + (item.passed ? term_markdown(*t) : ""), tags));
     }
   }
   return {{"score", score.points},

@@ -43,7 +43,7 @@ std::string header(const check::CheckResult& r, const ReportContext& c, const Sc
   std::string h = "<header class=\"hero " + r.verdict + "\"><div class=\"badge\">" + verdict +
                   "</div><div><h1>" + esc(headline) + "</h1>";
   h += "<p class=\"score\">" + points_str(s.points) + " of " + points_str(s.max_points) +
-       " points</p><div class=\"meter\" role=\"img\" aria-label=\"" + pct +
+       " points</p><p class=\"rules\">scored " + esc(scoring_words(s.rules)) + "</p><div class=\"meter\" role=\"img\" aria-label=\"" + pct +
        " percent\"><span style=\"width:" + pct + "%\"></span></div>";
   h += "<p class=\"files\"><code>" + esc(base_name(c.vertex_path)) + "</code> + <code>" +
        esc(base_name(c.fragment_path)) + "</code> against <b>" + esc(c.spec_name) + "</b></p>";
@@ -66,8 +66,12 @@ std::string terms_table(const check::CheckResult& r, const Score& s) {
     const std::string status = check::term_status_name(term.status);
     std::string points = "&mdash;";
     for (const auto& item : s.items)
-      if (item.id == term.id)
+      if (item.id == term.id) {
         points = points_str(item.points) + " / " + points_str(item.max_points);
+        if (!item.passed)
+          points += "<div class=\"charge " + std::string(charge_name(item.charge)) + "\">" +
+                    esc(score_note(item)) + "</div>";
+      }
     bool has_plot = false;
     for (const auto& series : r.series) has_plot |= series.term == term.id;
     const std::string title =
@@ -96,7 +100,7 @@ std::string terms_table(const check::CheckResult& r, const Score& s) {
 }  // namespace
 
 std::string html_report(const check::CheckResult& r, const ReportContext& c) {
-  const Score s = score_check(r, c.points);
+  const Score s = score_check(r, c);
   std::string title = "fiatlux: " +
                       std::string(r.verdict == "pass"   ? "PASS"
                                   : r.verdict == "fail" ? "FAIL"

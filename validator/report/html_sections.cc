@@ -6,6 +6,7 @@
 #include "report/html_report.h"
 #include "report/plots.h"
 #include "report/renders.h"
+#include "report/residual_plot.h"
 #include "report/term_text.h"
 #include "report/xml.h"
 
@@ -59,6 +60,25 @@ std::string not_run_reason(const check::CheckResult& r) {
   return "the shaders were not run.";
 }
 
+// The residual of a failing term's probe with the most failed samples, against its input.
+std::string residual_figure(const std::vector<const check::PlotSeries*>& mine) {
+  const check::PlotSeries* worst = nullptr;
+  int most = 0;
+  for (const auto* series : mine)
+    if (const int f = plot_counts(*series).failed; f > most) {
+      most = f;
+      worst = series;
+    }
+  if (!worst) return "";
+  const std::string svg = residual_svg(*worst);
+  if (svg.empty()) return "";
+  return "<figure class=\"plot residual\" data-probe=\"" + esc(worst->probe) + "\">" + svg +
+         "<figcaption><b>Residual</b> of " + esc(worst->probe) + ": your luminance minus the "
+         "reference's against " + esc(plot_x_label(worst->x_quantity)) +
+         "; the shape says what the code does differently (red: outside the tolerance)"
+         "</figcaption></figure>";
+}
+
 }  // namespace
 
 std::string heat_legend_svg() {
@@ -104,6 +124,41 @@ std::string heat_legend_svg() {
   return svg;
 }
 
+std::string difference_legend_svg() {
+  // The bar: |Δ| 0 … 1 of the displayed colour, at sqrt(|Δ|) as the picture is.
+  const double w = 300, x0 = 10;
+  std::string stops;
+  for (int i = 0; i <= 16; ++i) {
+    const double t = i / 16.0;
+    char off[16];
+    std::snprintf(off, sizeof off, "%.4f", t);
+    stops += "<stop offset=\"" + std::string(off) + "\" stop-color=\"" +
+             css_hex(difference_colour(t * t)) + "\"/>";
+  }
+  std::string svg =
+      "<svg class=\"legend-bar\" viewBox=\"0 0 340 66\" role=\"img\" "
+      "aria-label=\"difference of the displayed colour, 0 to 1\">"
+      "<defs><linearGradient id=\"diff\">" +
+      stops + "</linearGradient></defs>";
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "<rect x=\"%.0f\" y=\"4\" width=\"%.0f\" height=\"12\" rx=\"2\" ",
+                x0, w);
+  svg += std::string(buf) + "fill=\"url(#diff)\"/>";
+  const double ticks[] = {0, 0.01, 0.05, 0.25, 1};
+  const char* labels[] = {"0", "0.01", "0.05", "0.25", "1"};
+  for (int i = 0; i < 5; ++i) {
+    std::snprintf(buf, sizeof buf, "%.1f", x0 + w * std::sqrt(ticks[i]));
+    svg += "<line x1=\"" + std::string(buf) + "\" x2=\"" + buf +
+           "\" y1=\"16\" y2=\"20\" stroke=\"#5b6573\"/><text x=\"" + buf +
+           "\" y=\"30\" text-anchor=\"middle\">" + labels[i] + "</text>";
+  }
+  svg += "<text x=\"160\" y=\"44\" text-anchor=\"middle\">|difference| of the colour on "
+         "screen</text><rect x=\"10\" y=\"52\" width=\"10\" height=\"10\" rx=\"2\" fill=\"" +
+         css_hex(outline_colour()) +
+         "\"/><text x=\"25\" y=\"61\">outline: pixels outside the tolerance</text></svg>";
+  return svg;
+}
+
 std::string html_renders_section(const check::CheckResult& r) {
   std::string s = "<section id=\"renders\"><h2>Renders</h2>";
   if (r.renders.empty())
@@ -119,10 +174,18 @@ std::string html_renders_section(const check::CheckResult& r) {
   s += "<figure class=\"render\" data-view=\"student\">" +
        img(render_view(image, RenderView::Student), "your shaders' render") +
        "<figcaption><b>Yours</b>: your shaders, same scene and uniforms</figcaption></figure>";
+  s += "<figure class=\"render\" data-view=\"difference\">" +
+       img(render_view(image, RenderView::Difference), "difference as displayed") +
+       difference_legend_svg() +
+       "<figcaption><b>Difference</b>: how far your colour is from the reference on screen; "
+       "outlined: the " +
+       std::to_string(stats.failed) + " pixels outside tolerance</figcaption></figure>";
   s += "<figure class=\"render\" data-view=\"error\">" +
        img(render_view(image, RenderView::Error), "error heatmap") + heat_legend_svg() +
-       "<figcaption><b>Error</b>: " + std::to_string(stats.failed) + " of " +
-       std::to_string(stats.decided) + " judged pixels outside tolerance</figcaption></figure>";
+       "<figcaption><b>Error / tolerance</b>: " + std::to_string(stats.failed) + " of " +
+       std::to_string(stats.decided) +
+       " judged pixels outside tolerance (a difference too small to see can still be many "
+       "times the tolerance)</figcaption></figure>";
   return s + "</div></section>\n";
 }
 
@@ -157,6 +220,7 @@ std::string html_plots_section(const check::CheckResult& r) {
       s += "<figure class=\"plot\" data-probe=\"" + esc(series->probe) + "\">" + plot_svg(*series) +
            "<figcaption><b>" + esc(series->probe) + "</b>: " + esc(series->description) + ". " +
            x_summary(*series) + "</figcaption></figure>";
+    if (term.status == check::TermStatus::Fail) s += residual_figure(mine);
     s += "</div></article>\n";
   }
   return s + "</section>\n";

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "report/score.h"
 #include "report/term_text.h"
 #include "report/xml.h"
 
@@ -22,6 +23,12 @@ std::string attr(const std::string& name, const std::string& value) {
 
 std::string junit_xml(const check::CheckResult& r, const ReportContext& context) {
   int tests = 1, failures = 0, errors = 0, skipped = 0;
+  const Score score = score_check(r, context);
+  auto points_line = [&](const std::string& id) {
+    for (const auto& item : score.items)
+      if (item.id == id) return "points: " + score_note(item) + "\n";
+    return std::string();
+  };
   std::string cases;
   const std::string suite = "fiatlux check " + context.vertex_path + " " + context.fragment_path;
 
@@ -67,7 +74,7 @@ std::string junit_xml(const check::CheckResult& r, const ReportContext& context)
         if (!mistake.empty() && mistake != "unexplained") message += " (mistake " + mistake + ")";
         cases += "><failure" + attr("message", message) +
                  attr("type", mistake.empty() ? "fail" : mistake) + ">" +
-                 xml_escape(term_what(t.id) + "\n" + term_plain(t)) + "</failure></testcase>\n";
+                 xml_escape(term_what(t.id) + "\n" + points_line(t.id) + term_plain(t)) + "</failure></testcase>\n";
         break;
       }
     }

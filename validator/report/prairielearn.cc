@@ -49,7 +49,7 @@ std::string worst_plot(const check::CheckResult& r, const std::string& term) {
 
 nlohmann::json build(const check::CheckResult& r, const ReportContext& context,
                      const PrairieLearnOptions& options, const Budget& b) {
-  const Score score = score_check(r, context.points);
+  const Score score = score_check(r, context);
   const auto errors = compile_errors(r);
   const bool gradable = r.verdict != "error" && errors.empty();
   nlohmann::json tests = nlohmann::json::array();
@@ -79,7 +79,9 @@ nlohmann::json build(const check::CheckResult& r, const ReportContext& context,
                      {"points", item.points},
                      {"max_points", item.max_points},
                      {"message", cut(message, b.output_chars)},
-                     {"output", cut(term_plain(*t), b.output_chars)},
+                     {"output", cut((item.passed ? "" : "points: " + score_note(item) + "\n") +
+                                        term_plain(*t),
+                                    b.output_chars)},
                      {"images", images}});
   }
   nlohmann::json images = nlohmann::json::array();
@@ -87,12 +89,14 @@ nlohmann::json build(const check::CheckResult& r, const ReportContext& context,
     const auto& render = r.renders.front();
     images.push_back(image("Reference", png_data_url(render_view(render, RenderView::Reference))));
     images.push_back(image("Yours", png_data_url(render_view(render, RenderView::Student))));
+    images.push_back(image("Difference as displayed (0 to 1; outlined: outside tolerance)",
+                           png_data_url(render_view(render, RenderView::Difference))));
     images.push_back(
         image("Error / tolerance (blue: within, yellow to red: 1x to 100x outside, "
               "grey: not judged)",
               png_data_url(render_view(render, RenderView::Error))));
   }
-  std::string message = verdict_line(r, score);
+  std::string message = verdict_line(r, score) + ", scored " + scoring_words(score.rules);
   if (!r.mistakes.empty()) {
     message += ". Mistakes:";
     for (const auto& m : r.mistakes) message += " " + m;
@@ -100,7 +104,7 @@ nlohmann::json build(const check::CheckResult& r, const ReportContext& context,
   nlohmann::json out = {{"gradable", gradable},
                         {"score", score.fraction()},
                         {"message", cut(message, b.output_chars)},
-                        {"output", cut(check_text(r, {}), b.output_chars)},
+                        {"output", cut(check_text(r, {}, context), b.output_chars)},
                         {"images", images},
                         {"tests", tests}};
   if (!gradable) {

@@ -24,6 +24,17 @@ Rgb8 mix(Rgb8 a, Rgb8 b, double t) {
   return {m(a.r, b.r), m(a.g, b.g), m(a.b, b.b)};
 }
 
+// A failed pixel at the edge of the failed region (a 4-neighbour is not failed, or is outside).
+bool on_outline(const check::RenderImage& image, int x, int y) {
+  auto failed = [&](int px, int py) {
+    if (px < 0 || py < 0 || px >= image.width || py >= image.height) return false;
+    return image.failed[static_cast<size_t>(py) * static_cast<size_t>(image.width) +
+                        static_cast<size_t>(px)] != 0;
+  };
+  if (!failed(x, y)) return false;
+  return !failed(x - 1, y) || !failed(x + 1, y) || !failed(x, y - 1) || !failed(x, y + 1);
+}
+
 }  // namespace
 
 Rgb8 background_colour() { return {32, 36, 44}; }
@@ -37,6 +48,26 @@ Rgb8 heat_colour(double ratio) {
                                      : std::clamp((std::log10(ratio) + 2.0) / 4.0, 0.0, 1.0);
   if (ratio <= 1.0) return mix({31, 59, 115}, {122, 209, 196}, t / 0.5);
   return mix({255, 209, 102}, {193, 18, 31}, (t - 0.5) / 0.5);
+}
+
+Rgb8 outline_colour() { return {255, 64, 160}; }
+
+Rgb8 difference_colour(double delta) {
+  // Stops of a perceptually ordered ramp (after matplotlib's viridis), at sqrt(|Δ|).
+  static const Rgb8 stops[] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98},
+                               {253, 231, 37}};
+  const double t = std::sqrt(std::clamp(std::isfinite(delta) ? delta : 1.0, 0.0, 1.0)) * 4.0;
+  const int i = std::min(3, static_cast<int>(t));
+  return mix(stops[i], stops[i + 1], t - i);
+}
+
+double displayed_delta(const glm::vec3& e, const glm::vec3& g) {
+  double d = 0;
+  for (int c = 0; c < 3; ++c) {
+    if (!std::isfinite(g[c]) || !std::isfinite(e[c])) return 1.0;
+    d = std::max(d, std::abs(srgb(g[c]) - srgb(e[c])));
+  }
+  return d;
 }
 
 std::string css_hex(Rgb8 c) {
@@ -57,7 +88,11 @@ Rgb8Image render_view(const check::RenderImage& image, RenderView view) {
       const int row = image.height - 1 - y;  // GL's row 0 is the bottom
       Rgb8 c = background_colour();
       if (image.state[i] != check::RenderImage::kBackground) {
-        if (view == RenderView::Error) {
+        if (view == RenderView::Difference) {
+          c = image.state[i] == check::RenderImage::kDecided && on_outline(image, x, y)
+                  ? outline_colour()
+                  : difference_colour(displayed_delta(image.expected[i], image.got[i]));
+        } else if (view == RenderView::Error) {
           c = image.state[i] == check::RenderImage::kDecided ? heat_colour(image.ratio[i])
                                                              : undecidable_colour();
         } else {

@@ -1,6 +1,9 @@
 // The render pictures: the reference and the student's colours (clamped to [0, 1], sRGB-encoded for
-// the screen) and an error heatmap of |got − expected| / bound on a log scale, one colour ramp for
-// "within tolerance" (≤ 1) and another for "outside" (> 1), grey where the pixel cannot decide.
+// the screen); the difference as the eye sees it (the largest channel's |Δ| of the displayed,
+// sRGB-encoded colour, 0 to 1, on a perceptually ordered ramp, square-root scaled so that small
+// differences show), with every pixel outside the tolerance outlined; and the error heatmap of
+// |got − expected| / bound on a log scale, one colour ramp for "within tolerance" (≤ 1) and
+// another for "outside" (> 1), grey where the pixel cannot decide.
 #pragma once
 
 #include <string>
@@ -10,7 +13,7 @@
 
 namespace fiatlux::report {
 
-enum class RenderView { Reference, Student, Error };
+enum class RenderView { Reference, Student, Difference, Error };
 Rgb8Image render_view(const check::RenderImage& image, RenderView view);
 
 struct Rgb8 {
@@ -19,6 +22,12 @@ struct Rgb8 {
 // The heatmap's colour for error / bound (log scale, 0.01 … 100; ≤ 1 is within tolerance).
 Rgb8 heat_colour(double ratio);
 Rgb8 undecidable_colour();
+// The difference view's colour for a displayed |Δ| in [0, 1] (dark violet at 0 to yellow at 1), and
+// the outline drawn round the pixels outside the tolerance.
+Rgb8 difference_colour(double delta);
+Rgb8 outline_colour();
+// The displayed |Δ| of one pixel: max over channels of |srgb(got) − srgb(expected)|, 1 for NaN/Inf.
+double displayed_delta(const glm::vec3& expected, const glm::vec3& got);
 Rgb8 background_colour();
 std::string css_hex(Rgb8 c);  // "#1f3b73"
 

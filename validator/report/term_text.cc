@@ -56,8 +56,7 @@ bool never_rendered(const check::TermResult& t) { return t.fit.samples == 0 && !
 struct Details {
   std::string summary;
   std::vector<std::string> notes;
-  std::string worst;  // three aligned lines
-  std::string worst_where;
+  std::string worst;  // one line, in words and short vectors
   std::string mistake, explanation, hint;
 };
 
@@ -66,12 +65,8 @@ Details details(const check::TermResult& t) {
   d.summary = term_summary(t);
   const bool rendered = !never_rendered(t);
   if (rendered) d.notes = t.notes;
-  if (t.status == check::TermStatus::Fail && t.fit.worst && t.id != "position") {
-    const auto& w = *t.fit.worst;
-    d.worst_where = "probe " + w.probe + ", pixel " + std::to_string(w.pixel);
-    d.worst = "expected " + short_vec(w.expected) + "\ngot      " + short_vec(w.got) +
-              "\nbound    " + short_vec(w.bound);
-  }
+  if (t.status == check::TermStatus::Fail && t.fit.worst && t.id != "position")
+    d.worst = worst_words(*t.fit.worst);
   if (t.diagnosis) {
     d.mistake = t.diagnosis->explained() ? t.diagnosis->mistakes.front() : "unexplained";
     d.explanation = t.diagnosis->explanation;
@@ -94,8 +89,14 @@ std::string term_what(const std::string& id) {
 
 std::string short_num(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
+  std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
+}
+
+std::string worst_words(const check::SampleEval& w) {
+  return "probe " + w.probe + ", at " + short_vec(w.p) + " facing " + short_vec(w.n) +
+         ": expected " + short_vec(w.expected) + ", got " + short_vec(w.got) + ", " +
+         short_num(w.ratio) + " times the tolerance";
 }
 
 std::string short_vec(const glm::dvec3& v) {
@@ -132,32 +133,33 @@ std::string term_mistake(const check::TermResult& t) {
 
 std::string term_markdown(const check::TermResult& t) {
   const Details d = details(t);
-  std::string s = d.summary + "\n";
-  for (const auto& n : d.notes) s += "\n- " + n;
-  if (!d.notes.empty()) s += "\n";
+  std::string s;
   if (!d.mistake.empty()) {
-    s += "\n**" +
+    s += "**" +
          (d.mistake == "unexplained" ? std::string("No known mistake fits")
                                      : "Mistake `" + d.mistake + "`") +
-         "**: " + d.explanation + "\n";
-    if (!d.hint.empty()) s += "\n**Hint:** " + d.hint + "\n";
+         "**: " + d.explanation + "\n\n";
+    if (!d.hint.empty()) s += "**Hint:** " + d.hint + "\n\n";
   }
-  if (!d.worst.empty())
-    s += "\nWorst sample (" + d.worst_where + "):\n\n```\n" + d.worst + "\n```\n";
+  s += d.summary + "\n";
+  if (!d.worst.empty()) s += "\nWorst sample: " + d.worst + "\n";
+  for (const auto& n : d.notes) s += "\n- " + n;
+  if (!d.notes.empty()) s += "\n";
   return s;
 }
 
 std::string term_plain(const check::TermResult& t) {
   const Details d = details(t);
-  std::string s = d.summary + "\n";
-  for (const auto& n : d.notes) s += "note: " + n + "\n";
+  std::string s;
   if (!d.mistake.empty()) {
     s += (d.mistake == "unexplained" ? std::string("no known mistake fits")
                                      : "mistake " + d.mistake) +
          ": " + d.explanation + "\n";
     if (!d.hint.empty()) s += "hint: " + d.hint + "\n";
   }
-  if (!d.worst.empty()) s += "worst sample (" + d.worst_where + "):\n" + d.worst + "\n";
+  s += d.summary + "\n";
+  if (!d.worst.empty()) s += "worst sample: " + d.worst + "\n";
+  for (const auto& n : d.notes) s += "note: " + n + "\n";
   return s;
 }
 

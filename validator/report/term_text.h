@@ -19,7 +19,8 @@ std::string term_what(const std::string& id);   // what the term checks, one sen
 // "skipped: the spec has no point light", or why nothing was rendered.
 std::string term_summary(const check::TermResult& t, bool with_max_error = true);
 
-// Summary, notes, the worst sample and the diagnosis (failing terms), as Markdown or plain text.
+// The mistake and its hint first (failing terms), then the summary, the worst sample and the
+// notes, as Markdown or plain text: a few lines.
 std::string term_markdown(const check::TermResult& t);
 std::string term_plain(const check::TermResult& t);
 
@@ -37,7 +38,11 @@ std::vector<Diagnostic> compile_errors(const check::CheckResult& r);
 std::string findings_text(const check::CheckResult& r);
 
 std::string points_str(double p);            // "2", "1.5", "0.333"
-std::string short_num(double v);             // %.6g: what people read; the JSON keeps every digit
-std::string short_vec(const glm::dvec3& v);  // "(0.25, 0.5, 1)" at %.6g
+std::string short_num(double v);             // %.4g: what people read; the JSON keeps every digit
+std::string short_vec(const glm::dvec3& v);  // "(0.25, 0.5, 1)" at %.4g
+// A failing term's worst sample on one line: "probe attenuation.c_0.25, at (-0.03506, 1.479,
+// -1.911) facing (0.1337, -0.7188, 0.6823): expected (0.05919, 0.06384, 0.03712), got (0.2655,
+// 0.268, 0.1706), 1.142e+05 times the tolerance".
+std::string worst_words(const check::SampleEval& w);
 
 }  // namespace fiatlux::report

@@ -95,6 +95,18 @@ struct Scene {
   Location where;
 };
 
+// How points are taken (report/score.h says the arithmetic).
+struct Scoring {
+  // "per_mistake": a named mistake costs its points once, at its own term (check::home_term);
+  // "per_term": every failing term costs its points.
+  std::string mode = "per_mistake";
+  // "none", or "samples": a charged term earns its points times the fraction of its decided
+  // samples within tolerance, rounded to a multiple of `round_to` (down, nearest or up).
+  std::string partial = "none";
+  double round_to = 0.01;
+  std::string rounding = "down";
+};
+
 struct Spec {
   std::string path;  // the file it was loaded from
   std::string name;
@@ -114,6 +126,9 @@ struct Spec {
   HostConventions host;
   // "points": a term id → its weight in the graders' formats (report/score.h's overrides).
   std::map<std::string, double> points;
+  // "scoring", "partial", "partial_round_to", "partial_rounding": how the weights are earned
+  // (report/score.h).
+  Scoring scoring;
   Location versions_where;
   std::vector<Scene> scenes;
   // Set by select_scene (spec/scenes.h): the scene in force, its terms, the lights it leaves out.

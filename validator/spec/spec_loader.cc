@@ -31,7 +31,8 @@ class Loader {
                                {"$schema", "spec_version", "name", "description", "glsl", "files",
                                 "attributes", "transforms", "material", "lights", "conventions",
                                 "global_ambient",
-                                "tolerance", "accepted_variants", "host", "points", "scenes"},
+                                "tolerance", "accepted_variants", "host", "points", "scoring",
+                                "partial", "partial_round_to", "partial_rounding", "scenes"},
                                {"spec_version", "name", "glsl", "attributes", "transforms",
                                 "material", "lights"});
         !s)
@@ -101,6 +102,7 @@ class Loader {
                                          : ok_status();
         !s)
       return s;
+    if (auto s = load_scoring(r_, root, spec_); !s) return s;
     if (root.contains("scenes")) {
       if (auto s = load_scenes(r_, root.at("scenes"), spec_); !s) return s;
     }

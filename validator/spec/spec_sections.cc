@@ -173,4 +173,38 @@ Status load_points(const SpecReader& r, const json& j, const std::string& ptr, S
   return ok_status();
 }
 
+// "scoring": "per_mistake" | "per_term", "partial": "none" | "samples", "partial_round_to": a
+// step > 0, "partial_rounding": "down" | "nearest" | "up" (report/score.h).
+Status load_scoring(const SpecReader& r, const json& root, Spec& spec) {
+  if (root.contains("scoring")) {
+    auto v = r.get_choice(root, "", "scoring", {"per_mistake", "per_term"});
+    if (!v) return v.error();
+    spec.scoring.mode = *v;
+  }
+  if (root.contains("partial")) {
+    auto v = r.get_choice(root, "", "partial", {"none", "samples"});
+    if (!v) return v.error();
+    spec.scoring.partial = *v;
+  }
+  if (root.contains("partial_round_to")) {
+    auto v = r.get_number(root, "", "partial_round_to", 0.0, 1000.0);
+    if (!v) return v.error();
+    if (*v <= 0)
+      return r.error_at("/partial_round_to", "\"partial_round_to\" must be above 0",
+                        "for example 0.01 (hundredths of a point) or 0.5");
+    spec.scoring.round_to = *v;
+  }
+  if (root.contains("partial_rounding")) {
+    auto v = r.get_choice(root, "", "partial_rounding", {"down", "nearest", "up"});
+    if (!v) return v.error();
+    spec.scoring.rounding = *v;
+  }
+  const bool rounding_given = root.contains("partial_round_to") || root.contains("partial_rounding");
+  if (rounding_given && spec.scoring.partial != "samples")
+    return r.error_at(root.contains("partial_round_to") ? "/partial_round_to" : "/partial_rounding",
+                      "partial credit's rounding needs \"partial\": \"samples\"",
+                      "add \"partial\": \"samples\", or remove the rounding");
+  return ok_status();
+}
+
 }  // namespace fiatlux::spec

@@ -21,6 +21,8 @@ Status load_tolerance(const SpecReader& r, const nlohmann::json& j, const std::s
 Status load_variants(const SpecReader& r, const nlohmann::json& j, const std::string& ptr,
                      Spec& spec);
 Status load_host(const SpecReader& r, const nlohmann::json& j, const std::string& ptr, Spec& spec);
+// The top-level "scoring", "partial", "partial_round_to" and "partial_rounding", when present.
+Status load_scoring(const SpecReader& r, const nlohmann::json& root, Spec& spec);
 Status load_points(const SpecReader& r, const nlohmann::json& j, const std::string& ptr,
                    Spec& spec);
 

@@ -82,6 +82,26 @@ TEST(Renders, ViewsFlipGlRowsAndMarkEveryKindOfPixel) {
   EXPECT_EQ(s.failed, 1);
 }
 
+TEST(Renders, TheDifferenceViewIsInDisplayUnitsWithFailedPixelsOutlined) {
+  auto img = two_by_two();
+  img.got[0] = glm::vec3(0.999f);  // within the eye's reach of the reference, yet "failed"
+  img.failed = {1, 1, 0, 0};
+  img.ratio[0] = 40.0f;
+  const auto diff = render_view(img, RenderView::Difference);
+  const Rgb8 edge = outline_colour();
+  EXPECT_EQ(diff.rgb[6], edge.r);  // pixel 0 (bottom left): failed, at the region's edge
+  EXPECT_EQ(diff.rgb[7], edge.g);
+  EXPECT_LT(displayed_delta(img.expected[0], img.got[0]), 0.002);
+  EXPECT_DOUBLE_EQ(displayed_delta(glm::vec3(0.2f), glm::vec3(NAN)), 1.0);
+  // Identical colours are the ramp's dark end; the heatmap calls the same pixel red.
+  const Rgb8 zero = difference_colour(0.0), full = difference_colour(1.0);
+  EXPECT_LT(zero.r + zero.g, 100);
+  EXPECT_GT(full.r + full.g, 400);
+  EXPECT_GT(heat_colour(40.0).r, 200);
+  const Rgb8 small = difference_colour(0.01), big = difference_colour(0.25);
+  EXPECT_LT(small.g, big.g);  // ordered
+}
+
 TEST(Renders, TheHeatScaleBreaksAtTheBound) {
   const Rgb8 low = heat_colour(0.01), at = heat_colour(1.0), over = heat_colour(1.01),
              worst = heat_colour(1e6), nan = heat_colour(NAN);

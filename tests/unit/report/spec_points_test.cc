@@ -56,5 +56,48 @@ TEST(SpecPoints, NegativeOrNonNumericWeightsAreRejectedWithAPosition) {
   }
 }
 
+// The bundled spec with `text` (keys and values) added at its top.
+Expected<Spec> with_keys(const std::string& text) {
+  std::string spec = bundled();
+  spec.insert(spec.find('{') + 1, "\n  " + text + ",");
+  return parse_spec("test.json", spec);
+}
+
+TEST(SpecScoring, DefaultsArePerMistakeWithoutPartialCredit) {
+  auto s = parse_spec("test.json", bundled());
+  ASSERT_TRUE(s.ok()) << s.error().format();
+  EXPECT_EQ(s->scoring.mode, "per_mistake");
+  EXPECT_EQ(s->scoring.partial, "none");
+}
+
+TEST(SpecScoring, ReadsEveryKey) {
+  auto s = with_keys(R"("scoring": "per_term", "partial": "samples", "partial_round_to": 0.5,
+  "partial_rounding": "nearest")");
+  ASSERT_TRUE(s.ok()) << s.error().format();
+  EXPECT_EQ(s->scoring.mode, "per_term");
+  EXPECT_EQ(s->scoring.partial, "samples");
+  EXPECT_DOUBLE_EQ(s->scoring.round_to, 0.5);
+  EXPECT_EQ(s->scoring.rounding, "nearest");
+}
+
+TEST(SpecScoring, AnUnknownValueIsAnErrorAtItsPosition) {
+  auto s = with_keys(R"("scoring": "per_mistkae")");
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().kind, ErrorKind::Input);
+  EXPECT_EQ(s.error().where.file, "test.json");
+  EXPECT_EQ(s.error().where.line, 2);
+  EXPECT_EQ(s.error().where.column, 14) << s.error().format();  // the value
+  EXPECT_NE(s.error().message.find("did you mean \"per_mistake\""), std::string::npos)
+      << s.error().message;
+  for (const char* bad : {R"("partial": "pixels")", R"("partial": "samples", "partial_round_to": 0)",
+                          R"("partial": "samples", "partial_rounding": "sideways")",
+                          R"("partial_round_to": 0.5)"}) {
+    auto b = with_keys(bad);
+    ASSERT_FALSE(b.ok()) << bad;
+    EXPECT_EQ(b.error().where.line, 2) << bad << ": " << b.error().format();
+    EXPECT_GT(b.error().where.column, 0) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace fiatlux::spec
