@@ -106,9 +106,9 @@ Expected<std::string> explain_text(const json& report, const std::string& term) 
     ids += (ids.empty() ? "" : ", ") + id;
     if (!term.empty() && id != term) continue;
     const std::string note = get_string(item, "note");
-    s += "\n" + report::term_title(id) + " (" + id + "): " + report::points_str(get_number(item, "points")) +
-         " of " + report::points_str(get_number(item, "max_points")) + " points" +
-         (note.empty() ? "" : "; " + note) + "\n";
+    const std::string points = report::points_str(get_number(item, "points")) + " of " +
+                               report::points_str(get_number(item, "max_points")) + " points";
+    s += "\n" + report::term_title(id) + " (" + id + "): " + (note.empty() ? points : note) + "\n";
     if (const json* t = find_term(report, id)) s += evidence(*t);
     s += "  rule: " + policy(item, scoring) + "\n";
   }

@@ -113,8 +113,8 @@ std::string term_text(const check::TermResult& t, const TextStyle& style, const 
   const char* colour = style.color ? (ok ? "\033[1;32m" : "\033[1;31m") : "";
   const char* reset = style.color ? "\033[0m" : "";
   std::string s = std::string("  ") + colour + (ok ? "pass" : "FAIL") + reset + "  " + name;
-  if (t.fit.samples == 0 && !t.notes.empty()) {  // never rendered
-    s += visible_text(t.notes.front()) + "\n";
+  if (t.fit.samples == 0 && !t.notes.empty()) {  // never rendered: the summary says 0 points
+    return s + visible_text(t.notes.front()) + "\n";
   } else {
     s += visible_text(term_summary(t)) + "\n";
     if (!ok && t.diagnosis) {

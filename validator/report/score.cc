@@ -141,7 +141,7 @@ std::string score_note(const ScoreItem& item) {
       s += " charged here: " + of;
       break;
     }
-    case Charge::Unexplained: s = "fails, charged here: " + of; break;
+    case Charge::Unexplained: s = "charged here (no named mistake explains it): " + of; break;
   }
   if (item.partial) {
     char pct[32];

@@ -143,7 +143,7 @@ TEST(PrairieLearn, RendersAreDataUrlImagesWithLabels) {
   img.failed.assign(12, 0);
   r.renders = {img};
   const auto j = prairielearn_json(r, context());
-  ASSERT_EQ(j["images"].size(), 3u);
+  ASSERT_EQ(j["images"].size(), 4u);  // reference, yours, the difference, error / tolerance
   for (const auto& i : j["images"]) {
     EXPECT_EQ(keys(i), (std::set<std::string>{"label", "url"}));
     EXPECT_EQ(i["url"].get<std::string>().rfind("data:image/png;base64,iVBOR", 0), 0u);
