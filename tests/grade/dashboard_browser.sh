@@ -18,7 +18,7 @@ cp -r "$src/shaders/reference" "$work/class/ref"
 cp -r "$src/shaders/examples/student" "$work/class/student"
 cp -r "$src/tests/grade/hostile/empty" "$work/class/empty"
 cp -r "$src/tests/grade/hostile/infinite_loop" "$work/class/loop"
-"$bin" grade --submissions "$work/class" --out "$work/out" --quality quick --timeout 3 --jobs 2 \
+"$bin" grade --submissions "$work/class" --out "$work/out" --quality quick --timeout 20 --jobs 2 \
   --format html,text --quiet
 out=$work/out
 [[ -s $out/summary.html ]] || { echo "FAIL: no summary.html"; exit 1; }

@@ -65,7 +65,8 @@ std::string policy(const json& item, const json& scoring) {
 
 std::string evidence(const json& t) {
   std::string s;
-  s += "  probes: " + join(t.value("probes", json::array())) + "\n";
+  const std::string probes = join(t.value("probes", json::array()));
+  s += "  probes: " + (probes.empty() ? std::string("none ran") : probes) + "\n";
   s += "  samples: " + std::to_string(get_int(t, "failed")) + " of " +
        std::to_string(get_int(t, "decidable")) + " decided failed, " +
        std::to_string(get_int(t, "undecidable")) + " undecidable, " +
@@ -115,7 +116,8 @@ Expected<std::string> explain_text(const json& report, const std::string& term) 
   if (!term.empty() && s.empty())
     return make_error(ErrorKind::Usage, "'" + term + "' is not a scored term of this record", {},
                       "scored terms: " + ids);
-  std::string head = "submission: " + get_string(report, "submission", "?") + "\nverdict: " +
+  const std::string who = get_string(report, "submission");
+  std::string head = (who.empty() ? "" : "submission: " + who + "\n") + "verdict: " +
                      get_string(report, "verdict", "?") + "; " +
                      report::points_str(get_number(report, "score")) + " of " +
                      report::points_str(get_number(report, "max_score")) + " points, scoring " +
