@@ -13,6 +13,7 @@
 #include "report/plots.h"
 #include "report/prairielearn.h"
 #include "report/renders.h"
+#include "report/residual_plot.h"
 #include "report/sarif.h"
 #include "report/score.h"
 
@@ -182,7 +183,14 @@ int report_one(const std::uint8_t* data, std::size_t size) {
   (void)report::lint_json(r.lint.diagnostics).dump(2);
   (void)report::check_text(r, style);
   (void)report::check_json(r).dump(2);
+  context.scoring.mode = in.flag() ? "per_term" : "per_mistake";
+  context.scoring.partial = in.flag() ? "samples" : "none";
+  context.scoring.round_to = in.flag() ? 0.5 : 0.01;
+  context.scoring.rounding = in.flag() ? "nearest" : "down";
   (void)report::score_check(r, context.points);
+  (void)report::check_text(r, style, context);
+  (void)report::check_json(r, context).dump(2);
+  for (const auto& item : report::score_check(r, context).items) (void)report::score_note(item);
   (void)report::gradescope_json(r, context).dump(2);
   (void)report::prairielearn_json(r, context).dump();
   (void)report::junit_xml(r, context);
@@ -198,11 +206,13 @@ int report_one(const std::uint8_t* data, std::size_t size) {
     (void)report::plot_svg(s, report::PlotOptions{in.small(400), in.small(300),
                                                   static_cast<size_t>(1 + in.small(50)), in.flag()});
     (void)report::plot_counts(s);
+    (void)report::residual_svg(s, report::PlotOptions{in.small(400), in.small(300),
+                                                      static_cast<size_t>(in.small(50)), in.flag()});
   }
   for (const auto& image : r.renders) {
     (void)report::render_stats(image);
     for (auto view : {report::RenderView::Reference, report::RenderView::Student,
-                      report::RenderView::Error})
+                      report::RenderView::Difference, report::RenderView::Error})
       (void)report::png_data_url(report::render_view(image, view));
   }
   return 0;
