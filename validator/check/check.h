@@ -41,7 +41,16 @@ struct TermResult {
   std::vector<int> lint_refs;
   std::string skipped_reason;
   std::optional<Diagnosis> diagnosis;
+  // A failing term's worst sample in the words of its probe's scene ("at 3.202 units from the
+  // point light, straight above the surface"): sample_setting() of fit.worst; "" when none.
+  std::string worst_setting;
 };
+
+// Where a shaded point stands in a scene, in words, for each light that is on (at most two):
+// the distance to a point or spot light, the angle from the spot's axis, and the light's angle
+// from the normal ("straight above the surface", "at 40° from the normal", "at a grazing angle",
+// "behind the surface"). "" for a scene lit in view space (its positions are not the world's).
+std::string sample_setting(const model::Scene& scene, const glm::dvec3& p, const glm::dvec3& n);
 
 // A vertex-shader output captured by transform feedback, and what it was found to hold.
 struct VertexOutput {

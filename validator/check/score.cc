@@ -142,6 +142,11 @@ std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Ob
     if (r.status == TermStatus::Pass && r.fit.clamped > 0)
       r.notes.push_back("matches the accepted variant 'final_clamp' (the colour clamped to [0, 1]): " +
                         std::to_string(r.fit.clamped) + " samples above 1 read as 1");
+    if (r.status == TermStatus::Fail && r.fit.worst)
+      for (const auto* o : mine)
+        if (o->id() == r.fit.worst->probe)
+          r.worst_setting = sample_setting(o->probe ? o->probe->scene : o->mesh->scene,
+                                           r.fit.worst->p, r.fit.worst->n);
     if (r.fit.decidable == 0 && r.status == TermStatus::Fail)
       r.notes.push_back("no sample could be decided: none landed on its pixel, or every one was "
                         "at a discontinuity");

@@ -75,6 +75,7 @@ std::string evidence(const json& t) {
     const auto& w = t["worst"];
     s += "  worst: probe " + get_string(w, "probe") + " pixel " +
          std::to_string(get_int(w, "pixel")) + " at " + vec(w.value("position", json())) +
+         (get_string(w, "setting").empty() ? "" : " (" + get_string(w, "setting") + ")") +
          ": expected " + vec(w.value("expected", json())) + ", got " +
          vec(w.value("got", json())) + ", bound " + vec(w.value("bound", json())) + " (" +
          num(get_number(w, "error_over_bound")) + " times the tolerance)\n";

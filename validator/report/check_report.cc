@@ -48,6 +48,7 @@ nlohmann::json check_json(const check::CheckResult& r) {
                     {"position", vec_json(w.p)}, {"normal", vec_json(w.n)},
                     {"expected", vec_json(w.expected)}, {"got", vec_json(w.got)},
                     {"bound", vec_json(w.bound)}, {"error_over_bound", num(w.ratio)}};
+      if (!t.worst_setting.empty()) j["worst"]["setting"] = t.worst_setting;
     } else {
       j["worst"] = nullptr;
     }
@@ -125,7 +126,7 @@ std::string term_text(const check::TermResult& t, const TextStyle& style, const 
       if (!d.hint.empty()) s += "        hint: " + visible_text(d.hint) + "\n";
     }
     if (!ok && t.fit.worst && t.id != "position")
-      s += "        worst: " + visible_text(worst_words(*t.fit.worst)) + "\n";
+      s += "        worst: " + visible_text(worst_words(*t.fit.worst, t.worst_setting)) + "\n";
     for (const auto& n : t.notes) s += "        note: " + visible_text(n) + "\n";
   }
   if (item && !ok) s += "        points: " + visible_text(score_note(*item)) + "\n";

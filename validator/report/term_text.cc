@@ -66,7 +66,7 @@ Details details(const check::TermResult& t) {
   const bool rendered = !never_rendered(t);
   if (rendered) d.notes = t.notes;
   if (t.status == check::TermStatus::Fail && t.fit.worst && t.id != "position")
-    d.worst = worst_words(*t.fit.worst);
+    d.worst = worst_words(*t.fit.worst, t.worst_setting);
   if (t.diagnosis) {
     d.mistake = t.diagnosis->explained() ? t.diagnosis->mistakes.front() : "unexplained";
     d.explanation = t.diagnosis->explanation;
@@ -93,10 +93,11 @@ std::string short_num(double v) {
   return buf;
 }
 
-std::string worst_words(const check::SampleEval& w) {
-  return "probe " + w.probe + ", at " + short_vec(w.p) + " facing " + short_vec(w.n) +
-         ": expected " + short_vec(w.expected) + ", got " + short_vec(w.got) + ", " +
-         short_num(w.ratio) + " times the tolerance";
+std::string worst_words(const check::SampleEval& w, const std::string& setting) {
+  const std::string where =
+      setting.empty() ? "at " + short_vec(w.p) + " facing " + short_vec(w.n) : setting;
+  return "probe " + w.probe + ", " + where + ": expected " + short_vec(w.expected) + ", got " +
+         short_vec(w.got) + ", " + short_num(w.ratio) + " times the tolerance";
 }
 
 std::string short_vec(const glm::dvec3& v) {

@@ -40,9 +40,10 @@ std::string findings_text(const check::CheckResult& r);
 std::string points_str(double p);            // "2", "1.5", "0.333"
 std::string short_num(double v);             // %.4g: what people read; the JSON keeps every digit
 std::string short_vec(const glm::dvec3& v);  // "(0.25, 0.5, 1)" at %.4g
-// A failing term's worst sample on one line: "probe attenuation.c_0.25, at (-0.03506, 1.479,
-// -1.911) facing (0.1337, -0.7188, 0.6823): expected (0.05919, 0.06384, 0.03712), got (0.2655,
-// 0.268, 0.1706), 1.142e+05 times the tolerance".
-std::string worst_words(const check::SampleEval& w);
+// A failing term's worst sample on one line: "probe attenuation.c_0.25, at 3.202 units from the
+// point light, straight above the surface: expected (0.05919, 0.06384, 0.03712), got (0.2655,
+// 0.268, 0.1706), 1.142e+05 times the tolerance"; `setting` is TermResult::worst_setting (when
+// empty, the sample's position and normal stand in).
+std::string worst_words(const check::SampleEval& w, const std::string& setting = "");
 
 }  // namespace fiatlux::report
