@@ -14,6 +14,11 @@ namespace {
 
 std::string esc(const std::string& s) { return xml_escape(s); }
 
+// How each term's points were decided (score_note), under its points, and the rules in the header.
+const char* kScoreCss =
+    "table.terms .charge{color:var(--muted);font-size:12px;white-space:normal;min-width:12em;"
+    "max-width:18em}.hero .rules{color:var(--muted);font-size:13px;margin:0}";
+
 std::string base_name(const std::string& path) {
   const auto slash = path.rfind('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
@@ -110,7 +115,7 @@ std::string html_report(const check::CheckResult& r, const ReportContext& c) {
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
       "<title>" +
-      esc(title) + "</title>\n<style>" + html_css() + plot_css() +
+      esc(title) + "</title>\n<style>" + html_css() + plot_css() + kScoreCss +
       "</style>\n"
       "</head>\n<body>\n<main id=\"report\" data-verdict=\"" +
       r.verdict + "\">\n";

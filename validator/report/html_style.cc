@@ -42,8 +42,6 @@ color:var(--muted);border-bottom:2px solid var(--line);padding:6px 8px}
 table.terms td{border-bottom:1px solid var(--line);padding:8px;vertical-align:top}
 table.terms tr.fail td{background:#fffafa}
 table.terms .what,.explain{color:var(--muted);font-size:13px}
-table.terms .charge{color:var(--muted);font-size:12px;white-space:normal;min-width:12em;max-width:18em}
-.hero .rules{color:var(--muted);font-size:13px;margin:0}
 .num{font-variant-numeric:tabular-nums;white-space:nowrap}
 .status{display:inline-block;font-weight:700;font-size:12px;text-transform:uppercase;
 border-radius:6px;padding:2px 8px}
