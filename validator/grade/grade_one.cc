@@ -90,7 +90,7 @@ void emit_result(const check::CheckResult& result, const std::vector<std::string
   const check::CheckResult shown = without_measured_cost(result);
   for (auto& [name, content] : render_formats(shown, formats, context))
     emit({{protocol::kRecord, protocol::kFile}, {"name", name}, {"content", content}});
-  emit({{protocol::kRecord, protocol::kReport}, {"report", make_report(result, context.points)}});
+  emit({{protocol::kRecord, protocol::kReport}, {"report", make_report(result, context.points, context.scoring)}});
   emit({{protocol::kRecord, protocol::kDone}});
 }
 

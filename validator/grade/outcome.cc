@@ -105,7 +105,7 @@ Decided decide(const ChildEnd& end, const GradeSettings& settings,
   if (rec.draw_limit_s > 0 && !end.interrupted) {  // the student's: their shader did not finish
     const DiagnosticSink lint = rec.lint ? diagnostics_from_json(*rec.lint) : DiagnosticSink{};
     d.result = draw_limit_result(unrendered, rec.draw_limit_s, lint);
-    d.report = make_report(d.result, context.points);
+    d.report = make_report(d.result, context.points, context.scoring);
     d.report["draw_limit_s"] = rec.draw_limit_s;
     d.report["fail_reason"] = draw_limit_message(rec.draw_limit_s);
     for (auto& [name, content] : render_formats(d.result, formats, context)) d.files[name] = content;
@@ -126,7 +126,7 @@ Decided decide(const ChildEnd& end, const GradeSettings& settings,
   }
   const DiagnosticSink lint = rec.lint ? diagnostics_from_json(*rec.lint) : DiagnosticSink{};
   d.result = error_result(unrendered, d.error, lint, failure.ours);
-  d.report = make_report(d.result, context.points);
+  d.report = make_report(d.result, context.points, context.scoring);
   d.report["error_stage"] = rec.lint ? "render" : "lint";
   for (auto& [name, content] : render_formats(d.result, formats, context)) d.files[name] = content;
   return d;

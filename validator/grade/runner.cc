@@ -284,7 +284,7 @@ void GradeRun::save_refused() {
   for (auto& [name, why] : refused_) {
     Decided d;
     d.result = error_result(unrendered_, why, {}, false);
-    d.report = make_report(d.result, context_.points);
+    d.report = make_report(d.result, context_.points, context_.scoring);
     d.report["error_stage"] = "files";
     for (auto& [file, content] : render_formats(d.result, opts_.formats, context_))
       d.files[file] = content;
