@@ -48,7 +48,9 @@ TEST(DrawClock, CountsOnlyTheDraws) {
   const auto build = backend->build_program({});
   ASSERT_TRUE(build.ok);
   EXPECT_EQ(clock.spent_s(), 0.0);  // building and setting uniforms are not draws
-  EXPECT_TRUE(backend->set_uniform(build.id, "x", UniformValue{ValueType::Float, {1.0f}}));
+  UniformValue one_float;
+  one_float.f = {1.0f};
+  EXPECT_TRUE(backend->set_uniform(build.id, "x", one_float));
   EXPECT_EQ(clock.spent_s(), 0.0);
   ASSERT_TRUE(backend->draw(one_point(build.id)).ok());
   const double one = clock.spent_s();

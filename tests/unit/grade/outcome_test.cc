@@ -92,13 +92,19 @@ TEST(Failure, EachWayAChildCanEnd) {
   EXPECT_FALSE(failure_reason(e, parse_records(e.out), s).ours);
 }
 
-TEST(Decide, AnErrorKeepsWhatLintFoundAndScoresZeroOfTheFullTotal) {
+// The unrendered template of a spec with two terms (diffuse 2 points, ambient 1).
+check::CheckResult two_failed_terms() {
   check::CheckResult tmpl;
   tmpl.terms.resize(2);
   tmpl.terms[0].id = "diffuse";
   tmpl.terms[0].status = check::TermStatus::Fail;
   tmpl.terms[1].id = "ambient";
   tmpl.terms[1].status = check::TermStatus::Fail;
+  return tmpl;
+}
+
+TEST(Decide, AnErrorKeepsWhatLintFoundAndScoresZeroOfTheFullTotal) {
+  const check::CheckResult tmpl = two_failed_terms();
   ChildEnd e;
   e.out = kLint;
   e.timed_out = true;
@@ -126,12 +132,7 @@ TEST(Decide, AnErrorKeepsWhatLintFoundAndScoresZeroOfTheFullTotal) {
 // The child's watchdog ended it at the draw limit: the student's fail, not an error, scored 0
 // with every term failed, the lint kept, and the reason in every format.
 TEST(Decide, AShaderThatNeverFinishesDrawingFailsWithTheReason) {
-  check::CheckResult tmpl;
-  tmpl.terms.resize(2);
-  tmpl.terms[0].id = "diffuse";
-  tmpl.terms[0].status = check::TermStatus::Fail;
-  tmpl.terms[1].id = "ambient";
-  tmpl.terms[1].status = check::TermStatus::Fail;
+  const check::CheckResult tmpl = two_failed_terms();
   ChildEnd e;
   e.out = kLint + R"({"record":"draw_limit","limit_s":10,"spent_s":10.02})"
                   "\n";
