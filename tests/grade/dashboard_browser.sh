@@ -18,7 +18,7 @@ cp -r "$src/shaders/reference" "$work/class/ref"
 cp -r "$src/shaders/examples/student" "$work/class/student"
 cp -r "$src/tests/grade/hostile/empty" "$work/class/empty"
 cp -r "$src/tests/grade/hostile/infinite_loop" "$work/class/loop"
-"$bin" grade --submissions "$work/class" --out "$work/out" --quality quick --timeout 20 --jobs 2 \
+"$bin" grade --submissions "$work/class" --out "$work/out" --quality quick --timeout 3 --wall-limit 120 --jobs 2 \
   --format html,text --quiet
 out=$work/out
 [[ -s $out/summary.html ]] || { echo "FAIL: no summary.html"; exit 1; }
@@ -65,8 +65,12 @@ for m in c["mistakes"]:
 rows = {a["data-name"]: float(a["data-score"]) for t, a in p.data if a.get("class") == "student"}
 if rows != {s["name"]: float(s["score"]) for s in summary["students"]}: fails.append(f"scores {rows}")
 errored = {a["data-name"] for t, a in p.data if a.get("class") == "errored"}
-if errored != {s["name"] for s in summary["students"] if s["error"]}: fails.append(f"errored {errored}")
-if errored != {"empty", "loop"}: fails.append(f"the empty upload and the loop are not both errors: {errored}")
+stopped = {s["name"] for s in summary["students"] if s["error"] or s.get("fail_reason")}
+if errored != stopped: fails.append(f"errored {errored}")
+if errored != {"empty", "loop"}: fails.append(f"the empty upload and the endless loop are not both listed: {errored}")
+loop = [s for s in summary["students"] if s["name"] == "loop"][0]
+if loop["verdict"] != "fail" or "did not finish drawing" not in loop.get("fail_reason", ""):
+    fails.append(f"the endless loop is not the student's fail with its reason: {loop}")
 for line in fails: print("FAIL:", line)
 sys.exit(1 if fails else 0)
 PY

@@ -59,98 +59,68 @@ void add_check_command(CLI::App& app, CheckCommandOptions& opts) {
       "usage or unreadable input, 3 an internal error (no GL driver, or a bug in fiatlux).");
 }
 
-int run_check_command(const CheckCommandOptions& opts) {
-  auto pair = load_pair(opts.pair);
-  if (!pair) return report_error(pair.error());
-  const auto* spec = &pair->spec;
-  const auto* vs = &pair->vertex;
-  const auto* fs = &pair->fragment;
-  auto kind = gl::parse_backend_kind(opts.backend);
-  if (!kind) return report_error(kind.error());
+namespace {
 
-  check::CheckOptions copt;
-  copt.backend = *kind;
-  copt.grid = opts.grid;
-  copt.quality = *check::parse_quality(opts.quality);
-  copt.diagnose = !opts.no_diagnose;
-  copt.parallel = !opts.serial;
-  copt.keep_samples = !opts.html_file.empty() || !opts.prairielearn_file.empty();
+using Outputs = std::vector<std::pair<std::string, const std::string*>>;
 
-  // Every output FILE; at most one may be "-" (stdout), and then the text summary is not printed.
-  const std::vector<std::pair<std::string, const std::string*>> outputs = {
-      {"--json", &opts.json_file},
-      {"--gradescope", &opts.gradescope_file},
-      {"--prairielearn", &opts.prairielearn_file},
-      {"--junit", &opts.junit_file},
-      {"--html", &opts.html_file}};
-  int to_stdout = 0;
-  for (const auto& [flag, file] : outputs) to_stdout += *file == "-";
-  if (to_stdout > 1)
-    return report_error(make_error(ErrorKind::Usage, "only one output can go to stdout ('-')", {},
-                                   "give the others a file name"));
+// Prints the summary (unless an output goes to stdout), writes every output FILE, and gives the
+// exit status.
+int finish_check(const check::CheckResult& result, bool crashed, const Outputs& outputs,
+                 bool to_stdout, const report::ReportContext& context) {
+  if (!to_stdout) std::cout << report::check_text(result, {stdout_is_terminal()}, context);
+  for (const auto& [flag, file] : outputs) {
+    if (file->empty()) continue;
+    std::string text;
+    if (flag == "--json") text = report::check_json(result, context).dump(2) + "\n";
+    if (flag == "--gradescope") text = report::gradescope_json(result, context).dump(2) + "\n";
+    if (flag == "--prairielearn") text = report::prairielearn_json(result, context).dump() + "\n";
+    if (flag == "--junit") text = report::junit_xml(result, context);
+    if (flag == "--html") text = report::html_report(result, context);
+    if (auto written = report::write_file_atomic(*file, text); !written)
+      return report_error(written.error());
+  }
+  if (result.verdict == "error") {
+    std::cerr << "fiatlux: error: " << visible_text(result.error) << "\n  hint: "
+              << (crashed ? "the compiler or the GL driver crashed on these shaders: "
+                            "simplify the code changed last, or try --backend osmesa"
+                          : "fiatlux check needs a GL driver: install Mesa (make deps) "
+                            "or try --backend osmesa")
+              << "\n";
+    return static_cast<int>(kExitInternal);
+  }
+  return static_cast<int>(result.verdict == "pass" ? kExitPass : kExitFail);
+}
 
-  report::ReportContext context;
-  context.spec_name = spec->name;
-  context.vertex_path = vs->path;
-  context.fragment_path = fs->path;
-  context.vertex = &*vs;
-  context.fragment = &*fs;
-  context.points = spec->points;
-  context.scoring = spec->scoring;
-  context.version = FIATLUX_VERSION;
-  // Prints the summary, writes every output FILE, and gives the exit status.
-  auto finish = [&](const check::CheckResult& result, bool crashed = false) {
-    if (to_stdout == 0) std::cout << report::check_text(result, {stdout_is_terminal()}, context);
-    for (const auto& [flag, file] : outputs) {
-      if (file->empty()) continue;
-      std::string text;
-      if (flag == "--json") text = report::check_json(result, context).dump(2) + "\n";
-      if (flag == "--gradescope") text = report::gradescope_json(result, context).dump(2) + "\n";
-      if (flag == "--prairielearn")
-        text = report::prairielearn_json(result, context).dump() + "\n";
-      if (flag == "--junit") text = report::junit_xml(result, context);
-      if (flag == "--html") text = report::html_report(result, context);
-      if (auto written = report::write_file_atomic(*file, text); !written)
-        return report_error(written.error());
-    }
-    if (result.verdict == "error") {
-      std::cerr << "fiatlux: error: " << visible_text(result.error) << "\n  hint: "
-                << (crashed ? "the compiler or the GL driver crashed on these shaders: "
-                                     "simplify the code changed last, or try --backend osmesa"
-                                   : "fiatlux check needs a GL driver: install Mesa (make deps) "
-                                     "or try --backend osmesa")
-                << "\n";
-      return static_cast<int>(kExitInternal);
-    }
-    return static_cast<int>(result.verdict == "pass" ? kExitPass : kExitFail);
-  };
-
-  // The compiler and the GL driver run in a child process: a crash there (a stack overflow in
-  // Mesa on a 60000-term expression, a driver bug) becomes verdict "error" and exit status 3 with
-  // a message, never a signal. The child reports its exit status on a pipe once every output is
-  // written, so a crash in the driver's teardown after that changes nothing.
+// The compiler and the GL driver run in a child process: a crash there (a stack overflow in
+// Mesa on a 60000-term expression, a driver bug) becomes verdict "error" and exit status 3 with
+// a message, never a signal. The child reports its exit status on a pipe once every output is
+// written, so a crash in the driver's teardown after that changes nothing. `finish(result,
+// crashed)` reports a result.
+template <typename Finish>
+int check_in_child(const spec::Spec& spec, const SourceFile& vs, const SourceFile& fs,
+                   check::CheckOptions copt, Finish finish) {
   std::cout.flush();
   std::cerr.flush();
   int done[2];
-  if (::pipe2(done, O_CLOEXEC) != 0) return finish(check::run_check(*spec, *vs, *fs, copt));
+  if (::pipe2(done, O_CLOEXEC) != 0) return finish(check::run_check(spec, vs, fs, copt), false);
   const pid_t child = ::fork();
   if (child < 0) {
     ::close(done[0]);
     ::close(done[1]);
-    return finish(check::run_check(*spec, *vs, *fs, copt));
+    return finish(check::run_check(spec, vs, fs, copt), false);
   }
   if (child == 0) {
     ::close(done[0]);
     // A shader over the macro budget is not handed to the driver's preprocessor either. Only a
     // pair with a #define can be: the others keep the lint on the check's second thread.
     std::optional<lint::LintResult> lint;
-    if (vs->text.find("#define") != std::string::npos ||
-        fs->text.find("#define") != std::string::npos) {
-      lint = lint::run_lint(*spec, *vs, *fs);
+    if (vs.text.find("#define") != std::string::npos ||
+        fs.text.find("#define") != std::string::npos) {
+      lint = lint::run_lint(spec, vs, fs);
       copt.lint = &*lint;
       copt.driver_second_opinion = !grade::over_expansion_budget(lint->diagnostics);
     }
-    const int code = finish(check::run_check(*spec, *vs, *fs, copt));
+    const int code = finish(check::run_check(spec, vs, fs, copt), false);
     std::cout.flush();
     std::cerr.flush();
     const unsigned char byte = static_cast<unsigned char>(code);
@@ -174,7 +144,52 @@ int run_check_command(const CheckCommandOptions& opts) {
   const std::string why = "the check crashed (" +
                           grade::signal_name(WIFSIGNALED(status) ? WTERMSIG(status) : 0) +
                           ") in the compiler or the GL driver";
-  return finish(grade::error_result(grade::unrendered_template(*spec), why, {}, true), true);
+  return finish(grade::error_result(grade::unrendered_template(spec), why, {}, true), true);
+}
+
+}  // namespace
+
+int run_check_command(const CheckCommandOptions& opts) {
+  auto pair = load_pair(opts.pair);
+  if (!pair) return report_error(pair.error());
+  const auto& spec = pair->spec;
+  const auto& vs = pair->vertex;
+  const auto& fs = pair->fragment;
+  auto kind = gl::parse_backend_kind(opts.backend);
+  if (!kind) return report_error(kind.error());
+
+  check::CheckOptions copt;
+  copt.backend = *kind;
+  copt.grid = opts.grid;
+  copt.quality = *check::parse_quality(opts.quality);
+  copt.diagnose = !opts.no_diagnose;
+  copt.parallel = !opts.serial;
+  copt.keep_samples = !opts.html_file.empty() || !opts.prairielearn_file.empty();
+
+  // Every output FILE; at most one may be "-" (stdout), and then the text summary is not printed.
+  const Outputs outputs = {{"--json", &opts.json_file},
+                           {"--gradescope", &opts.gradescope_file},
+                           {"--prairielearn", &opts.prairielearn_file},
+                           {"--junit", &opts.junit_file},
+                           {"--html", &opts.html_file}};
+  int to_stdout = 0;
+  for (const auto& [flag, file] : outputs) to_stdout += *file == "-";
+  if (to_stdout > 1)
+    return report_error(make_error(ErrorKind::Usage, "only one output can go to stdout ('-')", {},
+                                   "give the others a file name"));
+
+  report::ReportContext context;
+  context.spec_name = spec.name;
+  context.vertex_path = vs.path;
+  context.fragment_path = fs.path;
+  context.vertex = &vs;
+  context.fragment = &fs;
+  context.points = spec.points;
+  context.scoring = spec.scoring;
+  context.version = FIATLUX_VERSION;
+  return check_in_child(spec, vs, fs, copt, [&](const check::CheckResult& result, bool crashed) {
+    return finish_check(result, crashed, outputs, to_stdout > 0, context);
+  });
 }
 
 }  // namespace fiatlux::cli

@@ -14,6 +14,7 @@ class ClockedBackend final : public RenderBackend {
 
   const RendererInfo& info() const override { return inner_->info(); }
   ProgramBuild build_program(const ProgramSource& source) override {
+    Timed t(clock_);
     return inner_->build_program(source);
   }
   bool set_uniform(ProgramId program, const std::string& name,

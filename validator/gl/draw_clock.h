@@ -1,6 +1,7 @@
-// The time a program spends drawing, counted across every draw of a check: what `fiatlux grade
-// --timeout` limits (docs/GRADING.md), because it is the student's shader that runs then, and
-// nothing else of the check's work is the student's.
+// The time the GL driver spends on a program, counted across a check: building it (the driver's
+// compile and link, where a huge uniform array is allocated) and every draw. What `fiatlux grade
+// --timeout` limits (docs/GRADING.md), because it is the student's shader that the driver works
+// on then; the rest of the check's work (lint, the reference, the diagnosis) is fiatlux's own.
 //
 // On a software rasteriser (llvmpipe, softpipe) a draw is CPU work: the clock counts the process's
 // CPU time while a draw is in progress, which a loaded machine does not inflate the way it does
@@ -39,8 +40,8 @@ class DrawClock {
 // The measure that fits a renderer: process CPU for software rasterisers, wall time otherwise.
 DrawClock::Measure measure_for(const RendererInfo& info);
 
-// `inner` with every draw (draw, draw_batch) counted on `clock`, which must outlive it. Building a
-// program and setting uniforms are not draws. The measure is chosen from inner's renderer.
+// `inner` with every build and draw (build_program, draw, draw_batch) counted on `clock`, which
+// must outlive it. Setting uniforms is not counted. The measure is chosen from inner's renderer.
 std::unique_ptr<RenderBackend> clocked(std::unique_ptr<RenderBackend> inner, DrawClock& clock);
 
 }  // namespace fiatlux::gl

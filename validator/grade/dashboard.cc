@@ -128,11 +128,13 @@ std::string errors(const json& students, const std::map<std::string, StudentLink
   std::string rows;
   int n = 0;
   for (const auto& s : students) {
-    if (get_string(s, "error").empty()) continue;
+    // An error, or a fail with no check behind it (the shader did not finish drawing).
+    const std::string why =
+        get_string(s, "error").empty() ? get_string(s, "fail_reason") : get_string(s, "error");
+    if (why.empty()) continue;
     ++n;
     rows += "<tr class=\"errored\" data-name=\"" + esc(get_string(s, "name")) + "\"><td>" +
-            student_link(get_string(s, "name"), links) + "</td><td>" +
-            esc(get_string(s, "error")) + "</td></tr>\n";
+            student_link(get_string(s, "name"), links) + "</td><td>" + esc(why) + "</td></tr>\n";
   }
   std::string t = "<section id=\"errors\" data-count=\"" + std::to_string(n) +
                   "\"><h2>Submissions that errored or timed out</h2>";

@@ -29,7 +29,8 @@ struct GradeOptions {
   std::string submissions;           // a folder of submission folders
   std::string out;                   // where results go
   int jobs = 0;                      // 0: the CPUs this process may run on
-  // The most seconds the student's shader may spend drawing (its GPU or rasteriser time, counted by
+  // The most seconds the GL driver may spend building and drawing the student's shaders (its GPU or
+  // rasteriser time, counted by
   // the child: a loaded machine does not shorten it). Past it the submission fails: its shader
   // did not finish.
   double timeout_s = 10;

@@ -81,7 +81,8 @@ check::CheckResult error_result(const check::CheckResult& tmpl, const std::strin
 
 std::string draw_limit_message(double limit_s) {
   return "your shader did not finish drawing within the " + seconds_text(limit_s) +
-         " limit: is there a loop that never ends, or one that runs millions of times per pixel?";
+         " limit (the GL driver's compile and draws): is there a loop that never ends, one that "
+         "runs millions of times per pixel, or a huge array?";
 }
 
 check::CheckResult draw_limit_result(const check::CheckResult& tmpl, double limit_s,

@@ -97,6 +97,7 @@ StudentRow row_from_report(const std::string& name, const nlohmann::json& rep) {
   r.max_score = get_number(rep, "max_score");
   r.verdict = get_string(rep, "verdict", "error");
   r.error = get_string(rep, "error");
+  r.fail_reason = get_string(rep, "fail_reason");
   if (rep.contains("score_items") && rep["score_items"].is_array())
     for (const auto& it : rep["score_items"])
       r.terms.emplace_back(get_string(it, "id", "?"), get_bool(it, "passed"));
@@ -127,6 +128,7 @@ nlohmann::json summary_json(const std::map<std::string, StudentRow>& rows,
                         {"failed_terms", failed_terms(r)},
                         {"mistakes", r.mistakes},
                         {"error", r.error}});
+    if (!r.fail_reason.empty()) row["fail_reason"] = r.fail_reason;
     students.push_back(std::move(row));
     verdicts[r.verdict]++;
     total += r.score;

@@ -142,9 +142,11 @@ TEST_P(Mutants, FailsTheStatedTermWithTheStatedMistake) {
     return;
   }
   // A catalogued mistake is named, never described by a substitution rule instead.
-  for (const auto& t : r.terms)
-    if (t.diagnosis && t.diagnosis->explained())
+  for (const auto& t : r.terms) {
+    if (t.diagnosis && t.diagnosis->explained()) {
       EXPECT_FALSE(t.diagnosis->likely.has_value()) << t.id << " of " << c.name;
+    }
+  }
   ASSERT_TRUE(term->diagnosis.has_value());
   const auto& named = term->diagnosis->mistakes;
   const bool right = std::find(named.begin(), named.end(), c.mistake) != named.end();

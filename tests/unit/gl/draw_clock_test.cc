@@ -41,25 +41,25 @@ DrawCall one_point(ProgramId program) {
   return call;
 }
 
-TEST(DrawClock, CountsOnlyTheDraws) {
+TEST(DrawClock, CountsTheBuildsAndTheDraws) {
   DrawClock clock;
   auto backend = clocked(make_stub_backend(busy_shader(30)), clock);
   EXPECT_EQ(clock.measure(), DrawClock::Measure::ProcessCpu);  // the stub is software
   const auto build = backend->build_program({});
   ASSERT_TRUE(build.ok);
-  EXPECT_EQ(clock.spent_s(), 0.0);  // building and setting uniforms are not draws
+  const double built = clock.spent_s();  // the build counts; setting uniforms does not
   UniformValue one_float;
   one_float.f = {1.0f};
   EXPECT_TRUE(backend->set_uniform(build.id, "x", one_float));
-  EXPECT_EQ(clock.spent_s(), 0.0);
+  EXPECT_EQ(clock.spent_s(), built);
   ASSERT_TRUE(backend->draw(one_point(build.id)).ok());
-  const double one = clock.spent_s();
+  const double one = clock.spent_s() - built;
   EXPECT_GE(one, 0.03);
   EXPECT_LT(one, 5.0);
   std::vector<BatchDraw> batch(2);
   for (auto& b : batch) b.call = one_point(build.id);
   ASSERT_TRUE(backend->draw_batch(batch, true).ok());
-  EXPECT_GE(clock.spent_s(), one + 0.06);  // both draws of the batch counted, once each
+  EXPECT_GE(clock.spent_s(), built + one + 0.06);  // both draws of the batch, once each
   EXPECT_EQ(backend->info().backend, "stub");
 }
 
