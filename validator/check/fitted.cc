@@ -1,0 +1,185 @@
+#include "check/fitted.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+#include "check/diagnose.h"
+
+namespace fiatlux::check {
+namespace {
+
+bool relevant_to(const std::vector<std::string>& ids, const char* prefix) {
+  if (ids.empty()) return true;  // unexplained: the fitted value is the best clue left
+  for (const auto& id : ids)
+    if (id.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+}  // namespace
+
+std::string diagnosis_number(double v, int digits) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+void add_fitted(probes::Term term, const spec::Spec& spec,
+                const std::vector<const Observation*>& mine_all, Diagnosis& d) {
+  // The cone edge is fitted on one probe, so that one cutoff is in question.
+  std::vector<const Observation*> mine;
+  for (const auto* o : mine_all)
+    if (term != probes::Term::Spot || o->id() == mine_all.front()->id())
+      mine.push_back(o);
+  if (term == probes::Term::Specular && (d.mistakes.empty() || relevant_to(d.mistakes, "blinn"))) {
+    // The shininess the measured highlight fits, per probe: "your highlight fits shininess 16".
+    // One value across probes that set different shininesses is a constant in the shader.
+    std::vector<std::pair<double, double>> fits;  // wanted, fitted
+    for (const auto* o : mine) {
+      auto a = fitted_shininess(*o);
+      if (!a) continue;
+      const double want = o->probe->scene.material.shininess;
+      d.fitted["shininess_" + diagnosis_number(want)] = *a;
+      fits.emplace_back(want, *a);
+    }
+    // The median fit, and the probes that agree with it within 5 %: two thirds of them, set to
+    // different shininesses, make a constant.
+    std::vector<double> got;
+    for (const auto& f : fits) got.push_back(f.second);
+    std::sort(got.begin(), got.end());
+    const double median = got.empty() ? 0.0 : got[got.size() / 2];
+    std::set<double> agreeing_wants;
+    size_t agreeing = 0;
+    for (const auto& [want, a] : fits)
+      if (std::abs(a - median) <= 0.05 * median) {
+        ++agreeing;
+        agreeing_wants.insert(want);
+      }
+    if (agreeing_wants.size() >= 2 && 3 * agreeing >= 2 * fits.size()) {
+      d.fitted["shininess_constant"] = median;
+      d.explanation += "; your highlight keeps shininess " + diagnosis_number(median) +
+                       " whatever the material's shininess is set to (a constant in the shader?)";
+    } else {
+      for (const auto& [want, a] : fits)
+        if (std::abs(a - want) > 0.05 * want)
+          d.explanation += "; at shininess " + diagnosis_number(want) + " your highlight fits shininess " + diagnosis_number(a);
+    }
+  }
+  if (term == probes::Term::Attenuation && relevant_to(d.mistakes, "attenuation")) {
+    if (auto k = fitted_attenuation_exponent(mine)) {
+      d.fitted["attenuation_exponent"] = *k;
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.2f", *k + 0.0);
+      d.explanation += "; your light falls off as d^" + std::string(buf) + ", the model says d^-2";
+    }
+  }
+  if (term == probes::Term::Spot && !mine.empty() &&
+      (relevant_to(d.mistakes, "cutoff") || relevant_to(d.mistakes, "spot"))) {
+    if (auto edge = fitted_cone_edge(mine)) {
+      d.fitted["cone_edge_rad"] = *edge;
+      const auto& spots = mine.front()->probe->scene.spot_lights;
+      if (!spots.empty()) {
+        const double cutoff = spots.front().cutoff;
+        std::string why;
+        if (std::abs(*edge - std::acos(cutoff)) < 0.05) why = " = acos(" + diagnosis_number(cutoff) + ")?";
+        if (std::abs(*edge - cutoff * M_PI / 180.0) < 0.02) why = " = the cutoff read as degrees?";
+        // A cone that ends where the model's does is no clue: said only when it ends elsewhere.
+        if (std::abs(*edge - cutoff) > 0.02)
+          d.explanation += "; your cone ends at about " + diagnosis_number(*edge) +
+                           " rad, the probe's cutoff is " + diagnosis_number(cutoff) + " rad" + why;
+      }
+    }
+  }
+  (void)spec;
+}
+
+
+std::optional<double> fitted_attenuation_exponent(const std::vector<const Observation*>& obs) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (const auto* o : obs) {
+    if (!o->probe || o->probe->scene.point_lights.empty()) continue;
+    const auto& probe = *o->probe;
+    const auto& light = probe.scene.point_lights.front();
+    for (size_t i = 0; i < probe.samples.size() && i < o->result.color.size(); ++i) {
+      if (!o->result.landed[i]) continue;
+      const auto& s = probe.samples[i];
+      model::Surface surf{s.p, s.n};
+      const auto exact = model::shade(probe.scene, surf);
+      const auto flat = model::shade(probe.scene, surf,
+                                     model::Variant::of(model::Deviation::kAttenuationMissing));
+      const glm::dvec3 got(o->result.color[i]);
+      const double lit = (flat.diffuse.x + flat.diffuse.y + flat.diffuse.z) +
+                         (flat.specular.x + flat.specular.y + flat.specular.z);
+      const double signal = (got.x + got.y + got.z) -
+                            (exact.ambient.x + exact.ambient.y + exact.ambient.z);
+      if (!(lit > 1e-3) || !(signal > 1e-7) || !std::isfinite(signal)) continue;
+      const double d = glm::length(light.pos - s.p);
+      // signal = lit / (c·d^k)  →  log(signal·c/lit) = −k·log d
+      const double x = std::log(d), y = std::log(signal * light.attenuation / lit);
+      sx += x; sy += y; sxx += x * x; sxy += x * y;
+      ++n;
+    }
+  }
+  if (n < 8) return std::nullopt;
+  const double denom = n * sxx - sx * sx;
+  if (std::abs(denom) < 1e-12) return std::nullopt;
+  return (n * sxy - sx * sy) / denom;
+}
+
+std::optional<double> fitted_shininess(const Observation& o) {
+  if (!o.probe || o.probe->scene.dir_lights.size() != 1 || !o.probe->scene.point_lights.empty() ||
+      !o.probe->scene.spot_lights.empty())
+    return std::nullopt;
+  const auto& probe = *o.probe;
+  const auto& light = probe.scene.dir_lights.front();
+  const glm::dvec3 ks_ls = probe.scene.material.specular * light.specular;
+  const double c = ks_ls.x + ks_ls.y + ks_ls.z;
+  if (!(c > 0)) return std::nullopt;
+  std::vector<double> alphas;
+  for (size_t i = 0; i < probe.samples.size() && i < o.result.color.size(); ++i) {
+    if (!o.result.landed[i]) continue;
+    const auto& s = probe.samples[i];
+    const auto exact = model::shade(probe.scene, model::Surface{s.p, s.n});
+    if (exact.lights.empty()) continue;
+    const double x = exact.lights.front().spec_cos;
+    const glm::dvec3 got(o.result.color[i]);
+    const glm::dvec3 rest = exact.ambient + exact.diffuse;
+    const double spec = (got.x + got.y + got.z - rest.x - rest.y - rest.z) / c;
+    if (!(x > 0.05 && x < 0.9995) || !(spec > 1e-9 && spec < 1.0)) continue;
+    alphas.push_back(std::log(spec) / std::log(x));
+  }
+  if (alphas.size() < 8) return std::nullopt;
+  std::nth_element(alphas.begin(), alphas.begin() + static_cast<long>(alphas.size() / 2), alphas.end());
+  return alphas[alphas.size() / 2];
+}
+
+std::optional<double> fitted_cone_edge(const std::vector<const Observation*>& obs) {
+  double widest_lit = -1, narrowest_dark = 10;
+  for (const auto* o : obs) {
+    if (!o->probe || o->probe->scene.spot_lights.empty()) continue;
+    const auto& probe = *o->probe;
+    const auto& spot = probe.scene.spot_lights.front();
+    for (size_t i = 0; i < probe.samples.size() && i < o->result.color.size(); ++i) {
+      if (!o->result.landed[i]) continue;
+      const auto& s = probe.samples[i];
+      const auto exact = model::shade(probe.scene, model::Surface{s.p, s.n});
+      const glm::dvec3 got(o->result.color[i]);
+      const double extra = (got.x + got.y + got.z) -
+                           (exact.ambient.x + exact.ambient.y + exact.ambient.z);
+      const double angle = std::acos(std::clamp(
+          glm::dot(glm::normalize(spot.dir), glm::normalize(s.p - spot.pos)), -1.0, 1.0));
+      if (!std::isfinite(extra)) continue;
+      if (extra > 1e-4) widest_lit = std::max(widest_lit, angle);
+      else narrowest_dark = std::min(narrowest_dark, angle);
+    }
+    (void)spot;
+  }
+  if (widest_lit < 0 || narrowest_dark > 9) return std::nullopt;
+  return 0.5 * (widest_lit + std::min(narrowest_dark, widest_lit + 0.05));
+}
+
+}  // namespace fiatlux::check
