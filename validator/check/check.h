@@ -182,15 +182,23 @@ struct Observation {
 
 // Evaluates whichever kind of probe the observation holds (evaluate.cc, evaluate_mesh.cc).
 Fit evaluate(const Observation& o, const Hypothesis& h, const EvalSettings& settings);
-// A point probe's landed samples where the exact model fails, in order, at most `limit` (none for
-// a mesh probe): the discriminating subset the diagnosis tries a hypothesis on first.
+// A probe's landed samples (a mesh probe's interior pixels) where the exact model fails, in
+// order, at most `limit`: the discriminating subset the diagnosis tries a hypothesis on first.
 std::vector<size_t> failing_samples(const Observation& o, const EvalSettings& settings,
                                     size_t limit);
-// Evaluates only samples `indices` of a point probe (a mesh probe: nothing).
+// Evaluates only samples `indices` of a probe (of a mesh probe: indices into its pixels).
 Fit evaluate_samples(const Observation& o, const Hypothesis& h, const EvalSettings& settings,
                      const std::vector<size_t>& indices);
 Fit evaluate_mesh(const probes::MeshProbe& probe, const harness::MeshResult& result,
                   const Hypothesis& h, const EvalSettings& settings);
+// evaluate_mesh on pixels `indices` only, and the interior pixels where the exact model fails
+// (evaluate_mesh.cc).
+Fit evaluate_pixels(const probes::MeshProbe& probe, const harness::MeshResult& result,
+                    const Hypothesis& h, const EvalSettings& settings,
+                    const std::vector<size_t>& indices);
+std::vector<size_t> failing_pixels(const probes::MeshProbe& probe,
+                                   const harness::MeshResult& result,
+                                   const EvalSettings& settings, size_t limit);
 std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
                                     const EvalSettings& settings);
 

@@ -24,16 +24,6 @@ constexpr int kHypothesisBudget = 1200;
 constexpr int kLikelyBudget = 64;
 
 
-Fit fit_all(const std::vector<const Observation*>& obs, const Hypothesis& h,
-            const EvalSettings& settings) {
-  Fit total;
-  for (const auto* o : obs) merge(total, evaluate(*o, h, settings));
-  return total;
-}
-
-// fit_all for a hypothesis that is expected not to fit: stops at the first failing sample (most
-// of the catalogue is rejected within a few samples), and evaluates in full only a hypothesis that
-// fits every sample. A rejected hypothesis's Fit counts the samples up to its first failure.
 // Per observation of a failing term, the samples where the exact model fails (failing_samples):
 // a hypothesis is tried there first, where it is most likely to be wrong too.
 using Residuals = std::map<const Observation*, std::vector<size_t>>;
@@ -52,6 +42,9 @@ Fit residual_fit(const std::vector<const Observation*>& obs, const Hypothesis& h
   return all;
 }
 
+// All of `obs` for a hypothesis that is expected not to fit: stops at the first failing sample
+// (most of the catalogue is rejected within a few samples; with `residuals`, tried there first).
+// A rejected hypothesis's Fit counts the samples up to its first failure.
 Fit fit_or_reject(const std::vector<const Observation*>& obs, const Hypothesis& h,
                   const EvalSettings& settings, const Residuals* residuals = nullptr) {
   EvalSettings quick = settings;
@@ -60,12 +53,14 @@ Fit fit_or_reject(const std::vector<const Observation*>& obs, const Hypothesis& 
     Fit first = residual_fit(obs, h, settings, *residuals);
     if (first.failed > 0) return first;
   }
+  // Stopping at the first failure changes nothing while nothing fails: a hypothesis that gets
+  // through every sample has been evaluated in full.
   Fit partial;
   for (const auto* o : obs) {
     merge(partial, evaluate(*o, h, quick));
     if (partial.failed > 0) return partial;
   }
-  return fit_all(obs, h, settings);
+  return partial;
 }
 
 Hypothesis combine(const Hypothesis& a, const Hypothesis& b) {
@@ -190,8 +185,10 @@ using ByTerm = std::map<std::string, std::vector<const Observation*>>;
 // A candidate must explain its own mistakes' terms too (mistakes.h, home_term): a name given for
 // the specular term because the specular probes happen to set k_d = 0 must also fit the ambient
 // probes it belongs to.
+// Whether the candidate fits a home term's probes does not depend on the failing term it is
+// tried for: the verdict is kept by candidate and home term (in `verdicts`).
 bool fits_its_home(const Candidate& c, const std::string& term, const ByTerm& by_term,
-                   const EvalSettings& settings, const Residuals& residuals) {
+                   const EvalSettings& settings, const Residuals& residuals, Verdicts& verdicts) {
   const Hypothesis h = hypothesis_of(c);
   for (const auto* e : {c.entry, c.second}) {
     if (!e) continue;
@@ -199,7 +196,11 @@ bool fits_its_home(const Candidate& c, const std::string& term, const ByTerm& by
     if (home.empty() || home == term) continue;
     auto it = by_term.find(home);
     if (it == by_term.end()) continue;
-    if (!fit_or_reject(it->second, h, settings, &residuals).fits()) return false;
+    const std::string key = candidate_key(c) + "#home:" + home;
+    auto known = verdicts.find(key);
+    if (known == verdicts.end())
+      known = verdicts.emplace(key, fit_or_reject(it->second, h, settings, &residuals).fits()).first;
+    if (!known->second) return false;
   }
   return true;
 }
@@ -213,10 +214,7 @@ std::vector<Candidate> explain(const std::string& term, const std::vector<const 
   // usually fails there at once) and no probe of a passing term may refute it; both verdicts are
   // kept across terms.
   auto at_home = [&](const Candidate& c) {
-    const std::string key = candidate_key(c) + "#home:" + term;
-    if (auto it = verdicts.find(key); it != verdicts.end()) return it->second;
-    return verdicts.emplace(key, fits_its_home(c, term, by_term, settings, residuals))
-        .first->second;
+    return fits_its_home(c, term, by_term, settings, residuals, verdicts);
   };
   auto unrefuted = [&](const Candidate& c) {
     const std::string key = candidate_key(c);
@@ -420,6 +418,7 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
   // The probes of the terms that pass: the evidence against a name (refuted above).
   std::vector<const Observation*> passing;
   Verdicts verdicts;
+  RuleVerdicts rule_verdicts;
   Residuals residuals;
   for (const auto& term : terms) {
     if (term.status != TermStatus::Fail) continue;
@@ -477,7 +476,7 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
       }
       d.hint = "compare this term's code with the formula in the assignment";
       d.likely = likely_substitution(term->id, observed[term], passing, by_term, residuals,
-                                     settings, kLikelyBudget);
+                                     settings, kLikelyBudget, rule_verdicts);
       if (d.likely) {
         d.explanation += ". Likely: " + d.likely->sentence;
         d.hint = substitution_hint(d.likely->rule);

@@ -195,7 +195,7 @@ Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, con
   for (size_t i = 0; i < probe.samples.size() && i < result.color.size(); ++i) {
     if (!result.landed[i]) continue;
     score_point(probe, result, i, h, settings, cached ? exact : nullptr, fit);
-    if (settings.stop_at_first_failure && fit.failed > 0) break;
+    if (settings.enough(fit.failed)) break;
   }
   return fit;
 }
@@ -203,7 +203,7 @@ Fit evaluate(const probes::Probe& probe, const harness::ProbeResult& result, con
 std::vector<size_t> failing_samples(const Observation& o, const EvalSettings& settings,
                                     size_t limit) {
   std::vector<size_t> out;
-  if (!o.probe) return out;
+  if (o.mesh) return failing_pixels(*o.mesh, o.mesh_result, settings, limit);
   const auto& probe = *o.probe;
   const bool cached = o.exact != nullptr && o.exact->size() == probe.samples.size();
   for (size_t i = 0; i < probe.samples.size() && i < o.result.color.size() && out.size() < limit;
@@ -218,12 +218,12 @@ std::vector<size_t> failing_samples(const Observation& o, const EvalSettings& se
 
 Fit evaluate_samples(const Observation& o, const Hypothesis& h, const EvalSettings& settings,
                      const std::vector<size_t>& indices) {
+  if (o.mesh) return evaluate_pixels(*o.mesh, o.mesh_result, h, settings, indices);
   Fit fit;
-  if (!o.probe) return fit;
   for (size_t i : indices) {
     if (i >= o.probe->samples.size() || i >= o.result.color.size() || !o.result.landed[i]) continue;
     score_point(*o.probe, o.result, i, h, settings, nullptr, fit);
-    if (settings.stop_at_first_failure && fit.failed > 0) break;
+    if (settings.enough(fit.failed)) break;
   }
   return fit;
 }

@@ -4,6 +4,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +44,10 @@ struct EvalSettings {
   // Stop at the first sample that fails (the Fit then counts the samples up to it): the
   // diagnosis's cheap rejection of a hypothesis, which needs only to know that it does not fit.
   bool stop_at_first_failure = false;
+  // Stop once more than this many samples fail: a share test (substitutions.cc) that needs a
+  // given share of the samples to fit knows its answer then. The Fit counts the samples up to it.
+  size_t max_failed = SIZE_MAX;
+  bool enough(size_t failed) const { return (stop_at_first_failure && failed > 0) || failed > max_failed; }
 };
 
 // One sample's comparison.

@@ -1,6 +1,8 @@
 #include "check/substitutions.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <optional>
 
 namespace fiatlux::check {
 namespace {
@@ -13,11 +15,30 @@ SubstitutionRule rule(const char* id, const char* term, Variant v, const char* s
   return SubstitutionRule{id, term, v, sentence, hint};
 }
 
-Fit fit_of(const std::vector<const Observation*>& obs, const Hypothesis& h,
-           const EvalSettings& settings) {
-  Fit total;
-  for (const auto* o : obs) merge(total, evaluate(*o, h, settings));
+size_t samples_of(const std::vector<const Observation*>& obs) {
+  size_t total = 0;
+  for (const auto* o : obs) total += o->samples();
   return total;
+}
+
+// At most how many of `total` samples may fail for a share of at least kLikelyShare: more than
+// that, and the share of the decided samples (no more than all) is below it.
+size_t share_limit(size_t total) {
+  return static_cast<size_t>((1.0 - kLikelyShare) * static_cast<double>(total));
+}
+
+// `h` on every sample of `obs`, or nullopt as soon as more than `limit` fail: a rule that cannot
+// reach its share costs only its first failures.
+std::optional<Fit> fit_of(const std::vector<const Observation*>& obs, const Hypothesis& h,
+                          const EvalSettings& settings, size_t limit) {
+  EvalSettings bounded = settings;
+  Fit fit;
+  for (const auto* o : obs) {
+    bounded.max_failed = limit - fit.failed;  // what the rest of the samples may still fail
+    merge(fit, evaluate(*o, h, bounded));
+    if (fit.failed > limit) return std::nullopt;
+  }
+  return fit;
 }
 
 // A probe of a passing term on which the rule predicts other than the model refutes it: the
@@ -112,7 +133,8 @@ std::optional<Likely> likely_substitution(const std::string& term,
                                           const std::vector<const Observation*>& passing,
                                           const ObservationsByTerm& by_term,
                                           const SampleSubsets& residuals,
-                                          const EvalSettings& settings, int budget) {
+                                          const EvalSettings& settings, int budget,
+                                          RuleVerdicts& verdicts) {
   if (mine.empty()) return std::nullopt;
   const auto& conventions = mine.front()->probe ? mine.front()->probe->scene.conventions
                                                 : mine.front()->mesh->scene.conventions;
@@ -123,6 +145,8 @@ std::optional<Likely> likely_substitution(const std::string& term,
   for (const auto& r : substitution_rules())
     if (r.term != term) order.push_back(&r);
   std::optional<Likely> best;
+  Fit best_fit;
+  const size_t total = samples_of(mine);
   for (const SubstitutionRule* r : order) {
     if (!rule_applies(*r, conventions)) continue;
     for (Scope sc : {Scope::AllLights, Scope::Directional, Scope::Point, Scope::Spot}) {
@@ -131,15 +155,37 @@ std::optional<Likely> likely_substitution(const std::string& term,
       h.variant = r->variant;
       h.scope = sc;
       if (!fixes_most(mine, h, residuals, settings)) continue;
-      const Fit f = fit_of(mine, h, settings);
+      // A rule must fit a greater share than the best so far: failed / decided below best's.
+      // With failed · best.decided ≥ best.failed · total it cannot (decided ≤ total).
+      size_t limit = share_limit(total);
+      if (best) {
+        if (best_fit.failed == 0) continue;  // nothing fits more than every sample
+        const size_t f = best_fit.failed, d = best_fit.decidable;
+        limit = std::min(limit, (f * total - 1) / d);
+      }
+      const std::optional<Fit> fit = fit_of(mine, h, settings, limit);
+      if (!fit) continue;
+      const Fit& f = *fit;
       const double share = share_of(f);
       if (share < kLikelyShare || (best && share <= best->share)) continue;
+      const std::string key = r->id + "@" + std::to_string(static_cast<int>(sc));
       if (r->term != term) {
         auto home = by_term.find(r->term);
-        if (home != by_term.end() && share_of(fit_of(home->second, h, settings)) < kLikelyShare)
-          continue;
+        if (home != by_term.end()) {
+          auto known = verdicts.find(key + "#home");
+          if (known == verdicts.end()) {
+            const std::optional<Fit> at_home =
+                fit_of(home->second, h, settings, share_limit(samples_of(home->second)));
+            known = verdicts.emplace(key + "#home", at_home && share_of(*at_home) >= kLikelyShare)
+                        .first;
+          }
+          if (!known->second) continue;
+        }
       }
-      if (refuted(h, passing, settings)) continue;
+      auto known = verdicts.find(key + "#refuted");
+      if (known == verdicts.end())
+        known = verdicts.emplace(key + "#refuted", refuted(h, passing, settings)).first;
+      if (known->second) continue;
       Likely l;
       l.rule = r->id;
       l.sentence = r->sentence;
@@ -148,6 +194,7 @@ std::optional<Likely> likely_substitution(const std::string& term,
       l.share = share;
       l.samples = f.decidable;
       best = l;
+      best_fit = f;
     }
   }
   if (best)

@@ -32,15 +32,19 @@ const std::vector<SubstitutionRule>& substitution_rules();
 // term's probes (`by_term`), and no probe of a passing term contradicts it. Each candidate is tried
 // first on `residuals` (the samples where the model fails), and on everything only if it fixes
 // most of them. At most `budget` candidates; the same observations always give the same answer.
+// `verdicts` keeps what does not depend on the term (a rule at home, refuted or not) for the
+// next failing term of the same check.
 inline constexpr double kLikelyShare = 0.97;
 using SampleSubsets = std::map<const Observation*, std::vector<size_t>>;
 using ObservationsByTerm = std::map<std::string, std::vector<const Observation*>>;
+using RuleVerdicts = std::map<std::string, bool>;
 std::optional<Likely> likely_substitution(const std::string& term,
                                           const std::vector<const Observation*>& mine,
                                           const std::vector<const Observation*>& passing,
                                           const ObservationsByTerm& by_term,
                                           const SampleSubsets& residuals,
-                                          const EvalSettings& settings, int budget);
+                                          const EvalSettings& settings, int budget,
+                                          RuleVerdicts& verdicts);
 // The rule's hint ("" for an unknown id).
 const std::string& substitution_hint(const std::string& id);
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 #include <limits>
-#include <vector>
+#include <initializer_list>
 
 namespace fiatlux::model {
 namespace {
@@ -10,18 +10,30 @@ namespace {
 constexpr double kFloatMin = 0x1p-126;  // the smallest normal float32
 constexpr double kFloatMax = 3.4028234663852886e38;
 
+// A term's factors, at most 7 (four factors and the attenuation's three divisors): a fixed array,
+// since this runs for every sample of every hypothesis a diagnosis tries.
+struct Factors {
+  double v[8];
+  int n = 0;
+  Factors(std::initializer_list<double> values) {
+    for (double x : values) v[n++] = x;
+  }
+  void push(double x) { v[n++] = x; }
+  bool empty() const { return n == 0; }
+};
+
 // The smallest and largest product of a non-empty subset of |values| (zeros left out: they make
 // the term exactly 0, which no flush changes).
 struct Extremes {
   double lo = 1.0, hi = 1.0;
   bool any = false;
 };
-Extremes subset_extremes(const std::vector<double>& values) {
+Extremes subset_extremes(const Factors& values) {
   Extremes e;
   double below = 1.0, above = 1.0, min1 = std::numeric_limits<double>::infinity(), max1 = 0.0;
   bool has_below = false, has_above = false;
-  for (double v : values) {
-    const double a = std::abs(v);
+  for (int i = 0; i < values.n; ++i) {
+    const double a = std::abs(values.v[i]);
     if (!(a > 0.0) || !std::isfinite(a)) continue;
     e.any = true;
     if (a < 1.0) { below *= a; has_below = true; }
@@ -39,18 +51,22 @@ struct Verdict {
 };
 
 // One term: its factors, with the attenuation either as a factor (`att`) or as divisors.
-Verdict judge(std::vector<double> factors, double att, const std::vector<double>& divisors) {
+Verdict judge(const Factors& factors, double att, const Factors& divisors) {
   Verdict v;
-  std::vector<double> as_factor = factors;
-  if (att != 1.0) as_factor.push_back(att);
+  Factors as_factor = factors;
+  if (att != 1.0) as_factor.push(att);
   const Extremes a = subset_extremes(as_factor);
   if (a.any) {
     v.flush |= a.lo < kFloatMin;
     v.overflow |= a.hi > kFloatMax;
   }
   if (!divisors.empty()) {
-    for (double d : divisors) factors.push_back(d != 0.0 ? 1.0 / d : 0.0);
-    const Extremes b = subset_extremes(factors);
+    Factors with_inverses = factors;
+    for (int i = 0; i < divisors.n; ++i) {
+      const double d = divisors.v[i];
+      with_inverses.push(d != 0.0 ? 1.0 / d : 0.0);
+    }
+    const Extremes b = subset_extremes(with_inverses);
     const Extremes den = subset_extremes(divisors);
     if (b.any) {
       v.flush |= b.lo < kFloatMin;
@@ -83,7 +99,7 @@ FloatRangeEffect float_range(const Scene& scene, const LightTerms& t, double f, 
     l_a = light.ambient, l_d = light.diffuse, l_s = light.specular, c = light.attenuation;
   }
   // The divisor c·d·d of the attenuation, in the parts a shader multiplies.
-  std::vector<double> divisors;
+  Factors divisors{};
   if (t.kind != LightKind::Directional && t.attenuation != 1.0) divisors = {c, t.distance, t.distance};
   const double sf = spot_factor;
   for (int i = 0; i < 3; ++i) {
