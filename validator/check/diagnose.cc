@@ -296,7 +296,8 @@ std::string describe_residual(const std::vector<const Observation*>& mine,
     const auto& probe = *o->probe;
     for (size_t i = 0; i < probe.samples.size() && i < o->result.color.size(); ++i) {
       if (!o->result.landed[i]) continue;
-      const auto p = predict_sample(probe, i, Hypothesis{}, settings);
+      const bool cached = o->exact && o->exact->size() == probe.samples.size();
+      const Prediction p = cached ? (*o->exact)[i] : predict_sample(probe, i, Hypothesis{}, settings);
       if (p.undecidable) continue;
       const glm::dvec3 got(o->result.color[i]);
       const double e = p.total.x + p.total.y + p.total.z, g = got.x + got.y + got.z;

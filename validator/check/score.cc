@@ -95,7 +95,10 @@ std::string skip_reason(probes::Term t, const spec::Spec& spec) {
 Fit fit_all(const std::vector<const Observation*>& obs, const Hypothesis& h,
             const EvalSettings& settings) {
   Fit total;
-  for (const auto* o : obs) merge(total, evaluate(*o, h, settings));
+  for (const auto* o : obs) {
+    merge(total, evaluate(*o, h, settings));
+    if (settings.enough(total.failed)) break;
+  }
   return total;
 }
 
@@ -128,8 +131,12 @@ std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Ob
     r.fit = fit_all(mine, Hypothesis{}, settings);
     r.status = r.fit.fits() ? TermStatus::Pass : TermStatus::Fail;
     if (r.status == TermStatus::Fail) {
+      // Only a variant that fits is kept, and one that fits every sample is evaluated in full
+      // even when stopping at the first failure.
+      EvalSettings quick = settings;
+      quick.stop_at_first_failure = true;
       for (auto d : accepted) {
-        Fit f = fit_all(mine, Hypothesis{model::Variant::of(d), InputDeviation::None}, settings);
+        Fit f = fit_all(mine, Hypothesis{model::Variant::of(d), InputDeviation::None}, quick);
         if (f.fits()) {
           r.status = TermStatus::Pass;
           r.fit = f;

@@ -50,9 +50,25 @@ struct Verdict {
   bool flush = false, overflow = false;
 };
 
+// Whether every factor (non-zero, finite; zeros and non-finite ones are left out below too) lies
+// within [1e-5, 1e5]: then no product of at most 7 of them, nor of their inverses, leaves
+// [1e-35, 1e35], well inside float32's normal range, and there is nothing to judge. Most samples
+// of most terms are so.
+bool plainly_in_range(const Factors& values) {
+  for (int i = 0; i < values.n; ++i) {
+    const double a = std::abs(values.v[i]);
+    if (!(a > 0.0) || !std::isfinite(a)) continue;
+    if (a < 1e-5 || a > 1e5) return false;
+  }
+  return true;
+}
+
 // One term: its factors, with the attenuation either as a factor (`att`) or as divisors.
 Verdict judge(const Factors& factors, double att, const Factors& divisors) {
   Verdict v;
+  if (plainly_in_range(factors) && plainly_in_range(divisors) &&
+      (att == 1.0 || plainly_in_range({att})))
+    return v;
   Factors as_factor = factors;
   if (att != 1.0) as_factor.push(att);
   const Extremes a = subset_extremes(as_factor);
