@@ -116,7 +116,8 @@ constexpr unsigned kDir = 1, kPoint = 2, kSpot = 4, kEvery = 7;
 unsigned kinds_changed(const Hypothesis& h) {
   using D = model::Deviation;
   unsigned kinds = 0;
-  if (h.input != InputDeviation::None || h.first_element_only) kinds = kEvery;
+  if (h.input != InputDeviation::None || h.elements_used > 0 || h.output_scale != 1.0)
+    kinds = kEvery;
   for (D d : h.variant.deviations()) {
     switch (d) {
       case D::kLightDirSign:

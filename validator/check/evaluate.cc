@@ -31,7 +31,10 @@ std::string Hypothesis::str() const {
   std::string s = input_deviation_id(input);
   if (!variant.exact()) s += (s.empty() ? "" : "+") + variant.to_string();
   if (scope != Scope::AllLights) s += std::string(" (") + scope_name(scope) + " light only)";
-  if (first_element_only) s += (s.empty() ? "" : "+") + std::string("first_element_only");
+  if (elements_used == 1) s += (s.empty() ? "" : "+") + std::string("first_element_only");
+  if (elements_used > 1)
+    s += (s.empty() ? "" : "+") + std::string("first_") + std::to_string(elements_used) + "_elements";
+  if (output_scale != 1.0) s += (s.empty() ? "" : "+") + std::string("output_scaled");
   return s.empty() ? "exact" : s;
 }
 
@@ -56,14 +59,25 @@ Prediction predict_variant(const model::Scene& scene, const model::Surface& surf
 
 Prediction predict(const model::Scene& scene_in, const model::Surface& surface,
                    const Hypothesis& h, const model::ToleranceConfig& config) {
-  model::Scene truncated;
-  if (h.first_element_only) {
-    truncated = scene_in;
-    if (truncated.dir_lights.size() > 1) truncated.dir_lights.resize(1);
-    if (truncated.point_lights.size() > 1) truncated.point_lights.resize(1);
-    if (truncated.spot_lights.size() > 1) truncated.spot_lights.resize(1);
+  if (h.output_scale != 1.0) {
+    // k · (the rest of the hypothesis): one more multiplication, rounded once.
+    Hypothesis unscaled = h;
+    unscaled.output_scale = 1.0;
+    Prediction p = predict(scene_in, surface, unscaled, config);
+    const double k = std::abs(h.output_scale);
+    p.total *= h.output_scale;
+    p.bound = p.bound * k + glm::abs(p.total) * 0x1p-23;
+    return p;
   }
-  const model::Scene& scene = h.first_element_only ? truncated : scene_in;
+  model::Scene truncated;
+  const size_t used = static_cast<size_t>(h.elements_used);
+  if (used > 0) {
+    truncated = scene_in;
+    if (truncated.dir_lights.size() > used) truncated.dir_lights.resize(used);
+    if (truncated.point_lights.size() > used) truncated.point_lights.resize(used);
+    if (truncated.spot_lights.size() > used) truncated.spot_lights.resize(used);
+  }
+  const model::Scene& scene = used > 0 ? truncated : scene_in;
   if (h.scope == Scope::AllLights) return predict_variant(scene, surface, h.variant, config);
   model::Scene mine = scene, rest = scene;
   mine.dir_lights.clear();

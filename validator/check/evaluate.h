@@ -33,7 +33,11 @@ struct Hypothesis {
   model::Variant variant;
   InputDeviation input = InputDeviation::None;
   Scope scope = Scope::AllLights;
-  bool first_element_only = false;  // only element 0 of each light array ever contributes
+  // Only the first `elements_used` elements of each light array contribute (0: all of them;
+  // 1: the catalogued first_element_only).
+  int elements_used = 0;
+  // The whole output multiplied by this factor (a substitution rule's fitted constant; 1: none).
+  double output_scale = 1.0;
   std::string str() const;  // "exact", "blinn_phong", "normal_matrix_missing+diffuse_unclamped"
   bool operator==(const Hypothesis&) const = default;
 };

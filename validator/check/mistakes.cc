@@ -122,7 +122,7 @@ const std::vector<MistakeEntry>& mistake_catalogue() {
             "your normal is not renormalised after the transform (or interpolation)",
             "vec3 n = normalize(fragNormal); in the fragment shader"),
       MistakeEntry{"first_element_only",
-                   Hypothesis{Variant{}, InputDeviation::None, Scope::AllLights, true},
+                   Hypothesis{Variant{}, InputDeviation::None, Scope::AllLights, 1},
                    "only element 0 of your light array lights the surface: the other elements "
                    "(and the count) are ignored",
                    "loop over the array: for (int i = 0; i < numLights; ++i) "

@@ -1,6 +1,8 @@
 #include "check/substitutions.h"
+#include "check/fitted.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -11,8 +13,8 @@ using model::Deviation;
 using model::Variant;
 
 SubstitutionRule rule(const char* id, const char* term, Variant v, const char* sentence,
-                      const char* hint) {
-  return SubstitutionRule{id, term, v, sentence, hint};
+                      const char* hint, SubstitutionRule::Kind kind = SubstitutionRule::Kind::Variant) {
+  return SubstitutionRule{id, term, v, sentence, hint, kind};
 }
 
 size_t samples_of(const std::vector<const Observation*>& obs) {
@@ -34,9 +36,9 @@ std::optional<Fit> fit_of(const std::vector<const Observation*>& obs, const Hypo
   EvalSettings bounded = settings;
   Fit fit;
   for (const auto* o : obs) {
-    bounded.max_failed = limit - fit.failed;  // what the rest of the samples may still fail
+    bounded.max_failed = limit - static_cast<size_t>(fit.failed);  // what the rest of the samples may still fail
     merge(fit, evaluate(*o, h, bounded));
-    if (fit.failed > limit) return std::nullopt;
+    if (static_cast<size_t>(fit.failed) > limit) return std::nullopt;
   }
   return fit;
 }
@@ -100,6 +102,17 @@ const std::vector<SubstitutionRule>& substitution_rules() {
            "your cone is half as wide as the model's: the cutoff is used as the full opening "
            "angle, where it is the half-angle from the axis",
            "compare the angle from the axis with the cutoff itself: acos(dot(s, -l)) <= cutoff"),
+      rule("first_elements", "elements", Variant{},
+           "only the first {k} of the {n} lights in your array contribute (elements 0 to {k-1}): "
+           "your loop stops before the count",
+           "loop up to the count: for (int i = 0; i < numLights; ++i)",
+           SubstitutionRule::Kind::FirstElements),
+      rule("output_scaled", "sum", Variant{},
+           "your whole output is the model's times {k}: a factor the model does not have (a "
+           "uniform the spec does not set, or a constant in the shader)",
+           "remove the extra factor from the output (a uniform the host never sets reads its "
+           "initialiser, or 0)",
+           SubstitutionRule::Kind::OutputScale),
   };
   return rules;
 }
@@ -126,6 +139,111 @@ bool rule_applies(const SubstitutionRule& r, const model::Conventions& conventio
   return true;
 }
 
+// One way a rule is tried: its hypothesis, the key its verdicts are kept by, its sentence.
+struct Form {
+  Hypothesis h;
+  std::string key, sentence;
+};
+
+std::string replaced(std::string text, const std::string& name, const std::string& value) {
+  for (size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + value.size()))
+    text.replace(at, name.size(), value);
+  return text;
+}
+
+// The largest array of one kind of light in the term's scenes.
+int array_size(const std::vector<const Observation*>& mine) {
+  size_t n = 0;
+  for (const auto* o : mine) {
+    const model::Scene& sc = o->probe ? o->probe->scene : o->mesh->scene;
+    n = std::max({n, sc.dir_lights.size(), sc.point_lights.size(), sc.spot_lights.size()});
+  }
+  return static_cast<int>(n);
+}
+
+// The factor between the output and the model where the model fails: the median of got / expected
+// (each summed over its channels) over the point samples of `residuals`, as float32 holds it.
+// nullopt when too few samples say it, or it is 1.
+std::optional<double> fitted_scale(const std::vector<const Observation*>& mine,
+                                   const SampleSubsets& residuals, const EvalSettings& settings) {
+  std::vector<double> ratios;
+  for (const auto* o : mine) {
+    auto it = residuals.find(o);
+    if (it == residuals.end()) continue;
+    for (size_t i : it->second) {
+      // The sample's expected and measured colour: its one-sample evaluation's worst.
+      const Fit one = evaluate_samples(*o, Hypothesis{}, settings, {i});
+      if (!one.worst) continue;
+      const glm::dvec3 p = one.worst->expected, got = one.worst->got;
+      const double e = p.x + p.y + p.z, g = got.x + got.y + got.z;
+      if (!std::isfinite(g) || !(e > 1e-6)) continue;
+      ratios.push_back(g / e);
+    }
+  }
+  if (ratios.size() < 4) return std::nullopt;
+  std::sort(ratios.begin(), ratios.end());
+  const double k = static_cast<float>(ratios[ratios.size() / 2]);
+  if (!std::isfinite(k) || std::abs(k - 1.0) < 1e-3 || k <= 0.0) return std::nullopt;
+  return k;
+}
+
+// The hypotheses a rule stands for on this term.
+std::vector<Form> forms_of(const SubstitutionRule& r, const std::vector<const Observation*>& mine,
+                           const SampleSubsets& residuals, const EvalSettings& settings) {
+  std::vector<Form> out;
+  switch (r.kind) {
+    case SubstitutionRule::Kind::Variant:
+      for (Scope sc : {Scope::AllLights, Scope::Directional, Scope::Point, Scope::Spot}) {
+        Form f;
+        f.h.variant = r.variant;
+        f.h.scope = sc;
+        f.key = r.id + "@" + std::to_string(static_cast<int>(sc));
+        f.sentence = r.sentence;
+        if (sc != Scope::AllLights)
+          f.sentence += std::string(" (in the ") + scope_name(sc) + " light only)";
+        out.push_back(std::move(f));
+      }
+      break;
+    case SubstitutionRule::Kind::FirstElements: {
+      const int n = array_size(mine);
+      for (int k = 2; k < n; ++k) {  // 1 is the catalogued first_element_only
+        Form f;
+        f.h.elements_used = k;
+        f.key = r.id + "@" + std::to_string(k);
+        f.sentence = replaced(replaced(replaced(r.sentence, "{k-1}", std::to_string(k - 1)), "{k}",
+                                       std::to_string(k)),
+                              "{n}", std::to_string(n));
+        out.push_back(std::move(f));
+      }
+      break;
+    }
+    case SubstitutionRule::Kind::OutputScale:
+      if (auto k = fitted_scale(mine, residuals, settings)) {
+        Form f;
+        f.h.output_scale = *k;
+        f.key = r.id + "@" + diagnosis_number(*k, 9);
+        f.sentence = replaced(r.sentence, "{k}", diagnosis_number(*k, 3));
+        out.push_back(std::move(f));
+      }
+      break;
+  }
+  return out;
+}
+
+// A rule of another term must fit as much of its own term's probes (kept by its form's key).
+bool fits_at_home(const SubstitutionRule& r, const Form& form, const ObservationsByTerm& by_term,
+                  const EvalSettings& settings, RuleVerdicts& verdicts) {
+  auto home = by_term.find(r.term);
+  if (home == by_term.end()) return true;
+  auto known = verdicts.find(form.key + "#home");
+  if (known == verdicts.end()) {
+    const std::optional<Fit> at_home =
+        fit_of(home->second, form.h, settings, share_limit(samples_of(home->second)));
+    known = verdicts.emplace(form.key + "#home", at_home && share_of(*at_home) >= kLikelyShare).first;
+  }
+  return known->second;
+}
+
 }  // namespace
 
 std::optional<Likely> likely_substitution(const std::string& term,
@@ -149,11 +267,9 @@ std::optional<Likely> likely_substitution(const std::string& term,
   const size_t total = samples_of(mine);
   for (const SubstitutionRule* r : order) {
     if (!rule_applies(*r, conventions)) continue;
-    for (Scope sc : {Scope::AllLights, Scope::Directional, Scope::Point, Scope::Spot}) {
+    for (const Form& form : forms_of(*r, mine, residuals, settings)) {
       if (budget-- <= 0) return best;
-      Hypothesis h;
-      h.variant = r->variant;
-      h.scope = sc;
+      const Hypothesis& h = form.h;
       if (!fixes_most(mine, h, residuals, settings)) continue;
       // A rule must fit a greater share than the best so far: failed / decided below best's.
       // With failed · best.decided ≥ best.failed · total it cannot (decided ≤ total).
@@ -168,29 +284,14 @@ std::optional<Likely> likely_substitution(const std::string& term,
       const Fit& f = *fit;
       const double share = share_of(f);
       if (share < kLikelyShare || (best && share <= best->share)) continue;
-      const std::string key = r->id + "@" + std::to_string(static_cast<int>(sc));
-      if (r->term != term) {
-        auto home = by_term.find(r->term);
-        if (home != by_term.end()) {
-          auto known = verdicts.find(key + "#home");
-          if (known == verdicts.end()) {
-            const std::optional<Fit> at_home =
-                fit_of(home->second, h, settings, share_limit(samples_of(home->second)));
-            known = verdicts.emplace(key + "#home", at_home && share_of(*at_home) >= kLikelyShare)
-                        .first;
-          }
-          if (!known->second) continue;
-        }
-      }
-      auto known = verdicts.find(key + "#refuted");
+      if (r->term != term && !fits_at_home(*r, form, by_term, settings, verdicts)) continue;
+      auto known = verdicts.find(form.key + "#refuted");
       if (known == verdicts.end())
-        known = verdicts.emplace(key + "#refuted", refuted(h, passing, settings)).first;
+        known = verdicts.emplace(form.key + "#refuted", refuted(h, passing, settings)).first;
       if (known->second) continue;
       Likely l;
       l.rule = r->id;
-      l.sentence = r->sentence;
-      if (sc != Scope::AllLights)
-        l.sentence += std::string(" (in the ") + scope_name(sc) + " light only)";
+      l.sentence = form.sentence;
       l.share = share;
       l.samples = f.decidable;
       best = l;
