@@ -22,6 +22,13 @@ assert all(set(x) == {"severity","rule","file","line","column","message","hint"}
 assert any(x["rule"] == "varying-bool" and x["line"] == 16 for x in d["diagnostics"])
 ' && passes=$((passes + 1)) || { echo "FAIL: lint JSON shape"; fails=$((fails + 1)); }
 
+# Both stages in one file (`#shader vertex` / `#shader fragment`, or `#type`): split, and every
+# diagnostic at the combined file's own line and column.
+expect 0 "0 errors" -- "$bin" lint "$src/tests/combined/reference.shader"
+expect 1 "typo.glsl:114:18: error:" -- "$bin" lint "$src/tests/combined/typo.glsl"
+printf '#shader vertex\nvoid main() {}\n#shader geometry\n' >"$tmp/geom.shader"
+expect 2 "$tmp/geom.shader:3:9: error: unknown stage 'geometry'" -- "$bin" lint "$tmp/geom.shader"
+
 # Bad usage and bad input: exit 2 with the file named, never a crash.
 expect 2 "" -- "$bin" lint "$ref/shader.vert"
 expect 2 "" -- "$bin" lint --format xml "$ref/shader.vert" "$ref/shader.frag"

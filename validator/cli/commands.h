@@ -27,6 +27,11 @@ struct PairOptions {
 };
 
 void add_pair_options(CLI::App& cmd, PairOptions& opts);
+// The fragment shader may be left out (one file holding both stages), so an option taking any
+// number of values written before the shaders (`lint --host a.cpp VERT FRAG`) takes the vertex
+// shader too: when the one shader left is not a combined file, its last value is given back as
+// the vertex shader.
+void reclaim_positional(std::vector<std::string>& greedy, PairOptions& pair);
 // The spec the options name (the bundled default when none), restricted to --scene if given.
 Expected<spec::Spec> load_pair_spec(const PairOptions& opts);
 

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "cli/commands.h"
+#include "common/stages.h"
 #include "spec/scenes.h"
 
 namespace fiatlux::cli {
@@ -31,8 +32,21 @@ void add_pair_options(CLI::App& cmd, PairOptions& opts) {
                  "The light-model spec (JSON). Default: the bundled cse167.json");
   cmd.add_option("--scene", opts.scene,
                  "A scene of the spec (a stage of the assignment): only its lights and terms");
-  cmd.add_option("vertex", opts.vertex, "The vertex shader")->required();
-  cmd.add_option("fragment", opts.fragment, "The fragment shader")->required();
+  cmd.add_option("vertex", opts.vertex,
+                 "The vertex shader, or one file holding both stages after `#shader vertex` and "
+                 "`#shader fragment` lines")
+      ->required();
+  cmd.add_option("fragment", opts.fragment,
+                 "The fragment shader (left out when the first file holds both stages)");
+}
+
+void reclaim_positional(std::vector<std::string>& greedy, PairOptions& pair) {
+  if (!pair.fragment.empty() || greedy.empty()) return;
+  auto one = load_text_file(pair.vertex, "shader file");
+  if (!one || has_stage_markers(*one)) return;  // a combined file, or an error load_pair reports
+  pair.fragment = pair.vertex;
+  pair.vertex = greedy.back();
+  greedy.pop_back();
 }
 
 Expected<spec::Spec> load_pair_spec(const PairOptions& opts) {
@@ -44,6 +58,14 @@ Expected<spec::Spec> load_pair_spec(const PairOptions& opts) {
 Expected<LoadedPair> load_pair(const PairOptions& opts) {
   auto spec = load_pair_spec(opts);
   if (!spec) return spec.error();
+  if (opts.fragment.empty()) {
+    // One file: both stages in it, split at their marker lines (common/stages.h).
+    auto both = load_text_file(opts.vertex, "shader file");
+    if (!both) return both.error();
+    auto stages = split_stages(*both);
+    if (!stages) return stages.error();
+    return LoadedPair{std::move(*spec), std::move(stages->vertex), std::move(stages->fragment)};
+  }
   auto vs = load_text_file(opts.vertex, "vertex shader");
   if (!vs) return vs.error();
   auto fs = load_text_file(opts.fragment, "fragment shader");

@@ -74,7 +74,10 @@ std::optional<std::set<std::string>> driver_active(const SourceFile& vs, const S
 
 }  // namespace
 
-int run_lint_command(const LintOptions& opts) {
+int run_lint_command(const LintOptions& given) {
+  LintOptions opts = given;
+  reclaim_positional(opts.host, opts.pair);
+  reclaim_positional(opts.host_pairs, opts.pair);
   auto pair = load_pair(opts.pair);
   if (!pair) return report_error(pair.error());
   const auto* spec = &pair->spec;

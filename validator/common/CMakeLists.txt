@@ -1,1 +1,1 @@
-fiatlux_library(common SOURCES diagnostics.cc location.cc source.cc strings.cc)
+fiatlux_library(common SOURCES diagnostics.cc location.cc source.cc stages.cc strings.cc)
