@@ -11,6 +11,26 @@ model::Material probe_material(double shininess) {
   return m;
 }
 
+bool light_from(const Available& a, const model::DirLight& d, model::Scene& scene) {
+  if (a.directional) {
+    scene.dir_lights = {d};
+    return true;
+  }
+  if (!a.point) return false;
+  // Far along −dir, its falloff 1 at that distance: the directional light's n·l and r·v to
+  // within a few degrees over the probes' samples near the origin.
+  constexpr double kFar = 100.0;
+  model::PointLight p;
+  p.pos = -glm::normalize(d.dir) * kFar;
+  p.ambient = d.ambient;
+  p.diffuse = d.diffuse;
+  p.specular = d.specular;
+  p.attenuation = a.conventions.attenuation == model::AttenuationLaw::kInverseCD ? 1.0 / kFar
+                                                                                 : 1.0 / (kFar * kFar);
+  scene.point_lights = {p};
+  return true;
+}
+
 Camera probe_camera(int grid, double fov_y) {
   Camera c;
   c.width = c.height = grid;

@@ -3,12 +3,31 @@
 // range where mistakes show.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "probes/probe.h"
 
 namespace fiatlux::probes {
+
+// How a spec's interface gives a triple of colours (ambient, diffuse, specular) of the material
+// or of one kind of light: members of one `group` share one uniform, each quantity `factor` times
+// it (a "scale", a "times" uniform's value); a `fixed` one is a constant of the shaders.
+struct ColourRule {
+  int group[3] = {0, 1, 2};
+  double factor[3] = {1.0, 1.0, 1.0};
+  bool fixed[3] = {false, false, false};
+  glm::dvec3 value[3] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+  bool free() const {
+    return group[0] == 0 && group[1] == 1 && group[2] == 2 && !fixed[0] && !fixed[1] && !fixed[2];
+  }
+};
+// The scalar constants of one kind of light (the attenuation coefficients, the exponent), and of
+// the material (its shininess): a value the shaders hard-code.
+struct LightConstants {
+  std::optional<double> attenuation, constant, linear, quadratic, exponent;
+};
 
 // The light kinds a spec's scene has; a probe needing another kind is not generated.
 struct Available {
@@ -28,6 +47,11 @@ struct Available {
   model::Conventions conventions;
   bool directional_on = true, point_on = true, spot_on = true;
   bool spot_exponent = true;
+  // Colours bound together or hard-coded, and the constants (fit_scene makes the scene agree).
+  ColourRule material_colours;
+  ColourRule light_colours[3];  // by model::LightKind: directional, point, spot
+  std::optional<double> shininess;
+  LightConstants light_constants[3];
   // Probes that switch a light off need `on` flags on every kind they use.
   bool on_flags() const {
     return (!directional || directional_on) && (!point || point_on) && (!spot || spot_on);
@@ -39,8 +63,18 @@ struct Available {
 // the law still falls off like 1/(c·d²) far away; a smooth cone's outer cutoff 40 % beyond the
 // probe's cutoff (at most half-way to π/2), the cutoff being the inner one; no exponent where the
 // spot has none; a light the spec cannot switch off made black instead; under a global ambient,
-// the lights' ambient colours summed into the scene's one. Every generator's scene goes through it.
+// the lights' ambient colours summed into the scene's one; the constants the shaders hard-code;
+// colours the interface binds together (ColourRule) made to agree, keeping each term's products
+// k·L where it can (fit_colours.cc). Every generator's scene goes through it.
 void fit_scene(const Available& lights, model::Scene& scene);
+// The last step of fit_scene: the interface's constants and bound colours (fit_colours.cc).
+void fit_interface(const Available& lights, model::Scene& scene);
+// Whether the interface binds colours together or hard-codes one (ColourRule not free).
+bool interface_binds_colours(const Available& lights);
+// A diffuse probe whose specular the interface cannot switch off (k_s and L_s both bound to
+// other colours) keeps only the samples where r·v ≤ 0 for every light, which see no specular;
+// fit_probe calls it after fit_scene.
+void isolate_by_geometry(const Available& lights, Probe& probe);
 
 // Turns a whole probe (camera, scene, samples, model matrix) by the rotation r about the origin:
 // every term of the model is unchanged, the view matrix now rotates.
@@ -74,6 +108,10 @@ std::vector<Probe> element_probes(const CatalogueOptions& o);  // arrays of ligh
 // ray's, so the grid sweeps angles up to about twice the cutoff (spot.cc, extremes.cc).
 Probe spot_at_eye_probe(const CatalogueOptions& o, const std::string& id, double cutoff,
                         double exponent);
+
+// The diffuse and specular probes' light: the directional light `d`, or, for a spec with none, a
+// point light far along −dir standing in for it; false when the spec has neither.
+bool light_from(const Available& a, const model::DirLight& d, model::Scene& scene);
 
 // Shared settings: distinct coloured k_a, k_d, k_s so that term mix-ups show.
 model::Material probe_material(double shininess);

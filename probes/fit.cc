@@ -94,6 +94,7 @@ void lengthen_directions(std::size_t index, model::Scene& s) {
 // world-space directions show.
 void fit_probe(const Available& a, Probe& p, std::size_t index) {
   fit_scene(a, p.scene);
+  isolate_by_geometry(a, p);
   turn_world(view_space_turn(), p);
   lengthen_directions(index, p.scene);
 }
@@ -137,6 +138,7 @@ void fit_scene(const Available& a, model::Scene& scene) {
     gather(scene.spot_lights);
     scene.global_ambient = sum;
   }
+  fit_interface(a, scene);
 }
 
 }  // namespace fiatlux::probes

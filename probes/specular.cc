@@ -1,7 +1,8 @@
-// specular: r·v across (−1, 1] for shininess 1 … 1000 under a directional light, diffuse off.
-// Half the samples have normals spread over the sphere; the other half are aimed near the
-// highlight (n close to the half vector), where a high shininess has all its signal. The light
-// comes from the side, so reflect-sign, view-sign and half-vector mistakes give different values.
+// specular: r·v across (−1, 1] for shininess 1 … 1000 under a directional light (or, for a spec
+// with none, a far point light), diffuse off. Half the samples have normals spread over the
+// sphere; the other half are aimed near the highlight (n close to the half vector), where a high
+// shininess has all its signal. The light comes from the side, so reflect-sign, view-sign and
+// half-vector mistakes give different values.
 #include <cmath>
 
 #include "probes/catalogue.h"
@@ -9,7 +10,7 @@
 namespace fiatlux::probes {
 
 std::vector<Probe> specular_probes(const CatalogueOptions& o) {
-  if (!o.lights.directional) return {};
+  if (!o.lights.directional && !o.lights.point) return {};
   std::vector<Probe> out;
   for (double shininess : {1.0, 8.0, 64.0, 1000.0}) {
     Probe p;
@@ -26,7 +27,7 @@ std::vector<Probe> specular_probes(const CatalogueOptions& o) {
     d.ambient = {0.2, 0.3, 0.1};
     d.diffuse = {0.8, 0.8, 0.8};
     d.specular = {1.0, 0.9, 0.8};
-    p.scene.dir_lights = {d};
+    light_from(o.lights, d, p.scene);
     const int n = p.camera.pixels();
     const glm::dvec3 l = -d.dir;
     const double spread = 1.5 / std::sqrt(shininess);  // where pow(r·v, α) is not yet tiny

@@ -13,7 +13,7 @@ jsonschema.Draft202012Validator.check_schema(schema)
 validator = jsonschema.Draft202012Validator(schema)
 
 failures = 0
-specs = sorted((root / "specs").glob("*.json"))
+specs = sorted((root / "specs").glob("*.json")) + sorted((root / "tests/conventions").glob("*/spec.json"))
 assert specs, "no specs found"
 for path in specs:
     errors = list(validator.iter_errors(json.loads(path.read_text())))
@@ -40,8 +40,52 @@ bad = [
     ("rounding without partial credit", lambda s: s.update({"partial_round_to": 0.5})),
     ("zero rounding step", lambda s: s.update({"partial": "samples", "partial_round_to": 0})),
     ("unknown rounding", lambda s: s.update({"partial": "samples", "partial_rounding": "sideways"})),
+    ("scale on a position", lambda s: s["lights"]["point"]["members"]["position"].update({"scale": 2})),
+    ("zero scale", lambda s: s["material"]["members"]["diffuse"].update({"scale": 0})),
+    ("times not an identifier", lambda s: s["material"]["members"]["diffuse"].update({"times": "2x"})),
+    ("constant position", lambda s: s["lights"]["point"]["members"].update({"position": {"constant": 1}})),
+    ("constant with a name", lambda s: s["material"]["members"].update({"shininess": {"constant": 32, "name": "s"}})),
+    ("zero constant shininess", lambda s: s["material"]["members"].update({"shininess": {"constant": 0}})),
+    ("constant colour of two numbers", lambda s: s["material"]["members"].update({"specular": {"constant": [1, 2]}})),
+    ("fit on a colour constant", lambda s: s["material"]["members"].update({"specular": {"constant": 1, "fit": True}})),
+    ("set value a string", lambda s: s.update({"set": {"mode": "phong"}})),
+    ("set name not an identifier", lambda s: s.update({"set": {"2x": 1}})),
+    ("set value of five numbers", lambda s: s.update({"set": {"v": [1, 2, 3, 4, 5]}})),
+    ("no way to clip space", lambda s: s["transforms"].pop("projection")),
+    ("world-space lighting without the model matrix",
+     lambda s: s["transforms"].update({"mvp": s["transforms"].pop("model")})),
+    ("a mat3 model matrix", lambda s: s["transforms"]["model"].update({"type": "mat3"})),
+    ("a vec3 normal matrix", lambda s: s["transforms"].update({"normal_matrix": {"name": "n", "type": "vec3"}})),
 ]
+def flat(s):
+    s["material"].pop("name")
+    s["lights"]["directional"].pop("name")
+    s["lights"]["directional"]["members"] = {
+        "direction": {"name": "lightDir", "type": "vec3"},
+        "ambient": {"name": "lightColor", "type": "vec3", "scale": 0.1, "times": "intensity"},
+        "diffuse": {"name": "lightColor", "type": "vec3", "times": "intensity"},
+        "specular": {"constant": [0.5, 0.5, 0.5]}}
+    s["material"]["members"].update({"shininess": {"constant": 32, "fit": True}})
+    s["lights"]["point"]["members"].update({"attenuation": {"constant": 1}})
+    s.update({"set": {"mode": 3, "useTexture": False, "tint": [1, 1, 1]}})
+    s["scenes"]["part1"]["set"] = {"mode": 1}
+
+
+def mvp(s):
+    s["transforms"] = {"model": {"name": "uModel", "type": "mat4"}, "mvp": {"name": "uMVP", "type": "mat4"},
+                       "normal_matrix": {"name": "uNormal", "type": "mat3"}, "eye": {"name": "eye", "type": "vec3"}}
+
+
+def modelview(s):
+    s["transforms"] = {"modelview": {"name": "mv", "type": "mat4"}, "projection": {"name": "p", "type": "mat4"},
+                       "view_normal_matrix": {"name": "nm", "type": "mat4"}}
+    s["conventions"]["light_space"] = "view"
+
+
 good = [
+    ("model, MVP and a normal matrix", mvp),
+    ("modelview and projection, lit in view space", modelview),
+    ("flat uniforms, shared colours, constants and fixed uniforms", flat),
     ("per term scoring", lambda s: s.update({"scoring": "per_term"})),
     ("partial credit rounded", lambda s: s.update({"partial": "samples", "partial_round_to": 0.5,
                                                    "partial_rounding": "nearest"})),

@@ -58,7 +58,13 @@ void add_fitted(probes::Term term, const spec::Spec& spec,
         ++agreeing;
         agreeing_wants.insert(want);
       }
-    if (agreeing_wants.size() >= 2 && 3 * agreeing >= 2 * fits.size()) {
+    const spec::Field* constant = spec.material.member("shininess");
+    if (constant && constant->is_constant() && constant->fit && !fits.empty()) {
+      // The spec's shininess is a constant the shaders hard-code: the fit is the student's.
+      d.fitted["shininess_constant"] = median;
+      d.explanation += "; your shininess is the constant " + diagnosis_number(median) +
+                       ", the spec's is " + diagnosis_number((*constant->constant)[0]);
+    } else if (agreeing_wants.size() >= 2 && 3 * agreeing >= 2 * fits.size()) {
       d.fitted["shininess_constant"] = median;
       d.explanation += "; your highlight keeps shininess " + diagnosis_number(median) +
                        " whatever the material's shininess is set to (a constant in the shader?)";

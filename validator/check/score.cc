@@ -15,8 +15,60 @@ const char* term_status_name(TermStatus s) {
   return "skipped";
 }
 
+namespace {
+
+// How the spec gives a struct's colours (probes::ColourRule): members sharing a uniform grouped,
+// each quantity its "scale" times its "times" uniform's value (spec::kIntensity) times the uniform.
+probes::ColourRule colour_rule(const spec::StructUniform& u) {
+  probes::ColourRule r;
+  const char* names[3] = {"ambient", "diffuse", "specular"};
+  for (int m = 0; m < 3; ++m) {
+    const spec::Field* f = u.member(names[m]);
+    if (!f) continue;
+    if (f->is_constant()) {
+      r.fixed[m] = true;
+      r.value[m] = glm::dvec3((*f->constant)[0], (*f->constant)[1], (*f->constant)[2]);
+      continue;
+    }
+    r.factor[m] = f->scale * (f->times.empty() ? 1.0 : spec::kIntensity);
+    for (int k = 0; k < m; ++k) {
+      const spec::Field* g = u.member(names[k]);
+      if (g && !g->is_constant() && g->name == f->name) {
+        r.group[m] = r.group[k];
+        break;
+      }
+    }
+  }
+  return r;
+}
+
+std::optional<double> constant_of(const spec::StructUniform& u, const char* semantic) {
+  const spec::Field* f = u.member(semantic);
+  if (!f || !f->is_constant()) return std::nullopt;
+  return (*f->constant)[0];
+}
+
+// The interface's bound colours and constants, for probes::fit_scene.
+void interface_rules(const spec::Spec& spec, probes::Available& a) {
+  a.material_colours = colour_rule(spec.material);
+  a.shininess = constant_of(spec.material, "shininess");
+  for (const auto& l : spec.lights) {
+    const int k = static_cast<int>(l.kind);
+    a.light_colours[k] = colour_rule(l.uniform);
+    auto& c = a.light_constants[k];
+    c.attenuation = constant_of(l.uniform, "attenuation");
+    c.constant = constant_of(l.uniform, "constant");
+    c.linear = constant_of(l.uniform, "linear");
+    c.quadratic = constant_of(l.uniform, "quadratic");
+    c.exponent = constant_of(l.uniform, "exponent");
+  }
+}
+
+}  // namespace
+
 probes::Available available_lights(const spec::Spec& spec) {
   probes::Available a;
+  interface_rules(spec, a);
   a.directional = spec.light(spec::LightKind::Directional) != nullptr;
   a.point = spec.light(spec::LightKind::Point) != nullptr;
   a.spot = spec.light(spec::LightKind::Spot) != nullptr;

@@ -63,7 +63,9 @@ DriverProgram Harness::build(const SourceFile& vertex, const SourceFile& fragmen
   }
   probes::Probe any;
   for (const auto& [name, value] : uniforms_for(spec_, any))
-    if (!active.count(name)) out.spec_uniforms_absent.push_back(name);
+    if (!active.count(name) &&
+        std::none_of(spec_.set.begin(), spec_.set.end(), [&](const auto& f) { return f.name == name; }))
+      out.spec_uniforms_absent.push_back(name);
   return out;
 }
 
@@ -95,13 +97,13 @@ void Harness::set_mesh_uniforms(const DriverProgram& program, const probes::Mesh
   as_points.scene = probe.scene;
   as_points.model_matrix = probe.model_matrix;
   as_points.camera = probe.camera;
-  for (const auto& [name, value] : uniforms_for(spec_, as_points))
+  for (const auto& [name, value] : uniforms_for(spec_, as_points, &program.build.uniforms))
     backend_.set_uniform(program.build.id, name, value);
 }
 
 gl::BatchDraw Harness::point_draw(const DriverProgram& program, const probes::Probe& probe) const {
   gl::BatchDraw d;
-  d.uniforms = uniforms_for(spec_, probe);
+  d.uniforms = uniforms_for(spec_, probe, &program.build.uniforms);
   // Object-space inputs: p_obj = M⁻¹·p; the shader maps normals by inverse(transpose(mat3(M))),
   // so n_obj = transpose(mat3(M))·n reproduces n (up to length, which normal_scale sets).
   const glm::dmat4 inv = glm::inverse(probe.model_matrix);

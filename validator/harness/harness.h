@@ -22,9 +22,11 @@
 
 namespace fiatlux::harness {
 
-// The values the host would set for a probe, by the spec's uniform names.
-std::vector<std::pair<std::string, gl::UniformValue>> uniforms_for(const spec::Spec& spec,
-                                                                   const probes::Probe& probe);
+// The values the host would set for a probe, by the spec's uniform names, and the spec's "set"
+// (each in the type `active`, the program's uniforms as the driver lists them, gives it).
+std::vector<std::pair<std::string, gl::UniformValue>> uniforms_for(
+    const spec::Spec& spec, const probes::Probe& probe,
+    const std::vector<gl::ActiveUniform>* active = nullptr);
 
 struct DriverProgram {
   gl::ProgramBuild build;

@@ -24,6 +24,28 @@ UniformValue mat4(const glm::dmat4& m) {
   return u;
 }
 
+UniformValue mat3(const glm::dmat3& m) {
+  UniformValue u{ValueType::Mat3, {}, {}, 1};
+  const double* p = glm::value_ptr(m);
+  for (int i = 0; i < 9; ++i) u.f.push_back(static_cast<float>(p[i]));
+  return u;
+}
+
+// A transform the program takes, from the probe's model, view and projection matrices (in
+// double): one of them, a product, or a normal matrix, the inverse transpose of the model's (or
+// the modelview's) upper 3×3, as a mat3 or in the upper 3×3 of a mat4.
+UniformValue transform(const spec::Field& t, const probes::Probe& probe) {
+  const glm::dmat4 m = probe.model_matrix, v = probe.camera.view(), p = probe.camera.projection();
+  if (t.semantic == "model") return mat4(m);
+  if (t.semantic == "view") return mat4(v);
+  if (t.semantic == "projection") return mat4(p);
+  if (t.semantic == "modelview") return mat4(v * m);
+  if (t.semantic == "mvp") return mat4(p * v * m);
+  if (t.semantic == "view_projection") return mat4(p * v);
+  const glm::dmat3 n = glm::transpose(glm::inverse(glm::dmat3(t.semantic == "normal_matrix" ? m : v * m)));
+  return t.type == spec::GlslType::Mat3 ? mat3(n) : mat4(glm::dmat4(n));
+}
+
 // A cone angle (radians) as the spec's host gives it: radians, degrees or its cosine.
 double cone_angle(const spec::Spec& spec, double radians) {
   switch (spec.conventions.cutoff_units) {
@@ -46,8 +68,25 @@ glm::dvec3 in_light_space(const spec::Spec& spec, const glm::dmat4& view, const 
 // A light the probe leaves out is sent as off with zero colours (not left at whatever an earlier
 // probe set: uniforms persist in a program between draws), far away, with a finite attenuation,
 // so that a spec without `on` flags still gets exactly nothing from it.
+// A colour member as the host sends it: the quantity divided by the member's "scale" and by its
+// "times" uniform's value (kIntensity), which is sent too. Constants are not sent; a uniform
+// already sent (colours sharing one uniform; fit_scene made their quantities agree) is not sent
+// again.
+void colour(const spec::Field& m, const std::string& name, const glm::dvec3& quantity,
+            std::vector<std::pair<std::string, UniformValue>>& out) {
+  auto sent = [&](const std::string& n) {
+    for (const auto& [k, v] : out)
+      if (k == n) return true;
+    return false;
+  };
+  if (m.is_constant() || sent(name)) return;
+  const double factor = m.scale * (m.times.empty() ? 1.0 : spec::kIntensity);
+  out.emplace_back(name, vec3(quantity / factor));
+  if (!m.times.empty() && !sent(m.times)) out.emplace_back(m.times, scalar(spec::kIntensity));
+}
+
 template <typename Light>
-void light_members(const spec::StructUniform& u, const std::string& base, const Light* given,
+void light_members(const spec::StructUniform& u, int index, const Light* given,
                    const spec::Spec& spec, const glm::dmat4& view,
                    std::vector<std::pair<std::string, UniformValue>>& out) {
   Light absent{};
@@ -55,7 +94,8 @@ void light_members(const spec::StructUniform& u, const std::string& base, const 
   if constexpr (requires { absent.pos; }) absent.pos = glm::dvec3(0.0, 1.0e3, 0.0);
   const Light* light = given ? given : &absent;
   for (const auto& m : u.members) {
-    const std::string name = base + "." + m.name;
+    if (m.is_constant()) continue;
+    const std::string name = u.uniform_name(m, index);
     if (m.semantic == "on") {
       out.emplace_back(name, boolean(light->on));
       continue;
@@ -85,9 +125,9 @@ void light_members(const spec::StructUniform& u, const std::string& base, const 
         out.emplace_back(name, scalar(cone_angle(spec, light->outer_cutoff)));
       if (m.semantic == "exponent") out.emplace_back(name, scalar(light->exponent));
     }
-    if (m.semantic == "ambient") out.emplace_back(name, vec3(light->ambient));
-    if (m.semantic == "diffuse") out.emplace_back(name, vec3(light->diffuse));
-    if (m.semantic == "specular") out.emplace_back(name, vec3(light->specular));
+    if (m.semantic == "ambient") colour(m, name, light->ambient, out);
+    if (m.semantic == "diffuse") colour(m, name, light->diffuse, out);
+    if (m.semantic == "specular") colour(m, name, light->specular, out);
   }
 }
 
@@ -97,38 +137,69 @@ void light_uniforms(const spec::Light& spec_light, const std::vector<Light>& lig
                     std::vector<std::pair<std::string, UniformValue>>& out) {
   const auto& u = spec_light.uniform;
   if (!u.array_size) {
-    light_members(u, u.name, lights.empty() ? nullptr : &lights.front(), spec, view, out);
+    light_members(u, -1, lights.empty() ? nullptr : &lights.front(), spec, view, out);
     return;
   }
   for (int i = 0; i < *u.array_size; ++i) {
     const Light* l = static_cast<size_t>(i) < lights.size() ? &lights[static_cast<size_t>(i)] : nullptr;
-    light_members(u, u.name + "[" + std::to_string(i) + "]", l, spec, view, out);
+    light_members(u, i, l, spec, view, out);
   }
   if (u.count) out.emplace_back(u.count->name, integer(static_cast<int>(lights.size())));
 }
 
+// The type the driver reports for `name` (GL_INT, GL_BOOL, ...), or 0 when it lists none.
+unsigned active_type(const std::vector<gl::ActiveUniform>* active, const std::string& name) {
+  if (!active) return 0;
+  for (const auto& u : *active)
+    if (u.name == name) return u.gl_type;
+  return 0;
+}
+
+// The spec's "set": uniforms outside the model at their fixed values, in the type the program
+// declares (an int or a bool is sent as one, whatever the spec wrote; otherwise floats).
+void fixed_uniforms(const spec::Spec& spec, const std::vector<gl::ActiveUniform>* active,
+                    std::vector<std::pair<std::string, UniformValue>>& out) {
+  constexpr unsigned kGlInt = 0x1404, kGlBool = 0x8B56;
+  for (const auto& f : spec.set) {
+    UniformValue v;
+    const unsigned type = active_type(active, f.name);
+    if (type == kGlInt && f.value.size() == 1) {
+      v = integer(static_cast<int>(std::lround(f.value[0])));
+    } else if (f.boolean || (type == kGlBool && f.value.size() == 1)) {
+      v = boolean(f.value[0] != 0.0);
+    } else {
+      static const ValueType types[] = {ValueType::Float, ValueType::Vec2, ValueType::Vec3,
+                                        ValueType::Vec4};
+      v = {types[f.value.size() - 1], {}, {}, 1};
+      for (double x : f.value) v.f.push_back(static_cast<float>(x));
+    }
+    out.emplace_back(f.name, v);
+  }
+}
+
 }  // namespace
 
-std::vector<std::pair<std::string, UniformValue>> uniforms_for(const spec::Spec& spec,
-                                                               const probes::Probe& probe) {
+std::vector<std::pair<std::string, UniformValue>> uniforms_for(
+    const spec::Spec& spec, const probes::Probe& probe,
+    const std::vector<gl::ActiveUniform>* active) {
   std::vector<std::pair<std::string, UniformValue>> out;
   for (const auto& t : spec.transforms) {
-    if (t.semantic == "model") out.emplace_back(t.name, mat4(probe.model_matrix));
-    if (t.semantic == "view") out.emplace_back(t.name, mat4(probe.camera.view()));
-    if (t.semantic == "projection") out.emplace_back(t.name, mat4(probe.camera.projection()));
     if (t.semantic == "eye")
       out.emplace_back(t.name, vec3(in_light_space(spec, probe.camera.view(), probe.scene.eye, 1.0)));
+    else
+      out.emplace_back(t.name, transform(t, probe));
   }
   if (spec.global_ambient) out.emplace_back(spec.global_ambient->name, vec3(probe.scene.global_ambient));
   const glm::dmat4 view = probe.camera.view();
   const auto& mat = probe.scene.material;
   for (const auto& m : spec.material.members) {
-    const std::string name = spec.material.name + "." + m.name;
-    if (m.semantic == "ambient") out.emplace_back(name, vec3(mat.ambient));
-    if (m.semantic == "diffuse") out.emplace_back(name, vec3(mat.diffuse));
-    if (m.semantic == "specular") out.emplace_back(name, vec3(mat.specular));
-    if (m.semantic == "shininess") out.emplace_back(name, scalar(mat.shininess));
+    const std::string name = spec.material.uniform_name(m);
+    if (m.semantic == "ambient") colour(m, name, mat.ambient, out);
+    if (m.semantic == "diffuse") colour(m, name, mat.diffuse, out);
+    if (m.semantic == "specular") colour(m, name, mat.specular, out);
+    if (m.semantic == "shininess" && !m.is_constant()) out.emplace_back(name, scalar(mat.shininess));
   }
+  fixed_uniforms(spec, active, out);
   for (const auto& light : spec.lights) {
     switch (light.kind) {
       case spec::LightKind::Directional: light_uniforms(light, probe.scene.dir_lights, spec, view, out); break;

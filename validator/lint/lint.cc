@@ -1,5 +1,7 @@
 #include "lint/lint.h"
 
+#include <algorithm>
+
 #include "common/strings.h"
 #include "lint/rules.h"
 
@@ -49,7 +51,9 @@ std::vector<std::string> terms_fed_by(const std::string& semantic, const std::st
   // Every lit term: a transform or a light's geometry changes them all.
   const V lit = {"ambient", "diffuse", "specular", "attenuation", "spot", "on_flags", "sum",
                  "interpolation", "elements"};
-  if (semantic == "model" || semantic == "view" || semantic == "projection") {
+  if (semantic == "model" || semantic == "view" || semantic == "projection" ||
+      semantic == "modelview" || semantic == "mvp" || semantic == "view_projection" ||
+      semantic == "normal_matrix" || semantic == "view_normal_matrix") {
     V all = lit;
     all.push_back("normal_transform");
     all.push_back("position");
@@ -94,33 +98,70 @@ int LintResult::stopping() const {
   return n;
 }
 
+namespace {
+
+std::string transform_role(const std::string& semantic) {
+  if (semantic == "eye") return "the camera position";
+  if (semantic == "mvp") return "the model-view-projection matrix";
+  if (semantic == "view_projection") return "the view-projection matrix";
+  if (semantic == "normal_matrix") return "the model's normal matrix";
+  if (semantic == "view_normal_matrix") return "the modelview's normal matrix";
+  return "the " + semantic + " matrix";
+}
+
+// Adds one spec uniform; a name already there (colours sharing one uniform, a "times" shared by
+// several colours) is one uniform feeding both: its roles and terms are merged.
+void add_expected(std::vector<ExpectedUniform>& out, std::string name, const spec::Field& f,
+                  spec::GlslType type, std::string role, const std::string& semantic,
+                  const std::string& light) {
+  auto terms = terms_fed_by(semantic, light);
+  for (auto& e : out) {
+    if (e.name != name) continue;
+    const auto word = role.rfind(' ');  // "the point light's specular" → "specular"
+    const std::string what = word == std::string::npos ? role : role.substr(word + 1);
+    if (e.role.find(what) == std::string::npos) e.role += " and " + what;
+    for (const auto& t : terms)
+      if (std::find(e.terms.begin(), e.terms.end(), t) == e.terms.end()) e.terms.push_back(t);
+    e.required |= f.required;
+    return;
+  }
+  out.push_back({std::move(name), type, std::move(role), f.where, semantic, f.required,
+                 std::move(terms)});
+}
+
+// A struct's uniforms (of element `index` of an array): its members but the constants, and the
+// float "times" uniforms its colours are multiplied by.
+void add_struct(std::vector<ExpectedUniform>& out, const spec::StructUniform& u, int index,
+                const std::string& owner, const std::string& light) {
+  for (const auto& m : u.members) {
+    if (m.is_constant()) continue;
+    add_expected(out, u.uniform_name(m, index), m, m.type, owner + " " + m.semantic, m.semantic,
+                 light);
+    if (!m.times.empty())
+      add_expected(out, m.times, m, spec::GlslType::Float, owner + " intensity", m.semantic, light);
+  }
+}
+
+}  // namespace
+
 std::vector<ExpectedUniform> expected_uniforms(const spec::Spec& spec) {
   std::vector<ExpectedUniform> out;
-  auto add = [&](std::string name, const spec::Field& f, std::string role, std::string semantic,
-                 const std::string& light) {
-    ExpectedUniform e{std::move(name), f.type, std::move(role), f.where, semantic, f.required,
-                      terms_fed_by(semantic, light)};
-    out.push_back(std::move(e));
-  };
   for (const auto& t : spec.transforms)
-    add(t.name, t, t.semantic == "eye" ? "the camera position" : "the " + t.semantic + " matrix",
-        t.semantic, "");
-  for (const auto& m : spec.material.members)
-    add(spec.material.name + "." + m.name, m, "the material's " + m.semantic, m.semantic, "");
+    add_expected(out, t.name, t, t.type, transform_role(t.semantic), t.semantic, "");
+  add_struct(out, spec.material, -1, "the material's", "");
   for (const auto& light : spec.lights) {
     const auto& u = light.uniform;
     const std::string kind = spec::light_kind_name(light.kind);
     const int n = u.array_size.value_or(0);
-    for (int i = 0; i < std::max(n, 1); ++i) {
-      const std::string base = n > 0 ? u.name + "[" + std::to_string(i) + "]" : u.name;
-      for (const auto& m : u.members)
-        add(base + "." + m.name, m, "the " + kind + " light's " + m.semantic, m.semantic, kind);
-    }
-    if (u.count) add(u.count->name, *u.count, "the number of " + kind + " lights", "count", kind);
+    for (int i = 0; i < std::max(n, 1); ++i)
+      add_struct(out, u, n > 0 ? i : -1, "the " + kind + " light's", kind);
+    if (u.count)
+      add_expected(out, u.count->name, *u.count, u.count->type, "the number of " + kind + " lights",
+                   "count", kind);
   }
   if (spec.global_ambient)
-    add(spec.global_ambient->name, *spec.global_ambient, "the scene's global ambient colour",
-        "ambient", "");
+    add_expected(out, spec.global_ambient->name, *spec.global_ambient, spec.global_ambient->type,
+                 "the scene's global ambient colour", "ambient", "");
   return out;
 }
 

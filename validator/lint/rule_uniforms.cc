@@ -142,6 +142,10 @@ class UniformRule : public Rule {
       // A uniform of a light the selected scene leaves out belongs to another stage: not unknown.
       const auto& later = in.spec.out_of_scene;
       if (std::find(later.begin(), later.end(), root_name(d.name)) != later.end()) continue;
+      // A uniform outside the model that the spec's "set" gives a value.
+      const auto& fixed = in.spec.set;
+      if (std::any_of(fixed.begin(), fixed.end(), [&](const auto& f) { return f.name == d.name; }))
+        continue;
       unknown.push_back(&d);
     }
 
@@ -198,11 +202,13 @@ class UniformRule : public Rule {
 
     for (const auto* d : unknown) {
       if (taken.count(d) || !d->live) continue;
-      std::string hint = "set it from the host, or make it a constant or a local variable";
+      const std::string fixed = "if the host gives it a fixed value, add it to the spec's \"set\" "
+                                "(\"set\": {\"" + d->name + "\": VALUE})";
+      std::string hint = fixed + "; else make it a constant or a local variable";
       for (const auto& e : expected) {
         if (near_name(e.name, d->name) || (parent_of(e.name) == parent_of(d->name) &&
                                            synonyms(leaf_of(e.name), leaf_of(d->name)))) {
-          hint = "did you mean '" + e.name + "'? the host sets that name";
+          hint = "did you mean '" + e.name + "'? the host sets that name; " + fixed;
           break;
         }
       }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/strings.h"
+#include "spec/spec_sections.h"
 
 namespace fiatlux::spec {
 
@@ -12,7 +13,7 @@ Status load_scenes(const SpecReader& r, const nlohmann::json& scenes, Spec& spec
   for (auto it = scenes.begin(); it != scenes.end(); ++it) {
     const std::string sp = SpecReader::child(ptr, it.key());
     const auto& j = it.value();
-    if (auto s = r.check_keys(j, sp, {"description", "lights", "terms"}, {"lights"}); !s) return s;
+    if (auto s = r.check_keys(j, sp, {"description", "lights", "terms", "set"}, {"lights"}); !s) return s;
     Scene scene;
     scene.name = it.key();
     scene.where = r.key_location(sp);
@@ -56,6 +57,9 @@ Status load_scenes(const SpecReader& r, const nlohmann::json& scenes, Spec& spec
         scene.terms.push_back(terms[i].get<std::string>());
       }
     }
+    if (j.contains("set")) {
+      if (auto s = load_set(r, j.at("set"), SpecReader::child(sp, "set"), scene.set); !s) return s;
+    }
     spec.scenes.push_back(std::move(scene));
   }
   return ok_status();
@@ -82,12 +86,22 @@ Expected<Spec> select_scene(const Spec& spec, const std::string& name) {
   out.scene = scene->name;
   out.scene_terms = scene->terms;
   out.lights.clear();
+  for (const auto& f : scene->set) {  // the scene's values override the spec's
+    auto same = [&](const FixedUniform& g) { return g.name == f.name; };
+    out.set.erase(std::remove_if(out.set.begin(), out.set.end(), same), out.set.end());
+    out.set.push_back(f);
+  }
   for (const auto& light : spec.lights) {
     int count = 0;
     for (const auto& [kind, n] : scene->lights)
       if (kind == light.kind) count = n;
     if (count == 0) {
-      out.out_of_scene.push_back(light.uniform.name);
+      if (!light.uniform.flat()) out.out_of_scene.push_back(light.uniform.name);
+      for (const auto& m : light.uniform.members) {  // flat: top-level uniforms of their own
+        if (m.is_constant()) continue;
+        if (light.uniform.flat()) out.out_of_scene.push_back(m.name);
+        if (!m.times.empty()) out.out_of_scene.push_back(m.times);
+      }
       if (light.uniform.count) out.out_of_scene.push_back(light.uniform.count->name);
       continue;
     }

@@ -75,6 +75,11 @@ const Field* StructUniform::member(const std::string& semantic) const {
   return nullptr;
 }
 
+std::string StructUniform::uniform_name(const Field& m, int index) const {
+  if (flat()) return m.name;
+  return (index >= 0 ? name + "[" + std::to_string(index) + "]" : name) + "." + m.name;
+}
+
 const Field* Spec::attribute(const std::string& semantic) const {
   for (const auto& f : attributes)
     if (f.semantic == semantic) return &f;

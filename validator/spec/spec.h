@@ -31,11 +31,28 @@ struct Field {
   // shader may not need it (a view-space shader never reads the eye position).
   bool required = false;
   Location where;               // the field's object in the spec file
+  // "constant": the shaders hard-code the quantity (shininess 32): no uniform (`name` is empty),
+  // the value in `constant` (one number, or three for a colour); the reference uses it and the
+  // probes do not sweep it. "fit": true (shininess only) has a failing specular term measure it.
+  std::optional<std::vector<double>> constant;
+  bool fit = false;
+  // "scale": a number the shaders multiply the uniform by (0.1 * lightColor as the ambient).
+  double scale = 1.0;
+  // "times": a float uniform the shaders multiply this one by (lightIntensity * lightColor); the
+  // host gives it kIntensity and the colour divided by it.
+  std::string times;
+  bool is_constant() const { return constant.has_value(); }
 };
 
-// A struct uniform (the material or a light): a single instance or an array of them.
+// The value the host gives every "times" uniform (a light's intensity).
+inline constexpr double kIntensity = 2.0;
+
+// A struct uniform (the material or a light): a single instance or an array of them. With no
+// instance name it is flat: each member is a top-level uniform of its own name ("kd", "lightPos").
+// Colour members (ambient, diffuse, specular) may share one uniform ("color" for both diffuse and
+// specular).
 struct StructUniform {
-  std::string name;               // instance name: "dirLight", "pointLights"
+  std::string name;               // instance name: "dirLight", "pointLights"; "" when flat
   std::vector<Field> members;     // by semantic
   std::optional<int> array_size;  // set when the uniform is an array of structs
   std::optional<Field> count;     // optional count uniform for arrays ("numPointLights")
@@ -43,6 +60,10 @@ struct StructUniform {
   Location where;
 
   const Field* member(const std::string& semantic) const;
+  bool flat() const { return name.empty(); }
+  // The full uniform name of member `m` (of element `index` of an array): "dirLight.dir",
+  // "pointLights[2].pos", or, flat, "lightPos".
+  std::string uniform_name(const Field& m, int index = -1) const;
 };
 
 // The model's kinds of light (model/kinds.h): one definition for the spec and the model.
@@ -105,14 +126,25 @@ struct HostConventions {
       "getUniformLocation", "uniformLocation"};
 };
 
+// A value "set" gives a uniform outside the model ("phong": 1, "mode": 3, "tint": [1, 1, 1]):
+// numbers (one to four, or a bool as 0/1), sent in the type the shaders declare.
+struct FixedUniform {
+  std::string name;
+  std::vector<double> value;
+  bool boolean = false;  // written as true/false
+  Location where;
+};
+
 // A stage of the assignment: the lights it uses (kind, how many) and, optionally, its terms.
 struct Scene {
   std::string name;
   std::string description;
   std::vector<std::pair<LightKind, int>> lights;
   std::vector<std::string> terms;  // empty: every term its lights call for
+  std::vector<FixedUniform> set;  // "set": its own values, overriding the spec's
   Location where;
 };
+
 
 // How points are taken (report/score.h says the arithmetic).
 struct Scoring {
@@ -140,6 +172,7 @@ struct Spec {
   std::vector<Light> lights;       // at most one entry per kind
   Conventions conventions;
   std::optional<Field> global_ambient;  // the scene's one ambient colour, when "ambient": "global"
+  std::vector<FixedUniform> set;  // "set": uniforms outside the model, given fixed values
   Tolerance tolerance;
   std::vector<std::string> accepted_variants;
   HostConventions host;

@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <regex>
 
 #include "common/limits.h"
@@ -32,7 +33,8 @@ class Loader {
                                 "attributes", "transforms", "material", "lights", "conventions",
                                 "global_ambient",
                                 "tolerance", "accepted_variants", "host", "points", "scoring",
-                                "partial", "partial_round_to", "partial_rounding", "scenes"},
+                                "partial", "partial_round_to", "partial_rounding", "scenes",
+                                "set"},
                                {"spec_version", "name", "glsl", "attributes", "transforms",
                                 "material", "lights"});
         !s)
@@ -59,18 +61,79 @@ class Loader {
                         spec_.attributes, /*attribute=*/true);
         !s)
       return s;
-    // Lighting in view space needs no camera position (the eye is the origin there).
-    if (auto s = fields(root.at("transforms"), "/transforms", {"model", "view", "projection", "eye"},
-                        spec_.transforms, false,
-                        spec_.conventions.lights_in_view_space ? std::vector<std::string>{"eye"}
-                                                               : std::vector<std::string>{});
-        !s)
-      return s;
+    if (auto s = transforms(root.at("transforms"), "/transforms"); !s) return s;
     if (auto s = struct_uniform(root.at("material"), "/material", required_material_members(),
                                 spec_.material, /*allow_array=*/false);
         !s)
       return s;
     if (auto s = lights(root.at("lights"), "/lights"); !s) return s;
+    if (auto s = global_ambient(root); !s) return s;
+    if (root.contains("tolerance")) {
+      if (auto s = load_tolerance(r_, root.at("tolerance"), "/tolerance", spec_); !s) return s;
+    }
+    if (root.contains("accepted_variants")) {
+      if (auto s = load_variants(r_, root.at("accepted_variants"), "/accepted_variants", spec_); !s)
+        return s;
+    }
+    if (root.contains("host")) {
+      if (auto s = load_host(r_, root.at("host"), "/host", spec_); !s) return s;
+    }
+    if (auto s = root.contains("points") ? load_points(r_, root.at("points"), "/points", spec_)
+                                         : ok_status();
+        !s)
+      return s;
+    if (auto s = load_scoring(r_, root, spec_); !s) return s;
+    if (root.contains("set")) {
+      if (auto s = load_set(r_, root.at("set"), "/set", spec_.set); !s) return s;
+    }
+    if (root.contains("scenes")) {
+      if (auto s = load_scenes(r_, root.at("scenes"), spec_); !s) return s;
+    }
+    return unique_names();
+  }
+
+ private:
+  // The transforms the program takes: model, view, projection and eye, or in their place the
+  // products a course passes (modelview, mvp, view_projection) and a normal matrix (mat3 or mat4,
+  // of the model or of the modelview). Every one is optional but the program must reach clip
+  // space, and see world space (lights in world space: the model matrix) or view space (the
+  // modelview, or model and view). Lighting in view space needs no camera position.
+  Status transforms(const json& j, const std::string& ptr) {
+    const std::vector<std::string> all = {"model", "view", "projection", "eye", "modelview", "mvp",
+                                          "view_projection", "normal_matrix", "view_normal_matrix"};
+    std::vector<std::string> optional = all;
+    if (!spec_.conventions.lights_in_view_space)
+      optional.erase(std::find(optional.begin(), optional.end(), "eye"));
+    if (auto s = fields(j, ptr, all, spec_.transforms, false, optional); !s) return s;
+    auto has = [&](const char* t) { return spec_.transform(t) != nullptr; };
+    const bool clip = has("mvp") || (has("view_projection") && has("model")) ||
+                      (has("projection") && (has("modelview") || (has("view") && has("model"))));
+    const bool view = has("modelview") || (has("model") && has("view"));
+    const bool lit = spec_.conventions.lights_in_view_space ? view : has("model");
+    if (!clip || !lit)
+      return r_.error_at(ptr, !clip ? "the transforms do not take a vertex to clip space"
+                                    : spec_.conventions.lights_in_view_space
+                                          ? "lighting in view space needs \"modelview\", or "
+                                            "\"model\" and \"view\""
+                                          : "lighting in world space needs \"model\"",
+                         "give \"model\", \"view\" and \"projection\", or the products the "
+                         "program takes (\"modelview\", \"mvp\", \"view_projection\")");
+    for (const auto& f : spec_.transforms) {
+      const bool normal = f.semantic == "normal_matrix" || f.semantic == "view_normal_matrix";
+      const bool ok = f.semantic == "eye" ? f.type == GlslType::Vec3
+                      : normal ? f.type == GlslType::Mat3 || f.type == GlslType::Mat4
+                               : f.type == GlslType::Mat4;
+      if (!ok)
+        return r_.error_at(SpecReader::child(SpecReader::child(ptr, f.semantic), "type"),
+                           "the model needs \"" + f.semantic + "\" to be a " +
+                               (f.semantic == "eye" ? "vec3" : normal ? "mat3 or a mat4" : "mat4") +
+                               ", not a " + glsl_type_name(f.type));
+    }
+    return ok_status();
+  }
+
+  // "global_ambient": present exactly when "conventions": {"ambient": "global"}.
+  Status global_ambient(const json& root) {
     if (spec_.conventions.global_ambient != root.contains("global_ambient")) {
       return spec_.conventions.global_ambient
                  ? r_.error_at("", "\"conventions\": {\"ambient\": \"global\"} needs a top-level "
@@ -88,28 +151,9 @@ class Loader {
         return r_.error_at("/global_ambient/type", "the global ambient light must be a vec3");
       spec_.global_ambient = *f;
     }
-    if (root.contains("tolerance")) {
-      if (auto s = load_tolerance(r_, root.at("tolerance"), "/tolerance", spec_); !s) return s;
-    }
-    if (root.contains("accepted_variants")) {
-      if (auto s = load_variants(r_, root.at("accepted_variants"), "/accepted_variants", spec_); !s)
-        return s;
-    }
-    if (root.contains("host")) {
-      if (auto s = load_host(r_, root.at("host"), "/host", spec_); !s) return s;
-    }
-    if (auto s = root.contains("points") ? load_points(r_, root.at("points"), "/points", spec_)
-                                         : ok_status();
-        !s)
-      return s;
-    if (auto s = load_scoring(r_, root, spec_); !s) return s;
-    if (root.contains("scenes")) {
-      if (auto s = load_scenes(r_, root.at("scenes"), spec_); !s) return s;
-    }
-    return unique_names();
+    return ok_status();
   }
 
- private:
   Status glsl(const json& j, const std::string& ptr) {
     if (auto s = r_.check_keys(j, ptr, {"versions", "profiles"}, {"versions"}); !s) return s;
     const auto& versions = j.at("versions");
@@ -182,9 +226,10 @@ class Loader {
   }
 
   Expected<Field> field(const json& j, const std::string& ptr, const std::string& semantic,
-                        bool attribute) {
+                        bool attribute, const std::vector<std::string>& extra = {}) {
     std::vector<std::string> keys = {"name", "type", "required"};
     if (attribute) keys.push_back("location");
+    keys.insert(keys.end(), extra.begin(), extra.end());
     if (auto s = r_.check_keys(j, ptr, keys, {"name", "type"}); !s) return s.error();
     Field f;
     f.semantic = semantic;
@@ -213,20 +258,104 @@ class Loader {
     return f;
   }
 
+  // A struct member: a uniform (a colour may add "scale" and "times"), or {"constant": ...} for a
+  // quantity the shaders hard-code (colours, shininess, the attenuation coefficients, the
+  // exponent).
+  Expected<Field> member_field(const json& j, const std::string& ptr, const RequiredMember& m) {
+    const std::string sem = m.semantic;
+    const bool colour = sem == "ambient" || sem == "diffuse" || sem == "specular";
+    const bool may_be_constant = colour || sem == "shininess" || sem == "attenuation" ||
+                                 sem == "constant" || sem == "linear" || sem == "quadratic" ||
+                                 sem == "exponent";
+    if (j.is_object() && j.contains("constant")) {
+      if (!may_be_constant)
+        return r_.error_at(SpecReader::child(ptr, "constant"),
+                           "\"" + sem + "\" cannot be a constant",
+                           "constants are for colours, shininess, the attenuation coefficients "
+                           "and the spot exponent; give it a uniform {\"name\", \"type\"}");
+      std::vector<std::string> keys = {"constant"};
+      if (sem == "shininess") keys.push_back("fit");
+      if (auto s = r_.check_keys(j, ptr, keys, {"constant"}); !s) return s.error();
+      return constant_field(j, ptr, m);
+    }
+    auto f = field(j, ptr, sem, false,
+                   colour ? std::vector<std::string>{"scale", "times"} : std::vector<std::string>{});
+    if (!f) return f;
+    if (j.contains("scale")) {
+      auto sc = r_.get_number(j, ptr, "scale", 0.0, 1e30);
+      if (!sc) return sc.error();
+      if (*sc <= 0.0)
+        return r_.error_at(SpecReader::child(ptr, "scale"), "a scale must be above 0",
+                           "write the number the shaders multiply the uniform by, such as 0.1");
+      f->scale = *sc;
+    }
+    if (j.contains("times")) {
+      auto t = r_.get_string(j, ptr, "times");
+      if (!t) return t.error();
+      if (!is_identifier(*t))
+        return r_.error_at(SpecReader::child(ptr, "times"),
+                           "\"" + *t + "\" is not a GLSL identifier",
+                           "name the float uniform the colour is multiplied by");
+      f->times = *t;
+    }
+    return f;
+  }
+
+  // {"constant": 32} or, for a colour, {"constant": [0.5, 0.5, 0.5]} (a number is grey).
+  Expected<Field> constant_field(const json& j, const std::string& ptr, const RequiredMember& m) {
+    Field f;
+    f.semantic = m.semantic;
+    f.type = m.type;
+    f.where = r_.value_location(ptr);
+    const std::string cp = SpecReader::child(ptr, "constant");
+    const auto& c = j.at("constant");
+    const bool vec = m.type == GlslType::Vec3;
+    std::vector<double> v;
+    if (c.is_number()) {
+      v.assign(vec ? 3 : 1, c.get<double>());
+    } else if (vec && c.is_array() && c.size() == 3 &&
+               std::all_of(c.begin(), c.end(), [](const json& x) { return x.is_number(); })) {
+      for (const auto& x : c) v.push_back(x.get<double>());
+    } else {
+      return r_.error_at(cp, std::string("\"") + m.semantic + "\" needs a constant " +
+                                 (vec ? "colour: a number or three" : "number"),
+                         vec ? "for example [0.5, 0.5, 0.5]" : "for example 32");
+    }
+    for (double x : v)
+      if (!std::isfinite(x) || x < 0.0)
+        return r_.error_at(cp, "a constant must be a finite number ≥ 0");
+    if (m.semantic == std::string("shininess") && v[0] <= 0.0)
+      return r_.error_at(cp, "a constant shininess must be above 0");
+    f.constant = v;
+    if (j.contains("fit")) {
+      auto fit = r_.get_bool(j, ptr, "fit");
+      if (!fit) return fit.error();
+      f.fit = *fit;
+    }
+    return f;
+  }
+
   Status struct_uniform(const json& j, const std::string& ptr,
                         const std::vector<RequiredMember>& required, StructUniform& out,
                         bool allow_array) {
     std::vector<std::string> keys = {"name", "members"};
     if (allow_array) keys.push_back("array");
-    if (auto s = r_.check_keys(j, ptr, keys, {"name", "members"}); !s) return s;
+    if (auto s = r_.check_keys(j, ptr, keys, {"members"}); !s) return s;
     out.where = r_.value_location(ptr);
-    auto name = r_.get_string(j, ptr, "name");
-    if (!name) return name.error();
-    if (!is_identifier(*name)) {
-      return r_.error_at(SpecReader::child(ptr, "name"),
-                         "\"" + *name + "\" is not a GLSL identifier");
+    if (j.contains("name")) {  // without one, flat: each member a top-level uniform of its name
+      auto name = r_.get_string(j, ptr, "name");
+      if (!name) return name.error();
+      if (!is_identifier(*name)) {
+        return r_.error_at(SpecReader::child(ptr, "name"),
+                           "\"" + *name + "\" is not a GLSL identifier");
+      }
+      out.name = *name;
     }
-    out.name = *name;
+    if (out.flat() && j.contains("array"))
+      return r_.error_at(SpecReader::child(ptr, "array"),
+                         "an array of lights needs the struct's instance name",
+                         "add \"name\": the array's name (\"pointLights\"); lights given as "
+                         "separate uniforms cannot be an array");
     const std::string mptr = SpecReader::child(ptr, "members");
     std::vector<std::string> semantics;
     for (const auto& m : required) semantics.push_back(m.semantic);
@@ -243,8 +372,12 @@ class Loader {
     for (const auto& m : required) {
       if (m.optional && !members.contains(m.semantic)) continue;
       const std::string fp = SpecReader::child(mptr, m.semantic);
-      auto f = field(members.at(m.semantic), fp, m.semantic, false);
+      auto f = member_field(members.at(m.semantic), fp, m);
       if (!f) return f.error();
+      if (f->is_constant()) {
+        out.members.push_back(*f);
+        continue;
+      }
       if (f->type != m.type) {
         return r_.error_at(SpecReader::child(fp, "type"),
                            "the model needs \"" + std::string(m.semantic) + "\" to be a " +
@@ -292,22 +425,47 @@ class Loader {
     return ok_status();
   }
 
-  // Two semantics mapped to the same top-level uniform name would make the check ambiguous.
   // Two semantics bound to one name: the host would set one uniform for both, and the check would
   // feed one quantity's value where the other is read. Each struct's members, the vertex inputs,
-  // and every uniform name (transforms, structs, counts, the global ambient) must be distinct.
+  // and every uniform name (transforms, structs, counts, the global ambient) must be distinct;
+  // only a struct's colours (ambient, diffuse, specular) may share one uniform, with one "times".
+  static bool colour(const Field& f) {
+    return f.semantic == "ambient" || f.semantic == "diffuse" || f.semantic == "specular";
+  }
   static Status unique_members(const std::vector<Field>& fields, const std::string& owner) {
     for (size_t i = 0; i < fields.size(); ++i)
-      for (size_t k = 0; k < i; ++k)
-        if (fields[i].name == fields[k].name)
-          return make_error(ErrorKind::Input,
-                            owner + " binds \"" + fields[k].semantic + "\" and \"" +
-                                fields[i].semantic + "\" to the same name \"" + fields[i].name +
-                                "\" (also at " + fields[k].where.str() + ")",
-                            fields[i].where,
-                            "give each its own name: one uniform cannot hold two of the model's "
-                            "quantities here");
+      for (size_t k = 0; k < i; ++k) {
+        if (fields[i].is_constant() || fields[i].name != fields[k].name) continue;
+        const bool shared = colour(fields[i]) && colour(fields[k]);
+        if (shared && fields[i].times == fields[k].times) continue;
+        return make_error(ErrorKind::Input,
+                          owner + " binds \"" + fields[k].semantic + "\" and \"" +
+                              fields[i].semantic + "\" to the same name \"" + fields[i].name +
+                              "\" (also at " + fields[k].where.str() + ")",
+                          fields[i].where,
+                          shared ? "colours sharing one uniform must share its \"times\" too"
+                                 : "give each its own name: only the colours (ambient, diffuse, "
+                                   "specular) may share one uniform");
+      }
     return ok_status();
+  }
+
+  // The top-level uniform names a struct contributes: its instance name, or, flat, each member's
+  // (a shared colour once), and each "times" uniform once.
+  static void struct_names(const StructUniform& u,
+                           std::vector<std::pair<std::string, Location>>& names) {
+    std::vector<std::string> seen;
+    auto once = [&](const std::string& n, const Location& at) {
+      if (std::find(seen.begin(), seen.end(), n) != seen.end()) return;
+      seen.push_back(n);
+      names.emplace_back(n, at);
+    };
+    if (!u.flat()) names.emplace_back(u.name, u.where);
+    for (const auto& m : u.members) {
+      if (m.is_constant()) continue;
+      if (u.flat()) once(m.name, m.where);
+      if (!m.times.empty()) once(m.times, m.where);
+    }
   }
 
   Status unique_names() {
@@ -321,11 +479,21 @@ class Loader {
     std::vector<std::pair<std::string, Location>> names;
     if (spec_.global_ambient) names.emplace_back(spec_.global_ambient->name, spec_.global_ambient->where);
     for (const auto& f : spec_.transforms) names.emplace_back(f.name, f.where);
-    names.emplace_back(spec_.material.name, spec_.material.where);
+    struct_names(spec_.material, names);
     for (const auto& l : spec_.lights) {
-      names.emplace_back(l.uniform.name, l.uniform.where);
+      struct_names(l.uniform, names);
       if (l.uniform.count) names.emplace_back(l.uniform.count->name, l.uniform.count->where);
     }
+    const size_t model_names = names.size();
+    for (const auto& scene : spec_.scenes)  // a scene's "set" may override the spec's, no more
+      for (const auto& f : scene.set)
+        for (size_t k = 0; k < model_names; ++k)
+          if (names[k].first == f.name)
+            return make_error(ErrorKind::Input,
+                              "\"set\" gives a value to \"" + f.name +
+                                  "\", a uniform of the model (at " + names[k].second.str() + ")",
+                              f.where, "the probes set the model's uniforms; remove it from \"set\"");
+    for (const auto& f : spec_.set) names.emplace_back(f.name, f.where);
     for (size_t i = 0; i < names.size(); ++i) {
       for (size_t k = 0; k < i; ++k) {
         if (names[i].first == names[k].first) {

@@ -203,4 +203,34 @@ Status load_scoring(const SpecReader& r, const json& root, Spec& spec) {
   return ok_status();
 }
 
+Status load_set(const SpecReader& r, const nlohmann::json& j, const std::string& ptr,
+                std::vector<FixedUniform>& out) {
+  if (auto s = r.expect_object(j, ptr); !s) return s;
+  static const std::regex identifier("[A-Za-z_][A-Za-z0-9_]*(\\[[0-9]+\\])?(\\.[A-Za-z_][A-Za-z0-9_]*)*");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string vp = SpecReader::child(ptr, it.key());
+    FixedUniform f;
+    f.name = it.key();
+    f.where = r.key_location(vp);
+    if (!std::regex_match(f.name, identifier))
+      return r.error_at(vp, "\"" + f.name + "\" is not a uniform name",
+                        "a GLSL identifier, as the shaders declare it");
+    const auto& v = it.value();
+    if (v.is_boolean()) {
+      f.boolean = true;
+      f.value = {v.get<bool>() ? 1.0 : 0.0};
+    } else if (v.is_number()) {
+      f.value = {v.get<double>()};
+    } else if (v.is_array() && !v.empty() && v.size() <= 4 &&
+               std::all_of(v.begin(), v.end(), [](const nlohmann::json& x) { return x.is_number(); })) {
+      for (const auto& x : v) f.value.push_back(x.get<double>());
+    } else {
+      return r.error_at(vp, "a fixed uniform's value is a number, a bool or up to 4 numbers",
+                        "for example \"mode\": 3, \"useTexture\": false or \"tint\": [1, 1, 1]");
+    }
+    out.push_back(std::move(f));
+  }
+  return ok_status();
+}
+
 }  // namespace fiatlux::spec

@@ -23,6 +23,9 @@ Status load_variants(const SpecReader& r, const nlohmann::json& j, const std::st
 Status load_host(const SpecReader& r, const nlohmann::json& j, const std::string& ptr, Spec& spec);
 // The top-level "scoring", "partial", "partial_round_to" and "partial_rounding", when present.
 Status load_scoring(const SpecReader& r, const nlohmann::json& root, Spec& spec);
+// "set": {"phong": 1, "mode": 3, "tint": [1, 0.5, 0]}: fixed values of uniforms outside the model.
+Status load_set(const SpecReader& r, const nlohmann::json& j, const std::string& ptr,
+                std::vector<FixedUniform>& out);
 Status load_points(const SpecReader& r, const nlohmann::json& j, const std::string& ptr,
                    Spec& spec);
 

@@ -184,9 +184,10 @@ TEST(SpecLoader, SameUniformNameTwice) {
 // Two of the model's quantities bound to one GLSL name would load and then check the wrong
 // uniform: an error at the second binding, naming the first.
 TEST(SpecLoader, TwoQuantitiesBoundToOneNameAreRejected) {
-  auto msg = error_of(edited(R"("specular":  { "name": "specular",  "type": "vec3" },)",
-                             R"("specular":  { "name": "diffuse",  "type": "vec3" },)"));
-  EXPECT_NE(msg.find("the material binds \"diffuse\" and \"specular\" to the same name "
+  // (Colours may share one uniform: the material's shininess may not be its diffuse colour.)
+  auto msg = error_of(edited(R"("shininess": { "name": "shininess", "type": "float" })",
+                             R"("shininess": { "name": "diffuse", "type": "float" })"));
+  EXPECT_NE(msg.find("the material binds \"diffuse\" and \"shininess\" to the same name "
                      "\"diffuse\""),
             std::string::npos)
       << msg;
