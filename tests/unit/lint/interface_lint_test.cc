@@ -28,7 +28,8 @@ LintResult lint_case(const spec::Spec& spec, const std::string& dir) {
 }
 
 TEST(InterfaceLint, CorrectPairsAreCleanUnderTheirSpecs) {
-  for (const char* c : {"flat", "shared_color", "constants", "fixed_uniforms", "transforms"}) {
+  for (const char* c : {"flat", "shared_color", "constants", "constant_shininess", "fixed_uniforms",
+                        "transforms", "transforms_view"}) {
     const std::string dir = std::string("tests/conventions/") + c;
     auto spec = spec::load_spec(kSource + "/" + dir + "/spec.json");
     ASSERT_TRUE(spec.ok()) << spec.error().format();
@@ -46,8 +47,12 @@ TEST(InterfaceLint, TheSharedAndTimesUniformsAreExpectedOnce) {
   for (const auto& e : expected_uniforms(*spec)) {
     color += e.name == "light.color";
     intensity += e.name == "sunIntensity";
-    if (e.name == "light.color") EXPECT_EQ(e.role, "the point light's diffuse and specular");
-    if (e.name == "sunIntensity") EXPECT_EQ(e.type, spec::GlslType::Float);
+    if (e.name == "light.color") {
+      EXPECT_EQ(e.role, "the point light's diffuse and specular");
+    }
+    if (e.name == "sunIntensity") {
+      EXPECT_EQ(e.type, spec::GlslType::Float);
+    }
     EXPECT_NE(e.name, "") << "a constant has no uniform";
   }
   EXPECT_EQ(color, 1);

@@ -333,7 +333,7 @@ TEST(SpecInterface, TransformsThatCannotReachClipSpaceAreAnErrorWithAHint) {
 // Every spec of the corpus of interfaces loads.
 TEST(SpecInterface, TheCorpusSpecsLoad) {
   for (const char* dir : {"flat", "shared_color", "constants", "constant_shininess", "fixed_uniforms",
-                          "transforms"}) {
+                          "transforms", "transforms_view"}) {
     auto spec = load_spec(kSource + "/tests/conventions/" + dir + "/spec.json");
     EXPECT_TRUE(spec.ok()) << dir << ": " << (spec.ok() ? "" : spec.error().format());
   }
