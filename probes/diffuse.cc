@@ -9,7 +9,8 @@ std::vector<Probe> diffuse_probes(const CatalogueOptions& o) {
   Probe p;
   p.id = "diffuse.n_dot_l";
   p.term = Term::Diffuse;
-  p.description = "directional light, n over the whole sphere: n.l from -1 to 1";
+  p.description = std::string(o.lights.directional ? "directional" : "far point") +
+                  " light, n over the whole sphere: n.l from -1 to 1";
   p.camera = probe_camera(o.grid);
   p.scene.eye = p.camera.eye;
   p.scene.material = probe_material(16.0);

@@ -16,7 +16,8 @@ std::vector<Probe> specular_probes(const CatalogueOptions& o) {
     Probe p;
     p.id = "specular.shininess_" + std::to_string(static_cast<int>(shininess));
     p.term = Term::Specular;
-    p.description = "directional light, r.v across (-1, 1], shininess " +
+    p.description = std::string(o.lights.directional ? "directional" : "far point") +
+                    " light, r.v across (-1, 1], shininess " +
                     std::to_string(static_cast<int>(shininess));
     p.camera = probe_camera(o.grid);
     p.scene.eye = p.camera.eye;
