@@ -1,7 +1,8 @@
-// specular: r·v across (−1, 1] for shininess 1 … 1000 under a directional light, diffuse off.
-// Half the samples have normals spread over the sphere; the other half are aimed near the
-// highlight (n close to the half vector), where a high shininess has all its signal. The light
-// comes from the side, so reflect-sign, view-sign and half-vector mistakes give different values.
+// specular: r·v across (−1, 1] for shininess 1 … 1000 under a directional light (or, for a spec
+// with none, a far point light), diffuse off. Half the samples have normals spread over the
+// sphere; the other half are aimed near the highlight (n close to the half vector), where a high
+// shininess has all its signal. The light comes from the side, so reflect-sign, view-sign and
+// half-vector mistakes give different values.
 #include <cmath>
 
 #include "probes/catalogue.h"
@@ -9,13 +10,14 @@
 namespace fiatlux::probes {
 
 std::vector<Probe> specular_probes(const CatalogueOptions& o) {
-  if (!o.lights.directional) return {};
+  if (!o.lights.directional && !o.lights.point) return {};
   std::vector<Probe> out;
   for (double shininess : {1.0, 8.0, 64.0, 1000.0}) {
     Probe p;
     p.id = "specular.shininess_" + std::to_string(static_cast<int>(shininess));
     p.term = Term::Specular;
-    p.description = "directional light, r.v across (-1, 1], shininess " +
+    p.description = std::string(o.lights.directional ? "directional" : "far point") +
+                    " light, r.v across (-1, 1], shininess " +
                     std::to_string(static_cast<int>(shininess));
     p.camera = probe_camera(o.grid);
     p.scene.eye = p.camera.eye;
@@ -26,7 +28,7 @@ std::vector<Probe> specular_probes(const CatalogueOptions& o) {
     d.ambient = {0.2, 0.3, 0.1};
     d.diffuse = {0.8, 0.8, 0.8};
     d.specular = {1.0, 0.9, 0.8};
-    p.scene.dir_lights = {d};
+    light_from(o.lights, d, p.scene);
     const int n = p.camera.pixels();
     const glm::dvec3 l = -d.dir;
     const double spread = 1.5 / std::sqrt(shininess);  // where pow(r·v, α) is not yet tiny
