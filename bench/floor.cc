@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     o.cost = mode != "check-nocost";
     o.parallel = mode != "check-serial";
     auto r = check::run_check(*spec, *vs, *fs, o);
-    if (r.verdict != "pass") return 1;
+    if (r.verdict != check::Verdict::Pass) return 1;
   } else {
     // "harness" draws the mesh probes' capture pass beside, as the check does (harness/capture.h);
     // "harness-inline" draws it after the points, on this thread.

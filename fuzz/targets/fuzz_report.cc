@@ -136,9 +136,9 @@ check::RenderImage render(ByteReader& in) {
 
 check::CheckResult check_result(ByteReader& in) {
   check::CheckResult r;
-  const char* const verdicts[] = {"pass", "fail", "error"};
-  const int v = in.small(3);
-  r.verdict = v < 3 ? verdicts[v] : in.text(8);
+  const check::Verdict verdicts[] = {check::Verdict::Pass, check::Verdict::Fail,
+                                     check::Verdict::Error};
+  r.verdict = verdicts[in.small(2)];
   for (int i = in.small(6); i > 0; --i) r.lint.diagnostics.report(diagnostic(in));
   for (int i = in.small(2); i > 0; --i) r.driver.report(diagnostic(in));
   r.lint.compiled.vertex_ok = in.flag();

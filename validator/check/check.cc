@@ -183,7 +183,7 @@ Plan plan_check(const spec::Spec& spec, const CheckOptions& options) {
 void stop_at_lint(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
                   const CheckOptions& options, BackendSource& source, CheckResult& out) {
   const bool compiled = out.lint.compiled.ok();
-  out.verdict = "fail";
+  out.verdict = Verdict::Fail;
   out.notes.push_back(compiled ? "the harness cannot feed this interface (see the lint errors): "
                                  "nothing was rendered"
                                : "the shaders do not compile or link: nothing was rendered");
@@ -213,7 +213,7 @@ std::optional<harness::DriverProgram> build_stage(const spec::Spec& spec, harnes
   for (const auto& a : out.lint.compiled.reflection.attributes)
     if (a.location >= 0) program.fixed_inputs.emplace_back(a.name, a.location);
   if (!program.build.ok) {
-    out.verdict = "fail";
+    out.verdict = Verdict::Fail;
     out.notes.push_back(
         "glslang accepted the pair but the GL driver rejects it (the renderer "
         "line names it): see its messages");
@@ -243,7 +243,7 @@ std::optional<Drawn> draw_stage(harness::Harness& harness, const harness::Driver
   std::string failed;
   auto points = harness.run_all(program, plan.catalogue, &failed);
   if (!points) {
-    out.verdict = "error";
+    out.verdict = Verdict::Error;
     out.error =
         (failed.empty() ? "point probes" : "probe " + failed) + ": " + points.error().message;
     return std::nullopt;
@@ -263,7 +263,7 @@ std::optional<Drawn> draw_stage(harness::Harness& harness, const harness::Driver
     const auto& probe = plan.meshes[i];
     auto r = harness.run_mesh(program, probe, i < d.seen.size() ? &d.seen[i] : nullptr);
     if (!r) {
-      out.verdict = "error";
+      out.verdict = Verdict::Error;
       out.error = "probe " + probe.id + ": " + r.error().message;
       return std::nullopt;
     }
@@ -322,7 +322,7 @@ void report_stage(const spec::Spec& spec, const SourceFile& vertex, const Source
         if (std::find(out.mistakes.begin(), out.mistakes.end(), m) == out.mistakes.end())
           out.mistakes.push_back(m);
   }
-  out.verdict = failed ? "fail" : "pass";
+  out.verdict = failed ? Verdict::Fail : Verdict::Pass;
   note_source_variants(vertex, fragment, out.terms);
   link_lint_to_terms(spec, out);
 }
@@ -361,7 +361,7 @@ void run_stages(const spec::Spec& spec, const SourceFile& vertex, const SourceFi
   if (!prefetch.overlapped() && !options.parallel) driver = choose_driver_settings(options.quality);
   auto backend = timed(out.timings.context_ms, [&] { return source.get(); });
   if (!backend) {
-    out.verdict = "error";
+    out.verdict = Verdict::Error;
     out.error = backend.error().message;
     return;
   }

@@ -21,6 +21,11 @@ namespace fiatlux::check {
 enum class TermStatus { Pass, Fail, Skipped };
 const char* term_status_name(TermStatus s);
 
+// A check's outcome: the shaders pass, the shaders fail, or the check could not run (not the
+// student's fault). `verdict_name` is the word every report writes.
+enum class Verdict { Pass, Fail, Error };
+const char* verdict_name(Verdict v);
+
 // A substitution rule that describes a failing term no catalogued mistake explains
 // (check/substitutions.h): "likely", with the share of the term's samples it fits.
 struct Likely {
@@ -130,7 +135,7 @@ class BackendSource {
 };
 
 struct CheckResult {
-  std::string verdict = "error";  // "pass" | "fail" | "error"
+  Verdict verdict = Verdict::Error;
   lint::LintResult lint;
   DiagnosticSink driver;          // the GL driver's own compile and link messages
   std::vector<TermResult> terms;
@@ -144,7 +149,7 @@ struct CheckResult {
   std::string raster;  // llvmpipe's rasteriser threads: "inline" (LP_NUM_THREADS=0), "default"
   Timings timings;
   ShaderCost cost;  // informative only (cost.h): never scored, never in a golden
-  std::string error;  // when verdict is "error": what went wrong (not the student's fault)
+  std::string error;  // when the verdict is Error: what went wrong (not the student's fault)
   std::vector<PlotSeries> series;    // with keep_samples: every probe's samples, for plots
   std::vector<RenderImage> renders;  // with keep_samples: the lit sphere on a plane
 };

@@ -72,7 +72,7 @@ bool build_at_driver_version(harness::Harness& harness, const SourceFile& vertex
   const SourceFile f2 = with_version(fragment, version, limit);
   DiagnosticSink at_limit;
   if (!frontend::compile(v2, f2, at_limit).ok()) {
-    out.verdict = "error";
+    out.verdict = Verdict::Error;
     out.error = "the grader's GL driver (" + out.renderer.renderer + ") supports GLSL up to " +
                 std::to_string(limit) + " and these shaders use #version " +
                 std::to_string(version) + " features it lacks: the check cannot run here";

@@ -15,6 +15,15 @@ const char* term_status_name(TermStatus s) {
   return "skipped";
 }
 
+const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::Pass: return "pass";
+    case Verdict::Fail: return "fail";
+    case Verdict::Error: return "error";
+  }
+  return "error";
+}
+
 probes::Available available_lights(const spec::Spec& spec) {
   probes::Available a;
   a.directional = spec.light(spec::LightKind::Directional) != nullptr;

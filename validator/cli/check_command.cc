@@ -79,7 +79,7 @@ int finish_check(const check::CheckResult& result, bool crashed, const Outputs& 
     if (auto written = report::write_file_atomic(*file, text); !written)
       return report_error(written.error());
   }
-  if (result.verdict == "error") {
+  if (result.verdict == check::Verdict::Error) {
     std::cerr << "fiatlux: error: " << visible_text(result.error) << "\n  hint: "
               << (crashed ? "the compiler or the GL driver crashed on these shaders: "
                             "simplify the code changed last, or try --backend osmesa"
@@ -88,7 +88,7 @@ int finish_check(const check::CheckResult& result, bool crashed, const Outputs& 
               << "\n";
     return static_cast<int>(kExitInternal);
   }
-  return static_cast<int>(result.verdict == "pass" ? kExitPass : kExitFail);
+  return static_cast<int>(result.verdict == check::Verdict::Pass ? kExitPass : kExitFail);
 }
 
 // The compiler and the GL driver run in a child process: a crash there (a stack overflow in

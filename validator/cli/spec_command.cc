@@ -86,12 +86,12 @@ int check_under_draft(const SpecCommandOptions& opts, const spec::Spec& loaded, 
   copt.quality = *check::parse_quality(opts.quality);
   copt.cost = false;
   const auto checked = check::run_check(loaded, vs, fs, copt);
-  if (checked.verdict == "error") {
+  if (checked.verdict == check::Verdict::Error) {
     std::cerr << "check: skipped: no GL driver (" << checked.error
               << "); run 'fiatlux check --spec DRAFT' where one is\n";
     return kExitPass;
   }
-  if (checked.verdict == "pass") {
+  if (checked.verdict == check::Verdict::Pass) {
     int passed = 0;
     for (const auto& t : checked.terms) passed += t.status == check::TermStatus::Pass;
     std::cerr << "check: pass: the solution passes under the draft (" << passed << " terms)\n";

@@ -119,7 +119,8 @@ Decided decide(const ChildEnd& end, const GradeSettings& settings,
     d.from_child = true;
     d.report = *rec.report;
     d.files = rec.files;
-    if (get_string(d.report, "verdict") == "error") d.error = get_string(d.report, "error", "error");
+    if (get_string(d.report, "verdict") == check::verdict_name(check::Verdict::Error))
+      d.error = get_string(d.report, "error", "error");
     // The check's own "error" verdict (no GL driver, a draw the driver refused): the grader's.
     d.ours = d.report.value("grader_failure", false);
     return d;

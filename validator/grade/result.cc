@@ -66,7 +66,7 @@ check::CheckResult unrendered_template(const spec::Spec& spec) {
 check::CheckResult error_result(const check::CheckResult& tmpl, const std::string& error,
                                 const DiagnosticSink& lint, bool ours) {
   check::CheckResult r;
-  r.verdict = ours ? "error" : "fail";
+  r.verdict = ours ? check::Verdict::Error : check::Verdict::Fail;
   r.error = error;
   r.lint.diagnostics = lint;
   r.terms = tmpl.terms;
@@ -89,7 +89,7 @@ check::CheckResult draw_limit_result(const check::CheckResult& tmpl, double limi
                                      const DiagnosticSink& lint) {
   const std::string why = draw_limit_message(limit_s);
   check::CheckResult r;
-  r.verdict = "fail";
+  r.verdict = check::Verdict::Fail;
   r.lint.diagnostics = lint;
   r.terms = tmpl.terms;
   for (auto& t : r.terms)
@@ -108,7 +108,7 @@ nlohmann::json make_report(const check::CheckResult& result,
     j["error"] = result.error;
     // run_check's own "error" (no GL driver, a draw it could not make) is the grader's failure,
     // never a result: the parent leaves the submission pending (outcome.h's Decided::ours).
-    if (result.verdict == "error") j["grader_failure"] = true;
+    if (result.verdict == check::Verdict::Error) j["grader_failure"] = true;
   }
   if (j.contains("cost") && j["cost"].is_object() && j["cost"].contains("fragment") &&
       j["cost"]["fragment"].is_object()) {
@@ -203,7 +203,7 @@ std::vector<std::pair<std::string, std::string>> render_formats(
     if (f == "text") {
       text = report::check_text(result, {false}, context);
       // check_text prints the error of a grader's failure; a submission's failure leads with it.
-      if (!result.error.empty() && result.verdict != "error")
+      if (!result.error.empty() && result.verdict != check::Verdict::Error)
         text = "error: " + visible_text(result.error) + "\n" + text;
     }
     if (f == "gradescope") text = report::gradescope_json(result, context).dump(2) + "\n";

@@ -71,7 +71,9 @@ bool complete(const std::string& dir, const std::string& name, const std::string
   if (!report.is_object() || get_string(report, "submission") != json_name(name) ||
       get_string(report, "inputs") != fingerprint)
     return false;
-  if (o.retry_errors && get_string(report, "verdict") == "error") return false;
+  if (o.retry_errors &&
+      get_string(report, "verdict") == check::verdict_name(check::Verdict::Error))
+    return false;
   for (const auto& f : o.formats)
     if (!fs::exists(dir + "/" + format_file(f))) return false;
   return true;

@@ -71,7 +71,7 @@ nlohmann::json check_json(const check::CheckResult& r) {
     terms.push_back(std::move(j));
   }
   nlohmann::json out = {
-      {"verdict", r.verdict},
+      {"verdict", check::verdict_name(r.verdict)},
       {"lint", lint_json(r.lint.diagnostics)},
       {"driver", lint_json(r.driver)},
       {"terms", terms},
@@ -157,7 +157,7 @@ std::string text_with(const check::CheckResult& r, const TextStyle& style, const
   }
   for (const auto& n : r.notes) s += "note: " + visible_text(n) + "\n";
   s += cost_text(r.cost);
-  if (r.verdict == "error") s += "error: " + visible_text(r.error) + "\n";
+  if (r.verdict == check::Verdict::Error) s += "error: " + visible_text(r.error) + "\n";
   s += "Summary: " + std::to_string(pass) + " terms pass, " + std::to_string(fail) + " fail";
   if (score)
     s += "; " + points_str(score->points) + " of " + points_str(score->max_points) +

@@ -25,7 +25,7 @@ nlohmann::json test(const std::string& name, double score, double max_score, boo
 std::string overall_output(const check::CheckResult& r, const Score& s) {
   std::string out = "**fiatlux**: " + verdict_line(r, s) + ", scored " + scoring_words(s.rules) +
                     ".\n";
-  if (r.verdict == "error") {
+  if (r.verdict == check::Verdict::Error) {
     out +=
         "\nThis is not a problem with your submission: the autograder could not render. "
         "Please tell the course staff.\n";
@@ -62,7 +62,7 @@ nlohmann::json gradescope_json(const check::CheckResult& r, const ReportContext&
            "the spec (no points of its own: the terms below are decided from the rendered output).*\n\n" +
                (findings.empty() ? "No findings.\n" : code_block(findings)),
            {"lint"}));
-  if (r.verdict != "error") {
+  if (r.verdict != check::Verdict::Error) {
     for (const auto& item : score.items) {
       const auto* t = &r.terms.front();
       for (const auto& term : r.terms)
@@ -81,7 +81,7 @@ nlohmann::json gradescope_json(const check::CheckResult& r, const ReportContext&
           {"output", overall_output(r, score)},
           {"output_format", "md"},
           {"tests", tests},
-          {"extra_data", {{"verdict", r.verdict}, {"mistakes", r.mistakes}}}};
+          {"extra_data", {{"verdict", check::verdict_name(r.verdict)}, {"mistakes", r.mistakes}}}};
 }
 
 }  // namespace fiatlux::report

@@ -24,8 +24,18 @@ std::string base_name(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
+// The verdict as the page's badge and title say it.
+const char* verdict_badge(check::Verdict v) {
+  switch (v) {
+    case check::Verdict::Pass: return "PASS";
+    case check::Verdict::Fail: return "FAIL";
+    case check::Verdict::Error: return "ERROR";
+  }
+  return "ERROR";
+}
+
 std::string header(const check::CheckResult& r, const ReportContext& c, const Score& s) {
-  const std::string verdict = r.verdict == "pass" ? "PASS" : r.verdict == "fail" ? "FAIL" : "ERROR";
+  const std::string verdict = verdict_badge(r.verdict);
   int pass = 0, scored = 0;
   for (const auto& t : r.terms) {
     if (t.status == check::TermStatus::Skipped) continue;
@@ -33,7 +43,7 @@ std::string header(const check::CheckResult& r, const ReportContext& c, const Sc
     if (t.status == check::TermStatus::Pass) ++pass;
   }
   std::string headline;
-  if (r.verdict == "error")
+  if (r.verdict == check::Verdict::Error)
     headline = "The check could not run";
   else if (!compile_errors(r).empty())
     headline = "The shaders do not compile";
@@ -45,7 +55,8 @@ std::string header(const check::CheckResult& r, const ReportContext& c, const Sc
     headline = std::to_string(pass) + " of " + std::to_string(scored) + " terms pass";
   char pct[16];
   std::snprintf(pct, sizeof pct, "%.0f", s.fraction() * 100.0);
-  std::string h = "<header class=\"hero " + r.verdict + "\"><div class=\"badge\">" + verdict +
+  std::string h = "<header class=\"hero " + std::string(check::verdict_name(r.verdict)) +
+                  "\"><div class=\"badge\">" + verdict +
                   "</div><div><h1>" + esc(headline) + "</h1>";
   h += "<p class=\"score\">" + points_str(s.points) + " of " + points_str(s.max_points) +
        " points</p><p class=\"rules\">scored " + esc(scoring_words(s.rules)) + "</p><div class=\"meter\" role=\"img\" aria-label=\"" + pct +
@@ -57,7 +68,8 @@ std::string header(const check::CheckResult& r, const ReportContext& c, const Sc
     for (const auto& m : r.mistakes) h += "<span class=\"chip\">" + esc(m) + "</span>";
     h += "</p>";
   }
-  if (r.verdict == "error") h += "<p>" + esc(r.error) + " (not a problem with the shaders)</p>";
+  if (r.verdict == check::Verdict::Error)
+    h += "<p>" + esc(r.error) + " (not a problem with the shaders)</p>";
   return h + "</div></header>\n";
 }
 
@@ -106,11 +118,8 @@ std::string terms_table(const check::CheckResult& r, const Score& s) {
 
 std::string html_report(const check::CheckResult& r, const ReportContext& c) {
   const Score s = score_check(r, c);
-  std::string title = "fiatlux: " +
-                      std::string(r.verdict == "pass"   ? "PASS"
-                                  : r.verdict == "fail" ? "FAIL"
-                                                        : "ERROR") +
-                      " - " + base_name(c.vertex_path) + " + " + base_name(c.fragment_path);
+  std::string title = "fiatlux: " + std::string(verdict_badge(r.verdict)) + " - " +
+                      base_name(c.vertex_path) + " + " + base_name(c.fragment_path);
   std::string page =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
@@ -118,10 +127,10 @@ std::string html_report(const check::CheckResult& r, const ReportContext& c) {
       esc(title) + "</title>\n<style>" + html_css() + plot_css() + kScoreCss +
       "</style>\n"
       "</head>\n<body>\n<main id=\"report\" data-verdict=\"" +
-      r.verdict + "\">\n";
+      check::verdict_name(r.verdict) + "\">\n";
   page += header(r, c, s);
   page += terms_table(r, s);
-  if (r.verdict != "error") {
+  if (r.verdict != check::Verdict::Error) {
     page += html_renders_section(r);
     page += html_plots_section(r);
   }

@@ -47,7 +47,7 @@ std::string junit_xml(const check::CheckResult& r, const ReportContext& context)
     cases += "><failure" + attr("message", std::to_string(n) + (n == 1 ? " error" : " errors")) +
              attr("type", "lint") + ">" + xml_escape(findings) + "</failure></testcase>\n";
   }
-  if (r.verdict == "error") {
+  if (r.verdict == check::Verdict::Error) {
     ++tests;
     ++errors;
     cases += "    <testcase" + attr("classname", "fiatlux.check") + attr("name", "render") +

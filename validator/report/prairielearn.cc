@@ -51,7 +51,7 @@ nlohmann::json build(const check::CheckResult& r, const ReportContext& context,
                      const PrairieLearnOptions& options, const Budget& b) {
   const Score score = score_check(r, context);
   const auto errors = compile_errors(r);
-  const bool gradable = r.verdict != "error" && errors.empty();
+  const bool gradable = r.verdict != check::Verdict::Error && errors.empty();
   nlohmann::json tests = nlohmann::json::array();
   const std::string findings = findings_text(r);
   tests.push_back({{"name", "Lint"},
@@ -110,7 +110,7 @@ nlohmann::json build(const check::CheckResult& r, const ReportContext& context,
   if (!gradable) {
     nlohmann::json format_errors = nlohmann::json::array();
     for (const auto& d : errors) format_errors.push_back(d.where.str() + ": " + d.message);
-    if (r.verdict == "error")
+    if (r.verdict == check::Verdict::Error)
       format_errors.push_back(
           "the grader could not render (not a problem with the "
           "submission): " +

@@ -184,7 +184,7 @@ std::string findings_text(const check::CheckResult& r) {
 
 std::string verdict_line(const check::CheckResult& r, const Score& s) {
   const std::string pts = points_str(s.points) + " of " + points_str(s.max_points) + " points";
-  if (r.verdict == "error") return "the check could not run: " + r.error;
+  if (r.verdict == check::Verdict::Error) return "the check could not run: " + r.error;
   if (!compile_errors(r).empty()) return "the shaders do not compile: " + pts;
   if (r.lint.stopping() > 0) return "the harness cannot feed the shaders, nothing was rendered: " + pts;
   int pass = 0, scored = 0;

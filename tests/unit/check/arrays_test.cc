@@ -32,8 +32,8 @@ const TermResult* term(const CheckResult& r, const std::string& id) {
 TEST(Arrays, TheLoopOverTheCountPasses) {
   for (const char* scene : {"", "two_points"}) {
     auto r = check_dir("correct", scene);
-    if (r.verdict == "error") GTEST_SKIP() << r.error;
-    EXPECT_EQ(r.verdict, "pass") << scene;
+    if (r.verdict == Verdict::Error) GTEST_SKIP() << r.error;
+    EXPECT_EQ(r.verdict, Verdict::Pass) << scene;
     ASSERT_NE(term(r, "elements"), nullptr);
     EXPECT_EQ(term(r, "elements")->status, TermStatus::Pass);
     // Elements 1 and 2 alone, then all together (3 probes); 1 and all in the two-light scene.
@@ -43,7 +43,7 @@ TEST(Arrays, TheLoopOverTheCountPasses) {
 
 TEST(Arrays, ReadingOnlyElementZeroFailsAndIsNamed) {
   auto r = check_dir("first_element_only");
-  if (r.verdict == "error") GTEST_SKIP() << r.error;
+  if (r.verdict == Verdict::Error) GTEST_SKIP() << r.error;
   const auto* t = term(r, "elements");
   ASSERT_NE(t, nullptr);
   ASSERT_EQ(t->status, TermStatus::Fail);

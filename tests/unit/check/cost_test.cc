@@ -58,9 +58,9 @@ CheckResult check_reference(bool cost, Quality quality) {
 
 TEST(Cost, MeasuredBesideTheVerdictAndChangingNoTerm) {
   const auto with = check_reference(true, Quality::Standard);
-  if (with.verdict == "error") GTEST_SKIP() << with.error;
+  if (with.verdict == Verdict::Error) GTEST_SKIP() << with.error;
   const auto without = check_reference(false, Quality::Standard);
-  ASSERT_EQ(with.verdict, "pass");
+  ASSERT_EQ(with.verdict, Verdict::Pass);
   ASSERT_TRUE(with.cost.timed) << with.cost.not_timed;
   // Timed on the check's first mesh probe (the sphere), at its own size.
   probes::CatalogueOptions copt;
@@ -89,7 +89,7 @@ TEST(Cost, MeasuredBesideTheVerdictAndChangingNoTerm) {
 
 TEST(Cost, QuickQualityCountsButDoesNotTime) {
   const auto r = check_reference(true, Quality::Quick);
-  if (r.verdict == "error") GTEST_SKIP() << r.error;
+  if (r.verdict == Verdict::Error) GTEST_SKIP() << r.error;
   EXPECT_FALSE(r.cost.timed);
   EXPECT_FALSE(r.cost.not_timed.empty());
   EXPECT_GT(r.cost.fragment_spirv, 0);

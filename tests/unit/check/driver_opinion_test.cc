@@ -55,7 +55,7 @@ TEST(DriverOpinion, ASyntaxErrorIsRejectedByBoth) {
   std::string f = reference_frag();
   f.replace(f.find("vec3 result = vec3(0.0);"), 24, "vec3 result = vec3(0.0)");  // no ';'
   const auto o = ask(f);
-  EXPECT_EQ(o.result.verdict, "fail");
+  EXPECT_EQ(o.result.verdict, Verdict::Fail);
   EXPECT_TRUE(o.rejects);
   EXPECT_FALSE(o.accepts);
   // glslang's errors point at the line; the driver's repeat them and stay out of the report.
@@ -70,7 +70,7 @@ TEST(DriverOpinion, WhatOnlyGlslangRejectsIsSaid) {
   f.replace(f.find("out vec4 color;"), 15,
             "out vec4 color;\nlayout(binding = 0) uniform sampler2D unusedMap;");
   const auto o = ask(f);
-  EXPECT_EQ(o.result.verdict, "fail");
+  EXPECT_EQ(o.result.verdict, Verdict::Fail);
   EXPECT_GT(o.result.lint.errors(), 0);
   // Exactly one opinion, whichever the driver holds; printed so the run shows which.
   EXPECT_NE(o.accepts, o.rejects);
@@ -83,7 +83,7 @@ TEST(DriverOpinion, NotAskedForLintErrorsThatCompile) {
   for (std::size_t at; (at = f.find("pointLight")) != std::string::npos;) f.replace(at, 10, "pointLite");
   const auto o = ask(f);
   EXPECT_GT(o.result.lint.errors(), 0);
-  EXPECT_EQ(o.result.verdict, "fail");
+  EXPECT_EQ(o.result.verdict, Verdict::Fail);
   EXPECT_FALSE(o.accepts);
   EXPECT_FALSE(o.rejects);
   // And switched off, never asked.
@@ -98,7 +98,7 @@ TEST(DriverOpinion, ADriverThatAcceptsIsNamedWithTheAdvice) {
   std::string f = reference_frag();
   f.replace(f.find("vec3 result = vec3(0.0);"), 24, "vec3 result = vec3(0.0)");
   const auto o = ask(f, true, gl::BackendKind::Stub);
-  EXPECT_EQ(o.result.verdict, "fail");  // glslang's errors still decide
+  EXPECT_EQ(o.result.verdict, Verdict::Fail);  // glslang's errors still decide
   EXPECT_TRUE(o.accepts);
   EXPECT_FALSE(o.rejects);
   bool advice = false;

@@ -116,10 +116,10 @@ class Mutants : public ::testing::TestWithParam<Case> {};
 TEST_P(Mutants, FailsTheStatedTermWithTheStatedMistake) {
   const Case& c = GetParam();
   auto r = run(c, gl::BackendKind::Auto);
-  if (r.verdict == "error") GTEST_SKIP() << "no GL driver: " << r.error;
+  if (r.verdict == Verdict::Error) GTEST_SKIP() << "no GL driver: " << r.error;
   ++tally.mutants;
   ASSERT_EQ(r.lint.errors(), 0) << "a mutant must get past lint to reach its term";
-  EXPECT_EQ(r.verdict, "fail");
+  EXPECT_EQ(r.verdict, Verdict::Fail);
   const TermResult* term = nullptr;
   for (const auto& t : r.terms)
     if (t.id == c.term) term = &t;
@@ -168,20 +168,20 @@ class CorrectVariants
 TEST_P(CorrectVariants, PassEveryTerm) {
   const auto& [c, backend, quality] = GetParam();
   auto r = run(c, backend, quality);
-  if (r.verdict == "error") GTEST_SKIP() << "backend unavailable: " << r.error;
+  if (r.verdict == Verdict::Error) GTEST_SKIP() << "backend unavailable: " << r.error;
   ++tally.correct;
   for (const auto& t : r.terms)
     EXPECT_NE(t.status, TermStatus::Fail)
         << t.id << ": " << t.fit.failed << " samples failed"
         << (t.diagnosis ? "; " + t.diagnosis->explanation : "");
-  EXPECT_EQ(r.verdict, "pass");
+  EXPECT_EQ(r.verdict, Verdict::Pass);
   if (!c.variant.empty()) {
     bool noted = false;
     for (const auto& t : r.terms)
       for (const auto& n : t.notes) noted |= n.find(c.variant) != std::string::npos;
     EXPECT_TRUE(noted) << "the accepted variant " << c.variant << " was not reported";
   }
-  if (r.verdict == "pass") ++tally.correct_pass;
+  if (r.verdict == Verdict::Pass) ++tally.correct_pass;
 }
 
 std::vector<Case> mutant_cases() {
@@ -215,7 +215,7 @@ class ThoroughMutants : public ::testing::TestWithParam<Case> {};
 TEST_P(ThoroughMutants, StillNamedAtThoroughQuality) {
   const Case& c = GetParam();
   auto r = run(c, gl::BackendKind::Auto, Quality::Thorough);
-  if (r.verdict == "error") GTEST_SKIP() << "no GL driver: " << r.error;
+  if (r.verdict == Verdict::Error) GTEST_SKIP() << "no GL driver: " << r.error;
   for (const auto& t : r.terms) {
     if (t.id != c.term) continue;
     ASSERT_EQ(t.status, TermStatus::Fail);

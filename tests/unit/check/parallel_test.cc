@@ -45,7 +45,7 @@ struct Case {
   const char* dir;
   const char* vert;
   const char* frag;
-  const char* verdict;
+  Verdict verdict;
 };
 
 class Parallel : public ::testing::TestWithParam<Case> {};
@@ -54,7 +54,7 @@ TEST_P(Parallel, SameResultOnOneThreadAndOnTwo) {
   const Case c = GetParam();
   const auto one = check_pair(c.dir, c.vert, c.frag, false);
   const auto two = check_pair(c.dir, c.vert, c.frag, true);
-  if (one.verdict == "error" && one.error.find("no headless") != std::string::npos) {
+  if (one.verdict == Verdict::Error && one.error.find("no headless") != std::string::npos) {
     GTEST_SKIP() << one.error;
   }
   EXPECT_EQ(one.verdict, c.verdict) << one.error;
@@ -78,16 +78,17 @@ TEST_P(Parallel, SameResultOnOneThreadAndOnTwo) {
       EXPECT_EQ(a.diagnosis->closest, b.diagnosis->closest) << a.id;
     }
   }
-  if (std::string(c.verdict) == "fail") {
+  if (c.verdict == Verdict::Fail) {
     EXPECT_FALSE(one.mistakes.empty());
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Pairs, Parallel,
-    ::testing::Values(Case{"shaders/reference", "shader.vert", "shader.frag", "pass"},
-                      Case{"tests/mutants/ambient_missing", "shader.vert", "shader.frag", "fail"},
-                      Case{"tests/mutants/gouraud", "shader.vert", "shader.frag", "fail"}),
+    ::testing::Values(Case{"shaders/reference", "shader.vert", "shader.frag", Verdict::Pass},
+                      Case{"tests/mutants/ambient_missing", "shader.vert", "shader.frag",
+                           Verdict::Fail},
+                      Case{"tests/mutants/gouraud", "shader.vert", "shader.frag", Verdict::Fail}),
     [](const ::testing::TestParamInfo<Case>& p) {
       std::string name = p.param.dir;
       return name.substr(name.rfind('/') + 1);
@@ -101,7 +102,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Parallel, OnOneThreadALintFailureMakesNoContext) {
   for (bool parallel : {false, true}) {
     const auto r = check_pair("tests/lint/cases/compile_error", "shader.vert", "shader.frag", parallel);
-    EXPECT_EQ(r.verdict, "fail") << parallel;
+    EXPECT_EQ(r.verdict, Verdict::Fail) << parallel;
     EXPECT_GT(r.lint.stopping(), 0) << parallel;
     EXPECT_EQ(r.jit, "") << "nothing was rendered";
     if (!parallel) {

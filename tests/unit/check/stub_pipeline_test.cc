@@ -134,7 +134,7 @@ bool names(const TermResult& t, const std::string& mistake) {
 TEST(StubPipeline, TheModelPassesEveryTermItScores) {
   const auto r = check_on_stub(Mistake::None);
   EXPECT_EQ(r.renderer.backend, "stub");
-  EXPECT_EQ(r.verdict, "pass") << r.error;
+  EXPECT_EQ(r.verdict, Verdict::Pass) << r.error;
   int scored = 0;
   for (const auto& t : r.terms) {
     EXPECT_NE(t.status, TermStatus::Fail) << t.id;
@@ -146,7 +146,7 @@ TEST(StubPipeline, TheModelPassesEveryTermItScores) {
 
 TEST(StubPipeline, LinearAttenuationFailsTheAttenuationTermAndIsNamed) {
   const auto r = check_on_stub(Mistake::AttenuationLinear);
-  EXPECT_EQ(r.verdict, "fail");
+  EXPECT_EQ(r.verdict, Verdict::Fail);
   const auto* t = term(r, "attenuation");
   ASSERT_NE(t, nullptr);
   EXPECT_EQ(t->status, TermStatus::Fail);
@@ -164,7 +164,7 @@ TEST(StubPipeline, MissingAmbientFailsTheAmbientTermAndIsNamed) {
 
 TEST(StubPipeline, UnclampedDiffuseFailsTheClampAndIsNamed) {
   const auto r = check_on_stub(Mistake::DiffuseUnclamped);
-  EXPECT_EQ(r.verdict, "fail");
+  EXPECT_EQ(r.verdict, Verdict::Fail);
   bool named = false;
   for (const auto& t : r.terms) named |= t.status == TermStatus::Fail && names(t, "diffuse_unclamped");
   EXPECT_TRUE(named);

@@ -18,7 +18,7 @@ CheckResult check_pair(const std::string& dir) {
 
 TEST(VertexStage, ReferenceOutputsAreTheWorldPositionAndNormal) {
   auto r = check_pair("shaders/reference");
-  if (r.verdict == "error") GTEST_SKIP() << r.error;
+  if (r.verdict == Verdict::Error) GTEST_SKIP() << r.error;
   ASSERT_EQ(r.vertex_outputs.size(), 2u);
   EXPECT_EQ(r.vertex_outputs[0].name, "fragPos");
   EXPECT_EQ(r.vertex_outputs[0].matches, "the world-space position (model * position)");
@@ -30,7 +30,7 @@ TEST(VertexStage, ReferenceOutputsAreTheWorldPositionAndNormal) {
 
 TEST(VertexStage, NormalThroughTheModelMatrixIsFoundAtTheVertexStage) {
   auto r = check_pair("tests/mutants/normal_matrix_missing");
-  if (r.verdict == "error") GTEST_SKIP() << r.error;
+  if (r.verdict == Verdict::Error) GTEST_SKIP() << r.error;
   bool flagged = false;
   for (const auto& v : r.vertex_outputs) flagged |= v.normal_matrix_missing && v.name == "Normal";
   EXPECT_TRUE(flagged);

@@ -38,7 +38,7 @@ void expect_clean(const std::string& out, const char* what, bool json = false) {
 
 check::CheckResult hostile_result() {
   check::CheckResult r;
-  r.verdict = "fail";
+  r.verdict = check::Verdict::Fail;
   Diagnostic d;
   d.severity = Severity::Error;
   d.rule = "compile-error";

@@ -116,7 +116,7 @@ TEST(Decide, AnErrorKeepsWhatLintFoundAndScoresZeroOfTheFullTotal) {
   EXPECT_EQ(d.report["verdict"], "error");
   EXPECT_EQ(d.report["error"], "fiatlux's own work on this submission ran past its 60 s safety limit (not the student's doing: the shader's draws stayed within the 10 s limit)");
   // The writers see a failed submission, not a broken grader ("tell the course staff").
-  EXPECT_EQ(d.result.verdict, "fail");
+  EXPECT_EQ(d.result.verdict, check::Verdict::Fail);
   EXPECT_EQ(d.report["error_stage"], "render");
   EXPECT_EQ(d.report["score"], 0.0);
   EXPECT_EQ(d.report["max_score"], 3.0);  // diffuse 2 + ambient 1
@@ -142,7 +142,7 @@ TEST(Decide, AShaderThatNeverFinishesDrawingFailsWithTheReason) {
   EXPECT_FALSE(d.ours);
   EXPECT_FALSE(d.wall_limit);
   EXPECT_EQ(d.error, "");
-  EXPECT_EQ(d.result.verdict, "fail");
+  EXPECT_EQ(d.result.verdict, check::Verdict::Fail);
   EXPECT_EQ(d.report["verdict"], "fail");
   EXPECT_FALSE(d.report.contains("error"));
   EXPECT_EQ(d.report["draw_limit_s"], 10.0);
@@ -183,13 +183,13 @@ TEST(Decide, TheGradersOwnFailureIsNotAResult) {
 
 TEST(Result, TheCheckOwnErrorIsMarkedAsTheGradersAndTheCostMovesIntoTimings) {
   check::CheckResult r;
-  r.verdict = "error";
+  r.verdict = check::Verdict::Error;
   r.error = "no GL driver";
   EXPECT_EQ(make_report(r, {}).value("grader_failure", false), true);
-  r.verdict = "fail";  // a submission's failure (error_result with ours false)
+  r.verdict = check::Verdict::Fail;  // a submission's failure (error_result with ours false)
   EXPECT_FALSE(make_report(r, {}).contains("grader_failure"));
   check::CheckResult timed;
-  timed.verdict = "pass";
+  timed.verdict = check::Verdict::Pass;
   timed.cost.timed = true;
   timed.cost.wall_ms_per_mpixel = 12.5;
   timed.cost.query_ms_per_mpixel = 3.0;
@@ -238,7 +238,7 @@ TEST(Result, TheFullTotalIsWhatALintFailureScoresOutOf) {
   auto fs = load_text_file(FIATLUX_SOURCE_DIR "/shaders/examples/seed-slides/shader.frag", "f");
   ASSERT_TRUE(vs && fs);
   const auto student = check::run_check(*spec, *vs, *fs, {});
-  ASSERT_EQ(student.verdict, "fail");
+  ASSERT_EQ(student.verdict, check::Verdict::Fail);
   const auto a = make_report(error_result(tmpl, "timed out after 1 s", {}), spec->points);
   const auto b = make_report(student, spec->points);
   EXPECT_EQ(a["max_score"], b["max_score"]);

@@ -36,7 +36,7 @@ inline check::TermResult term(const std::string& id, check::TermStatus status, i
 // Diffuse fails (diffuse_unclamped), attenuation is skipped, the rest pass.
 inline check::CheckResult failing_result() {
   check::CheckResult r;
-  r.verdict = "fail";
+  r.verdict = check::Verdict::Fail;
   r.renderer.backend = "stub";
   r.renderer.renderer = "stub renderer";
   r.terms = {
@@ -60,7 +60,7 @@ inline check::CheckResult failing_result() {
 // The pair does not compile: lint stopped everything; every term failed unrendered.
 inline check::CheckResult compile_error_result() {
   check::CheckResult r;
-  r.verdict = "fail";
+  r.verdict = check::Verdict::Fail;
   r.lint.diagnostics.error("compile-error", {"dir/shader.frag", 50, 5},
                            "syntax error, unexpected VEC3", "fix this line");
   for (const char* id : {"ambient", "diffuse", "specular", "position"}) {

@@ -25,7 +25,7 @@ check::Diagnosis named(const std::string& mistake) {
 // three others; ambient, diffuse and position pass.
 check::CheckResult one_mistake() {
   check::CheckResult r;
-  r.verdict = "fail";
+  r.verdict = check::Verdict::Fail;
   r.terms = {term("ambient", check::TermStatus::Pass),
              term("diffuse", check::TermStatus::Pass),
              term("attenuation", check::TermStatus::Fail, 1024),
