@@ -88,7 +88,7 @@ int finish_check(const check::CheckResult& result, bool crashed, const Outputs& 
               << "\n";
     return static_cast<int>(kExitInternal);
   }
-  return static_cast<int>(result.verdict == check::Verdict::Pass ? kExitPass : kExitFail);
+  return static_cast<int>(result.verdict == check::Verdict::Pass ? kExitOk : kExitFail);
 }
 
 // The compiler and the GL driver run in a child process: a crash there (a stack overflow in

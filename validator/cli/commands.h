@@ -1,11 +1,12 @@
-// The CLI's subcommands. Each returns the process exit code:
-// 0 pass, 1 the student's shader fails (errors found), 2 bad usage or unreadable input,
-// 3 an internal error of fiatlux.
+// The CLI's subcommands. Each returns the process exit code (common/exit_code.h): kExitOk pass,
+// kExitFail the student's shader fails (errors found), kExitUsage bad usage or unreadable input,
+// kExitInternal an internal error of fiatlux.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "common/exit_code.h"
 #include "common/expected.h"
 #include "common/source.h"
 #include "spec/spec.h"
@@ -15,8 +16,6 @@ class App;
 }
 
 namespace fiatlux::cli {
-
-enum ExitCode { kExitPass = 0, kExitFail = 1, kExitUsage = 2, kExitInternal = 3 };
 
 // Options shared by the subcommands that read a shader pair.
 struct PairOptions {

@@ -29,7 +29,7 @@ int run_explain_command(const ExplainCommandOptions& opts) {
   auto text = grade::explain_text(report, opts.term);
   if (!text) return report_error(text.error());
   std::cout << *text;
-  return kExitPass;
+  return kExitOk;
 }
 
 }  // namespace fiatlux::cli

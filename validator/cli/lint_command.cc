@@ -111,7 +111,7 @@ int run_lint_command(const LintOptions& opts) {
   } else {
     std::cout << report::lint_text(result.diagnostics, {stdout_is_terminal()});
   }
-  return result.errors() > 0 ? kExitFail : kExitPass;
+  return result.errors() > 0 ? kExitFail : kExitOk;
 }
 
 }  // namespace fiatlux::cli

@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 
 int main(int argc, char** argv) {
+  using namespace fiatlux;
   using namespace fiatlux::cli;
   CLI::App app{"fiatlux: validates and autogrades Phong-lighting GLSL shaders, term by term"};
   app.require_subcommand(1);
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
-    return code == 0 ? kExitPass : kExitUsage;
+    return code == 0 ? kExitOk : kExitUsage;
   }
   try {
     if (app.got_subcommand("lint")) return run_lint_command(lint);

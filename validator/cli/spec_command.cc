@@ -89,13 +89,13 @@ int check_under_draft(const SpecCommandOptions& opts, const spec::Spec& loaded, 
   if (checked.verdict == check::Verdict::Error) {
     std::cerr << "check: skipped: no GL driver (" << checked.error
               << "); run 'fiatlux check --spec DRAFT' where one is\n";
-    return kExitPass;
+    return kExitOk;
   }
   if (checked.verdict == check::Verdict::Pass) {
     int passed = 0;
     for (const auto& t : checked.terms) passed += t.status == check::TermStatus::Pass;
     std::cerr << "check: pass: the solution passes under the draft (" << passed << " terms)\n";
-    return kExitPass;
+    return kExitOk;
   }
   if (checked.lint.stopping() > 0) {
     std::cerr << report::lint_text(checked.lint.diagnostics, {false});
@@ -165,7 +165,7 @@ int run_spec_command(const SpecCommandOptions& opts) {
   }
   std::cerr << "fiatlux: drafted " << where << ": " << result.guesses.size() << " guesses, "
             << result.unmapped.size() << " uniforms not mapped\n";
-  if (opts.no_check) return kExitPass;
+  if (opts.no_check) return kExitOk;
   return check_under_draft(opts, *loaded, *vs, *fs);
 }
 

@@ -8,10 +8,12 @@
 #include <cstring>
 #include <initializer_list>
 
+#include "common/exit_code.h"
+
 namespace {
 volatile std::sig_atomic_t g_failed = 0;
 const char* g_line = nullptr;
-int g_exit = 4;
+int g_exit = fiatlux::kExitOutOfMemory;
 }  // namespace
 
 #if !FIATLUX_GRADE_ASAN

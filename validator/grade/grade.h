@@ -7,16 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "common/exit_code.h"
+
 namespace fiatlux::grade {
 
-// Exit codes of `fiatlux grade` and `fiatlux merge` (the CLI's, plus interruption).
-enum GradeExit {
-  kGradeDone = 0,          // every selected submission has a result (whatever the students scored)
-  kGradeUsage = 2,         // bad options, an unreadable spec or submissions folder
-  kGradeInternal = 3,      // results could not be written, or the grader itself failed
-  kGradeInterrupted = 130  // SIGINT or SIGTERM: what was done is kept, the summary reflects it
-};
-
+// `run_grade` and `run_merge` return common/exit_code.h's codes (kExitOk, kExitUsage,
+// kExitInternal), or signal_exit_status of the SIGINT or SIGTERM that stopped a grading (what was
+// done is kept, the summary reflects it); `run_grade_one` the child's (grade/protocol.h).
 inline constexpr double kWallLimitFactor = 6;
 
 struct Shard {

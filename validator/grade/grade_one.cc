@@ -26,7 +26,7 @@ void write_fd1(const char* data, size_t n) {
   while (n > 0) {
     const ssize_t w = ::write(1, data, n);
     if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) ::_exit(protocol::kChildParentGone);
+    if (w <= 0) ::_exit(kExitParentGone);
     data += w;
     n -= static_cast<size_t>(w);
   }
@@ -50,7 +50,7 @@ constexpr const char kOomLine[] = "{\"record\":\"oom\"}\n";
 // No allocation here: the heap is what ran out.
 [[noreturn]] void out_of_memory() {
   write_fd1(kOomLine, sizeof kOomLine - 1);
-  ::_exit(protocol::kChildOom);
+  ::_exit(kExitOutOfMemory);
 }
 
 // Watches the student's draw time (gl/draw_clock.h) from a thread of its own: a draw that never
@@ -72,7 +72,7 @@ class DrawWatchdog {
       const double spent = clock_.spent_s();
       if (spent > limit_s_) {
         emit({{protocol::kRecord, protocol::kDrawLimit}, {"limit_s", limit_s_}, {"spent_s", spent}});
-        ::_exit(protocol::kChildDrawLimit);
+        ::_exit(kExitDrawLimit);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
@@ -99,22 +99,22 @@ void emit_result(const check::CheckResult& result, const std::vector<std::string
 int run_grade_one(const GradeOneOptions& opts) {
   std::set_new_handler(out_of_memory);
   // ASan reports its own crashes.
-  if (!kAddressSanitizer) install_crash_handlers(kOomLine, protocol::kChildOom);
+  if (!kAddressSanitizer) install_crash_handlers(kOomLine, kExitOutOfMemory);
   auto spec = spec::load_spec(opts.spec);
   if (spec && !opts.scene.empty()) spec = spec::select_scene(*spec, opts.scene);
   if (!spec) {
     std::cerr << "fiatlux grade-one: " << spec.error().format() << "\n";
-    return protocol::kChildSpec;
+    return kExitInternal;
   }
   auto kind = gl::parse_backend_kind(opts.backend);
   auto quality = check::parse_quality(opts.quality);
   if (!kind || !quality) {
     std::cerr << "fiatlux grade-one: " << (!kind ? kind.error() : quality.error()).format() << "\n";
-    return protocol::kChildUsage;
+    return kExitUsage;
   }
   if (::chdir(opts.submission.c_str()) != 0) {
     std::cerr << "fiatlux grade-one: cannot enter the submission folder\n";
-    return protocol::kChildUsage;
+    return kExitUsage;
   }
   // Names relative to the submission: reports read "shader.frag:3:7", wherever the class lives.
   // No link is followed and nothing but the submission's own plain files is read.
@@ -124,7 +124,7 @@ int run_grade_one(const GradeOneOptions& opts) {
     const Error& e = !vs ? vs.error() : fs.error();
     emit_result(error_result(unrendered_template(*spec), e.message, {}), opts.formats,
                 report_context(*spec, nullptr, nullptr, opts.version));
-    return 0;
+    return kExitOk;
   }
   auto lint = lint::run_lint(*spec, *vs, *fs);
   emit({{protocol::kRecord, protocol::kLint}, {"lint", report::lint_json(lint.diagnostics)}});
@@ -146,7 +146,7 @@ int run_grade_one(const GradeOneOptions& opts) {
   emit_result(result, opts.formats, report_context(*spec, &*vs, &*fs, opts.version));
   // Everything went out through write(2). Skip the GL driver's teardown: it is the parent's
   // business when this process ends, and a teardown that hung would run into the deadline.
-  ::_exit(protocol::kChildDone);
+  ::_exit(kExitOk);
 }
 
 }  // namespace fiatlux::grade

@@ -38,7 +38,7 @@ Status copy_result(const fs::path& from, const fs::path& to) {
 int run_merge(const MergeOptions& o) {
   if (auto st = make_dirs(o.out); !st) {
     std::cerr << "fiatlux merge: error: " << st.error().message << "\n";
-    return kGradeUsage;
+    return kExitUsage;
   }
   const fs::path out = fs::canonical(o.out);
   std::map<std::string, StudentRow> rows;
@@ -50,7 +50,7 @@ int run_merge(const MergeOptions& o) {
     std::error_code ec;
     if (!fs::is_directory(input, ec)) {
       std::cerr << "fiatlux merge: error: '" << input << "' is not a grade output folder\n";
-      return kGradeUsage;
+      return kExitUsage;
     }
     const fs::path in = fs::canonical(input);
     if (auto s = read_whole((in / "summary.json").string())) {
@@ -102,10 +102,10 @@ int run_merge(const MergeOptions& o) {
   for (const auto& [name, reason] : not_graded) skipped.push_back({name, reason});
   if (auto st = write_summary(out.string(), rows, still, skipped); !st) {
     std::cerr << "fiatlux merge: error: " << st.error().message << "\n";
-    return kGradeInternal;
+    return kExitInternal;
   }
   std::cout << summary_text(summary_json(rows, still, skipped)) << std::flush;
-  return failures ? kGradeInternal : kGradeDone;
+  return failures ? kExitInternal : kExitOk;
 }
 
 }  // namespace fiatlux::grade

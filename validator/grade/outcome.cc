@@ -83,7 +83,7 @@ Failure failure_reason(const ChildEnd& end, const ChildRecords& rec, const Grade
   const bool signaled = WIFSIGNALED(st);
   const int sig = signaled ? WTERMSIG(st) : 0;
   const std::string memory = "over the " + std::to_string(s.memory_mb) + " MB memory cap";
-  if (rec.oom || (WIFEXITED(st) && WEXITSTATUS(st) == protocol::kChildOom)) return {memory, false};
+  if (rec.oom || (WIFEXITED(st) && WEXITSTATUS(st) == kExitOutOfMemory)) return {memory, false};
   if (sig == SIGXCPU || (sig == SIGKILL && s.cpu_cap_s > 0 && end.cpu_s >= s.cpu_cap_s))
     return {"over the " + std::to_string(s.cpu_cap_s) + " s CPU-time cap", false};
   const bool near_cap =

@@ -12,6 +12,8 @@
 // The parent keeps the lint record when the render that follows hangs or crashes.
 #pragma once
 
+#include "common/exit_code.h"
+
 namespace fiatlux::grade::protocol {
 
 inline constexpr const char* kRecord = "record";
@@ -22,14 +24,11 @@ inline constexpr const char* kDone = "done";
 inline constexpr const char* kOom = "oom";
 inline constexpr const char* kDrawLimit = "draw_limit";
 
-// How a child ends. Any other status, or a signal, is a failure outcome.cc names.
-enum ChildExit {
-  kChildDone = 0,        // its records are complete (whatever the student scored)
-  kChildUsage = 2,       // bad arguments, or the submission folder cannot be entered
-  kChildSpec = 3,        // the spec does not load (the parent loaded it first: the grader's fault)
-  kChildOom = 4,         // out of memory under the cap (the "oom" record went first)
-  kChildDrawLimit = 5,   // the student's draws ran past the limit (the "draw_limit" record went first)
-  kChildParentGone = 6,  // stdout was closed: nobody is reading
-};
+// How a child ends: common/exit_code.h's codes. kExitOk: its records are complete (whatever the
+// student scored); kExitUsage: bad arguments, or the submission folder cannot be entered;
+// kExitInternal: the spec does not load (the parent loaded it first: the grader's fault);
+// kExitOutOfMemory: out of memory under the cap (the "oom" record went first); kExitDrawLimit: the
+// student's draws ran past the limit (the "draw_limit" record went first); kExitParentGone: stdout
+// was closed. Any other status, or a signal, is a failure outcome.cc names.
 
 }  // namespace fiatlux::grade::protocol

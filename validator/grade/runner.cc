@@ -38,13 +38,13 @@ namespace fs = std::filesystem;
 
 int usage(const std::string& message) {
   std::cerr << "fiatlux grade: error: " << visible_text(message) << "\n";
-  return kGradeUsage;
+  return kExitUsage;
 }
 
 int internal(const Error& e) {
   std::cerr << "fiatlux grade: error: " << visible_text(e.message) << "\n";
   if (!e.hint.empty()) std::cerr << "  hint: " << visible_text(e.hint) << "\n";
-  return kGradeInternal;
+  return kExitInternal;
 }
 
 // report.json's text: names.h's form for the name, and never an exception for a stray byte.
@@ -148,7 +148,7 @@ class GradeRun {
   int run();
 
  private:
-  int prepare();  // 0: go on; otherwise the exit status
+  int prepare();  // kExitOk: go on; otherwise the exit status
   void select();
   void save(const std::string& name, Decided& d, double wall_s);
   void save_refused();
@@ -214,10 +214,10 @@ int GradeRun::prepare() {
     if (!lock_.busy()) return internal(st.error());
     std::cerr << "fiatlux grade: error: " << st.error().message << "\n  hint: " << st.error().hint
               << "\n";
-    return kGradeUsage;
+    return kExitUsage;
   }
   if (auto st = check_writable(out_); !st) return internal(st.error());
-  return 0;
+  return kExitOk;
 }
 
 void GradeRun::select() {
@@ -322,7 +322,7 @@ bool GradeRun::run_pass(const std::vector<Job>& jobs, int parallel, std::vector<
 }
 
 int GradeRun::run() {
-  if (int code = prepare(); code != 0) return code;
+  if (int code = prepare(); code != kExitOk) return code;
   select();
   progress_ = std::make_unique<Progress>(static_cast<int>(selected_.size()),
                                          static_cast<int>(rows_.size()), ::isatty(2) == 1,
@@ -372,15 +372,15 @@ int GradeRun::finish(bool finished) {
   progress_->done();
   if (!st) {
     std::cerr << "fiatlux grade: error: " << visible_text(st.error().message) << "\n";
-    return kGradeInternal;
+    return kExitInternal;
   }
   if (!o_.quiet) std::cout << summary_text(summary_json(rows_, pending(), skipped_)) << std::flush;
   if (!finished) {
     std::cerr << "fiatlux grade: stopped by a signal; " << pending().size()
               << " submissions left: run the same command again to grade them\n";
-    return 128 + stop_signal();
+    return signal_exit_status(stop_signal());
   }
-  if (grader_failures_.empty()) return kGradeDone;
+  if (grader_failures_.empty()) return kExitOk;
   int n = 0;
   for (const auto& [why, count] : grader_failures_) n += count;
   std::cerr << "fiatlux grade: error: the grader itself failed on " << n
@@ -390,7 +390,7 @@ int GradeRun::finish(bool finished) {
     std::cerr << "  " << visible_text(why, false) << " (" << count << ")\n";
   std::cerr << "  hint: fix the cause and run the same command again: it grades the pending "
                "ones\n";
-  return kGradeInternal;
+  return kExitInternal;
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 #include <cstring>
 #include <fstream>
 
+#include "common/exit_code.h"
+
 extern char** environ;
 
 namespace fiatlux::grade {
@@ -26,7 +28,7 @@ void set_limit(int resource, rlim_t soft, rlim_t hard) {
                              int devnull, int out_w, int err_fd, pid_t parent) {
   ::setpgid(0, 0);
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (::getppid() != parent) ::_exit(127);  // the parent died before prctl
+  if (::getppid() != parent) ::_exit(kExitCannotStart);  // the parent died before prctl
   // Default dispositions and an empty mask (the grader ignores SIGPIPE, handles SIGINT/SIGTERM).
   struct sigaction dfl {};
   dfl.sa_handler = SIG_DFL;
@@ -35,7 +37,8 @@ void set_limit(int resource, rlim_t soft, rlim_t hard) {
   sigset_t none;
   sigemptyset(&none);
   ::sigprocmask(SIG_SETMASK, &none, nullptr);
-  if (::dup2(devnull, 0) < 0 || ::dup2(out_w, 1) < 0 || ::dup2(err_fd, 2) < 0) ::_exit(127);
+  if (::dup2(devnull, 0) < 0 || ::dup2(out_w, 1) < 0 || ::dup2(err_fd, 2) < 0)
+    ::_exit(kExitCannotStart);
   if (::close_range(3, ~0u, 0) != 0) {
     for (int fd = 3; fd < 65536; ++fd) ::close(fd);
   }
@@ -53,9 +56,9 @@ void set_limit(int resource, rlim_t soft, rlim_t hard) {
     const rlim_t fsz = static_cast<rlim_t>(rq.limits.file_mb) * mib;
     set_limit(RLIMIT_FSIZE, fsz, fsz);
   }
-  if (!rq.cwd.empty() && ::chdir(rq.cwd.c_str()) != 0) ::_exit(127);
+  if (!rq.cwd.empty() && ::chdir(rq.cwd.c_str()) != 0) ::_exit(kExitCannotStart);
   ::execve(rq.exe.c_str(), argv, envp);
-  ::_exit(127);
+  ::_exit(kExitCannotStart);
 }
 
 std::vector<char*> c_strings(const std::vector<std::string>& v) {
