@@ -2,6 +2,7 @@
 #include <algorithm>
 
 #include "check/check.h"
+#include "common/rule_ids.h"
 
 namespace fiatlux::check {
 
@@ -22,7 +23,7 @@ void link_lint_to_terms(const spec::Spec& spec, CheckResult& result) {
         known = true;
         feeds |= std::find(e.terms.begin(), e.terms.end(), term.id) != e.terms.end();
       }
-      if (known ? !feeds : d.rule == "uniform-unused") continue;
+      if (known ? !feeds : d.rule == rules::kUniformUnused.id) continue;
       term.lint_refs.push_back(static_cast<int>(i));
       term.notes.push_back("may be explained by " + std::string(severity_name(d.severity)) + " " +
                            d.rule + " at " + d.where.str() + ": " + d.message);

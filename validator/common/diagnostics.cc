@@ -14,18 +14,10 @@ const char* severity_name(Severity s) {
   return "error";
 }
 
-void DiagnosticSink::error(std::string rule, Location where, std::string message,
-                           std::string hint) {
-  report({Severity::Error, std::move(rule), std::move(where), std::move(message), std::move(hint)});
-}
-void DiagnosticSink::warning(std::string rule, Location where, std::string message,
-                             std::string hint) {
-  report(
-      {Severity::Warning, std::move(rule), std::move(where), std::move(message), std::move(hint)});
-}
-void DiagnosticSink::note(std::string rule, Location where, std::string message,
-                          std::string hint) {
-  report({Severity::Note, std::move(rule), std::move(where), std::move(message), std::move(hint)});
+void DiagnosticSink::report(const RuleId& rule, Location where, std::string message,
+                            std::string hint, std::string subject) {
+  report({rule.severity, rule.id, std::move(where), std::move(message), std::move(hint),
+          std::move(subject)});
 }
 
 int DiagnosticSink::count(Severity s) const {

@@ -11,6 +11,15 @@ namespace fiatlux {
 enum class Severity { Note, Warning, Error };
 const char* severity_name(Severity s);
 
+// A rule as the seams report it: its stable id and its severity (every one is a constant in
+// common/rule_ids.h). `at` is the same rule at another severity, for the few findings whose weight
+// depends on what they concern (an optional uniform missing is a warning, not an error).
+struct RuleId {
+  const char* id;
+  Severity severity;
+  constexpr RuleId at(Severity s) const { return {id, s}; }
+};
+
 struct Diagnostic {
   Severity severity = Severity::Error;
   std::string rule;     // stable id, e.g. "uniform-missing"
@@ -26,9 +35,9 @@ struct Diagnostic {
 class DiagnosticSink {
  public:
   void report(Diagnostic d) { items_.push_back(std::move(d)); }
-  void error(std::string rule, Location where, std::string message, std::string hint = {});
-  void warning(std::string rule, Location where, std::string message, std::string hint = {});
-  void note(std::string rule, Location where, std::string message, std::string hint = {});
+  // A finding of `rule` at its severity; `subject` as in Diagnostic.
+  void report(const RuleId& rule, Location where, std::string message, std::string hint = {},
+              std::string subject = {});
 
   const std::vector<Diagnostic>& items() const { return items_; }
   std::vector<Diagnostic>& items() { return items_; }

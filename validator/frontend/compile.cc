@@ -11,6 +11,7 @@
 #include <set>
 #include <vector>
 
+#include "common/rule_ids.h"
 #include "frontend/frontend.h"
 #include "frontend/info_log.h"
 #include "frontend/reflect.h"
@@ -251,8 +252,8 @@ class MacroBudget {
     if (over_) return;
     over_ = true;
     Diagnostic d;
-    d.severity = Severity::Error;
-    d.rule = "compile-error";
+    d.severity = rules::kCompileError.severity;
+    d.rule = rules::kCompileError.id;
     d.where = Location{file_.path, use_at_ ? use_at_->line : 1, use_at_ ? use_at_->column : 1};
     d.message = what + ": over fiatlux's preprocessor budget, so the shader is not compiled";
     d.hint = "a macro that uses another twice doubles with every level: write the expression "
@@ -294,7 +295,7 @@ std::unique_ptr<glslang::TShader> compile_stage(const SourceFile& file, EShLangu
   shader->setEnvClient(glslang::EShClientNone, glslang::EShTargetClientVersion(0));
   shader->setEnvTarget(glslang::EShTargetNone, glslang::EShTargetLanguageVersion(0));
   ok = shader->parse(GetDefaultResources(), 110, false, EShMsgDefault);
-  remap_info_log(shader->getInfoLog(), file, "compile", sink);
+  remap_info_log(shader->getInfoLog(), file, rules::kCompileError, rules::kCompileWarning, sink);
   return shader;
 }
 
@@ -375,7 +376,8 @@ CompileResult compile(const SourceFile& vertex, const SourceFile& fragment, Diag
   std::string log = program.getInfoLog();
   const bool vertex_msg = log.find("vertex") != std::string::npos &&
                           log.find("fragment") == std::string::npos;
-  remap_info_log(log, vertex_msg ? vertex : fragment, "link", sink);
+  remap_info_log(log, vertex_msg ? vertex : fragment, rules::kLinkError, rules::kLinkWarning,
+                 sink);
   if (!result.linked) return result;
   // Reflect every uniform of every stage as used only by the stages that really use it.
   if (program.buildReflection(EShReflectionAllBlockVariables | EShReflectionBasicArraySuffix))

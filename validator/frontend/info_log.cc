@@ -2,6 +2,7 @@
 
 #include <regex>
 
+#include "common/rule_ids.h"
 #include "common/source.h"
 #include "common/strings.h"
 
@@ -19,8 +20,8 @@ int column_of_token(const std::string& text, int line, const std::string& token)
   return first == std::string::npos ? 1 : static_cast<int>(first) + 1;
 }
 
-void remap_info_log(const std::string& raw_log, const SourceFile& file,
-                    const std::string& rule_prefix, DiagnosticSink& sink) {
+void remap_info_log(const std::string& raw_log, const SourceFile& file, const RuleId& error_rule,
+                    const RuleId& warning_rule, DiagnosticSink& sink) {
   // glslang quotes a lone byte of a multi-byte character ("'\xdd' : unexpected token"): each byte
   // that is not UTF-8 becomes U+FFFD, or the JSON writers refuse the message (found by fuzz_lint).
   std::string log = raw_log;
@@ -54,12 +55,12 @@ void remap_info_log(const std::string& raw_log, const SourceFile& file,
       // glslang closes each failed stage with this line; it adds nothing.
       if (token.empty() && message.find("compilation terminated") != std::string::npos) continue;
       Location where{file.path, lineno, column_of_token(file.text, lineno, token)};
-      Diagnostic d{error ? Severity::Error : Severity::Warning,
-                   rule_prefix + (error ? "-error" : "-warning"), where, message,
+      const RuleId& rule = error ? error_rule : warning_rule;
+      Diagnostic d{rule.severity, rule.id, where, message,
                    error ? "fix this line; glslang (the GLSL reference compiler) rejects it" : ""};
       // glslang's terse wording for a rule students trip on, said plainly.
       if (text.find("must be qualified as flat") != std::string::npos) {
-        d.rule = "varying-not-flat";
+        d.rule = rules::kVaryingNotFlat.id;
         d.message = "a fragment input of type '" + token +
                     "' must be qualified flat: integer and double values cannot be interpolated";
         d.hint = "write 'flat in' here and 'flat out' on the vertex output";
@@ -84,8 +85,8 @@ void remap_info_log(const std::string& raw_log, const SourceFile& file,
         while (!more.empty() && (more.back() == ' ' || more.back() == '\r')) more.pop_back();
         msg += (msg.back() == ':' ? " " : "; ") + more;
       }
-      sink.report({Severity::Error, rule_prefix + "-error", Location{file.path}, msg,
-                   "the stages do not fit together; see the message"});
+      sink.report(error_rule, Location{file.path}, msg,
+                  "the stages do not fit together; see the message");
     }
   }
 }

@@ -9,9 +9,10 @@
 
 namespace fiatlux::frontend {
 
-// Appends one diagnostic per message in `log`. `rule_prefix` is "compile" or "link".
-void remap_info_log(const std::string& log, const SourceFile& file, const std::string& rule_prefix,
-                    DiagnosticSink& sink);
+// Appends one diagnostic per message in `log`: an error as `error_rule`, a warning as
+// `warning_rule` (rules::kCompileError and kCompileWarning, or the linker's).
+void remap_info_log(const std::string& log, const SourceFile& file, const RuleId& error_rule,
+                    const RuleId& warning_rule, DiagnosticSink& sink);
 
 // Column (from 1) of `token` on line `line` of `text`, or of the line's first non-blank
 // character when the token is not there.

@@ -1,5 +1,6 @@
 #include "grade/result.h"
 
+#include "common/rule_ids.h"
 #include "grade/grade.h"
 #include "common/strings.h"
 #include "grade/json_get.h"
@@ -136,7 +137,7 @@ check::CheckResult without_measured_cost(const check::CheckResult& result) {
 
 bool over_expansion_budget(const DiagnosticSink& lint) {
   for (const auto& d : lint.items())
-    if (d.rule == "compile-error" &&
+    if (d.rule == rules::kCompileError.id &&
         d.message.find("over fiatlux's preprocessor budget") != std::string::npos)
       return true;
   return false;

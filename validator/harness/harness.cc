@@ -6,12 +6,13 @@
 #include <regex>
 #include <set>
 
+#include "common/rule_ids.h"
 #include "common/strings.h"
 #include "frontend/info_log.h"
 
 namespace fiatlux::harness {
 
-void remap_driver_log(const std::string& log, const SourceFile& file, const std::string& rule,
+void remap_driver_log(const std::string& log, const SourceFile& file, const RuleId& rule,
                       DiagnosticSink& sink) {
   // Mesa: "0:12(5): error: `foo' undeclared"; other drivers: "0(12) : error C1008: ...".
   static const std::regex mesa(R"(^(\d+):(\d+)\((\d+)\): (error|warning): (.*)$)");
@@ -19,16 +20,16 @@ void remap_driver_log(const std::string& log, const SourceFile& file, const std:
   for (const auto& line : split_lines(log)) {
     std::smatch m;
     if (std::regex_match(line, m, mesa)) {
-      sink.report({m[4] == "error" ? Severity::Error : Severity::Warning, rule,
-                   Location{file.path, std::stoi(m[2]), std::stoi(m[3])}, m[5],
-                   "the GL driver rejects this line"});
+      sink.report(rule.at(m[4] == "error" ? Severity::Error : Severity::Warning),
+                  Location{file.path, std::stoi(m[2]), std::stoi(m[3])}, m[5],
+                  "the GL driver rejects this line");
     } else if (std::regex_match(line, m, nvidia)) {
       const int l = std::stoi(m[2]);
-      sink.report({m[3] == "error" ? Severity::Error : Severity::Warning, rule,
-                   Location{file.path, l, frontend::column_of_token(file.text, l, "")}, m[5],
-                   "the GL driver rejects this line"});
+      sink.report(rule.at(m[3] == "error" ? Severity::Error : Severity::Warning),
+                  Location{file.path, l, frontend::column_of_token(file.text, l, "")}, m[5],
+                  "the GL driver rejects this line");
     } else if (!line.empty() && line.find_first_not_of(" \t") != std::string::npos) {
-      sink.report({Severity::Error, rule, Location{file.path}, line, ""});
+      sink.report(rule, Location{file.path}, line, "");
     }
   }
 }
@@ -45,11 +46,12 @@ DriverProgram Harness::build(const SourceFile& vertex, const SourceFile& fragmen
     src.feedback_varyings = {"gl_Position"};
     out.build = backend_.build_program(src);
   }
-  if (!out.build.vertex_compiled) remap_driver_log(out.build.vertex_log, vertex, "driver-compile-error", sink);
+  if (!out.build.vertex_compiled)
+    remap_driver_log(out.build.vertex_log, vertex, rules::kDriverCompileError, sink);
   if (!out.build.fragment_compiled)
-    remap_driver_log(out.build.fragment_log, fragment, "driver-compile-error", sink);
+    remap_driver_log(out.build.fragment_log, fragment, rules::kDriverCompileError, sink);
   if (out.build.vertex_compiled && out.build.fragment_compiled && !out.build.ok)
-    remap_driver_log(out.build.link_log, fragment, "driver-link-error", sink);
+    remap_driver_log(out.build.link_log, fragment, rules::kDriverLinkError, sink);
   if (!out.build.ok) return out;
   // What a shader sees of where its fragment lies moves with a tile's offset (draw_batch).
   for (const char* name : {"gl_FragCoord", "gl_PointCoord", "gl_SamplePosition", "interpolateAt"})

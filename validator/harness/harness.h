@@ -115,8 +115,9 @@ class Harness {
   const spec::Spec& spec_;
 };
 
-// Mesa writes "0:12(5): error: ..." (string:line(column)); turns each message into a diagnostic.
-void remap_driver_log(const std::string& log, const SourceFile& file, const std::string& rule,
+// Mesa writes "0:12(5): error: ..." (string:line(column)); turns each message into a diagnostic
+// of `rule` (rules::kDriverCompileError or kDriverLinkError) at the severity the message says.
+void remap_driver_log(const std::string& log, const SourceFile& file, const RuleId& rule,
                       DiagnosticSink& sink);
 
 }  // namespace fiatlux::harness

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "common/rule_ids.h"
 #include "common/strings.h"
 #include "hostlint/match.h"
 #include "lint/rules.h"
@@ -99,10 +100,10 @@ void FileChecker::unresolved(const HostScan& scan) {
     if (!l.name.from.empty()) msg += " from " + l.name.from;
     if (l.name.pattern.find_first_not_of(kWild) != std::string::npos)
       msg += " (" + quoted(l.name.pattern) + ")";
-    sink_.note("host-name-unresolved", l.where, msg,
-               "build names from string literals and an index, such as \"pointLights[\" + "
-               "std::to_string(i) + \"].pos\", so that they can be checked; or check this one by "
-               "hand against the shaders");
+    sink_.report(rules::kHostNameUnresolved, l.where, msg,
+                 "build names from string literals and an index, such as \"pointLights[\" + "
+                 "std::to_string(i) + \"].pos\", so that they can be checked; or check this one by "
+                 "hand against the shaders");
   }
 }
 
@@ -115,18 +116,18 @@ void FileChecker::uniform(const Lookup& l, bool own) {
     used = used || m.uniform->live;
   }
   if (used) {  // glslang keeps it, the driver does not
-    sink_.warning("host-name-inactive", l.where,
-                  quoted(l.name.pattern) + " is used in the shaders, but the GL driver optimises " +
-                      "it out of the linked program: " + consequence(l),
-                  "its value cannot change the output (it is multiplied by zero, or feeds only "
-                  "what the driver proves unused): check the lighting term that reads it");
+    sink_.report(rules::kHostNameInactive, l.where,
+                 quoted(l.name.pattern) + " is used in the shaders, but the GL driver optimises " +
+                     "it out of the linked program: " + consequence(l),
+                 "its value cannot change the output (it is multiplied by zero, or feeds only "
+                 "what the driver proves unused): check the lighting term that reads it");
     return;
   }
-  sink_.warning("host-name-inactive", l.where,
-                quoted(l.name.pattern) + " is declared but unused, so the compiler optimises it " +
-                    "out: " + consequence(l),
-                "use it in the lighting (the term that needs it is probably missing); until then "
-                "the value the host sets goes nowhere");
+  sink_.report(rules::kHostNameInactive, l.where,
+               quoted(l.name.pattern) + " is declared but unused, so the compiler optimises it " +
+                   "out: " + consequence(l),
+               "use it in the lighting (the term that needs it is probably missing); until then "
+               "the value the host sets goes nowhere");
 }
 
 void FileChecker::attribute(const Lookup& l, bool own) {
@@ -137,15 +138,14 @@ void FileChecker::attribute(const Lookup& l, bool own) {
   }
   auto near = closest_names(display_name(l.name.pattern), names, 2);
   if (near.empty() && !own) {
-    sink_.warning(
-        "host-name-undeclared", l.where,
-        "the vertex shader declares no input " + quoted(l.name.pattern) +
-            ", nor one like it: " + consequence(l),
-        kOtherProgram + "otherwise use the name of an 'in' variable of the vertex shader");
+    sink_.report(rules::kHostNameUndeclared.at(Severity::Warning), l.where,
+                 "the vertex shader declares no input " + quoted(l.name.pattern) +
+                     ", nor one like it: " + consequence(l),
+                 kOtherProgram + "otherwise use the name of an 'in' variable of the vertex shader");
     return;
   }
-  sink_.error(
-      "host-name-undeclared", l.where,
+  sink_.report(
+      rules::kHostNameUndeclared, l.where,
       "the vertex shader declares no input " + quoted(l.name.pattern) + ": " + consequence(l),
       near.empty() ? "use the name of an 'in' variable of the vertex shader"
                    : "did you mean " + or_list(near) + "?");
@@ -172,10 +172,10 @@ bool FileChecker::whole_struct(const Lookup& l) {
     }
   }
   if (members.empty()) return false;
-  sink_.error("host-name-undeclared", l.where,
-              quoted(p) + " is " + (array ? "an array of structs" : "a struct") +
-                  ", which has no location: " + consequence(l),
-              "look up each member by its full name: " + or_list(members));
+  sink_.report(rules::kHostNameUndeclared, l.where,
+               quoted(p) + " is " + (array ? "an array of structs" : "a struct") +
+                   ", which has no location: " + consequence(l),
+               "look up each member by its full name: " + or_list(members));
   return true;
 }
 
@@ -190,10 +190,10 @@ bool FileChecker::past_end(const Lookup& l) {
       elements.front().element >= 0
           ? quoted(first->name) + " with " + std::to_string(first->type.array_size) + " elements"
           : quoted(first->name) + " to " + quoted(elements.back().uniform->name);
-  sink_.error("host-name-undeclared", l.where,
-              quoted(p) + " is past the end of its array (the shaders declare " + range +
-                  "): " + consequence(l),
-              "array indices run from 0 to the size - 1: check the index or the loop bound");
+  sink_.report(rules::kHostNameUndeclared, l.where,
+               quoted(p) + " is past the end of its array (the shaders declare " + range +
+                   "): " + consequence(l),
+               "array indices run from 0 to the size - 1: check the index or the loop bound");
   return true;
 }
 
@@ -251,15 +251,15 @@ void FileChecker::undeclared(const Lookup& l, bool own) {
     related = related || root(u.name) == root(shown);
   for (const auto& e : expected_) related = related || root(e.name) == root(shown);
   if (!related) {
-    sink_.warning(
-        "host-name-undeclared", l.where,
+    sink_.report(
+        rules::kHostNameUndeclared.at(Severity::Warning), l.where,
         "the shaders declare no uniform " + quoted(p) + ", nor one like it: " + consequence(l),
         kOtherProgram + "otherwise declare it in the shader");
     return;
   }
   if (hint.empty()) hint = "use a name the shaders declare, or declare this one in the shader";
-  sink_.error("host-name-undeclared", l.where,
-              "the shaders declare no uniform " + quoted(p) + ": " + consequence(l), hint);
+  sink_.report(rules::kHostNameUndeclared, l.where,
+               "the shaders declare no uniform " + quoted(p) + ": " + consequence(l), hint);
 }
 
 void FileChecker::type(const UniformSet& s, const Lookup& l) {
@@ -270,8 +270,8 @@ void FileChecker::type(const UniformSet& s, const Lookup& l) {
       frontend::TypeInfo{t.name, t.is_struct, t.is_integer, t.has_bool, t.is_double, 0}.str();
   if (!setter_fits(s.setter, t)) {
     const std::string call = gl_call_for(t.name);
-    sink_.error(
-        "host-uniform-type", s.where,
+    sink_.report(
+        rules::kHostUniformType, s.where,
         s.via + " sets " + describe(s.setter) + ", but " + quoted(l.name.pattern) + " is " +
             with_article(element_type) +
             ": the call fails with GL_INVALID_OPERATION and the uniform keeps its old value",
@@ -281,20 +281,20 @@ void FileChecker::type(const UniformSet& s, const Lookup& l) {
   if (!s.setter.takes_count || !s.count || *s.count <= 1) return;
   const int element = std::max(matches.front().element, 0);
   if (t.array_size == 0) {
-    sink_.error("host-uniform-type", s.where,
-                s.via + " is given a count of " + std::to_string(*s.count) + ", but " +
-                    quoted(l.name.pattern) + " is one " + element_type +
-                    ", not an array: the call fails with GL_INVALID_OPERATION",
-                "pass 1 as the count");
+    sink_.report(rules::kHostUniformType, s.where,
+                 s.via + " is given a count of " + std::to_string(*s.count) + ", but " +
+                     quoted(l.name.pattern) + " is one " + element_type +
+                     ", not an array: the call fails with GL_INVALID_OPERATION",
+                 "pass 1 as the count");
   } else if (t.array_size > 0 && *s.count > t.array_size - element) {
     const int left = t.array_size - element;
-    sink_.error("host-uniform-type", s.where,
-                s.via + " is given a count of " + std::to_string(*s.count) + ", but " +
-                    quoted(l.name.pattern) + " has " + std::to_string(left) +
-                    (left == 1 ? " element" : " elements") +
-                    " from there: the values past the end are dropped",
-                "pass at most " + std::to_string(left) + " (the array's size is " +
-                    std::to_string(t.array_size) + ")");
+    sink_.report(rules::kHostUniformType, s.where,
+                 s.via + " is given a count of " + std::to_string(*s.count) + ", but " +
+                     quoted(l.name.pattern) + " has " + std::to_string(left) +
+                     (left == 1 ? " element" : " elements") +
+                     " from there: the values past the end are dropped",
+                 "pass at most " + std::to_string(left) + " (the array's size is " +
+                     std::to_string(t.array_size) + ")");
   }
 }
 
@@ -308,11 +308,12 @@ void FileChecker::per_frame(const HostScan& scan) {
       names += (i ? ", " : "") + quoted(lookups[i]->name.pattern);
     if (lookups.size() > 3) names += ", ...";
     const size_t n = lookups.size();
-    sink_.note("host-lookup-per-frame", lookups.front()->where,
-               scan.frames[static_cast<size_t>(frame)].what + " and looks up " + std::to_string(n) +
-                   (n == 1 ? " location" : " locations") + " each time: " + names,
-               "the slides' advice: look each location up once after linking (in a constructor or "
-               "an init function), keep the GLint, and call only glUniform* every frame");
+    sink_.report(
+        rules::kHostLookupPerFrame, lookups.front()->where,
+        scan.frames[static_cast<size_t>(frame)].what + " and looks up " + std::to_string(n) +
+            (n == 1 ? " location" : " locations") + " each time: " + names,
+        "the slides' advice: look each location up once after linking (in a constructor or "
+        "an init function), keep the GLint, and call only glUniform* every frame");
   }
 }
 

@@ -2,6 +2,7 @@
 #include <map>
 #include <set>
 
+#include "common/rule_ids.h"
 #include "hostlint/preprocess.h"
 #include "hostlint/check.h"
 #include "hostlint/declarations.h"
@@ -99,18 +100,18 @@ void check_never_set(const HostContext& context, const std::vector<HostScan>& sc
     }
     if (group != e->name && unset[group] == total[group] && total[group] > 1) {
       if (!reported.insert(group).second) continue;
-      sink.warning("host-uniform-never-set", where(*e, true),
-                   "no host code sets any " + std::string(what) + " of '" + group + "' (" +
-                       owner(e->role) + "): its " + std::to_string(total[group]) +
-                       " uniforms read as zero",
-                   "set them after linking, for example " + example(*e) +
-                       ", or pass the file that does to --host" + caveat);
+      sink.report(rules::kHostUniformNeverSet, where(*e, true),
+                  "no host code sets any " + std::string(what) + " of '" + group + "' (" +
+                      owner(e->role) + "): its " + std::to_string(total[group]) +
+                      " uniforms read as zero",
+                  "set them after linking, for example " + example(*e) +
+                      ", or pass the file that does to --host" + caveat);
       continue;
     }
-    sink.warning("host-uniform-never-set", where(*e, false),
-                 "no host code sets '" + e->name + "' (" + e->role + "): it reads as zero",
-                 "set it after linking, for example " + example(*e) +
-                     ", or pass the file that does to --host" + caveat);
+    sink.report(rules::kHostUniformNeverSet, where(*e, false),
+                "no host code sets '" + e->name + "' (" + e->role + "): it reads as zero",
+                "set it after linking, for example " + example(*e) +
+                    ", or pass the file that does to --host" + caveat);
   }
 }
 
@@ -145,14 +146,14 @@ void run_host_lint(const spec::Spec& spec, const frontend::CompileResult& compil
   for (const auto& scan : scans) {
     checker.run(scan);
     if (const auto& at = scan.over_budget)
-      sink.warning("host-macro-budget", *at,
-                   "expanding macro '" + scan.over_budget_macro + "' here passes the host "
-                   "scanner's budget (" + std::to_string(kMaxHostExpansionTokens) +
-                       " tokens from macro bodies, or " + std::to_string(kMaxHostMacroDepth) +
-                       " levels deep): no macro is expanded from here on, so uniform names built "
-                       "from one are not checked",
-                   "docs/LIMITS.md: define the names as plain string literals, or pass fewer "
-                   "files with such macros to --host");
+      sink.report(rules::kHostMacroBudget, *at,
+                  "expanding macro '" + scan.over_budget_macro + "' here passes the host "
+                  "scanner's budget (" + std::to_string(kMaxHostExpansionTokens) +
+                      " tokens from macro bodies, or " + std::to_string(kMaxHostMacroDepth) +
+                      " levels deep): no macro is expanded from here on, so uniform names built "
+                      "from one are not checked",
+                  "docs/LIMITS.md: define the names as plain string literals, or pass fewer "
+                  "files with such macros to --host");
   }
   check_never_set(context, scans, sink);
 }

@@ -1,5 +1,6 @@
 #include "lint/lint.h"
 
+#include "common/rule_ids.h"
 #include "common/strings.h"
 #include "lint/rules.h"
 
@@ -82,8 +83,9 @@ std::vector<std::string> terms_fed_by(const std::string& semantic, const std::st
 
 bool stops_check(const Diagnostic& d) {
   if (d.severity != Severity::Error) return false;
-  return d.rule == "compile-error" || d.rule == "link-error" || d.rule == "fragment-output" ||
-         (d.rule == "attribute-missing" && d.subject == "position");
+  return d.rule == rules::kCompileError.id || d.rule == rules::kLinkError.id ||
+         d.rule == rules::kFragmentOutput.id ||
+         (d.rule == rules::kAttributeMissing.id && d.subject == "position");
 }
 
 int LintResult::stopping() const {

@@ -22,9 +22,15 @@ struct LintInput {
 };
 
 // Every diagnostic a lint can emit, by stable id (for --help, SARIF rule tables and docs).
+// The one catalogue entry type, for the shader lint's rules and the host lint's.
 struct RuleInfo {
+  constexpr RuleInfo(const RuleId& rule, const char* summary_text, const char* description_text)
+      : id(rule.id),
+        severity(rule.severity),
+        summary(summary_text),
+        description(description_text) {}
   const char* id;
-  Severity severity;  // the default severity
+  Severity severity;  // the default severity: the rule's constant's (common/rule_ids.h)
   const char* summary;
   const char* description;
 };

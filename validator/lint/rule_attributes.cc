@@ -28,33 +28,33 @@ class AttributeRule : public Rule {
             break;
           }
         }
-        sink.report({Severity::Error, "attribute-missing", Location{in.vertex.path, 1, 1},
-                     "the vertex shader has no input '" + f.name + "' (the vertex " + f.semantic +
-                         ")" + (f.location ? " and none at location " +
-                                                 std::to_string(*f.location)
-                                           : std::string()),
-                     hint, f.semantic});
+        sink.report(rules::kAttributeMissing, Location{in.vertex.path, 1, 1},
+                    "the vertex shader has no input '" + f.name + "' (the vertex " + f.semantic +
+                        ")" +
+                        (f.location ? " and none at location " + std::to_string(*f.location)
+                                    : std::string()),
+                    hint, f.semantic);
         continue;
       }
       if (a->type.name != want || a->type.array_size != 0) {
-        sink.error("attribute-type", a->where,
-                   "vertex input '" + a->name + "' is " + a->type.str() + "; the spec makes it " +
-                       want,
-                   "declare it as 'in " + want + " " + a->name + ";'");
+        sink.report(rules::kAttributeType, a->where,
+                    "vertex input '" + a->name + "' is " + a->type.str() + "; the spec makes it " +
+                        want,
+                    "declare it as 'in " + want + " " + a->name + ";'");
       }
       if (!f.location) continue;
       if (a->location < 0) {
-        sink.warning("attribute-location-unset", a->where,
-                     "vertex input '" + a->name + "' has no layout location; the host binds it at "
-                     "location " + std::to_string(*f.location),
-                     "write 'layout (location = " + std::to_string(*f.location) + ") in " + want +
-                         " " + a->name + ";'");
+        sink.report(rules::kAttributeLocationUnset, a->where,
+                    "vertex input '" + a->name + "' has no layout location; the host binds it at "
+                    "location " + std::to_string(*f.location),
+                    "write 'layout (location = " + std::to_string(*f.location) + ") in " + want +
+                        " " + a->name + ";'");
       } else if (a->location != *f.location) {
-        sink.error("attribute-location", a->where,
-                   "vertex input '" + a->name + "' is at location " + std::to_string(a->location) +
-                       " but the host feeds the " + f.semantic + " at location " +
-                       std::to_string(*f.location),
-                   "write 'layout (location = " + std::to_string(*f.location) + ")'");
+        sink.report(rules::kAttributeLocation, a->where,
+                    "vertex input '" + a->name + "' is at location " + std::to_string(a->location) +
+                        " but the host feeds the " + f.semantic + " at location " +
+                        std::to_string(*f.location),
+                    "write 'layout (location = " + std::to_string(*f.location) + ")'");
       }
     }
   }

@@ -1,54 +1,56 @@
 #include "lint/lint.h"
 
+#include "common/rule_ids.h"
+
 namespace fiatlux::lint {
 
 const std::vector<RuleInfo>& rule_catalog() {
   static const std::vector<RuleInfo> rules = {
-      {"compile-error", Severity::Error, "The shader does not compile",
+      {rules::kCompileError, "The shader does not compile",
        "glslang, the GLSL reference compiler, rejects this line."},
-      {"compile-warning", Severity::Warning, "The compiler warns about this line",
+      {rules::kCompileWarning, "The compiler warns about this line",
        "glslang accepts the shader but warns about this line."},
-      {"link-error", Severity::Error, "The two stages do not link",
+      {rules::kLinkError, "The two stages do not link",
        "The vertex and fragment shaders do not fit together into one program."},
-      {"version-missing", Severity::Error, "No #version line",
+      {rules::kVersionMissing, "No #version line",
        "Without #version the shader is GLSL 1.10, which a 3.3 core context rejects."},
-      {"version-not-accepted", Severity::Error, "A #version the spec does not accept",
+      {rules::kVersionNotAccepted, "A #version the spec does not accept",
        "The assignment's spec lists the GLSL versions and profiles its host program creates."},
-      {"uniform-missing", Severity::Error, "A uniform the spec requires is not declared",
+      {rules::kUniformMissing, "A uniform the spec requires is not declared",
        "The host sets this uniform by name; without it the host's glUniform call does nothing."},
-      {"uniform-misspelled", Severity::Error, "A uniform's name differs from the spec's",
+      {rules::kUniformMisspelled, "A uniform's name differs from the spec's",
        "The shader declares a name close to one the spec requires: the host looks up the spec's "
        "name, gets -1, and the value is never set."},
-      {"uniform-type", Severity::Error, "A uniform has the wrong GLSL type",
+      {rules::kUniformType, "A uniform has the wrong GLSL type",
        "The host sets the uniform with the glUniform call for the spec's type; another type makes "
        "the call fail with GL_INVALID_OPERATION."},
-      {"uniform-array-size", Severity::Error, "An array of lights has the wrong size",
+      {rules::kUniformArraySize, "An array of lights has the wrong size",
        "The spec fixes how many lights of this type the host sets."},
-      {"uniform-unknown", Severity::Warning, "A used uniform the spec does not know",
+      {rules::kUniformUnknown, "A used uniform the spec does not know",
        "The host never sets it, so it reads as zero."},
-      {"uniform-unused", Severity::Warning, "A required uniform never reaches the output",
+      {rules::kUniformUnused, "A required uniform never reaches the output",
        "The compiler optimises it out: glGetUniformLocation returns -1 and the host's glUniform "
        "call silently does nothing. Usually the term that should use it is missing."},
-      {"attribute-missing", Severity::Error, "A vertex attribute the spec requires is missing",
+      {rules::kAttributeMissing, "A vertex attribute the spec requires is missing",
        "The host feeds positions and normals through these attributes."},
-      {"attribute-type", Severity::Error, "A vertex attribute has the wrong type",
+      {rules::kAttributeType, "A vertex attribute has the wrong type",
        "The host feeds the attribute with the spec's type."},
-      {"attribute-location", Severity::Error, "A vertex attribute has the wrong location",
+      {rules::kAttributeLocation, "A vertex attribute has the wrong location",
        "The host binds the attribute at the spec's fixed location."},
-      {"attribute-location-unset", Severity::Warning, "A vertex attribute has no fixed location",
+      {rules::kAttributeLocationUnset, "A vertex attribute has no fixed location",
        "Without layout(location = N) the linker picks the location; the host expects the spec's."},
-      {"varying-bool", Severity::Error, "A bool (or a struct holding one) passed between stages",
+      {rules::kVaryingBool, "A bool (or a struct holding one) passed between stages",
        "GLSL forbids bool and structs containing bool as vertex outputs and fragment inputs "
        "(GLSL 4.60, 4.3.4 and 4.3.6); glslang and Mesa accept it or explain it badly."},
-      {"varying-not-flat", Severity::Error, "An integer or double fragment input without flat",
+      {rules::kVaryingNotFlat, "An integer or double fragment input without flat",
        "Integer and double fragment inputs cannot be interpolated and must be qualified flat."},
-      {"varying-mismatch", Severity::Error, "A fragment input's type differs from the output",
+      {rules::kVaryingMismatch, "A fragment input's type differs from the output",
        "A fragment input must have the same type as the vertex output of the same name."},
-      {"varying-unfed", Severity::Error, "A fragment input no vertex output feeds",
+      {rules::kVaryingUnfed, "A fragment input no vertex output feeds",
        "Every fragment input needs a vertex output of the same name and type."},
-      {"fragment-output", Severity::Error, "The fragment shader has no colour output",
+      {rules::kFragmentOutput, "The fragment shader has no colour output",
        "The fragment shader must write one output: the colour."},
-      {"fragment-output-extra", Severity::Warning, "More than one fragment output",
+      {rules::kFragmentOutputExtra, "More than one fragment output",
        "fiatlux takes the output at location 0 as the colour."},
   };
   return rules;

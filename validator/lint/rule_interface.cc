@@ -44,11 +44,11 @@ class InterfaceRule : public Rule {
     for (const auto& v : r.fragment_inputs) {
       check_bool(v, "fragment input", sink);
       if ((v.type.is_integer || v.type.is_double) && !v.flat && !v.type.has_bool) {
-        sink.error("varying-not-flat", v.where,
-                   "fragment input '" + v.name + "' is " + v.type.str() +
-                       ": integer and double inputs cannot be interpolated and must be flat",
-                   "write 'flat in " + v.type.str() + " " + v.name +
-                       ";' (and 'flat out' in the vertex shader)");
+        sink.report(rules::kVaryingNotFlat, v.where,
+                    "fragment input '" + v.name + "' is " + v.type.str() +
+                        ": integer and double inputs cannot be interpolated and must be flat",
+                    "write 'flat in " + v.type.str() + " " + v.name +
+                        ";' (and 'flat out' in the vertex shader)");
       }
     }
     if (in.compiled.vertex_ok && in.compiled.fragment_ok) {
@@ -60,35 +60,35 @@ class InterfaceRule : public Rule {
                                        ? "'" + fin.name + "' (location " +
                                              std::to_string(fin.location) + ")"
                                        : "'" + fin.name + "'";
-          sink.error("varying-unfed", fin.where,
-                     "fragment input " + what + " has no vertex output " +
-                         (fin.block.empty() ? fin.location >= 0 ? "of that name or location"
-                                                                : "of that name"
-                                            : "block of that name") +
-                         " feeding it",
-                     fin.block.empty()
-                         ? "declare 'out " + fin.type.str() + " " + fin.name +
-                               ";' in the vertex shader and write it in main()"
-                         : "declare 'out " + fin.block + " { ... } name;' in the vertex shader "
-                           "with the same members (blocks match by block name, GLSL 4.60 4.3.9)");
+          sink.report(rules::kVaryingUnfed, fin.where,
+                      "fragment input " + what + " has no vertex output " +
+                          (fin.block.empty() ? fin.location >= 0 ? "of that name or location"
+                                                                 : "of that name"
+                                             : "block of that name") +
+                          " feeding it",
+                      fin.block.empty()
+                          ? "declare 'out " + fin.type.str() + " " + fin.name +
+                                ";' in the vertex shader and write it in main()"
+                          : "declare 'out " + fin.block + " { ... } name;' in the vertex shader "
+                            "with the same members (blocks match by block name, GLSL 4.60 4.3.9)");
         } else if (out->type.str() != fin.type.str()) {
-          sink.error("varying-mismatch", fin.where,
-                     "fragment input '" + fin.name + "' is " + fin.type.str() +
-                         " but the vertex output is " + out->type.str(),
-                     "give both the same type");
+          sink.report(rules::kVaryingMismatch, fin.where,
+                      "fragment input '" + fin.name + "' is " + fin.type.str() +
+                          " but the vertex output is " + out->type.str(),
+                      "give both the same type");
         }
       }
     }
     if (in.compiled.fragment_ok) {
       if (r.fragment_outputs.empty() && !writes_legacy_output(in.fragment)) {
-        sink.error("fragment-output", Location{in.fragment.path, 1, 1},
-                   "the fragment shader declares no output, so it writes no colour",
-                   "declare 'out vec4 color;' and assign it in main()");
+        sink.report(rules::kFragmentOutput, Location{in.fragment.path, 1, 1},
+                    "the fragment shader declares no output, so it writes no colour",
+                    "declare 'out vec4 color;' and assign it in main()");
       } else if (r.fragment_outputs.size() > 1) {
-        sink.warning("fragment-output-extra", r.fragment_outputs[1].where,
-                     "the fragment shader has " + std::to_string(r.fragment_outputs.size()) +
-                         " outputs; the one at location 0 is taken as the colour",
-                     "keep a single 'out vec4' for the colour");
+        sink.report(rules::kFragmentOutputExtra, r.fragment_outputs[1].where,
+                    "the fragment shader has " + std::to_string(r.fragment_outputs.size()) +
+                        " outputs; the one at location 0 is taken as the colour",
+                    "keep a single 'out vec4' for the colour");
       }
     }
   }
@@ -115,16 +115,16 @@ class InterfaceRule : public Rule {
   static void check_bool(const InterfaceVar& v, const char* what, DiagnosticSink& sink) {
     if (!v.type.has_bool) return;
     const std::string kind = v.type.is_struct ? "a struct holding a bool" : "a bool";
-    sink.error("varying-bool", v.where,
-               std::string(what) + " '" + v.name + "' is " + kind +
-                   ": GLSL forbids bool, and structs containing bool, as vertex outputs and "
-                   "fragment inputs (GLSL 4.60 sections 4.3.4 and 4.3.6); glslang accepts it and "
-                   "Mesa's message ('must be qualified with flat') misleads",
-               v.type.is_struct
-                   ? "do not forward the light struct: declare the same 'uniform struct ... " +
-                         std::string("name;' in the fragment shader instead; uniforms are visible "
-                                     "to every stage")
-                   : "pass it as a uniform, or as a 'flat' int");
+    sink.report(rules::kVaryingBool, v.where,
+                std::string(what) + " '" + v.name + "' is " + kind +
+                    ": GLSL forbids bool, and structs containing bool, as vertex outputs and "
+                    "fragment inputs (GLSL 4.60 sections 4.3.4 and 4.3.6); glslang accepts it and "
+                    "Mesa's message ('must be qualified with flat') misleads",
+                v.type.is_struct
+                    ? "do not forward the light struct: declare the same 'uniform struct ... " +
+                          std::string("name;' in the fragment shader instead; uniforms are visible "
+                                      "to every stage")
+                    : "pass it as a uniform, or as a 'flat' int");
   }
 };
 

@@ -16,6 +16,11 @@
 namespace fiatlux::lint {
 namespace {
 
+// uniform-missing: an error for a uniform the spec marks required, a warning otherwise.
+RuleId missing_rule(bool required) {
+  return required ? rules::kUniformMissing : rules::kUniformMissing.at(Severity::Warning);
+}
+
 using frontend::DeclaredUniform;
 
 // "pointLights[2].pos" → "pointLights"; "dirLight.on" → "dirLight"; "model" → "model".
@@ -173,27 +178,23 @@ class UniformRule : public Rule {
     for (const auto* e : missing) {
       if (auto p = paired.find(e); p != paired.end()) {
         const DeclaredUniform& d = *p->second;
-        Diagnostic diag{Severity::Error, "uniform-misspelled", d.where,
-                        "'" + leaf_of(d.name) + "' should be '" + leaf_of(e->name) +
-                            "': the host sets '" + e->name + "' (" + e->role +
-                            "); its lookup of that name returns -1, so '" + d.name +
-                            "' is never set",
-                        "rename '" + d.name + "' to '" + e->name + "'", e->name};
-        sink.report(std::move(diag));
+        sink.report(rules::kUniformMisspelled, d.where,
+                    "'" + leaf_of(d.name) + "' should be '" + leaf_of(e->name) +
+                        "': the host sets '" + e->name + "' (" + e->role +
+                        "); its lookup of that name returns -1, so '" + d.name + "' is never set",
+                    "rename '" + d.name + "' to '" + e->name + "'", e->name);
         continue;
       }
-      Diagnostic diag{e->required ? Severity::Error : Severity::Warning, "uniform-missing",
-                      where_missing(in, e->name),
-                      std::string(in.spec.scene.empty() ? "the spec provides"
-                                                        : "scene '" + in.spec.scene + "' provides") +
-                          " uniform '" + std::string(glsl_name(e->type)) + " " + e->name + "' (" +
-                          e->role + "), which the shaders never declare" +
-                          (e->required ? " (the spec marks it required)" : ""),
-                      e->required ? "declare it; the host sets it by this exact name"
-                                  : "fine if the shaders do not need it; if a term fails, this "
-                                    "may be why: the host sets it by this exact name",
-                      e->name};
-      sink.report(std::move(diag));
+      sink.report(missing_rule(e->required), where_missing(in, e->name),
+                  std::string(in.spec.scene.empty() ? "the spec provides"
+                                                    : "scene '" + in.spec.scene + "' provides") +
+                      " uniform '" + std::string(glsl_name(e->type)) + " " + e->name + "' (" +
+                      e->role + "), which the shaders never declare" +
+                      (e->required ? " (the spec marks it required)" : ""),
+                  e->required ? "declare it; the host sets it by this exact name"
+                              : "fine if the shaders do not need it; if a term fails, this "
+                                "may be why: the host sets it by this exact name",
+                  e->name);
     }
 
     for (const auto* d : unknown) {
@@ -207,17 +208,17 @@ class UniformRule : public Rule {
         }
       }
       if (d->is_sampler || d->initialized) {
-        sink.report({Severity::Warning, "uniform-unknown", d->where,
-                     "uniform '" + d->name + "' is used but the spec does not know it: the host "
-                     "never sets it, so it keeps " +
-                         std::string(d->is_sampler ? "texture unit 0" : "its initial value"),
-                     hint, d->name});
+        sink.report(rules::kUniformUnknown, d->where,
+                    "uniform '" + d->name + "' is used but the spec does not know it: the host "
+                    "never sets it, so it keeps " +
+                        std::string(d->is_sampler ? "texture unit 0" : "its initial value"),
+                    hint, d->name);
         continue;
       }
-      sink.report({Severity::Error, "uniform-unknown", d->where,
-                   "uniform '" + d->name + "' is used but the spec does not know it: the host "
-                   "never sets it, so it reads as zero",
-                   hint, d->name});
+      sink.report(rules::kUniformUnknown.at(Severity::Error), d->where,
+                  "uniform '" + d->name + "' is used but the spec does not know it: the host "
+                  "never sets it, so it reads as zero",
+                  hint, d->name);
     }
   }
 
@@ -251,21 +252,21 @@ class UniformRule : public Rule {
                              DiagnosticSink& sink) {
     const std::string want = glsl_name(e.type);
     if (d.type.name != want || d.type.array_size != 0) {
-      sink.report({Severity::Error, "uniform-type", d.where,
-                   "'" + d.name + "' is declared " + d.type.str() + " but the spec (" + e.role +
-                       ") makes it " + want,
-                   "declare it as '" + want + "'; the host sets it with the call for a " + want,
-                   e.name});
+      sink.report(rules::kUniformType, d.where,
+                  "'" + d.name + "' is declared " + d.type.str() + " but the spec (" + e.role +
+                      ") makes it " + want,
+                  "declare it as '" + want + "'; the host sets it with the call for a " + want,
+                  e.name);
       return;
     }
     if (!d.live) {
-      sink.report({Severity::Warning, "uniform-unused", d.where,
-                   "'" + d.name + "' (" + e.role + ") is declared but never reaches the output: "
-                   "glGetUniformLocation can return -1 for it and the host's glUniform call then "
-                   "does nothing",
-                   "use it where the model needs it; a term that should use it is probably "
-                   "missing, or its result is overwritten",
-                   e.name});
+      sink.report(rules::kUniformUnused, d.where,
+                  "'" + d.name + "' (" + e.role + ") is declared but never reaches the output: "
+                  "glGetUniformLocation can return -1 for it and the host's glUniform call then "
+                  "does nothing",
+                  "use it where the model needs it; a term that should use it is probably "
+                  "missing, or its result is overwritten",
+                  e.name);
     }
   }
 
@@ -305,13 +306,12 @@ class UniformRule : public Rule {
     if (role.size() > 2 && role.substr(role.size() - 2) == "'s") role.resize(role.size() - 2);
     const std::string who = in.spec.scene.empty() ? "the spec provides"
                                                   : "scene '" + in.spec.scene + "' provides";
-    sink.report({required ? Severity::Error : Severity::Warning, "uniform-missing",
-                 where_missing(in, e.name),
-                 who + " uniform struct '" + root + "' (" + role +
-                     "), which the shaders never declare",
-                 "the host sets it as 'uniform struct { " + members + "; } " + root +
-                     ";' with exactly these member names",
-                 root});
+    sink.report(missing_rule(required), where_missing(in, e.name),
+                who + " uniform struct '" + root + "' (" + role +
+                    "), which the shaders never declare",
+                "the host sets it as 'uniform struct { " + members + "; } " + root +
+                    ";' with exactly these member names",
+                root);
     return root;
   }
 
@@ -328,19 +328,19 @@ class UniformRule : public Rule {
       const int extent = declared_array_extent(refl, u.name, &at);
       const int want = u.array_size.value_or(0);
       if (want == 0 && extent > 0) {
-        sink.report({Severity::Error, "uniform-array-size", at,
-                     "'" + u.name + "' is declared as an array, but the spec has a single " +
-                         spec::light_kind_name(light.kind) + " light",
-                     "declare 'uniform <struct> " + u.name + ";' without [ ]", u.name});
+        sink.report(rules::kUniformArraySize, at,
+                    "'" + u.name + "' is declared as an array, but the spec has a single " +
+                        spec::light_kind_name(light.kind) + " light",
+                    "declare 'uniform <struct> " + u.name + ";' without [ ]", u.name);
         for (const auto& d : refl.uniforms)
           if (root_name(d.name) == u.name) skip.insert(d.name);
         for (const auto& e : expected)
           if (root_name(e.name) == u.name) skip.insert(e.name);
       } else if (want > 0 && extent > 0 && extent != want) {
-        sink.report({Severity::Error, "uniform-array-size", at,
-                     "'" + u.name + "' has " + std::to_string(extent) + " elements but the spec "
-                     "sets " + std::to_string(want),
-                     "declare it as '" + u.name + "[" + std::to_string(want) + "]'", u.name});
+        sink.report(rules::kUniformArraySize, at,
+                    "'" + u.name + "' has " + std::to_string(extent) + " elements but the spec "
+                    "sets " + std::to_string(want),
+                    "declare it as '" + u.name + "[" + std::to_string(want) + "]'", u.name);
         for (const auto& e : expected) {
           if (e.name.rfind(u.name + "[", 0) != 0) continue;
           if (std::atoi(e.name.c_str() + u.name.size() + 1) >= extent) skip.insert(e.name);

@@ -28,27 +28,27 @@ class VersionRule : public Rule {
     const auto& spec = in.spec;
     const std::string first = std::to_string(spec.glsl_versions.front());
     if (v.number == 0) {
-      sink.error("version-missing", Location{file.path, 1, 1},
-                 "no #version line: the shader is read as GLSL 1.10, which the spec does not "
-                 "accept",
-                 "start the file with '#version " + first + " core'");
+      sink.report(rules::kVersionMissing, Location{file.path, 1, 1},
+                  "no #version line: the shader is read as GLSL 1.10, which the spec does not "
+                  "accept",
+                  "start the file with '#version " + first + " core'");
       return;
     }
     if (std::find(spec.glsl_versions.begin(), spec.glsl_versions.end(), v.number) ==
         spec.glsl_versions.end()) {
-      sink.error("version-not-accepted", v.where,
-                 "#version " + std::to_string(v.number) + " is not one the spec accepts (" +
-                     accepted_list(spec) + ")",
-                 "use '#version " + first + " core'");
+      sink.report(rules::kVersionNotAccepted, v.where,
+                  "#version " + std::to_string(v.number) + " is not one the spec accepts (" +
+                      accepted_list(spec) + ")",
+                  "use '#version " + first + " core'");
       return;
     }
     const std::string profile = v.profile.empty() ? "core" : v.profile;
     if (std::find(spec.glsl_profiles.begin(), spec.glsl_profiles.end(), profile) ==
         spec.glsl_profiles.end()) {
-      sink.error("version-not-accepted", v.where,
-                 "profile '" + v.profile + "' is not accepted: the host creates a core context, "
-                 "which rejects it (glslang alone accepts it)",
-                 "write '#version " + std::to_string(v.number) + " core'");
+      sink.report(rules::kVersionNotAccepted, v.where,
+                  "profile '" + v.profile + "' is not accepted: the host creates a core context, "
+                  "which rejects it (glslang alone accepts it)",
+                  "write '#version " + std::to_string(v.number) + " core'");
     }
   }
 };

@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "common/rule_ids.h"
 #include "lint/lint.h"
 
 namespace fiatlux::lint {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 
+#include "common/rule_ids.h"
 #include "report/lint_report.h"
 
 namespace fiatlux::report {
@@ -169,8 +170,8 @@ std::vector<Diagnostic> compile_errors(const check::CheckResult& r) {
   for (const auto* sink : {&r.lint.diagnostics, &r.driver})
     for (const auto& d : sink->items())
       if (d.severity == Severity::Error &&
-          (d.rule == "compile-error" || d.rule == "link-error" ||
-           d.rule == "driver-compile-error" || d.rule == "driver-link-error"))
+          (d.rule == rules::kCompileError.id || d.rule == rules::kLinkError.id ||
+           d.rule == rules::kDriverCompileError.id || d.rule == rules::kDriverLinkError.id))
         out.push_back(d);
   return out;
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "common/rule_ids.h"
 #include "common/source.h"
 #include "common/strings.h"
 
@@ -70,6 +71,22 @@ TEST(Strings, DoublesRoundTrip) {
 TEST(Location, OffsetsToLineAndColumn) {
   auto loc = location_of_offset("f", "ab\ncd\nef", 4);
   EXPECT_EQ(loc.str(), "f:2:2");
+}
+
+// A finding takes its id and severity from its rule's constant; `at` changes the severity only.
+TEST(Diagnostics, AFindingCarriesItsRulesIdAndSeverity) {
+  DiagnosticSink sink;
+  sink.report(rules::kUniformUnused, {"s.frag", 3, 1}, "unused", "use it", "eye");
+  sink.report(rules::kUniformMissing.at(Severity::Warning), {"s.frag", 1, 1}, "missing");
+  ASSERT_EQ(sink.items().size(), 2u);
+  EXPECT_EQ(sink.items()[0].rule, "uniform-unused");
+  EXPECT_EQ(sink.items()[0].severity, Severity::Warning);
+  EXPECT_EQ(sink.items()[0].hint, "use it");
+  EXPECT_EQ(sink.items()[0].subject, "eye");
+  EXPECT_EQ(sink.items()[1].rule, "uniform-missing");
+  EXPECT_EQ(sink.items()[1].severity, Severity::Warning);
+  EXPECT_EQ(rules::kUniformMissing.severity, Severity::Error);
+  EXPECT_TRUE(sink.has_rule(rules::kUniformMissing.id));
 }
 
 }  // namespace

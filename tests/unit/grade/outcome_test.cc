@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include "common/rule_ids.h"
 #include "grade/result.h"
 #include "report/lint_report.h"
 #include "spec/spec.h"
@@ -221,8 +222,8 @@ TEST(Decide, ACompleteChildReportIsKeptAsItIs) {
 
 TEST(Result, DiagnosticsSurviveTheirJson) {
   DiagnosticSink sink;
-  sink.error("uniform-missing", Location{"shader.frag", 4, 2}, "no 'eye'", "declare it");
-  sink.warning("uniform-unused", Location{"shader.vert", 1, 1}, "unused");
+  sink.report(rules::kUniformMissing, Location{"shader.frag", 4, 2}, "no 'eye'", "declare it");
+  sink.report(rules::kUniformUnused, Location{"shader.vert", 1, 1}, "unused");
   const auto j = report::lint_json(sink);
   EXPECT_EQ(report::lint_json(diagnostics_from_json(j)), j);
   EXPECT_TRUE(diagnostics_from_json(nlohmann::json::array()).items().empty());

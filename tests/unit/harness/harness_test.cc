@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "common/rule_ids.h"
 #include "gl/stub_backend.h"
 #include "harness/harness.h"
 #include "probes/catalogue.h"
@@ -140,8 +141,11 @@ TEST(Harness, UnsetUniformsAreRecordedNotFatal) {
 TEST(Harness, MesaLogsAreRemappedToTheUsersFile) {
   DiagnosticSink sink;
   SourceFile f{"student.frag", "a\nb\nc\n"};
-  remap_driver_log("0:3(12): error: `lightColor' undeclared\n", f, "driver-compile-error", sink);
+  remap_driver_log("0:3(12): error: `lightColor' undeclared\n", f, rules::kDriverCompileError,
+                   sink);
   ASSERT_EQ(sink.items().size(), 1u);
+  EXPECT_EQ(sink.items()[0].rule, "driver-compile-error");
+  EXPECT_EQ(sink.items()[0].severity, Severity::Error);
   EXPECT_EQ(sink.items()[0].where.str(), "student.frag:3:12");
   EXPECT_EQ(sink.items()[0].message, "`lightColor' undeclared");
 }

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "check/check.h"
+#include "common/rule_ids.h"
 #include "report/context.h"
 
 namespace fiatlux::report::testing {
@@ -49,9 +50,9 @@ inline check::CheckResult failing_result() {
   d.hint = "write max(dot(n, l), 0.0)";
   r.terms[1].diagnosis = d;
   r.mistakes = {"diffuse_unclamped"};
-  r.lint.diagnostics.warning("uniform-unknown", {"dir/shader.frag", 7, 14},
-                             "uniform 'gamma' is not in the spec <& \"quoted\">",
-                             "remove it, or ask for it to be added");
+  r.lint.diagnostics.report(rules::kUniformUnknown, {"dir/shader.frag", 7, 14},
+                            "uniform 'gamma' is not in the spec <& \"quoted\">",
+                            "remove it, or ask for it to be added");
   r.timings.total_ms = 1234.4;
   r.timings.lint_ms = 10;
   return r;
@@ -61,8 +62,8 @@ inline check::CheckResult failing_result() {
 inline check::CheckResult compile_error_result() {
   check::CheckResult r;
   r.verdict = check::Verdict::Fail;
-  r.lint.diagnostics.error("compile-error", {"dir/shader.frag", 50, 5},
-                           "syntax error, unexpected VEC3", "fix this line");
+  r.lint.diagnostics.report(rules::kCompileError, {"dir/shader.frag", 50, 5},
+                            "syntax error, unexpected VEC3", "fix this line");
   for (const char* id : {"ambient", "diffuse", "specular", "position"}) {
     check::TermResult t;
     t.id = id;

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/rule_ids.h"
 #include "report/atomic_write.h"
 #include "report/sarif.h"
 
@@ -16,12 +17,12 @@ namespace {
 
 DiagnosticSink sample_diagnostics() {
   DiagnosticSink d;
-  d.error("uniform-misspelled", {"my dir/shader.frag", 12, 7}, "'cutOff' is not 'cutoff'",
-          "rename it");
-  d.warning("uniform-unused", {"my dir/shader.frag", 3, 0}, "'eye' is optimised out");
-  d.note("host-lookup-per-frame", {"host.cpp", 40, 9}, "lookups every frame");
-  d.error("link-error", {}, "no main() in the vertex stage");
-  d.error("driver-compile-error", {"/abs/shader.vert", 2, 1}, "the driver says no");
+  d.report(rules::kUniformMisspelled, {"my dir/shader.frag", 12, 7}, "'cutOff' is not 'cutoff'",
+           "rename it");
+  d.report(rules::kUniformUnused, {"my dir/shader.frag", 3, 0}, "'eye' is optimised out");
+  d.report(rules::kHostLookupPerFrame, {"host.cpp", 40, 9}, "lookups every frame");
+  d.report(rules::kLinkError, {}, "no main() in the vertex stage");
+  d.report(rules::kDriverCompileError, {"/abs/shader.vert", 2, 1}, "the driver says no");
   return d;
 }
 
@@ -109,10 +110,10 @@ TEST(Sarif, WithoutAFallbackAPositionlessResultHasNoLocation) {
 
 TEST(GitHub, OneWorkflowCommandPerDiagnosticEscapedPerTheRules) {
   DiagnosticSink d;
-  d.error("uniform-type", {"a,b:c.frag", 4, 2}, "100% wrong\r\ntype", "use vec3");
-  d.warning("uniform-unused", {"s.frag", 9, 0}, "unused");
-  d.note("host-lookup-per-frame", {"h.cpp", 0, 0}, "per frame");
-  d.error("link-error", {}, "no main");
+  d.report(rules::kUniformType, {"a,b:c.frag", 4, 2}, "100% wrong\r\ntype", "use vec3");
+  d.report(rules::kUniformUnused, {"s.frag", 9, 0}, "unused");
+  d.report(rules::kHostLookupPerFrame, {"h.cpp", 0, 0}, "per frame");
+  d.report(rules::kLinkError, {}, "no main");
   std::istringstream lines(github_annotations(d));
   std::string line;
   std::getline(lines, line);
