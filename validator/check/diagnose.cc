@@ -187,7 +187,7 @@ bool refuted(const Candidate& c, const std::vector<const Observation*>& passing,
 // Every observation, by the id of the term its probe scores.
 using ByTerm = std::map<std::string, std::vector<const Observation*>>;
 
-// A candidate must explain its own mistakes' terms too (mistakes.h, home_term): a name given for
+// A candidate must explain its own mistakes' terms too (MistakeEntry::term): a name given for
 // the specular term because the specular probes happen to set k_d = 0 must also fit the ambient
 // probes it belongs to.
 bool fits_its_home(const Candidate& c, const std::string& term, const ByTerm& by_term,
@@ -195,7 +195,7 @@ bool fits_its_home(const Candidate& c, const std::string& term, const ByTerm& by
   const Hypothesis h = hypothesis_of(c);
   for (const auto* e : {c.entry, c.second}) {
     if (!e) continue;
-    const std::string& home = home_term(e->id);
+    const std::string& home = e->term;
     if (home.empty() || home == term) continue;
     auto it = by_term.find(home);
     if (it == by_term.end()) continue;
@@ -407,84 +407,109 @@ void name_mistakes(const std::vector<Candidate>& kept, Diagnosis& d) {
   d.explanation += ", to within " + diagnosis_number(d.residual, 2) + " of the tolerance at every sample";
 }
 
+// What the diagnosis keeps for one failing term while it weighs the candidates of every term.
+struct FailingTerm {
+  TermResult* term = nullptr;
+  probes::Term kind{};                       // the probes' term
+  std::vector<const Observation*> observed;  // its probes' observations
+  std::vector<Candidate> found;              // the candidates that explain it
+  Candidate nearest;                         // the best near miss, when none does
+};
+
+// The evidence every term's search shares: the observations by term, the probes of the passing
+// terms (the evidence against a name, refuted above) and the failing terms' failing samples.
+struct Evidence {
+  ByTerm by_term;
+  std::vector<const Observation*> passing;
+  Residuals residuals;
+};
+
+Evidence gather_evidence(const std::vector<Observation>& obs,
+                         const std::vector<TermResult>& terms, const EvalSettings& settings) {
+  Evidence ev;
+  for (const auto& term : terms) {
+    if (term.status != TermStatus::Fail) continue;
+    for (const auto& o : obs)
+      if (probes::term_id(o.term()) == term.id)
+        ev.residuals[&o] = failing_samples(o, settings, 32);
+  }
+  for (const auto& o : obs) ev.by_term[probes::term_id(o.term())].push_back(&o);
+  for (const auto& term : terms) {
+    if (term.status != TermStatus::Pass || term.id == "position") continue;
+    for (const auto& o : obs)
+      if (probes::term_id(o.term()) == term.id) ev.passing.push_back(&o);
+  }
+  return ev;
+}
+
+// The diagnosis of one failing term, once every term's candidates are known: the candidates that
+// explain the most failing terms are named, or else the residual is described.
+Diagnosis decide_term(const FailingTerm& f, const std::map<std::string, int>& explains,
+                      const Evidence& ev, const EvalSettings& settings) {
+  Diagnosis d;
+  // One consistent story across terms: keep the candidates that explain the most failing
+  // terms. Those left are the same function of every probe's inputs: named together.
+  const auto explained = [&](const Candidate& c) { return explains.at(c.entry->id); };
+  int best = 0;
+  for (const auto& c : f.found) best = std::max(best, explained(c));
+  std::vector<Candidate> kept;
+  for (const auto& c : f.found)
+    if (explained(c) == best || c.second) kept.push_back(c);
+  if (!kept.empty()) {
+    name_mistakes(kept, d);
+    return d;
+  }
+  // No name explains every sample: the residual is described, not the nearest name.
+  d.explanation =
+      "no known mistake explains this term: " + describe_residual(f.observed, settings);
+  const auto& c = f.nearest;
+  if (c.entry) {
+    d.closest = c.entry->id;  // in the JSON for tools; never given as the student's mistake
+    d.residual = c.fit.max_ratio;
+  }
+  d.hint = "compare this term's code with the formula in the assignment";
+  d.likely = likely_substitution(f.term->id, f.observed, ev.passing, ev.by_term, ev.residuals,
+                                 settings, kLikelyBudget);
+  if (d.likely) {
+    d.explanation += ". Likely: " + d.likely->sentence;
+    d.hint = substitution_hint(d.likely->rule);
+  }
+  return d;
+}
+
 }  // namespace
 
 void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
                     const EvalSettings& settings, std::vector<TermResult>& terms, bool pairs) {
   if (said_degenerate(obs, terms)) return;
-  std::map<TermResult*, std::vector<Candidate>> found;
+  const Evidence ev = gather_evidence(obs, terms, settings);
+  std::vector<FailingTerm> failing;      // in the terms' order
   std::map<std::string, int> explains;  // mistake id → how many failing terms it explains
-  std::map<TermResult*, std::vector<const Observation*>> observed;
-  std::map<TermResult*, probes::Term> kinds;
-  std::map<TermResult*, Candidate> nearest;
-  // The probes of the terms that pass: the evidence against a name (refuted above).
-  std::vector<const Observation*> passing;
   Verdicts verdicts;
-  Residuals residuals;
-  for (const auto& term : terms) {
-    if (term.status != TermStatus::Fail) continue;
-    for (const auto& o : obs)
-      if (probes::term_id(o.term()) == term.id) residuals[&o] = failing_samples(o, settings, 32);
-  }
-  ByTerm by_term;
-  for (const auto& o : obs) by_term[probes::term_id(o.term())].push_back(&o);
-  for (const auto& term : terms) {
-    if (term.status != TermStatus::Pass || term.id == "position") continue;
-    for (const auto& o : obs)
-      if (probes::term_id(o.term()) == term.id) passing.push_back(&o);
-  }
   for (auto& term : terms) {
     if (term.status != TermStatus::Fail || term.id == "position") continue;
+    FailingTerm f;
+    f.term = &term;
     for (const auto& o : obs)
       if (probes::term_id(o.term()) == term.id) {
-        observed[&term].push_back(&o);
-        kinds[&term] = o.term();
+        f.observed.push_back(&o);
+        f.kind = o.term();
       }
-    if (observed[&term].empty()) continue;
-    Candidate closest;
-    found[&term] =
-        explain(term.id, observed[&term], passing, by_term, settings, closest, pairs, verdicts,
-                residuals);
-
-    nearest[&term] = closest;
+    if (f.observed.empty()) continue;
+    f.found = explain(term.id, f.observed, ev.passing, ev.by_term, settings, f.nearest, pairs,
+                      verdicts, ev.residuals);
     std::set<std::string> ids;
-    for (const auto& c : found[&term]) {
+    for (const auto& c : f.found) {
       ids.insert(c.entry->id);
       if (c.second) ids.insert(c.second->id);
     }
     for (const auto& id : ids) ++explains[id];
+    failing.push_back(std::move(f));
   }
-
-  for (auto& [term, candidates] : found) {
-    Diagnosis d;
-    // One consistent story across terms: keep the candidates that explain the most failing
-    // terms. Those left are the same function of every probe's inputs: named together.
-    int best = 0;
-    for (const auto& c : candidates) best = std::max(best, explains[c.entry->id]);
-    std::vector<Candidate> kept;
-    for (const auto& c : candidates)
-      if (explains[c.entry->id] == best || c.second) kept.push_back(c);
-    if (!kept.empty()) {
-      name_mistakes(kept, d);
-    } else {
-      // No name explains every sample: the residual is described, not the nearest name.
-      d.explanation = "no known mistake explains this term: " +
-                      describe_residual(observed[term], settings);
-      const auto& c = nearest[term];
-      if (c.entry) {
-        d.closest = c.entry->id;  // in the JSON for tools; never given as the student's mistake
-        d.residual = c.fit.max_ratio;
-      }
-      d.hint = "compare this term's code with the formula in the assignment";
-      d.likely = likely_substitution(term->id, observed[term], passing, by_term, residuals,
-                                     settings, kLikelyBudget);
-      if (d.likely) {
-        d.explanation += ". Likely: " + d.likely->sentence;
-        d.hint = substitution_hint(d.likely->rule);
-      }
-    }
-    add_fitted(kinds[term], spec, observed[term], d);
-    term->diagnosis = std::move(d);
+  for (const auto& f : failing) {
+    Diagnosis d = decide_term(f, explains, ev, settings);
+    add_fitted(f.kind, spec, f.observed, d);
+    f.term->diagnosis = std::move(d);
   }
 }
 

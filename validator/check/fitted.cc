@@ -7,14 +7,17 @@
 #include <sstream>
 
 #include "check/diagnose.h"
+#include "check/mistakes.h"
 
 namespace fiatlux::check {
 namespace {
 
-bool relevant_to(const std::vector<std::string>& ids, const char* prefix) {
-  if (ids.empty()) return true;  // unexplained: the fitted value is the best clue left
+// Whether the quantity is worth fitting for the mistakes named: when one of them says it fits it
+// (MistakeEntry::fitted), or when none is named (the fitted value is the best clue left).
+bool relevant_to(const std::vector<std::string>& ids, Fitted quantity) {
+  if (ids.empty()) return true;
   for (const auto& id : ids)
-    if (id.rfind(prefix, 0) == 0) return true;
+    if (const MistakeEntry* e = find_mistake(id); e && e->fitted == quantity) return true;
   return false;
 }
 
@@ -34,7 +37,7 @@ void add_fitted(probes::Term term, const spec::Spec& spec,
   for (const auto* o : mine_all)
     if (term != probes::Term::Spot || o->id() == mine_all.front()->id())
       mine.push_back(o);
-  if (term == probes::Term::Specular && (d.mistakes.empty() || relevant_to(d.mistakes, "blinn"))) {
+  if (term == probes::Term::Specular && relevant_to(d.mistakes, Fitted::Shininess)) {
     // The shininess the measured highlight fits, per probe: "your highlight fits shininess 16".
     // One value across probes that set different shininesses is a constant in the shader.
     std::vector<std::pair<double, double>> fits;  // wanted, fitted
@@ -68,7 +71,7 @@ void add_fitted(probes::Term term, const spec::Spec& spec,
           d.explanation += "; at shininess " + diagnosis_number(want) + " your highlight fits shininess " + diagnosis_number(a);
     }
   }
-  if (term == probes::Term::Attenuation && relevant_to(d.mistakes, "attenuation")) {
+  if (term == probes::Term::Attenuation && relevant_to(d.mistakes, Fitted::AttenuationExponent)) {
     if (auto k = fitted_attenuation_exponent(mine)) {
       d.fitted["attenuation_exponent"] = *k;
       char buf[32];
@@ -76,8 +79,7 @@ void add_fitted(probes::Term term, const spec::Spec& spec,
       d.explanation += "; your light falls off as d^" + std::string(buf) + ", the model says d^-2";
     }
   }
-  if (term == probes::Term::Spot && !mine.empty() &&
-      (relevant_to(d.mistakes, "cutoff") || relevant_to(d.mistakes, "spot"))) {
+  if (term == probes::Term::Spot && !mine.empty() && relevant_to(d.mistakes, Fitted::ConeEdge)) {
     if (auto edge = fitted_cone_edge(mine)) {
       d.fitted["cone_edge_rad"] = *edge;
       const auto& spots = mine.front()->probe->scene.spot_lights;

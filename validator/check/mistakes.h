@@ -10,15 +10,26 @@
 
 namespace fiatlux::check {
 
+// What a diagnosis fits from the output when it names a mistake of the kind (check/fitted.cc),
+// and says in its sentence: the shininess a highlight fits, the attenuation's exponent, where the
+// cone ends.
+enum class Fitted { None, Shininess, AttenuationExponent, ConeEdge };
+
+// One known mistake: adding one is adding one entry in mistakes.cc (and the synthetic output of
+// tests/unit/check/diagnose_test.cc names it without more).
 struct MistakeEntry {
   std::string id;
-  Hypothesis hypothesis;
+  // The term its probes exercise (its home: a name given for another failing term must explain
+  // this one's probes too, diagnose.cc); "" for one that concerns several (the inputs' mistakes).
+  std::string term;
+  Hypothesis hypothesis;    // the output it predicts: the model's variant, an input's deviation
   std::string explanation;  // what the output shows, in plain language
   std::string hint;         // the GLSL to look for and what to write instead
+  Fitted fitted = Fitted::None;  // what its diagnosis fits and says, if anything
   bool accepted = false;    // an accepted variant: a note, not a failure
   // Ids that are the same function of the inputs: no probe can separate them, so they are named
   // together (tests/unit/check proves each equivalence rather than assuming it).
-  std::vector<std::string> equivalent;
+  std::vector<std::string> equivalent = {};
   // Needs mesh probes (interpolation across a triangle) to show; point probes cannot.
   bool needs_mesh = false;
   // Needs an array of lights to show (tests/arrays covers it; the default spec has none).
@@ -27,9 +38,7 @@ struct MistakeEntry {
 
 // The registry: adding a mistake is adding one entry in mistakes.cc.
 const std::vector<MistakeEntry>& mistake_catalogue();
-// The term a mistake belongs to (its probes exercise it), "" for one that concerns several (the
-// inputs' mistakes). A mistake is named for a failing term only if it also explains the output on
-// its own term's probes (diagnose.cc).
+// The term a mistake belongs to (MistakeEntry::term), "" for an id the catalogue does not hold.
 const std::string& home_term(const std::string& mistake_id);
 const MistakeEntry* find_mistake(const std::string& id);
 // Whether the mistake can occur under a spec's conventions (model::deviation_applies for each of

@@ -1,5 +1,6 @@
-// The check's scoring and diagnosis without GL: synthetic observations, the stub backend, and
-// proofs about the catalogue (which entries coincide, and that the probes separate the rest).
+// The check's scoring without GL: synthetic observations (synthetic.h), the stub backend, and
+// proofs about the catalogue (which entries coincide, and that the probes separate the rest). The
+// diagnosis's tests are in diagnose_test.cc.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,65 +10,16 @@
 #include "check/mistakes.h"
 #include "gl/stub_backend.h"
 #include "model/reference.h"
+#include "synthetic.h"
 
 namespace fiatlux::check {
 namespace {
 
-spec::Spec default_spec() {
-  auto s = spec::load_spec(std::string(FIATLUX_SOURCE_DIR) + "/specs/cse167.json");
-  EXPECT_TRUE(s.ok());
-  return *s;
-}
-
-std::vector<probes::Probe> all_probes(int grid = 16, const model::Conventions& c = {}) {
-  probes::CatalogueOptions o;
-  o.lights = probes::Available::kinds(true, true, true);
-  o.lights.conventions = c;
-  o.grid = grid;
-  return probes::catalogue(o);
-}
-
-// The conventions a spec may choose (docs/CONVENTIONS.md), one set each besides the slides'.
-std::vector<std::pair<std::string, model::Conventions>> convention_sets() {
-  using model::Conventions;
-  std::vector<std::pair<std::string, Conventions>> out;
-  Conventions c;
-  c.specular = model::SpecularModel::kBlinnPhong;
-  out.emplace_back("blinn_phong", c);
-  c = {};
-  c.attenuation = model::AttenuationLaw::kQuadratic;
-  c.ambient_attenuated = true;
-  out.emplace_back("quadratic+ambient_attenuated", c);
-  c = {};
-  c.attenuation = model::AttenuationLaw::kInverseCD;
-  out.emplace_back("inverse_c_d", c);
-  c = {};
-  c.cutoff_units = model::CutoffUnits::kDegrees;
-  out.emplace_back("degrees", c);
-  c = {};
-  c.cutoff_units = model::CutoffUnits::kCosine;
-  out.emplace_back("cosine", c);
-  c = {};
-  c.smooth_cone = true;
-  c.cutoff_units = model::CutoffUnits::kCosine;
-  c.ambient_in_cone = true;
-  c.global_ambient = true;
-  out.emplace_back("smooth+global_ambient", c);
-  return out;
-}
-
-// What a float32 shader computing `h` would output: the model rounded to float.
-harness::ProbeResult synthesize(const probes::Probe& p, const Hypothesis& h) {
-  harness::ProbeResult r;
-  for (const auto& s : p.samples) {
-    const auto n = shaded_normal(p, s, h.input);
-    const auto c = model::shade(p.scene, {s.p, n}, h.variant).total;
-    r.color.emplace_back(static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(c.z),
-                         1.0f);
-    r.landed.push_back(true);
-  }
-  return r;
-}
+using synthetic::all_probes;
+using synthetic::convention_sets;
+using synthetic::default_spec;
+using synthetic::observe;
+using synthetic::synthesize;
 
 TEST(Evaluate, TheExactModelRoundedToFloatFits) {
   for (const auto& p : all_probes()) {
@@ -209,17 +161,6 @@ TEST(Catalogue, CoversEveryIdOfTheModel) {
   EXPECT_TRUE(find_mistake("specular_gated_by_ndotl")->accepted);
 }
 
-std::vector<Observation> observe(const std::vector<probes::Probe>& probes, const Hypothesis& h) {
-  std::vector<Observation> obs;
-  for (const auto& p : probes) {
-    Observation o;
-    o.probe = &p;
-    o.result = synthesize(p, h);
-    obs.push_back(std::move(o));
-  }
-  return obs;
-}
-
 TEST(Score, AcceptedVariantPassesWithANote) {
   const auto spec = default_spec();
   const auto probes = all_probes();
@@ -232,86 +173,6 @@ TEST(Score, AcceptedVariantPassesWithANote) {
     for (const auto& n : t.notes) noted |= n.find("specular_gated_by_ndotl") != std::string::npos;
   }
   EXPECT_TRUE(noted);
-}
-
-void names_each_mistake(const model::Conventions& conventions, bool only_new) {
-  const auto spec = default_spec();
-  const auto probes = all_probes(16, conventions);
-  for (const auto& e : mistake_catalogue()) {
-    if (e.accepted || e.needs_mesh || e.needs_arrays || !mistake_applies(e, conventions)) continue;
-    if (only_new && mistake_applies(e, {})) continue;
-    auto obs = observe(probes, e.hypothesis);
-    const auto settings = eval_settings(spec);
-    auto terms = score_terms(spec, obs, settings);
-    diagnose_terms(spec, obs, settings, terms);
-    int failing = 0;
-    for (const auto& t : terms) {
-      if (t.status != TermStatus::Fail) continue;
-      ++failing;
-      ASSERT_TRUE(t.diagnosis.has_value()) << e.id << " " << t.id;
-      const auto& m = t.diagnosis->mistakes;
-      EXPECT_NE(std::find(m.begin(), m.end(), e.id), m.end())
-          << e.id << " on term " << t.id << ": " << t.diagnosis->explanation;
-    }
-    EXPECT_GT(failing, 0) << e.id << " fails no term";
-  }
-}
-
-TEST(Diagnose, NamesEachMistakeOnSyntheticOutput) { names_each_mistake({}, false); }
-
-TEST(Diagnose, NamesEachConventionsOwnMistakes) {
-  for (const auto& [name, c] : convention_sets()) {
-    SCOPED_TRACE(name);
-    names_each_mistake(c, true);
-  }
-}
-
-TEST(Diagnose, FitsTheAttenuationExponent) {
-  const auto probes = all_probes();
-  for (auto [d, want] : {std::pair{model::Deviation::kAttenuationLinear, -1.0},
-                         std::pair{model::Deviation::kCount, -2.0}}) {
-    Hypothesis h;
-    if (d != model::Deviation::kCount) h.variant = model::Variant::of(d);
-    auto obs = observe(probes, h);
-    std::vector<const Observation*> att;
-    for (const auto& o : obs)
-      if (o.probe->term == probes::Term::Attenuation) att.push_back(&o);
-    auto k = fitted_attenuation_exponent(att);
-    ASSERT_TRUE(k.has_value());
-    EXPECT_NEAR(*k, want, 0.05);
-  }
-}
-
-TEST(Diagnose, FitsTheEffectiveShininess) {
-  for (const auto& p : all_probes()) {
-    if (p.term != probes::Term::Specular) continue;
-    Observation o;
-    o.probe = &p;
-    o.result = synthesize(p, {});
-    auto a = fitted_shininess(o);
-    ASSERT_TRUE(a.has_value()) << p.id;
-    EXPECT_NEAR(*a, p.scene.material.shininess, 0.02 * p.scene.material.shininess) << p.id;
-  }
-}
-
-TEST(Diagnose, UnexplainedWhenNothingFits) {
-  const auto spec = default_spec();
-  const auto probes = all_probes();
-  auto obs = observe(probes, {});
-  for (auto& o : obs)
-    if (o.probe->term == probes::Term::Diffuse)
-      for (auto& c : o.result.color) c *= 1.5f;  // no catalogue entry scales the output
-  const auto settings = eval_settings(spec);
-  auto terms = score_terms(spec, obs, settings);
-  diagnose_terms(spec, obs, settings, terms);
-  for (const auto& t : terms) {
-    if (t.id != "diffuse") continue;
-    ASSERT_EQ(t.status, TermStatus::Fail);
-    ASSERT_TRUE(t.diagnosis.has_value());
-    EXPECT_FALSE(t.diagnosis->explained());
-    EXPECT_FALSE(t.diagnosis->closest.empty());
-    EXPECT_GT(t.diagnosis->residual, 1.0);
-  }
 }
 
 }  // namespace
