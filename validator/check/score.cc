@@ -55,9 +55,7 @@ model::Conventions model_conventions(const spec::Conventions& c) {
                   : c.attenuation == "inverse_c_d" ? model::AttenuationLaw::kInverseCD
                                                    : model::AttenuationLaw::kInverseCD2;
   m.specular = c.blinn_phong ? model::SpecularModel::kBlinnPhong : model::SpecularModel::kPhong;
-  m.cutoff_units = c.cutoff_units == spec::CutoffUnits::Degrees  ? model::CutoffUnits::kDegrees
-                   : c.cutoff_units == spec::CutoffUnits::Cosine ? model::CutoffUnits::kCosine
-                                                                 : model::CutoffUnits::kRadians;
+  m.cutoff_units = c.cutoff_units;
   m.smooth_cone = c.smooth_cone;
   m.ambient_attenuated = c.ambient_attenuated;
   m.ambient_in_cone = c.ambient_cut_by_cone;

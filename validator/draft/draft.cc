@@ -52,8 +52,8 @@ ordered_json conventions_like(const std::string& like) {
 spec::Conventions to_conventions(const ordered_json& c) {
   spec::Conventions out;
   out.dir_light_dir_toward_scene = c.value("directional_dir", "toward_scene") == "toward_scene";
-  out.cutoff_units =
-      spec::parse_cutoff_units(c.value("cutoff_units", "radians")).value_or(spec::CutoffUnits::Radians);
+  out.cutoff_units = spec::parse_cutoff_units(c.value("cutoff_units", "radians"))
+                         .value_or(spec::CutoffUnits::kRadians);
   out.smooth_cone = c.value("cone", "hard") == "smooth";
   out.set_attenuation(spec::parse_attenuation_law(c.value("attenuation", "inverse_c_d2"))
                           .value_or(model::AttenuationLaw::kInverseCD2));

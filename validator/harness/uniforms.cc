@@ -27,9 +27,9 @@ UniformValue mat4(const glm::dmat4& m) {
 // A cone angle (radians) as the spec's host gives it: radians, degrees or its cosine.
 double cone_angle(const spec::Spec& spec, double radians) {
   switch (spec.conventions.cutoff_units) {
-    case spec::CutoffUnits::Radians: return radians;
-    case spec::CutoffUnits::Degrees: return radians * 180.0 / M_PI;
-    case spec::CutoffUnits::Cosine: return std::cos(radians);
+    case spec::CutoffUnits::kRadians: return radians;
+    case spec::CutoffUnits::kDegrees: return radians * 180.0 / M_PI;
+    case spec::CutoffUnits::kCosine: return std::cos(radians);
   }
   return radians;
 }

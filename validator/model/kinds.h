@@ -1,7 +1,8 @@
-// The model's words that the spec shares, defined once: the kinds of light and the attenuation
-// laws. The model uses them in its scene and its per-light results (scene.h, reference.h); the
-// spec names the same ones (spec/spec.h takes them as spec::LightKind and
-// spec::Conventions::attenuation_law), so a kind or a law has one definition and no conversion.
+// The model's words that the spec shares, defined once: the kinds of light, the attenuation laws
+// and the units of the spot cone's angles. The model uses them in its scene and its per-light
+// results (scene.h, reference.h); the spec names the same ones (spec/spec.h takes them as
+// spec::LightKind, spec::CutoffUnits and spec::Conventions::attenuation_law), so each has one
+// definition and no conversion.
 #pragma once
 
 namespace fiatlux::model {
@@ -14,5 +15,9 @@ enum class AttenuationLaw {
   kInverseCD,     // 1/(c·d)
   kQuadratic,     // 1/(k_c + k_l·d + k_q·d²) (OpenGL's fixed function, most tutorials)
 };
+
+// How the host gives the spot cone's angles (specs' "cutoff_units"), which decides what a shader
+// that mishandles them computes.
+enum class CutoffUnits { kRadians, kDegrees, kCosine };
 
 }  // namespace fiatlux::model

@@ -18,13 +18,11 @@ namespace fiatlux::model {
 // docs/CONVENTIONS.md). The defaults are the CSE 167 slides'. Only what changes the formula is
 // here: how the host encodes a value (degrees, a cosine, a direction's sign, view space) is the
 // harness's business, and the model always works in world space with angles in radians.
-// AttenuationLaw: model/kinds.h.
+// AttenuationLaw, CutoffUnits: model/kinds.h.
 enum class SpecularModel {
   kPhong,       // max(0, r·v)^α, r = reflect(−l, n)
   kBlinnPhong,  // max(0, n·h)^α, h = normalize(l + v)
 };
-// How the host gives the spot cone, which decides what a shader that mishandles it computes.
-enum class CutoffUnits { kRadians, kDegrees, kCosine };
 struct Conventions {
   AttenuationLaw attenuation = AttenuationLaw::kInverseCD2;
   SpecularModel specular = SpecularModel::kPhong;

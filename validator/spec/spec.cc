@@ -35,15 +35,15 @@ const char* light_kind_name(LightKind k) {
 
 const char* cutoff_units_name(CutoffUnits u) {
   switch (u) {
-    case CutoffUnits::Radians: return "radians";
-    case CutoffUnits::Degrees: return "degrees";
-    case CutoffUnits::Cosine: return "cosine";
+    case CutoffUnits::kRadians: return "radians";
+    case CutoffUnits::kDegrees: return "degrees";
+    case CutoffUnits::kCosine: return "cosine";
   }
   return "radians";
 }
 
 std::optional<CutoffUnits> parse_cutoff_units(const std::string& name) {
-  for (auto u : {CutoffUnits::Radians, CutoffUnits::Degrees, CutoffUnits::Cosine})
+  for (auto u : {CutoffUnits::kRadians, CutoffUnits::kDegrees, CutoffUnits::kCosine})
     if (name == cutoff_units_name(u)) return u;
   return std::nullopt;
 }

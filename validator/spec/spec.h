@@ -56,9 +56,8 @@ struct Light {
 
 // The model's conventions (docs/MODEL.md "Conventions"; docs/CONVENTIONS.md lists every option and
 // what it changes); the defaults are the CSE 167 slides'.
-// How the host gives the cone's angles. The model has its own CutoffUnits (model/scene.h, spelled
-// kRadians, ...): check/score.cc turns this one into it.
-enum class CutoffUnits { Radians, Degrees, Cosine };
+// How the host gives the cone's angles: the model's (model/kinds.h).
+using CutoffUnits = model::CutoffUnits;
 const char* cutoff_units_name(CutoffUnits u);  // "radians", "degrees", "cosine"
 std::optional<CutoffUnits> parse_cutoff_units(const std::string& name);  // nullopt: unknown
 // The attenuation laws by their spec names ("inverse_c_d2", "inverse_c_d", "quadratic"), the law
@@ -69,7 +68,7 @@ const std::vector<std::string>& attenuation_law_names();
 struct Conventions {
   bool dir_light_dir_toward_scene = true;  // l = −normalize(dir); false: l = normalize(dir)
   bool spot_dir_away_from_light = true;    // ŝ points from the light into the scene
-  CutoffUnits cutoff_units = CutoffUnits::Radians;  // how the host gives the cone's angles
+  CutoffUnits cutoff_units = CutoffUnits::kRadians;  // how the host gives the cone's angles
   bool cutoff_is_half_angle = true;
   bool smooth_cone = false;  // "cone": "smooth": inner cutoff + outer_cutoff, clamped ramp
   // The attenuation law, read once by the loader; `attenuation` is the same law by its spec name

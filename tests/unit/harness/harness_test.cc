@@ -49,7 +49,7 @@ TEST(Uniforms, EverySpecNameIsSetWithTheSpecsConventions) {
   EXPECT_EQ(u["model"].type, gl::ValueType::Mat4);
   EXPECT_EQ(u["model"].f.size(), 16u);
 
-  spec.conventions.cutoff_units = spec::CutoffUnits::Degrees;
+  spec.conventions.cutoff_units = spec::CutoffUnits::kDegrees;
   u = as_map(uniforms_for(spec, probe));
   EXPECT_NEAR(u["spotLight.cutoff"].f[0], probe.scene.spot_lights[0].cutoff * 180.0 / M_PI, 1e-4);
 }

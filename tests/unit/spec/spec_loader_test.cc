@@ -44,7 +44,7 @@ TEST(SpecLoader, DefaultSpecMatchesTheModel) {
   EXPECT_EQ(spec->attribute("normal")->location, 1);
   EXPECT_EQ(spec->transform("eye")->type, GlslType::Vec3);
   EXPECT_TRUE(spec->conventions.dir_light_dir_toward_scene);
-  EXPECT_EQ(spec->conventions.cutoff_units, CutoffUnits::Radians);
+  EXPECT_EQ(spec->conventions.cutoff_units, CutoffUnits::kRadians);
   EXPECT_FALSE(spec->conventions.ambient_attenuated);
   EXPECT_EQ(spec->accepted_variants.front(), "specular_gated_by_ndotl");
   EXPECT_EQ(spec->material.member("shininess")->where.line, 24);
