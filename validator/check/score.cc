@@ -66,6 +66,15 @@ void interface_rules(const spec::Spec& spec, probes::Available& a) {
 
 }  // namespace
 
+const char* verdict_name(Verdict v) {
+  switch (v) {
+    case Verdict::Pass: return "pass";
+    case Verdict::Fail: return "fail";
+    case Verdict::Error: return "error";
+  }
+  return "error";
+}
+
 probes::Available available_lights(const spec::Spec& spec) {
   probes::Available a;
   interface_rules(spec, a);
@@ -98,9 +107,7 @@ model::Conventions model_conventions(const spec::Conventions& c) {
                   : c.attenuation == "inverse_c_d" ? model::AttenuationLaw::kInverseCD
                                                    : model::AttenuationLaw::kInverseCD2;
   m.specular = c.blinn_phong ? model::SpecularModel::kBlinnPhong : model::SpecularModel::kPhong;
-  m.cutoff_units = c.cutoff_units == spec::CutoffUnits::Degrees  ? model::CutoffUnits::kDegrees
-                   : c.cutoff_units == spec::CutoffUnits::Cosine ? model::CutoffUnits::kCosine
-                                                                 : model::CutoffUnits::kRadians;
+  m.cutoff_units = c.cutoff_units;
   m.smooth_cone = c.smooth_cone;
   m.ambient_attenuated = c.ambient_attenuated;
   m.ambient_in_cone = c.ambient_cut_by_cone;

@@ -114,7 +114,7 @@ int run_lint_command(const LintOptions& given) {
   } else {
     std::cout << report::lint_text(result.diagnostics, {stdout_is_terminal()});
   }
-  return result.errors() > 0 ? kExitFail : kExitPass;
+  return result.errors() > 0 ? kExitFail : kExitOk;
 }
 
 }  // namespace fiatlux::cli

@@ -83,7 +83,7 @@ Failure failure_reason(const ChildEnd& end, const ChildRecords& rec, const Grade
   const bool signaled = WIFSIGNALED(st);
   const int sig = signaled ? WTERMSIG(st) : 0;
   const std::string memory = "over the " + std::to_string(s.memory_mb) + " MB memory cap";
-  if (rec.oom || (WIFEXITED(st) && WEXITSTATUS(st) == protocol::kChildOom)) return {memory, false};
+  if (rec.oom || (WIFEXITED(st) && WEXITSTATUS(st) == kExitOutOfMemory)) return {memory, false};
   if (sig == SIGXCPU || (sig == SIGKILL && s.cpu_cap_s > 0 && end.cpu_s >= s.cpu_cap_s))
     return {"over the " + std::to_string(s.cpu_cap_s) + " s CPU-time cap", false};
   const bool near_cap =
@@ -119,7 +119,8 @@ Decided decide(const ChildEnd& end, const GradeSettings& settings,
     d.from_child = true;
     d.report = *rec.report;
     d.files = rec.files;
-    if (get_string(d.report, "verdict") == "error") d.error = get_string(d.report, "error", "error");
+    if (get_string(d.report, "verdict") == check::verdict_name(check::Verdict::Error))
+      d.error = get_string(d.report, "error", "error");
     // The check's own "error" verdict (no GL driver, a draw the driver refused): the grader's.
     d.ours = d.report.value("grader_failure", false);
     return d;

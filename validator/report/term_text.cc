@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 
+#include "common/rule_ids.h"
 #include "report/lint_report.h"
 
 namespace fiatlux::report {
@@ -169,8 +170,8 @@ std::vector<Diagnostic> compile_errors(const check::CheckResult& r) {
   for (const auto* sink : {&r.lint.diagnostics, &r.driver})
     for (const auto& d : sink->items())
       if (d.severity == Severity::Error &&
-          (d.rule == "compile-error" || d.rule == "link-error" ||
-           d.rule == "driver-compile-error" || d.rule == "driver-link-error"))
+          (d.rule == rules::kCompileError.id || d.rule == rules::kLinkError.id ||
+           d.rule == rules::kDriverCompileError.id || d.rule == rules::kDriverLinkError.id))
         out.push_back(d);
   return out;
 }
@@ -184,7 +185,7 @@ std::string findings_text(const check::CheckResult& r) {
 
 std::string verdict_line(const check::CheckResult& r, const Score& s) {
   const std::string pts = points_str(s.points) + " of " + points_str(s.max_points) + " points";
-  if (r.verdict == "error") return "the check could not run: " + r.error;
+  if (r.verdict == check::Verdict::Error) return "the check could not run: " + r.error;
   if (!compile_errors(r).empty()) return "the shaders do not compile: " + pts;
   if (r.lint.stopping() > 0) return "the harness cannot feed the shaders, nothing was rendered: " + pts;
   int pass = 0, scored = 0;

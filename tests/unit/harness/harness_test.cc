@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 
+#include "common/rule_ids.h"
 #include "gl/stub_backend.h"
 #include "harness/harness.h"
 #include "probes/catalogue.h"
@@ -48,7 +49,7 @@ TEST(Uniforms, EverySpecNameIsSetWithTheSpecsConventions) {
   EXPECT_EQ(u["model"].type, gl::ValueType::Mat4);
   EXPECT_EQ(u["model"].f.size(), 16u);
 
-  spec.conventions.cutoff_units = spec::CutoffUnits::Degrees;
+  spec.conventions.cutoff_units = spec::CutoffUnits::kDegrees;
   u = as_map(uniforms_for(spec, probe));
   EXPECT_NEAR(u["spotLight.cutoff"].f[0], probe.scene.spot_lights[0].cutoff * 180.0 / M_PI, 1e-4);
 }
@@ -140,8 +141,11 @@ TEST(Harness, UnsetUniformsAreRecordedNotFatal) {
 TEST(Harness, MesaLogsAreRemappedToTheUsersFile) {
   DiagnosticSink sink;
   SourceFile f{"student.frag", "a\nb\nc\n"};
-  remap_driver_log("0:3(12): error: `lightColor' undeclared\n", f, "driver-compile-error", sink);
+  remap_driver_log("0:3(12): error: `lightColor' undeclared\n", f, rules::kDriverCompileError,
+                   sink);
   ASSERT_EQ(sink.items().size(), 1u);
+  EXPECT_EQ(sink.items()[0].rule, "driver-compile-error");
+  EXPECT_EQ(sink.items()[0].severity, Severity::Error);
   EXPECT_EQ(sink.items()[0].where.str(), "student.frag:3:12");
   EXPECT_EQ(sink.items()[0].message, "`lightColor' undeclared");
 }
