@@ -103,9 +103,7 @@ probes::Available available_lights(const spec::Spec& spec) {
 
 model::Conventions model_conventions(const spec::Conventions& c) {
   model::Conventions m;
-  m.attenuation = c.attenuation == "quadratic"     ? model::AttenuationLaw::kQuadratic
-                  : c.attenuation == "inverse_c_d" ? model::AttenuationLaw::kInverseCD
-                                                   : model::AttenuationLaw::kInverseCD2;
+  m.attenuation = c.attenuation_law;  // read once by the loader; an unknown name is its error
   m.specular = c.blinn_phong ? model::SpecularModel::kBlinnPhong : model::SpecularModel::kPhong;
   m.cutoff_units = c.cutoff_units;
   m.smooth_cone = c.smooth_cone;
