@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 namespace fiatlux::grade {
@@ -57,10 +58,9 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
   return s;
 }
 
-}  // namespace
-
-OpenedFile open_submission_file(const std::string& root, const std::string& rel) {
-  OpenedFile out;
+// The '/'-separated parts of a relative name, or nothing when one of them is empty, "." or "..":
+// such a name does not stay inside the submission.
+std::optional<std::vector<std::string>> parts_inside(const std::string& rel) {
   std::vector<std::string> parts;
   for (size_t b = 0; b <= rel.size();) {
     size_t e = rel.find('/', b);
@@ -68,12 +68,21 @@ OpenedFile open_submission_file(const std::string& root, const std::string& rel)
     parts.push_back(rel.substr(b, e - b));
     b = e + 1;
   }
-  for (const auto& p : parts) {
-    if (p.empty() || p == "." || p == "..") {
-      out.refused = "the file name '" + rel + "' does not name a file inside the submission";
-      return out;
-    }
+  for (const auto& p : parts)
+    if (p.empty() || p == "." || p == "..") return std::nullopt;
+  return parts;
+}
+
+}  // namespace
+
+OpenedFile open_submission_file(const std::string& root, const std::string& rel) {
+  OpenedFile out;
+  const auto inside = parts_inside(rel);
+  if (!inside) {
+    out.refused = "the file name '" + rel + "' does not name a file inside the submission";
+    return out;
   }
+  const std::vector<std::string>& parts = *inside;
   Fd dir;
   dir.fd = ::open(root.c_str(), kDirFlags);
   if (dir.fd < 0) {

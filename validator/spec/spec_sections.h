@@ -28,5 +28,9 @@ Status load_set(const SpecReader& r, const nlohmann::json& j, const std::string&
                 std::vector<FixedUniform>& out);
 Status load_points(const SpecReader& r, const nlohmann::json& j, const std::string& ptr,
                    Spec& spec);
+// Two semantics bound to one name (spec_names.cc): each struct's members, the vertex inputs and
+// every uniform name (transforms, structs, counts, the global ambient, "set") must be distinct;
+// only a struct's colours may share one uniform, with one "times". The first clash, at its place.
+Status unique_names(const Spec& spec);
 
 }  // namespace fiatlux::spec
