@@ -21,10 +21,12 @@ using namespace fiatlux;
 
 int main(int argc, char** argv) {
   if (argc < 5) {
-    std::fprintf(stderr,
-                 "usage: %s floor|floor-nodepth|points|harness|harness-inline|phases|check|check-nocost|"
-                 "check-serial "
-                 "SPEC VERT FRAG\n", argv[0]);
+    std::fprintf(
+        stderr,
+        "usage: %s floor|floor-nodepth|points|harness|harness-inline|phases|check|check-nocost|"
+        "check-serial "
+        "SPEC VERT FRAG\n",
+        argv[0]);
     return 2;
   }
   const std::string mode = argv[1];
@@ -84,8 +86,9 @@ int main(int argc, char** argv) {
       call.vertex_count = probe.samples.size();
       call.depth_test = mode == "floor";
       if (!(*backend)->draw(call)) return 3;
-      std::printf("%.3f\n", std::chrono::duration<double, std::milli>(
-                                 std::chrono::steady_clock::now() - t0).count());
+      std::printf(
+          "%.3f\n",
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       return 0;
     }
     harness::Harness h(**backend, *spec);

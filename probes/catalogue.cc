@@ -25,8 +25,9 @@ bool light_from(const Available& a, const model::DirLight& d, model::Scene& scen
   p.ambient = d.ambient;
   p.diffuse = d.diffuse;
   p.specular = d.specular;
-  p.attenuation = a.conventions.attenuation == model::AttenuationLaw::kInverseCD ? 1.0 / kFar
-                                                                                 : 1.0 / (kFar * kFar);
+  p.attenuation = a.conventions.attenuation == model::AttenuationLaw::kInverseCD
+                      ? 1.0 / kFar
+                      : 1.0 / (kFar * kFar);
   scene.point_lights = {p};
   return true;
 }
@@ -40,8 +41,8 @@ Camera probe_camera(int grid, double fov_y) {
 
 std::vector<Probe> catalogue(const CatalogueOptions& options) {
   std::vector<Probe> all;
-  for (auto* gen : {diffuse_probes, specular_probes, attenuation_probes, spot_probes,
-                    scene_probes, element_probes}) {
+  for (auto* gen : {diffuse_probes, specular_probes, attenuation_probes, spot_probes, scene_probes,
+                    element_probes}) {
     auto probes = gen(options);
     all.insert(all.end(), probes.begin(), probes.end());
   }

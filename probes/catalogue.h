@@ -89,7 +89,7 @@ void fit_probe(const Available& lights, struct MeshProbe& probe, std::size_t ind
 
 struct CatalogueOptions {
   Available lights;
-  int grid = 32;  // samples per side of each probe's grid
+  int grid = 32;          // samples per side of each probe's grid
   bool extremes = false;  // add the extreme probes (probes/extremes.cc)
 };
 
@@ -100,7 +100,7 @@ std::vector<Probe> diffuse_probes(const CatalogueOptions& o);
 std::vector<Probe> specular_probes(const CatalogueOptions& o);
 std::vector<Probe> attenuation_probes(const CatalogueOptions& o);
 std::vector<Probe> spot_probes(const CatalogueOptions& o);
-std::vector<Probe> scene_probes(const CatalogueOptions& o);  // ambient, on flags, transform, sum
+std::vector<Probe> scene_probes(const CatalogueOptions& o);    // ambient, on flags, transform, sum
 std::vector<Probe> extreme_probes(const CatalogueOptions& o);  // only with options.extremes
 std::vector<Probe> element_probes(const CatalogueOptions& o);  // arrays of lights
 

@@ -22,7 +22,8 @@ std::vector<Probe> diffuse_probes(const CatalogueOptions& o) {
   d.specular = {0.7, 0.7, 0.7};
   light_from(o.lights, d, p.scene);
   const int n = p.camera.pixels();
-  for (int i = 0; i < n; ++i) p.samples.push_back(sample_on_ray(p.camera, i, 5.0, sphere_direction(i, n)));
+  for (int i = 0; i < n; ++i)
+    p.samples.push_back(sample_on_ray(p.camera, i, 5.0, sphere_direction(i, n)));
   return {p};
 }
 

@@ -9,7 +9,8 @@ namespace {
 
 void fill(Probe& p) {
   const int n = p.camera.pixels();
-  for (int i = 0; i < n; ++i) p.samples.push_back(sample_on_ray(p.camera, i, 5.0, sphere_direction(i, n)));
+  for (int i = 0; i < n; ++i)
+    p.samples.push_back(sample_on_ray(p.camera, i, 5.0, sphere_direction(i, n)));
 }
 
 template <typename Light>
@@ -22,7 +23,8 @@ std::vector<Light> lights_for(int count, const Light& base, int only) {
     l.ambient = base.ambient * (1.0 + t);
     l.on = only < 0 || only == k;
     if constexpr (requires { l.pos; }) l.pos = base.pos + glm::dvec3(0.7 * k, -0.4 * k, 0.2 * k);
-    if constexpr (requires { l.dir; }) l.dir = glm::normalize(base.dir + glm::dvec3(0.1 * k, 0.05 * k, 0.0));
+    if constexpr (requires { l.dir; })
+      l.dir = glm::normalize(base.dir + glm::dvec3(0.1 * k, 0.05 * k, 0.0));
     v.push_back(l);
   }
   return v;
@@ -74,18 +76,18 @@ std::vector<Probe> element_probes(const CatalogueOptions& o) {
     int which;
   };
   bool any_array = false;
-  for (const Kind& k : {Kind{a.directional, a.directional_count, "directional", 0},
-                        Kind{a.point, a.point_count, "point", 1},
-                        Kind{a.spot, a.spot_count, "spot", 2}}) {
+  for (const Kind& k :
+       {Kind{a.directional, a.directional_count, "directional", 0},
+        Kind{a.point, a.point_count, "point", 1}, Kind{a.spot, a.spot_count, "spot", 2}}) {
     if (!k.present || k.count < 2) continue;
     any_array = true;
     for (int e = 1; e < k.count; ++e)
-      make("elements." + std::string(k.name) + "_" + std::to_string(e), e,
-           k.which == 0 ? e + 1 : 0, k.which == 1 ? e + 1 : 0, k.which == 2 ? e + 1 : 0);
+      make("elements." + std::string(k.name) + "_" + std::to_string(e), e, k.which == 0 ? e + 1 : 0,
+           k.which == 1 ? e + 1 : 0, k.which == 2 ? e + 1 : 0);
   }
   if (any_array)
-    make("elements.all", -1, a.directional ? a.directional_count : 0,
-         a.point ? a.point_count : 0, a.spot ? a.spot_count : 0);
+    make("elements.all", -1, a.directional ? a.directional_count : 0, a.point ? a.point_count : 0,
+         a.spot ? a.spot_count : 0);
   return out;
 }
 

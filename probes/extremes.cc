@@ -54,7 +54,8 @@ void float_edge_probes(const CatalogueOptions& o, std::vector<Probe>& out) {
     d.diffuse = {1e38, 1e38, 1e38};
     p.scene.dir_lights = {d};
     const int n = p.camera.pixels();
-    for (int i = 0; i < n; ++i) p.samples.push_back(sample_on_ray(p.camera, i, 5.0, sphere_direction(i, n)));
+    for (int i = 0; i < n; ++i)
+      p.samples.push_back(sample_on_ray(p.camera, i, 5.0, sphere_direction(i, n)));
     Probe q = p;
     q.id = "diffuse.overflow_light";
     q.description = "light diffuse 3e38, 1e38, 1e37: terms up to 2.7e38, near float32's overflow";
@@ -67,9 +68,9 @@ void float_edge_probes(const CatalogueOptions& o, std::vector<Probe>& out) {
     // As the extreme distances: a narrow camera, every ray within 5e-4 of the light; distances
     // 1 to 20, so 1/(c·d²) runs from 1e-36 through the denormal range (d > 9.2) and c·d² past
     // 3.4e38 (d > 18.4), while the lit colour 2.7e38·(n·l) / (c·d²) stays between 0.6 and 270.
-    Probe p = base(o, "attenuation.denormal_factor", Term::Attenuation,
-                   "c = 1e36, light 3e38, distances 1 to 20: 1/(c d^2) denormal beyond d = 9.2",
-                   1e-4);
+    Probe p =
+        base(o, "attenuation.denormal_factor", Term::Attenuation,
+             "c = 1e36, light 3e38, distances 1 to 20: 1/(c d^2) denormal beyond d = 9.2", 1e-4);
     p.camera.far_plane = 1e3;
     p.camera.near_plane = 1e-2;
     p.scene.material.ambient = glm::dvec3(0.0);
@@ -92,7 +93,8 @@ void float_edge_probes(const CatalogueOptions& o, std::vector<Probe>& out) {
       if (dist * dist <= miss2) continue;
       const double t = along + std::sqrt(dist * dist - miss2) * (i % 2 && dist < 4.0 ? -1.0 : 1.0);
       const glm::dvec3 point = p.camera.eye + t * dir;
-      const glm::dvec3 normal = glm::normalize(glm::normalize(pl.pos - point) + 0.5 * sphere_direction(i, n));
+      const glm::dvec3 normal =
+          glm::normalize(glm::normalize(pl.pos - point) + 0.5 * sphere_direction(i, n));
       p.samples.push_back(sample_on_ray(p.camera, i, t, normal));
     }
     out.push_back(std::move(p));
@@ -102,8 +104,9 @@ void float_edge_probes(const CatalogueOptions& o, std::vector<Probe>& out) {
 // Shininess 0.5, 2000 and 10⁴ under a directional light, r·v near 1.
 void shininess_probes(const CatalogueOptions& o, std::vector<Probe>& out) {
   for (double shininess : {0.5, 2000.0, 10000.0}) {
-    Probe p = base(o, "specular.extreme_shininess_" + std::to_string(static_cast<int>(shininess * 10)),
-                   Term::Specular, "shininess " + std::to_string(shininess) + ", r.v near 1");
+    Probe p =
+        base(o, "specular.extreme_shininess_" + std::to_string(static_cast<int>(shininess * 10)),
+             Term::Specular, "shininess " + std::to_string(shininess) + ", r.v near 1");
     p.scene.material = probe_material(shininess);
     p.scene.material.diffuse = glm::dvec3(0.0);
     p.scene.dir_lights = {side_light()};
@@ -113,8 +116,8 @@ void shininess_probes(const CatalogueOptions& o, std::vector<Probe>& out) {
     const double spread = 3.0 / std::sqrt(shininess);
     for (int i = 0; i < n; ++i) {
       const glm::dvec3 h = glm::normalize(l - p.camera.ray(i));
-      const glm::dvec3 normal = glm::normalize(h + spread * static_cast<double>(i % 7) / 7.0 *
-                                                       sphere_direction(i, n));
+      const glm::dvec3 normal =
+          glm::normalize(h + spread * static_cast<double>(i % 7) / 7.0 * sphere_direction(i, n));
       p.samples.push_back(sample_on_ray(p.camera, i, 5.0, normal));
     }
     out.push_back(std::move(p));
@@ -149,7 +152,8 @@ void normal_length_probes(const CatalogueOptions& o, std::vector<Probe>& out) {
     q.id += scale < 1 ? "_small" : "_large";
     q.normal_scale = scale;
     const int m = q.camera.pixels();
-    for (int i = 0; i < m; ++i) q.samples.push_back(sample_on_ray(q.camera, i, 5.0, sphere_direction(i, m)));
+    for (int i = 0; i < m; ++i)
+      q.samples.push_back(sample_on_ray(q.camera, i, 5.0, sphere_direction(i, m)));
     out.push_back(std::move(q));
   }
 }
@@ -159,7 +163,10 @@ void distance_probes(const CatalogueOptions& o, std::vector<Probe>& out) {
   for (double c : {1e-3, 1.0, 1e3}) {
     // A very narrow camera: every ray passes within 5e-4 of the light, so a sample can sit at
     // any distance from 1e-3 to 1e4 on either side of it.
-    Probe p = base(o, "attenuation.extreme_distance_c_" + std::string(c < 1 ? "small" : c > 1 ? "large" : "1"),
+    Probe p = base(o,
+                   "attenuation.extreme_distance_c_" + std::string(c < 1   ? "small"
+                                                                   : c > 1 ? "large"
+                                                                           : "1"),
                    Term::Attenuation, "distances 1e-3 to 1e4 from the light", 1e-4);
     p.camera.far_plane = 1e6;
     p.camera.near_plane = 1e-2;
@@ -180,7 +187,8 @@ void distance_probes(const CatalogueOptions& o, std::vector<Probe>& out) {
       if (d * d <= miss2) continue;
       const double t = along + std::sqrt(d * d - miss2) * (i % 2 && d < 4.0 ? -1.0 : 1.0);
       const glm::dvec3 point = p.camera.eye + t * dir;
-      const glm::dvec3 normal = glm::normalize(glm::normalize(pl.pos - point) + 0.5 * sphere_direction(i, n));
+      const glm::dvec3 normal =
+          glm::normalize(glm::normalize(pl.pos - point) + 0.5 * sphere_direction(i, n));
       p.samples.push_back(sample_on_ray(p.camera, i, t, normal));
     }
     out.push_back(std::move(p));
@@ -193,9 +201,9 @@ void spot_probes(const CatalogueOptions& o, std::vector<Probe>& out) {
     const char* id;
     double cutoff, exponent;
   };
-  for (const Case& k : {Case{"spot.extreme_cutoff_0.01", 0.01, 1.0},
-                        Case{"spot.extreme_exponent_0", 0.3, 0.0},
-                        Case{"spot.extreme_exponent_1000", 0.3, 1000.0}}) {
+  for (const Case& k :
+       {Case{"spot.extreme_cutoff_0.01", 0.01, 1.0}, Case{"spot.extreme_exponent_0", 0.3, 0.0},
+        Case{"spot.extreme_exponent_1000", 0.3, 1000.0}}) {
     out.push_back(spot_at_eye_probe(o, k.id, k.cutoff, k.exponent));
   }
   // A cutoff near π/2: the light mid-scene, samples close to the plane through it.
@@ -214,7 +222,8 @@ void spot_probes(const CatalogueOptions& o, std::vector<Probe>& out) {
   for (int i = 0; i < n; ++i) {
     const double t = 5.0 + 0.3 * sphere_direction(i, n).z;
     const glm::dvec3 point = p.camera.eye + t * p.camera.ray(i);
-    const glm::dvec3 normal = glm::normalize(glm::normalize(s.pos - point) + 0.4 * sphere_direction(i, n));
+    const glm::dvec3 normal =
+        glm::normalize(glm::normalize(s.pos - point) + 0.4 * sphere_direction(i, n));
     p.samples.push_back(sample_on_ray(p.camera, i, t, normal));
   }
   out.push_back(std::move(p));

@@ -167,7 +167,8 @@ void fit_interface(const Available& a, model::Scene& s) {
   gather(s.spot_lights, 2, lit);
   const Fitted m = fit(a, k, lit, s.global_ambient, true);
   const Fitted l = fit(a, k, lit, s.global_ambient, false);
-  const Fitted& best = error(l, k, lit, s.global_ambient) < error(m, k, lit, s.global_ambient) ? l : m;
+  const Fitted& best =
+      error(l, k, lit, s.global_ambient) < error(m, k, lit, s.global_ambient) ? l : m;
   s.material.ambient = best.k[0];
   s.material.diffuse = best.k[1];
   s.material.specular = best.k[2];

@@ -31,19 +31,27 @@ struct Camera {
 
 struct Sample {
   int pixel = 0;
-  glm::dvec3 p{0.0};  // world position, on ray(pixel)
+  glm::dvec3 p{0.0};            // world position, on ray(pixel)
   glm::dvec3 n{0.0, 0.0, 1.0};  // world normal, unit length
 };
 
 // Which term a probe isolates (the check scores per term).
 enum class Term {
-  Ambient, Diffuse, Specular, Attenuation, Spot, OnFlags, NormalTransform, Sum, Interpolation,
+  Ambient,
+  Diffuse,
+  Specular,
+  Attenuation,
+  Spot,
+  OnFlags,
+  NormalTransform,
+  Sum,
+  Interpolation,
   Elements  // each element of an array of lights, and their sum
 };
 const char* term_id(Term t);  // "ambient", "diffuse", ...
 
 struct Probe {
-  std::string id;           // "diffuse.n_dot_l", unique
+  std::string id;  // "diffuse.n_dot_l", unique
   Term term = Term::Diffuse;
   std::string description;  // what it sweeps, for reports
   model::Scene scene;       // every light the probe needs; unused kinds stay empty (= off)

@@ -56,7 +56,8 @@ void add_lights(Probe& p, const Available& a, const Lights& l) {
 
 void fill_sphere(Probe& p, double t) {
   const int n = p.camera.pixels();
-  for (int i = 0; i < n; ++i) p.samples.push_back(sample_on_ray(p.camera, i, t, sphere_direction(i, n)));
+  for (int i = 0; i < n; ++i)
+    p.samples.push_back(sample_on_ray(p.camera, i, t, sphere_direction(i, n)));
 }
 
 }  // namespace

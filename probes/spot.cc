@@ -46,9 +46,9 @@ std::vector<Probe> spot_probes(const CatalogueOptions& o) {
     double cutoff, exponent;
   };
   std::vector<Probe> out;
-  for (const Case& k : {Case{"spot.cutoff_0.3_exp_1", 0.3, 1.0},
-                        Case{"spot.cutoff_0.5_exp_8", 0.5, 8.0},
-                        Case{"spot.cutoff_0.15_exp_30", 0.15, 30.0}}) {
+  for (const Case& k :
+       {Case{"spot.cutoff_0.3_exp_1", 0.3, 1.0}, Case{"spot.cutoff_0.5_exp_8", 0.5, 8.0},
+        Case{"spot.cutoff_0.15_exp_30", 0.15, 30.0}}) {
     out.push_back(spot_at_eye_probe(o, k.id, k.cutoff, k.exponent));
   }
   {
@@ -98,9 +98,11 @@ std::vector<Probe> spot_probes(const CatalogueOptions& o) {
     p.scene.spot_lights = {s};
     const int n = p.camera.pixels();
     for (int i = 0; i < n; ++i) {
-      const double t = i % 2 ? 2.5 + 2.0 * sphere_direction(i, n).z : 7.5 + 2.0 * sphere_direction(i, n).z;
+      const double t =
+          i % 2 ? 2.5 + 2.0 * sphere_direction(i, n).z : 7.5 + 2.0 * sphere_direction(i, n).z;
       const glm::dvec3 point = p.camera.eye + t * p.camera.ray(i);
-      const glm::dvec3 normal = glm::normalize(glm::normalize(s.pos - point) + 0.4 * sphere_direction(i, n));
+      const glm::dvec3 normal =
+          glm::normalize(glm::normalize(s.pos - point) + 0.4 * sphere_direction(i, n));
       p.samples.push_back(sample_on_ray(p.camera, i, t, normal));
     }
     out.push_back(std::move(p));

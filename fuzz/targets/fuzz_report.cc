@@ -20,7 +20,7 @@
 namespace fiatlux::fuzz {
 namespace {
 
-const char* const kTermIds[] = {"ambient", "diffuse",          "specular", "attenuation", "spot",
+const char* const kTermIds[] = {"ambient",  "diffuse",          "specular", "attenuation", "spot",
                                 "on_flags", "normal_transform", "sum",      "position",    "lint"};
 
 std::string term_id(ByteReader& in) {
@@ -203,11 +203,13 @@ int report_one(const std::uint8_t* data, std::size_t size) {
   for (const auto& s : r.series) {
     // Options are the caller's, not input: any size, but at least one passing point drawn
     // (max_points 0 divides by zero in plot_svg: a precondition, found by this target).
-    (void)report::plot_svg(s, report::PlotOptions{in.small(400), in.small(300),
-                                                  static_cast<size_t>(1 + in.small(50)), in.flag()});
+    (void)report::plot_svg(
+        s, report::PlotOptions{in.small(400), in.small(300), static_cast<size_t>(1 + in.small(50)),
+                               in.flag()});
     (void)report::plot_counts(s);
-    (void)report::residual_svg(s, report::PlotOptions{in.small(400), in.small(300),
-                                                      static_cast<size_t>(in.small(50)), in.flag()});
+    (void)report::residual_svg(
+        s, report::PlotOptions{in.small(400), in.small(300), static_cast<size_t>(in.small(50)),
+                               in.flag()});
   }
   for (const auto& image : r.renders) {
     (void)report::render_stats(image);

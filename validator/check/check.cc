@@ -55,7 +55,7 @@ DriverSettings choose_driver_settings(Quality quality) {
   const char* threads = std::getenv("LP_NUM_THREADS");
   DriverSettings s;
   s.jit = perf && *perf ? perf : "default";
-  s.raster = !threads || !*threads             ? "default"
+  s.raster = !threads || !*threads         ? "default"
              : std::string(threads) == "0" ? "inline"
                                            : std::string(threads) + " threads";
   return s;
@@ -82,7 +82,8 @@ void note_uniform_differences(const frontend::Reflection& refl, const harness::D
   std::set<std::string> driver, front;
   for (const auto& u : p.build.uniforms) {
     std::string n = u.name;
-    if (n.size() > 3 && n.compare(n.size() - 3, 3, "[0]") == 0 && u.size > 1) n.resize(n.size() - 3);
+    if (n.size() > 3 && n.compare(n.size() - 3, 3, "[0]") == 0 && u.size > 1)
+      n.resize(n.size() - 3);
     driver.insert(n);
   }
   for (const auto& u : refl.uniforms)
@@ -93,15 +94,20 @@ void note_uniform_differences(const frontend::Reflection& refl, const harness::D
   for (const auto& n : front)
     if (!driver.count(n)) dropped += (dropped.empty() ? "" : ", ") + n;
   if (!kept.empty())
-    notes.push_back("the GL driver keeps active what glslang finds unused (their glUniform calls "
-                    "still take effect): " + kept);
+    notes.push_back(
+        "the GL driver keeps active what glslang finds unused (their glUniform calls "
+        "still take effect): " +
+        kept);
   if (!dropped.empty())
-    notes.push_back("the GL driver optimised out what glslang finds used (glGetUniformLocation "
-                    "returns -1 for them): " + dropped);
+    notes.push_back(
+        "the GL driver optimised out what glslang finds used (glGetUniformLocation "
+        "returns -1 for them): " +
+        dropped);
   if (!p.spec_uniforms_absent.empty()) {
     std::string names;
     for (const auto& n : p.spec_uniforms_absent) names += (names.empty() ? "" : ", ") + n;
-    notes.push_back("spec uniforms the driver does not expose (the host cannot set them): " + names);
+    notes.push_back("spec uniforms the driver does not expose (the host cannot set them): " +
+                    names);
   }
 }
 
@@ -116,16 +122,16 @@ void driver_second_opinion(const spec::Spec& spec, const SourceFile& vertex,
   DiagnosticSink driver;
   auto program = harness.build(vertex, fragment, driver, {});
   if (program.build.ok) {
-    out.notes.push_back("glslang rejects the pair but the GL driver accepts it: the shaders rely "
-                        "on something this driver tolerates and the GLSL specification (and "
-                        "other drivers) do not; fix the errors above");
+    out.notes.push_back(
+        "glslang rejects the pair but the GL driver accepts it: the shaders rely "
+        "on something this driver tolerates and the GLSL specification (and "
+        "other drivers) do not; fix the errors above");
   } else {
     out.notes.push_back("the GL driver rejects the pair too");
   }
 }
 
 }  // namespace
-
 
 const char* quality_name(Quality q) {
   switch (q) {
@@ -139,8 +145,8 @@ const char* quality_name(Quality q) {
 Expected<Quality> parse_quality(const std::string& s) {
   for (auto q : {Quality::Quick, Quality::Standard, Quality::Thorough})
     if (s == quality_name(q)) return q;
-  return make_error(ErrorKind::Usage, "unknown quality '" + s + "'",
-                    {}, "use quick, standard or thorough");
+  return make_error(ErrorKind::Usage, "unknown quality '" + s + "'", {},
+                    "use quick, standard or thorough");
 }
 
 BackendSource::BackendSource(gl::BackendKind kind, gl::DrawClock* clock)
@@ -310,8 +316,7 @@ void report_stage(const spec::Spec& spec, const SourceFile& vertex, const Source
   const auto t = Clock::now();
   if (options.cost && !plan.meshes.empty())
     time_fragment(harness, program, plan.meshes.front(), out.cost);
-  else
-    out.cost.not_timed = plan.meshes.empty() ? "quick quality draws no mesh" : "not asked";
+  else out.cost.not_timed = plan.meshes.empty() ? "quick quality draws no mesh" : "not asked";
   out.timings.cost_ms += ms_since(t);
 
   bool failed = false;

@@ -39,8 +39,8 @@ struct Likely {
 struct Diagnosis {
   std::vector<std::string> mistakes;  // ids that explain the output (equivalents together)
   std::string explanation, hint;
-  double residual = 0.0;              // the best fit's worst error / bound (≤ 1 fits)
-  std::string closest;                // when unexplained: the closest entry
+  double residual = 0.0;                 // the best fit's worst error / bound (≤ 1 fits)
+  std::string closest;                   // when unexplained: the closest entry
   std::map<std::string, double> fitted;  // e.g. "attenuation_exponent": 1.0
   std::optional<Likely> likely;          // when unexplained: the substitution rule that fits best
   bool explained() const { return !mistakes.empty(); }
@@ -52,7 +52,7 @@ struct TermResult {
   std::vector<std::string> probes;  // probe ids that scored this term
   Fit fit;                          // against the hypothesis that decided the status
   int misplaced = 0;
-  std::vector<std::string> notes;   // accepted variant matched, ...
+  std::vector<std::string> notes;  // accepted variant matched, ...
   // Indices into CheckResult::lint.diagnostics of the findings that may explain this failing term
   // (a uniform it needs that the shaders never declare, a misspelt name, one that reads zero).
   std::vector<int> lint_refs;
@@ -137,18 +137,18 @@ class BackendSource {
 struct CheckResult {
   Verdict verdict = Verdict::Error;
   lint::LintResult lint;
-  DiagnosticSink driver;          // the GL driver's own compile and link messages
+  DiagnosticSink driver;  // the GL driver's own compile and link messages
   std::vector<TermResult> terms;
   std::vector<std::string> notes;
   std::vector<std::string> mistakes;  // every id the diagnosis named
   gl::RendererInfo renderer;
   std::vector<VertexOutput> vertex_outputs;
-  std::string scene;                  // the spec's scene in force, if one was selected
-  std::string quality;                // "quick" | "standard" | "thorough"
-  std::string jit;                    // the llvmpipe JIT setting in effect ("nopt", "default")
-  std::string raster;  // llvmpipe's rasteriser threads: "inline" (LP_NUM_THREADS=0), "default"
+  std::string scene;    // the spec's scene in force, if one was selected
+  std::string quality;  // "quick" | "standard" | "thorough"
+  std::string jit;      // the llvmpipe JIT setting in effect ("nopt", "default")
+  std::string raster;   // llvmpipe's rasteriser threads: "inline" (LP_NUM_THREADS=0), "default"
   Timings timings;
-  ShaderCost cost;  // informative only (cost.h): never scored, never in a golden
+  ShaderCost cost;    // informative only (cost.h): never scored, never in a golden
   std::string error;  // when the verdict is Error: what went wrong (not the student's fault)
   std::vector<PlotSeries> series;    // with keep_samples: every probe's samples, for plots
   std::vector<RenderImage> renders;  // with keep_samples: the lit sphere on a plane
@@ -202,8 +202,8 @@ Fit evaluate_pixels(const probes::MeshProbe& probe, const harness::MeshResult& r
                     const Hypothesis& h, const EvalSettings& settings,
                     const std::vector<size_t>& indices);
 std::vector<size_t> failing_pixels(const probes::MeshProbe& probe,
-                                   const harness::MeshResult& result,
-                                   const EvalSettings& settings, size_t limit);
+                                   const harness::MeshResult& result, const EvalSettings& settings,
+                                   size_t limit);
 std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
                                     const EvalSettings& settings);
 

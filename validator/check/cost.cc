@@ -17,8 +17,8 @@ void time_fragment(harness::Harness& harness, const harness::DriverProgram& prog
     return;
   }
   if (t->repeats == 0 || covered == 0) {
-    cost.not_timed = t->repeats == 0 ? "the GL backend does not time draws"
-                                     : "the timed draw shaded no pixel";
+    cost.not_timed =
+        t->repeats == 0 ? "the GL backend does not time draws" : "the timed draw shaded no pixel";
     return;
   }
   cost.timed = true;

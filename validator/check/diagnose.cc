@@ -23,7 +23,6 @@ constexpr int kHypothesisBudget = 1200;
 // in the catalogue explains (substitutions.h).
 constexpr int kLikelyBudget = 64;
 
-
 // Per observation of a failing term, the samples where the exact model fails (failing_samples):
 // a hypothesis is tried there first, where it is most likely to be wrong too.
 using Residuals = std::map<const Observation*, std::vector<size_t>>;
@@ -200,7 +199,8 @@ bool fits_its_home(const Candidate& c, const std::string& term, const ByTerm& by
     const std::string key = candidate_key(c) + "#home:" + home;
     auto known = verdicts.find(key);
     if (known == verdicts.end())
-      known = verdicts.emplace(key, fit_or_reject(it->second, h, settings, &residuals).fits()).first;
+      known =
+          verdicts.emplace(key, fit_or_reject(it->second, h, settings, &residuals).fits()).first;
     if (!known->second) return false;
   }
   return true;
@@ -298,7 +298,8 @@ std::string describe_residual(const std::vector<const Observation*>& mine,
     for (size_t i = 0; i < probe.samples.size() && i < o->result.color.size(); ++i) {
       if (!o->result.landed[i]) continue;
       const bool cached = o->exact && o->exact->size() == probe.samples.size();
-      const Prediction p = cached ? (*o->exact)[i] : predict_sample(probe, i, Hypothesis{}, settings);
+      const Prediction p =
+          cached ? (*o->exact)[i] : predict_sample(probe, i, Hypothesis{}, settings);
       if (p.undecidable) continue;
       const glm::dvec3 got(o->result.color[i]);
       const double e = p.total.x + p.total.y + p.total.z, g = got.x + got.y + got.z;
@@ -307,20 +308,26 @@ std::string describe_residual(const std::vector<const Observation*>& mine,
       if (std::isfinite(g) && e > 1e-6) ratios.push_back(g / e);
     }
   }
-  std::string out = std::to_string(failed) + " of " + std::to_string(decided) +
-                    " samples differ from the model";
+  std::string out =
+      std::to_string(failed) + " of " + std::to_string(decided) + " samples differ from the model";
   if (nan > 0) out += ", " + std::to_string(nan) + " of them NaN";
   if (ratios.size() >= 4) {
     std::nth_element(ratios.begin(), ratios.begin() + static_cast<long>(ratios.size() / 2),
                      ratios.end());
     const double m = ratios[ratios.size() / 2];
-    if (m > 1.02) out += "; there the output is brighter than the model's, by a median factor of " + diagnosis_number(m);
-    else if (m < 0.98) out += "; there the output is darker than the model's, at a median " + diagnosis_number(m) + " of it";
-    else out += "; there the output is about as bright as the model's but differs per channel or per sample";
+    if (m > 1.02)
+      out += "; there the output is brighter than the model's, by a median factor of " +
+             diagnosis_number(m);
+    else if (m < 0.98)
+      out += "; there the output is darker than the model's, at a median " + diagnosis_number(m) +
+             " of it";
+    else
+      out +=
+          "; there the output is about as bright as the model's but differs per channel or per "
+          "sample";
   }
   return out;
 }
-
 
 }  // namespace
 
@@ -355,14 +362,17 @@ std::string degenerate_output(const std::vector<Observation>& obs) {
     }
   }
   if (n < 16) return "";
-  if (nan == n) return "your shader writes NaN (or infinity) everywhere: a division by zero or a "
-                       "pow/sqrt/acos of an out-of-range value in a term every pixel computes";
-  if (zero == n) return "your output is 0 everywhere: no light reaches it; is a uniform outside "
-                        "the model (a mode switch, a count, a flag) reading 0, or is the colour "
-                        "never written?";
-  if (same == n) return "your output is the same colour everywhere, whatever the lights, the "
-                        "material and the geometry: it ignores every light (a constant or a "
-                        "debug colour is written)";
+  if (nan == n)
+    return "your shader writes NaN (or infinity) everywhere: a division by zero or a "
+           "pow/sqrt/acos of an out-of-range value in a term every pixel computes";
+  if (zero == n)
+    return "your output is 0 everywhere: no light reaches it; is a uniform outside "
+           "the model (a mode switch, a count, a flag) reading 0, or is the colour "
+           "never written?";
+  if (same == n)
+    return "your output is the same colour everywhere, whatever the lights, the "
+           "material and the geometry: it ignores every light (a constant or a "
+           "debug colour is written)";
   return "";
 }
 
@@ -404,7 +414,8 @@ void name_mistakes(const std::vector<Candidate>& kept, Diagnosis& d) {
     for (size_t i = 1; i < d.mistakes.size(); ++i) d.explanation += " " + d.mistakes[i];
     d.explanation += ")";
   }
-  d.explanation += ", to within " + diagnosis_number(d.residual, 2) + " of the tolerance at every sample";
+  d.explanation +=
+      ", to within " + diagnosis_number(d.residual, 2) + " of the tolerance at every sample";
 }
 
 // What the diagnosis keeps for one failing term while it weighs the candidates of every term.
@@ -424,14 +435,13 @@ struct Evidence {
   Residuals residuals;
 };
 
-Evidence gather_evidence(const std::vector<Observation>& obs,
-                         const std::vector<TermResult>& terms, const EvalSettings& settings) {
+Evidence gather_evidence(const std::vector<Observation>& obs, const std::vector<TermResult>& terms,
+                         const EvalSettings& settings) {
   Evidence ev;
   for (const auto& term : terms) {
     if (term.status != TermStatus::Fail) continue;
     for (const auto& o : obs)
-      if (probes::term_id(o.term()) == term.id)
-        ev.residuals[&o] = failing_samples(o, settings, 32);
+      if (probes::term_id(o.term()) == term.id) ev.residuals[&o] = failing_samples(o, settings, 32);
   }
   for (const auto& o : obs) ev.by_term[probes::term_id(o.term())].push_back(&o);
   for (const auto& term : terms) {
@@ -461,8 +471,7 @@ Diagnosis decide_term(const FailingTerm& f, const std::map<std::string, int>& ex
     return d;
   }
   // No name explains every sample: the residual is described, not the nearest name.
-  d.explanation =
-      "no known mistake explains this term: " + describe_residual(f.observed, settings);
+  d.explanation = "no known mistake explains this term: " + describe_residual(f.observed, settings);
   const auto& c = f.nearest;
   if (c.entry) {
     d.closest = c.entry->id;  // in the JSON for tools; never given as the student's mistake
@@ -484,7 +493,7 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
                     const EvalSettings& settings, std::vector<TermResult>& terms, bool pairs) {
   if (said_degenerate(obs, terms)) return;
   const Evidence ev = gather_evidence(obs, terms, settings);
-  std::vector<FailingTerm> failing;      // in the terms' order
+  std::vector<FailingTerm> failing;     // in the terms' order
   std::map<std::string, int> explains;  // mistake id → how many failing terms it explains
   Verdicts verdicts;
   RuleVerdicts rule_verdicts;

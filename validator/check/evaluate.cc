@@ -33,7 +33,8 @@ std::string Hypothesis::str() const {
   if (scope != Scope::AllLights) s += std::string(" (") + scope_name(scope) + " light only)";
   if (elements_used == 1) s += (s.empty() ? "" : "+") + std::string("first_element_only");
   if (elements_used > 1)
-    s += (s.empty() ? "" : "+") + std::string("first_") + std::to_string(elements_used) + "_elements";
+    s += (s.empty() ? "" : "+") + std::string("first_") + std::to_string(elements_used) +
+         "_elements";
   if (output_scale != 1.0) s += (s.empty() ? "" : "+") + std::string("output_scaled");
   return s.empty() ? "exact" : s;
 }
@@ -57,8 +58,8 @@ Prediction predict_variant(const model::Scene& scene, const model::Surface& surf
 // The two parts' bounds add (each part's rounding is independent).
 }  // namespace
 
-Prediction predict(const model::Scene& scene_in, const model::Surface& surface,
-                   const Hypothesis& h, const model::ToleranceConfig& config) {
+Prediction predict(const model::Scene& scene_in, const model::Surface& surface, const Hypothesis& h,
+                   const model::ToleranceConfig& config) {
   if (h.output_scale != 1.0) {
     // k · (the rest of the hypothesis): one more multiplication, rounded once.
     Hypothesis unscaled = h;
@@ -84,9 +85,18 @@ Prediction predict(const model::Scene& scene_in, const model::Surface& surface,
   mine.point_lights.clear();
   mine.spot_lights.clear();
   switch (h.scope) {
-    case Scope::Directional: mine.dir_lights = scene.dir_lights; rest.dir_lights.clear(); break;
-    case Scope::Point: mine.point_lights = scene.point_lights; rest.point_lights.clear(); break;
-    case Scope::Spot: mine.spot_lights = scene.spot_lights; rest.spot_lights.clear(); break;
+    case Scope::Directional:
+      mine.dir_lights = scene.dir_lights;
+      rest.dir_lights.clear();
+      break;
+    case Scope::Point:
+      mine.point_lights = scene.point_lights;
+      rest.point_lights.clear();
+      break;
+    case Scope::Spot:
+      mine.spot_lights = scene.spot_lights;
+      rest.spot_lights.clear();
+      break;
     case Scope::AllLights: break;
   }
   const auto a = predict_variant(mine, surface, h.variant, config);
@@ -94,7 +104,8 @@ Prediction predict(const model::Scene& scene_in, const model::Surface& surface,
   return {a.total + b.total, a.bound + b.bound, a.undecidable || b.undecidable};
 }
 
-glm::dvec3 shaded_normal(const probes::Probe& probe, const probes::Sample& s, InputDeviation input) {
+glm::dvec3 shaded_normal(const probes::Probe& probe, const probes::Sample& s,
+                         InputDeviation input) {
   // Per-vertex lighting of a single point is per-pixel lighting: points cannot show it.
   if (input == InputDeviation::None || input == InputDeviation::PerVertex) return s.n;
   // What the harness fed: n_obj = normalize(transpose(M3)·n)·scale.
@@ -132,7 +143,8 @@ void score_sample(SampleEval e, const Prediction& predicted, const EvalSettings&
     for (int k = 0; k < 3; ++k) {
       const double x = e.expected[k], g = got[k];
       if (std::isnan(x)) match &= std::isnan(g);
-      else if (std::abs(x) > kFloatMax) match &= std::isinf(g) && std::signbit(g) == std::signbit(x);
+      else if (std::abs(x) > kFloatMax)
+        match &= std::isinf(g) && std::signbit(g) == std::signbit(x);
       else match &= std::isfinite(g) && std::abs(g - x) <= 1e-3 * std::max(1.0, std::abs(x));
     }
     e.pass = match;

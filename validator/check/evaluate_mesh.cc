@@ -35,7 +35,8 @@ void score_pixel(const MeshFrame& f, const harness::MeshPixel& px, const Hypothe
     corner.input = InputDeviation::None;
     for (int k = 0; k < 3; ++k) {
       const size_t v = t + static_cast<size_t>(k);
-      const glm::dvec3 p = glm::dvec3(probe.model_matrix * glm::dvec4(probe.mesh.positions[v], 1.0));
+      const glm::dvec3 p =
+          glm::dvec3(probe.model_matrix * glm::dvec4(probe.mesh.positions[v], 1.0));
       const glm::dvec3 n = glm::normalize(f.normal_matrix * probe.mesh.normals[v]);
       const auto c = predict(probe.scene, {p, n}, corner, settings.tolerance);
       predicted.total += px.bary[k] * c.total;
@@ -81,8 +82,8 @@ Fit evaluate_pixels(const probes::MeshProbe& probe, const harness::MeshResult& r
 }
 
 std::vector<size_t> failing_pixels(const probes::MeshProbe& probe,
-                                   const harness::MeshResult& result,
-                                   const EvalSettings& settings, size_t limit) {
+                                   const harness::MeshResult& result, const EvalSettings& settings,
+                                   size_t limit) {
   std::vector<size_t> out;
   const MeshFrame frame(probe);
   for (size_t i = 0; i < result.pixels.size() && out.size() < limit; ++i) {

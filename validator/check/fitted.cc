@@ -35,8 +35,7 @@ void add_fitted(probes::Term term, const spec::Spec& spec,
   // The cone edge is fitted on one probe, so that one cutoff is in question.
   std::vector<const Observation*> mine;
   for (const auto* o : mine_all)
-    if (term != probes::Term::Spot || o->id() == mine_all.front()->id())
-      mine.push_back(o);
+    if (term != probes::Term::Spot || o->id() == mine_all.front()->id()) mine.push_back(o);
   if (term == probes::Term::Specular && relevant_to(d.mistakes, Fitted::Shininess)) {
     // The shininess the measured highlight fits, per probe: "your highlight fits shininess 16".
     // One value across probes that set different shininesses is a constant in the shader.
@@ -74,7 +73,8 @@ void add_fitted(probes::Term term, const spec::Spec& spec,
     } else {
       for (const auto& [want, a] : fits)
         if (std::abs(a - want) > 0.05 * want)
-          d.explanation += "; at shininess " + diagnosis_number(want) + " your highlight fits shininess " + diagnosis_number(a);
+          d.explanation += "; at shininess " + diagnosis_number(want) +
+                           " your highlight fits shininess " + diagnosis_number(a);
     }
   }
   if (term == probes::Term::Attenuation && relevant_to(d.mistakes, Fitted::AttenuationExponent)) {
@@ -92,7 +92,8 @@ void add_fitted(probes::Term term, const spec::Spec& spec,
       if (!spots.empty()) {
         const double cutoff = spots.front().cutoff;
         std::string why;
-        if (std::abs(*edge - std::acos(cutoff)) < 0.05) why = " = acos(" + diagnosis_number(cutoff) + ")?";
+        if (std::abs(*edge - std::acos(cutoff)) < 0.05)
+          why = " = acos(" + diagnosis_number(cutoff) + ")?";
         if (std::abs(*edge - cutoff * M_PI / 180.0) < 0.02) why = " = the cutoff read as degrees?";
         // A cone that ends where the model's does is no clue: said only when it ends elsewhere.
         if (std::abs(*edge - cutoff) > 0.02)
@@ -103,7 +104,6 @@ void add_fitted(probes::Term term, const spec::Spec& spec,
   }
   (void)spec;
 }
-
 
 std::optional<double> fitted_attenuation_exponent(const std::vector<const Observation*>& obs) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
@@ -122,13 +122,16 @@ std::optional<double> fitted_attenuation_exponent(const std::vector<const Observ
       const glm::dvec3 got(o->result.color[i]);
       const double lit = (flat.diffuse.x + flat.diffuse.y + flat.diffuse.z) +
                          (flat.specular.x + flat.specular.y + flat.specular.z);
-      const double signal = (got.x + got.y + got.z) -
-                            (exact.ambient.x + exact.ambient.y + exact.ambient.z);
+      const double signal =
+          (got.x + got.y + got.z) - (exact.ambient.x + exact.ambient.y + exact.ambient.z);
       if (!(lit > 1e-3) || !(signal > 1e-7) || !std::isfinite(signal)) continue;
       const double d = glm::length(light.pos - s.p);
       // signal = lit / (c·d^k)  →  log(signal·c/lit) = −k·log d
       const double x = std::log(d), y = std::log(signal * light.attenuation / lit);
-      sx += x; sy += y; sxx += x * x; sxy += x * y;
+      sx += x;
+      sy += y;
+      sxx += x * x;
+      sxy += x * y;
       ++n;
     }
   }
@@ -161,7 +164,8 @@ std::optional<double> fitted_shininess(const Observation& o) {
     alphas.push_back(std::log(spec) / std::log(x));
   }
   if (alphas.size() < 8) return std::nullopt;
-  std::nth_element(alphas.begin(), alphas.begin() + static_cast<long>(alphas.size() / 2), alphas.end());
+  std::nth_element(alphas.begin(), alphas.begin() + static_cast<long>(alphas.size() / 2),
+                   alphas.end());
   return alphas[alphas.size() / 2];
 }
 
@@ -176,8 +180,8 @@ std::optional<double> fitted_cone_edge(const std::vector<const Observation*>& ob
       const auto& s = probe.samples[i];
       const auto exact = model::shade(probe.scene, model::Surface{s.p, s.n});
       const glm::dvec3 got(o->result.color[i]);
-      const double extra = (got.x + got.y + got.z) -
-                           (exact.ambient.x + exact.ambient.y + exact.ambient.z);
+      const double extra =
+          (got.x + got.y + got.z) - (exact.ambient.x + exact.ambient.y + exact.ambient.z);
       const double angle = std::acos(std::clamp(
           glm::dot(glm::normalize(spot.dir), glm::normalize(s.p - spot.pos)), -1.0, 1.0));
       if (!std::isfinite(extra)) continue;

@@ -11,7 +11,8 @@ void link_lint_to_terms(const spec::Spec& spec, CheckResult& result) {
   const auto& items = result.lint.diagnostics.items();
   for (auto& term : result.terms) {
     // A term a named mistake explains at every sample needs no other explanation.
-    if (term.status != TermStatus::Fail || (term.diagnosis && term.diagnosis->explained())) continue;
+    if (term.status != TermStatus::Fail || (term.diagnosis && term.diagnosis->explained()))
+      continue;
     for (size_t i = 0; i < items.size(); ++i) {
       const auto& d = items[i];
       if (d.subject.empty() || d.severity == Severity::Note) continue;

@@ -11,8 +11,13 @@ using model::Variant;
 MistakeEntry formula(const char* id, const char* term, Deviation d, const char* explanation,
                      const char* hint, Fitted fitted = Fitted::None,
                      std::vector<std::string> equivalent = {}) {
-  return MistakeEntry{id, term, Hypothesis{Variant::of(d), InputDeviation::None},
-                      explanation, hint, fitted, model::deviation_is_accepted(d),
+  return MistakeEntry{id,
+                      term,
+                      Hypothesis{Variant::of(d), InputDeviation::None},
+                      explanation,
+                      hint,
+                      fitted,
+                      model::deviation_is_accepted(d),
                       std::move(equivalent)};
 }
 
@@ -62,8 +67,7 @@ void add_the_lights(std::vector<MistakeEntry>& entries) {
               Fitted::AttenuationExponent),
       formula("attenuation_linear", "attenuation", Deviation::kAttenuationLinear,
               "your light falls off as 1/(c d), the model's as 1/(c d^2)",
-              "divide by attenuation * d * d, not attenuation * d",
-              Fitted::AttenuationExponent),
+              "divide by attenuation * d * d, not attenuation * d", Fitted::AttenuationExponent),
       formula("attenuation_on_ambient", "attenuation", Deviation::kAttenuationOnAmbient,
               "your ambient term is attenuated too; the model adds k_a L_a unattenuated",
               "add material.ambient * light.ambient outside the division by (c d^2)",
@@ -74,8 +78,7 @@ void add_the_lights(std::vector<MistakeEntry>& entries) {
               Fitted::ConeEdge),
       formula("cutoff_degrees", "spot", Deviation::kCutoffDegrees,
               "your cone treats the cutoff as degrees (it is already in radians)",
-              "use spotLight.cutoff as given; do not call radians() on it",
-              Fitted::ConeEdge),
+              "use spotLight.cutoff as given; do not call radians() on it", Fitted::ConeEdge),
       formula("spot_exponent_missing", "spot", Deviation::kSpotExponentMissing,
               "your spot light has no (s.(-l))^exponent falloff inside the cone",
               "multiply diffuse + specular by pow(dot(s, -l), spotLight.exponent)",
@@ -119,8 +122,7 @@ void add_other_conventions(std::vector<MistakeEntry>& entries) {
               "multiply the light's ambient term by the attenuation too"),
       formula("attenuation_squared", "attenuation", Deviation::kAttenuationSquared,
               "your light falls off as 1/(c d^2), the model's as 1/(c d)",
-              "divide by attenuation * d, not attenuation * d * d",
-              Fitted::AttenuationExponent),
+              "divide by attenuation * d, not attenuation * d * d", Fitted::AttenuationExponent),
       formula("attenuation_terms_swapped", "attenuation", Deviation::kAttenuationTermsSwapped,
               "your attenuation multiplies d by the quadratic coefficient and d^2 by the linear "
               "one",
@@ -133,8 +135,7 @@ void add_other_conventions(std::vector<MistakeEntry>& entries) {
       formula("cutoff_cosine_as_angle", "spot", Deviation::kCutoffCosineAsAngle,
               "your cone compares the angle acos(s.(-l)) with the cutoff, which is already a "
               "cosine",
-              "compare cosines: dot(s, -l) >= spotLight.cutoff",
-              Fitted::ConeEdge),
+              "compare cosines: dot(s, -l) >= spotLight.cutoff", Fitted::ConeEdge),
       formula("spot_edge_hard", "spot", Deviation::kSpotEdgeHard,
               "your spot light stops sharply at the inner cutoff: the smooth falloff to the outer "
               "cutoff is missing",
@@ -144,8 +145,7 @@ void add_other_conventions(std::vector<MistakeEntry>& entries) {
       formula("spot_intensity_unclamped", "spot", Deviation::kSpotIntensityUnclamped,
               "your smooth cone's intensity is not clamped: it exceeds 1 inside the inner cone "
               "and subtracts light outside the outer one",
-              "clamp((theta - outerCutOff) / (cutOff - outerCutOff), 0.0, 1.0)",
-              Fitted::ConeEdge),
+              "clamp((theta - outerCutOff) / (cutOff - outerCutOff), 0.0, 1.0)", Fitted::ConeEdge),
   };
   entries.insert(entries.end(), std::begin(add), std::end(add));
 }
@@ -160,17 +160,27 @@ void add_the_inputs(std::vector<MistakeEntry>& entries) {
       input("no_normalize_normal", "", InputDeviation::NoNormalizeNormal,
             "your normal is not renormalised after the transform (or interpolation)",
             "vec3 n = normalize(fragNormal); in the fragment shader"),
-      MistakeEntry{"first_element_only", "elements",
+      MistakeEntry{"first_element_only",
+                   "elements",
                    Hypothesis{Variant{}, InputDeviation::None, Scope::AllLights, 1},
                    "only element 0 of your light array lights the surface: the other elements "
                    "(and the count) are ignored",
                    "loop over the array: for (int i = 0; i < numLights; ++i) "
                    "result += calcLight(lights[i], ...)",
-                   Fitted::None, false, {}, false, true},
-      MistakeEntry{"gouraud", "interpolation", Hypothesis{Variant{}, InputDeviation::PerVertex},
+                   Fitted::None,
+                   false,
+                   {},
+                   false,
+                   true},
+      MistakeEntry{"gouraud",
+                   "interpolation",
+                   Hypothesis{Variant{}, InputDeviation::PerVertex},
                    "your lighting is evaluated per vertex and interpolated across each triangle",
-                   "compute the lighting in the fragment shader, per pixel", Fitted::None, false,
-                   {}, true},
+                   "compute the lighting in the fragment shader, per pixel",
+                   Fitted::None,
+                   false,
+                   {},
+                   true},
   };
   entries.insert(entries.end(), std::begin(add), std::end(add));
 }

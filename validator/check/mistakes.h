@@ -26,7 +26,7 @@ struct MistakeEntry {
   std::string explanation;  // what the output shows, in plain language
   std::string hint;         // the GLSL to look for and what to write instead
   Fitted fitted = Fitted::None;  // what its diagnosis fits and says, if anything
-  bool accepted = false;    // an accepted variant: a note, not a failure
+  bool accepted = false;         // an accepted variant: a note, not a failure
   // Ids that are the same function of the inputs: no probe can separate them, so they are named
   // together (tests/unit/check proves each equivalence rather than assuming it).
   std::vector<std::string> equivalent = {};

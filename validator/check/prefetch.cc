@@ -38,8 +38,8 @@ Prefetch::Prefetch(const spec::Spec& spec, const SourceFile& vertex, const Sourc
     b.cost_ms = ms_since(t0);
     return b;
   };
-  const auto policy = options.parallel ? std::launch::async | std::launch::deferred
-                                       : std::launch::deferred;
+  const auto policy =
+      options.parallel ? std::launch::async | std::launch::deferred : std::launch::deferred;
   work_ = std::async(policy, std::move(work));
   overlapped_ = work_.wait_for(std::chrono::seconds(0)) != std::future_status::deferred;
 }

@@ -127,9 +127,9 @@ namespace {
 
 const std::vector<probes::Term>& all_terms() {
   static const std::vector<probes::Term> t = {
-      probes::Term::Ambient,     probes::Term::Diffuse, probes::Term::Specular,
-      probes::Term::Attenuation, probes::Term::Spot,    probes::Term::OnFlags,
-      probes::Term::NormalTransform, probes::Term::Sum, probes::Term::Interpolation,
+      probes::Term::Ambient,         probes::Term::Diffuse, probes::Term::Specular,
+      probes::Term::Attenuation,     probes::Term::Spot,    probes::Term::OnFlags,
+      probes::Term::NormalTransform, probes::Term::Sum,     probes::Term::Interpolation,
       probes::Term::Elements};
   return t;
 }
@@ -204,16 +204,18 @@ std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Ob
       }
     }
     if (r.status == TermStatus::Pass && r.fit.clamped > 0)
-      r.notes.push_back("matches the accepted variant 'final_clamp' (the colour clamped to [0, 1]): " +
-                        std::to_string(r.fit.clamped) + " samples above 1 read as 1");
+      r.notes.push_back(
+          "matches the accepted variant 'final_clamp' (the colour clamped to [0, 1]): " +
+          std::to_string(r.fit.clamped) + " samples above 1 read as 1");
     if (r.status == TermStatus::Fail && r.fit.worst)
       for (const auto* o : mine)
         if (o->id() == r.fit.worst->probe)
           r.worst_setting = sample_setting(o->probe ? o->probe->scene : o->mesh->scene,
                                            r.fit.worst->p, r.fit.worst->n);
     if (r.fit.decidable == 0 && r.status == TermStatus::Fail)
-      r.notes.push_back("no sample could be decided: none landed on its pixel, or every one was "
-                        "at a discontinuity");
+      r.notes.push_back(
+          "no sample could be decided: none landed on its pixel, or every one was "
+          "at a discontinuity");
     out.push_back(std::move(r));
   }
 
@@ -227,7 +229,7 @@ std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Ob
     pos.misplaced += o.misplaced();
   }
   pos.fit.failed = pos.misplaced;
-  pos.status = obs.empty() ? TermStatus::Skipped
+  pos.status = obs.empty()          ? TermStatus::Skipped
                : pos.misplaced == 0 ? TermStatus::Pass
                                     : TermStatus::Fail;
   if (pos.misplaced > 0)

@@ -81,11 +81,13 @@ void note_source_variants(const SourceFile& vertex, const SourceFile& fragment,
       if (t.id == term && t.status == TermStatus::Pass) t.notes.push_back(note);
   };
   if (builds_reflection(text) && text.find("reflect(") == std::string::npos)
-    add("specular", "matches the accepted variant 'reflect_by_hand' (r built as 2(n.l)n - l, "
-                    "the same as reflect(-l, n))");
+    add("specular",
+        "matches the accepted variant 'reflect_by_hand' (r built as 2(n.l)n - l, "
+        "the same as reflect(-l, n))");
   if (compares_cosines(text))
-    add("spot", "matches the accepted variant 'cone_test_on_cosines' (dot(s, -l) compared "
-                "with cos(cutoff), the same as comparing angles)");
+    add("spot",
+        "matches the accepted variant 'cone_test_on_cosines' (dot(s, -l) compared "
+        "with cos(cutoff), the same as comparing angles)");
 }
 
 }  // namespace fiatlux::check

@@ -13,7 +13,8 @@ using model::Deviation;
 using model::Variant;
 
 SubstitutionRule rule(const char* id, const char* term, Variant v, const char* sentence,
-                      const char* hint, SubstitutionRule::Kind kind = SubstitutionRule::Kind::Variant) {
+                      const char* hint,
+                      SubstitutionRule::Kind kind = SubstitutionRule::Kind::Variant) {
   return SubstitutionRule{id, term, v, sentence, hint, kind};
 }
 
@@ -36,7 +37,8 @@ std::optional<Fit> fit_of(const std::vector<const Observation*>& obs, const Hypo
   EvalSettings bounded = settings;
   Fit fit;
   for (const auto* o : obs) {
-    bounded.max_failed = limit - static_cast<size_t>(fit.failed);  // what the rest of the samples may still fail
+    bounded.max_failed =
+        limit - static_cast<size_t>(fit.failed);  // what the rest of the samples may still fail
     merge(fit, evaluate(*o, h, bounded));
     if (static_cast<size_t>(fit.failed) > limit) return std::nullopt;
   }
@@ -146,7 +148,8 @@ struct Form {
 };
 
 std::string replaced(std::string text, const std::string& name, const std::string& value) {
-  for (size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + value.size()))
+  for (size_t at = text.find(name); at != std::string::npos;
+       at = text.find(name, at + value.size()))
     text.replace(at, name.size(), value);
   return text;
 }
@@ -239,7 +242,8 @@ bool fits_at_home(const SubstitutionRule& r, const Form& form, const Observation
   if (known == verdicts.end()) {
     const std::optional<Fit> at_home =
         fit_of(home->second, form.h, settings, share_limit(samples_of(home->second)));
-    known = verdicts.emplace(form.key + "#home", at_home && share_of(*at_home) >= kLikelyShare).first;
+    known =
+        verdicts.emplace(form.key + "#home", at_home && share_of(*at_home) >= kLikelyShare).first;
   }
   return known->second;
 }

@@ -22,10 +22,10 @@ struct SubstitutionRule {
   // in each kind alone; only the first k elements of each light array (k fitted from 2 up); or
   // the whole output times a constant (fitted from the samples where the model fails).
   enum class Kind { Variant, FirstElements, OutputScale };
-  std::string id;         // stable, as in docs/MODEL.md
-  std::string term;       // the term whose inputs it swaps
+  std::string id;    // stable, as in docs/MODEL.md
+  std::string term;  // the term whose inputs it swaps
   model::Variant variant;
-  std::string sentence;   // what the output follows, in the student's terms ({k}, {n}: fitted)
+  std::string sentence;  // what the output follows, in the student's terms ({k}, {n}: fitted)
   std::string hint;
   Kind kind = Kind::Variant;
 };

@@ -19,7 +19,7 @@ namespace fiatlux::cli {
 
 // Options shared by the subcommands that read a shader pair.
 struct PairOptions {
-  std::string spec;  // defaults to the bundled specs/cse167.json
+  std::string spec;   // defaults to the bundled specs/cse167.json
   std::string scene;  // a scene of the spec (spec/scenes.h); empty: the whole spec
   std::string vertex;
   std::string fragment;
@@ -49,7 +49,7 @@ bool stdout_is_terminal();
 struct LintOptions {
   PairOptions pair;
   std::string format = "text";
-  std::vector<std::string> host;  // --host: C++ files or folders to cross-check (lint --host)
+  std::vector<std::string> host;        // --host: C++ files or folders to cross-check (lint --host)
   std::vector<std::string> host_pairs;  // --host-pair VERT,FRAG: the project's other programs
 };
 void add_lint_command(CLI::App& app, LintOptions& opts);

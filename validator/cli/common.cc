@@ -22,7 +22,8 @@ std::string default_spec_path() {
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
     const auto installed = exe.parent_path() / FIATLUX_INSTALLED_SPEC_DIR / "cse167.json";
-    if (std::filesystem::is_regular_file(installed, ec)) return installed.lexically_normal().string();
+    if (std::filesystem::is_regular_file(installed, ec))
+      return installed.lexically_normal().string();
   }
   return FIATLUX_DEFAULT_SPEC_DIR "/cse167.json";
 }

@@ -23,7 +23,8 @@ void add_grade_command(CLI::App& app, GradeCommandOptions& opts) {
       ->check(CLI::Range(0, 1024));
   cmd->add_option("--timeout", opts.timeout_s,
                   "Seconds the GL driver may spend on the student's shaders (building and drawing "
-                  "them: rasteriser or GPU time, measured in the child; default 10). Past it the submission fails: its shader "
+                  "them: rasteriser or GPU time, measured in the child; default 10). Past it the "
+                  "submission fails: its shader "
                   "did not finish")
       ->check(CLI::Range(0.1, 86400.0));
   cmd->add_option("--wall-limit", opts.wall_limit_s,

@@ -107,7 +107,8 @@ int run_lint_command(const LintOptions& given) {
   } else if (opts.format == "sarif") {
     report::SarifOptions so{FIATLUX_VERSION, lint::rule_catalog(), fs->path};
     if (!opts.host.empty())
-      so.rules.insert(so.rules.end(), hostlint::rule_catalog().begin(), hostlint::rule_catalog().end());
+      so.rules.insert(so.rules.end(), hostlint::rule_catalog().begin(),
+                      hostlint::rule_catalog().end());
     std::cout << report::sarif_json(result.diagnostics, so).dump(2) << "\n";
   } else if (opts.format == "github") {
     std::cout << report::github_annotations(result.diagnostics);

@@ -17,16 +17,20 @@
 namespace fiatlux::cli {
 
 void add_spec_command(CLI::App& app, SpecCommandOptions& opts) {
-  auto* spec = app.add_subcommand("spec", "Work with specs: 'spec init' drafts one from a reference solution");
+  auto* spec = app.add_subcommand(
+      "spec", "Work with specs: 'spec init' drafts one from a reference solution");
   spec->require_subcommand(1);
   auto* init = spec->add_subcommand(
       "init",
       "Draft a spec from an instructor's reference solution: its uniforms and vertex inputs mapped "
       "onto the model by name and type, every guess said; then check the solution under it.");
-  init->add_option("--from", opts.from, "The reference solution: VERT FRAG")->expected(2)->required();
-  init->add_option("--like", opts.like,
-                   "Take the conventions of a bundled spec (cse167: the slides'; learnopengl); "
-                   "without it they are read from the members and the fragment shader's text, as guesses")
+  init->add_option("--from", opts.from, "The reference solution: VERT FRAG")
+      ->expected(2)
+      ->required();
+  init->add_option(
+          "--like", opts.like,
+          "Take the conventions of a bundled spec (cse167: the slides'; learnopengl); "
+          "without it they are read from the members and the fragment shader's text, as guesses")
       ->check(CLI::IsMember({"cse167", "learnopengl"}));
   init->add_option("--out", opts.out, "Write the spec to FILE (default: stdout)");
   init->add_option("--name", opts.name, "The spec's name (default: the solution's folder name)");
@@ -34,7 +38,8 @@ void add_spec_command(CLI::App& app, SpecCommandOptions& opts) {
   init->add_option("--backend", opts.backend,
                    "GL backend for the check: auto (EGL, then OSMesa), egl, egl-device, osmesa")
       ->check(CLI::IsMember({"auto", "egl", "egl-device", "osmesa"}));
-  init->add_option("--quality", opts.quality, "The check's quality: quick, standard (default), thorough")
+  init->add_option("--quality", opts.quality,
+                   "The check's quality: quick, standard (default), thorough")
       ->check(CLI::IsMember({"quick", "standard", "thorough"}));
   init->footer(
       "Prints one line per guess ('guess: ...'), per uniform left out ('not mapped: ...') and per "
@@ -68,7 +73,11 @@ draft::DraftOptions draft_options(const SpecCommandOptions& opts, const SourceFi
   dopt.fragment_source = fs.text;
   dopt.name = opts.name;
   if (dopt.name.empty()) {
-    dopt.name = fsys::absolute(fsys::path(opts.from[0])).lexically_normal().parent_path().filename().string();
+    dopt.name = fsys::absolute(fsys::path(opts.from[0]))
+                    .lexically_normal()
+                    .parent_path()
+                    .filename()
+                    .string();
     if (dopt.name.empty()) dopt.name = "draft";
   }
   return dopt;
@@ -77,8 +86,8 @@ draft::DraftOptions draft_options(const SpecCommandOptions& opts, const SourceFi
 bool to_stdout(const SpecCommandOptions& opts) { return opts.out.empty() || opts.out == "-"; }
 
 // The solution checked under the loaded draft, its verdict said on stderr: the exit code.
-int check_under_draft(const SpecCommandOptions& opts, const spec::Spec& loaded, const SourceFile& vs,
-                      const SourceFile& fs) {
+int check_under_draft(const SpecCommandOptions& opts, const spec::Spec& loaded,
+                      const SourceFile& vs, const SourceFile& fs) {
   auto kind = gl::parse_backend_kind(opts.backend);
   if (!kind) return report_error(kind.error());
   check::CheckOptions copt;
@@ -159,8 +168,8 @@ int run_spec_command(const SpecCommandOptions& opts) {
   }
   auto loaded = spec::parse_spec(to_stdout(opts) ? "<draft>" : opts.out, text);
   if (!loaded) {
-    std::cerr << "fiatlux: internal error: the drafted spec does not load: " << loaded.error().format()
-              << "\n";
+    std::cerr << "fiatlux: internal error: the drafted spec does not load: "
+              << loaded.error().format() << "\n";
     return kExitInternal;
   }
   std::cerr << "fiatlux: drafted " << where << ": " << result.guesses.size() << " guesses, "

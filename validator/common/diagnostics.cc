@@ -21,8 +21,8 @@ void DiagnosticSink::report(const RuleId& rule, Location where, std::string mess
 }
 
 int DiagnosticSink::count(Severity s) const {
-  return static_cast<int>(
-      std::count_if(items_.begin(), items_.end(), [s](const Diagnostic& d) { return d.severity == s; }));
+  return static_cast<int>(std::count_if(items_.begin(), items_.end(),
+                                        [s](const Diagnostic& d) { return d.severity == s; }));
 }
 
 bool DiagnosticSink::has_rule(const std::string& rule) const {

@@ -22,7 +22,7 @@ struct RuleId {
 
 struct Diagnostic {
   Severity severity = Severity::Error;
-  std::string rule;     // stable id, e.g. "uniform-missing"
+  std::string rule;  // stable id, e.g. "uniform-missing"
   Location where;
   std::string message;  // one sentence, no trailing period needed
   std::string hint;     // what to change; may be empty

@@ -53,8 +53,8 @@ Expected<SourceFile> load_text_file(const std::string& path, const std::string& 
   ss << in.rdbuf();
   SourceFile file{path, ss.str()};
   if (file.text.size() > limits.max_bytes) {  // grew since stat, or a special file
-    return make_error(ErrorKind::Input, what + " is over the limit of " +
-                                            std::to_string(limits.max_bytes) + " bytes",
+    return make_error(ErrorKind::Input,
+                      what + " is over the limit of " + std::to_string(limits.max_bytes) + " bytes",
                       Location{path});
   }
   if (file.text.empty() && !limits.allow_empty) {
@@ -63,8 +63,7 @@ Expected<SourceFile> load_text_file(const std::string& path, const std::string& 
   }
   if (auto nul = file.text.find('\0'); nul != std::string::npos) {
     return make_error(ErrorKind::Input, what + " contains a NUL byte: it is not a text file",
-                      location_of_offset(path, file.text, nul),
-                      "save it as plain UTF-8 text");
+                      location_of_offset(path, file.text, nul), "save it as plain UTF-8 text");
   }
   if (auto bad = first_invalid_utf8(file.text); bad != std::string::npos) {
     return make_error(ErrorKind::Input, what + " is not valid UTF-8",

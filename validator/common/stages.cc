@@ -74,13 +74,15 @@ Expected<StagePair> split_stages(const SourceFile& file) {
       const Location at{file.path, static_cast<int>(i) + 1, m->column};
       std::optional<Location>* seen = nullptr;
       if (m->stage == "vertex") current = Stage::Vertex, seen = &seen_vertex;
-      else if (m->stage == "fragment" || m->stage == "pixel") current = Stage::Fragment, seen = &seen_fragment;
+      else if (m->stage == "fragment" || m->stage == "pixel")
+        current = Stage::Fragment, seen = &seen_fragment;
       else
         return make_error(ErrorKind::Input,
                           "unknown stage '" + m->stage + "' after " + m->keyword +
                               ": fiatlux checks a vertex and a fragment stage",
-                          at, "mark the stages `" + m->keyword + " vertex` and `" + m->keyword +
-                                  " fragment`, or give the two stages as two files");
+                          at,
+                          "mark the stages `" + m->keyword + " vertex` and `" + m->keyword +
+                              " fragment`, or give the two stages as two files");
       if (*seen)
         return make_error(ErrorKind::Input,
                           "a second " + m->stage + " stage (the first is at line " +
@@ -93,18 +95,19 @@ Expected<StagePair> split_stages(const SourceFile& file) {
   }
   if (!seen_vertex && !seen_fragment)
     return make_error(ErrorKind::Usage,
-                      "'" + file.path + "' is one file with no `#shader vertex` / `#shader fragment` "
-                      "lines",
+                      "'" + file.path +
+                          "' is one file with no `#shader vertex` / `#shader fragment` "
+                          "lines",
                       Location{file.path},
                       "give the vertex and the fragment shader as two files, or mark each stage "
                       "in the one file with `#shader vertex` and `#shader fragment`");
   if (!seen_vertex || !seen_fragment)
-    return make_error(ErrorKind::Input,
-                      std::string("the file has no ") + (seen_vertex ? "fragment" : "vertex") +
-                          " stage",
-                      *(seen_vertex ? seen_vertex : seen_fragment),
-                      std::string("add a `#shader ") + (seen_vertex ? "fragment" : "vertex") +
-                          "` line before that stage's source");
+    return make_error(
+        ErrorKind::Input,
+        std::string("the file has no ") + (seen_vertex ? "fragment" : "vertex") + " stage",
+        *(seen_vertex ? seen_vertex : seen_fragment),
+        std::string("add a `#shader ") + (seen_vertex ? "fragment" : "vertex") +
+            "` line before that stage's source");
   StagePair out{{file.path, ""}, {file.path, ""}};
   for (size_t i = 0; i < lines.size(); ++i) {
     const bool last = i + 1 == lines.size();

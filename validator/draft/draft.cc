@@ -20,9 +20,6 @@ using nlohmann::ordered_json;
 using spec::GlslType;
 using spec::LightKind;
 
-
-
-
 ordered_json conventions_like(const std::string& like) {
   ordered_json c;
   if (like == "learnopengl") {
@@ -84,7 +81,8 @@ void format(const ordered_json& j, int indent, std::string& out) {
   if (j.is_object() && flat(j) && !j.empty() && indent > 0) {
     std::string line = "{ ";
     bool first = true;
-    for (const auto& [k, v] : j.items()) line += (first ? "" : ", ") + ordered_json(k).dump() + ": " + v.dump(), first = false;
+    for (const auto& [k, v] : j.items())
+      line += (first ? "" : ", ") + ordered_json(k).dump() + ": " + v.dump(), first = false;
     line += " }";
     if (line.size() + static_cast<size_t>(indent) <= 96) {
       out += line;
@@ -159,11 +157,11 @@ void take_material_or_note(DraftState& d, Group& g, const MemberMap& mm) {
     d.material = &g;
     d.material_map = mm;
   } else {
-    d.not_light_reason[&g] = material_like
-                                 ? "a second material: the model has one (the material is '" +
-                                       d.material->name + "')"
-                                 : "a struct with no position, direction or cutoff member is no "
-                                   "light, and without a shininess it is no material";
+    d.not_light_reason[&g] =
+        material_like
+            ? "a second material: the model has one (the material is '" + d.material->name + "')"
+            : "a struct with no position, direction or cutoff member is no "
+              "light, and without a shininess it is no material";
   }
 }
 
@@ -186,8 +184,9 @@ void map_structs(DraftState& d) {
     else if (pos && dir) {
       if (contains(nn, "spot")) kind = LightKind::Spot, by_name = true;
       else
-        d.not_light_reason[&g] = "a struct with both a position and a direction but no cutoff-like "
-                                 "member is none of the model's lights";
+        d.not_light_reason[&g] =
+            "a struct with both a position and a direction but no cutoff-like "
+            "member is none of the model's lights";
     }
     if (kind) {
       d.lights.push_back({*kind, &g, lm, by_name});
@@ -220,12 +219,12 @@ void choose_lights(DraftState& d) {
   for (auto& [kind, l] : d.chosen) {
     l->group->used = true;
     const char* how = l->by_name_only ? " (from its name)" : "";
-    std::string why = kind == LightKind::Spot      ? "it has a cutoff-like member"
+    std::string why = kind == LightKind::Spot    ? "it has a cutoff-like member"
                       : kind == LightKind::Point ? "it has a position and no direction"
                                                  : "it has a direction and no position";
     if (l->by_name_only) why = "its name says spot; it has no cutoff-like member";
-    if (l->by_name_only) d.guess("'" + l->group->name + "' is the spot light" + how + ": " + why,
-                                 l->group->where);
+    if (l->by_name_only)
+      d.guess("'" + l->group->name + "' is the spot light" + how + ": " + why, l->group->where);
   }
   if (d.material) d.material->used = true;
 }
@@ -243,7 +242,8 @@ MemberEvidence member_evidence(const DraftState& d) {
   for (auto& [kind, l] : d.chosen) {
     e.any_ambient = e.any_ambient || l->members.by_semantic.count("ambient");
     if (kind == LightKind::Directional) continue;
-    const bool q = l->members.by_semantic.count("constant") || l->members.by_semantic.count("linear") ||
+    const bool q = l->members.by_semantic.count("constant") ||
+                   l->members.by_semantic.count("linear") ||
                    l->members.by_semantic.count("quadratic");
     e.any_quadratic = e.any_quadratic || q;
     e.any_single = e.any_single || l->members.by_semantic.count("attenuation");
@@ -296,7 +296,10 @@ HintNames hint_names(DraftState& d) {
 class ConventionGuesser {
  public:
   ConventionGuesser(DraftState& d, const MemberEvidence& e, const SourceHints& hints)
-      : d_(d), e_(e), hints_(hints), lo_family_(e.any_quadratic || e.smooth),
+      : d_(d),
+        e_(e),
+        hints_(hints),
+        lo_family_(e.any_quadratic || e.smooth),
         family_(lo_family_ ? "learnopengl" : "cse167") {}
 
   void run() {
@@ -319,25 +322,26 @@ class ConventionGuesser {
     conv["directional_dir"] = toward_scene ? "toward_scene" : "toward_light";
     if (d_.chosen.count(LightKind::Directional))
       say("directional_dir", conv["directional_dir"],
-          hints_.dir_toward_scene ? "the fragment shader " +
-                                        std::string(toward_scene ? "negates" : "does not negate") +
-                                        " the directional light's direction"
-                                  : "the direction's sign cannot be read from its name");
+          hints_.dir_toward_scene
+              ? "the fragment shader " + std::string(toward_scene ? "negates" : "does not negate") +
+                    " the directional light's direction"
+              : "the direction's sign cannot be read from its name");
     conv["spot_dir"] = "away_from_light";
     std::string units = hints_.cutoff_units.value_or(smooth ? "cosine" : "radians");
     conv["cutoff_units"] = units;
     if (d_.chosen.count(LightKind::Spot))
       say("cutoff_units", units,
-          hints_.cutoff_units ? "how the fragment shader uses the cutoff"
-                              : std::string("radians, degrees or a cosine cannot be read from a name; ") +
-                                    (smooth ? "an outer cutoff usually comes as cosines"
-                                            : "the slides' radians"));
+          hints_.cutoff_units
+              ? "how the fragment shader uses the cutoff"
+              : std::string("radians, degrees or a cosine cannot be read from a name; ") +
+                    (smooth ? "an outer cutoff usually comes as cosines" : "the slides' radians"));
     conv["cone"] = smooth ? "smooth" : "hard";
     std::string law = e_.any_quadratic ? "quadratic" : "inverse_c_d2";
     conv["attenuation"] = law;
     if (e_.any_quadratic && e_.any_single)
-      d_.guess("conventions.attenuation = quadratic: some light has constant/linear/quadratic, "
-               "another a single attenuation member");
+      d_.guess(
+          "conventions.attenuation = quadratic: some light has constant/linear/quadratic, "
+          "another a single attenuation member");
     else if (e_.any_single)
       say("attenuation", law, "one attenuation member: 1/(c d^2) as in the slides, not 1/(c d)");
   }
@@ -366,8 +370,9 @@ class ConventionGuesser {
     conv["light_space"] = "world";
     conv["ambient"] = d_.global_ambient ? "global" : "per_light";
     if (d_.global_ambient)
-      say("ambient", "global", "no light has an ambient member and '" + d_.global_ambient->name +
-                                   "' is a vec3 named like an ambient light");
+      say("ambient", "global",
+          "no light has an ambient member and '" + d_.global_ambient->name +
+              "' is a vec3 named like an ambient light");
     conv["final_clamp"] = "allowed";
   }
 
@@ -383,14 +388,16 @@ void note_like_contradictions(DraftState& d, const SourceHints& hints) {
   const spec::Conventions& conventions = d.conventions;
   auto contradict = [&](const std::optional<bool>& hint, bool have, const std::string& key) {
     if (hint && *hint != have)
-      d.guess("conventions." + key + " is --like " + d.options.like + "'s " + (have ? "true" : "false") +
-              ", but the fragment shader's text suggests " + (*hint ? "true" : "false"));
+      d.guess("conventions." + key + " is --like " + d.options.like + "'s " +
+              (have ? "true" : "false") + ", but the fragment shader's text suggests " +
+              (*hint ? "true" : "false"));
   };
   contradict(hints.ambient_attenuated, conventions.ambient_attenuated, "ambient_attenuated");
   if (d.chosen.count(LightKind::Spot))
     contradict(hints.ambient_cut_by_cone, conventions.ambient_cut_by_cone, "ambient_cut_by_cone");
   if (d.chosen.count(LightKind::Directional))
-    contradict(hints.dir_toward_scene, conventions.dir_light_dir_toward_scene, "directional_dir (toward_scene)");
+    contradict(hints.dir_toward_scene, conventions.dir_light_dir_toward_scene,
+               "directional_dir (toward_scene)");
   contradict(hints.blinn_phong, conventions.blinn_phong, "specular (blinn_phong)");
 }
 

@@ -15,10 +15,10 @@
 namespace fiatlux::draft {
 
 struct DraftOptions {
-  std::string like;           // "", "cse167" or "learnopengl": whose conventions block to take
+  std::string like;            // "", "cse167" or "learnopengl": whose conventions block to take
   std::string name = "draft";  // the spec's "name"
   std::string description;     // empty: a sentence naming the solution's files
-  std::string vertex_file = "shader.vert";    // "files": a submission folder's file names
+  std::string vertex_file = "shader.vert";  // "files": a submission folder's file names
   std::string fragment_file = "shader.frag";
   // The fragment shader's text, read for conventions that names cannot tell (source_hints.h);
   // empty: the conventions are the defaults (or --like's), each a guess.

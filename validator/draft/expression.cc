@@ -37,22 +37,25 @@ std::vector<Token> tokenize(const std::string& src) {
     }
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
       size_t j = i;
-      while (j < src.size() && (std::isalnum(static_cast<unsigned char>(src[j])) || src[j] == '_')) ++j;
+      while (j < src.size() && (std::isalnum(static_cast<unsigned char>(src[j])) || src[j] == '_'))
+        ++j;
       out.push_back({src.substr(i, j - i), line, true});
       i = j;
       continue;
     }
-    if (std::isdigit(static_cast<unsigned char>(c)) || (c == '.' && i + 1 < src.size() &&
-                                                        std::isdigit(static_cast<unsigned char>(src[i + 1])))) {
+    if (std::isdigit(static_cast<unsigned char>(c)) ||
+        (c == '.' && i + 1 < src.size() && std::isdigit(static_cast<unsigned char>(src[i + 1])))) {
       size_t j = i;
-      while (j < src.size() && (std::isalnum(static_cast<unsigned char>(src[j])) || src[j] == '.' ||
-                                ((src[j] == '+' || src[j] == '-') && (src[j - 1] == 'e' || src[j - 1] == 'E'))))
+      while (j < src.size() &&
+             (std::isalnum(static_cast<unsigned char>(src[j])) || src[j] == '.' ||
+              ((src[j] == '+' || src[j] == '-') && (src[j - 1] == 'e' || src[j - 1] == 'E'))))
         ++j;
       out.push_back({"0", line, false});
       i = j;
       continue;
     }
-    static const char* two[] = {"+=", "-=", "*=", "/=", "<=", ">=", "==", "!=", "&&", "||", "++", "--"};
+    static const char* two[] = {
+        "+=", "-=", "*=", "/=", "<=", ">=", "==", "!=", "&&", "||", "++", "--"};
     std::string op(1, c);
     for (const char* t : two)
       if (src.compare(i, 2, t) == 0) op = t;

@@ -30,59 +30,85 @@ int match_score(const std::string& name, const Synonyms& syn) {
 // The semantics of struct members, by role, with their synonyms (normalized forms).
 const std::map<std::string, Synonyms>& light_member_synonyms() {
   static const std::map<std::string, Synonyms> m = {
-      {"on", {{"on", "enabled", "enable", "ison", "lighton", "active", "isenabled"}, {"switch", "state"}}},
-      {"position", {{"pos", "position", "lightpos", "lightposition", "location"}, {"loc", "p", "origin", "center"}}},
-      {"direction", {{"dir", "direction", "lightdir", "lightdirection", "spotdir", "spotdirection"},
-                     {"axis", "d", "to", "ray"}}},
-      {"ambient", {{"ambient", "ka", "la", "amb", "ambientcolor", "ambientcolour", "ambientintensity"}, {"a"}}},
-      {"diffuse", {{"diffuse", "kd", "ld", "diff", "diffusecolor", "diffusecolour", "diffuseintensity"},
-                   {"color", "colour", "intensity"}}},
-      {"specular", {{"specular", "ks", "ls", "spec", "specularcolor", "specularcolour", "specularintensity"}, {}}},
-      {"attenuation", {{"attenuation", "atten", "att", "attenuationconstant"}, {"c", "k", "falloffconstant"}}},
-      {"constant", {{"constant", "kc", "constantattenuation", "attconstant", "attenuationconstant0", "const"}, {"c0"}}},
+      {"on",
+       {{"on", "enabled", "enable", "ison", "lighton", "active", "isenabled"},
+        {"switch", "state"}}},
+      {"position",
+       {{"pos", "position", "lightpos", "lightposition", "location"},
+        {"loc", "p", "origin", "center"}}},
+      {"direction",
+       {{"dir", "direction", "lightdir", "lightdirection", "spotdir", "spotdirection"},
+        {"axis", "d", "to", "ray"}}},
+      {"ambient",
+       {{"ambient", "ka", "la", "amb", "ambientcolor", "ambientcolour", "ambientintensity"},
+        {"a"}}},
+      {"diffuse",
+       {{"diffuse", "kd", "ld", "diff", "diffusecolor", "diffusecolour", "diffuseintensity"},
+        {"color", "colour", "intensity"}}},
+      {"specular",
+       {{"specular", "ks", "ls", "spec", "specularcolor", "specularcolour", "specularintensity"},
+        {}}},
+      {"attenuation",
+       {{"attenuation", "atten", "att", "attenuationconstant"}, {"c", "k", "falloffconstant"}}},
+      {"constant",
+       {{"constant", "kc", "constantattenuation", "attconstant", "attenuationconstant0", "const"},
+        {"c0"}}},
       {"linear", {{"linear", "kl", "linearattenuation", "attlinear"}, {"c1"}}},
       {"quadratic", {{"quadratic", "kq", "quadraticattenuation", "attquadratic", "quad"}, {"c2"}}},
-      {"cutoff", {{"cutoff", "coscutoff", "cutoffangle", "spotcutoff", "innercutoff", "cutoffcos",
-                   "cosinecutoff"},
-                  {"angle", "inner", "innerangle", "cone", "coneangle", "halfangle", "theta", "phi", "spotangle"}}},
-      {"outer_cutoff", {{"outercutoff", "outercutoffcos", "cosoutercutoff", "outercutoffangle"},
-                        {"outer", "outerangle", "outercone", "outercos"}}},
-      {"exponent", {{"exponent", "spotexponent", "spotexp", "exp", "falloff", "concentration"},
-                    {"focus", "power", "sharpness"}}},
+      {"cutoff",
+       {{"cutoff", "coscutoff", "cutoffangle", "spotcutoff", "innercutoff", "cutoffcos",
+         "cosinecutoff"},
+        {"angle", "inner", "innerangle", "cone", "coneangle", "halfangle", "theta", "phi",
+         "spotangle"}}},
+      {"outer_cutoff",
+       {{"outercutoff", "outercutoffcos", "cosoutercutoff", "outercutoffangle"},
+        {"outer", "outerangle", "outercone", "outercos"}}},
+      {"exponent",
+       {{"exponent", "spotexponent", "spotexp", "exp", "falloff", "concentration"},
+        {"focus", "power", "sharpness"}}},
   };
   return m;
 }
 const std::map<std::string, Synonyms>& material_member_synonyms() {
   static const std::map<std::string, Synonyms> m = {
-      {"ambient", {{"ambient", "ka", "amb", "ambientcolor", "ambientcolour", "ambientreflectance"}, {}}},
-      {"diffuse", {{"diffuse", "kd", "diff", "diffusecolor", "diffusecolour", "albedo", "diffusereflectance"},
-                   {"color", "colour", "basecolor"}}},
-      {"specular", {{"specular", "ks", "spec", "specularcolor", "specularcolour", "specularreflectance"}, {}}},
-      {"shininess", {{"shininess", "shine", "ns", "specularexponent", "specpower", "specularpower",
-                      "shininessexponent", "glossiness"},
-                     {"alpha", "exponent", "power", "exp", "gloss", "n", "s"}}},
+      {"ambient",
+       {{"ambient", "ka", "amb", "ambientcolor", "ambientcolour", "ambientreflectance"}, {}}},
+      {"diffuse",
+       {{"diffuse", "kd", "diff", "diffusecolor", "diffusecolour", "albedo", "diffusereflectance"},
+        {"color", "colour", "basecolor"}}},
+      {"specular",
+       {{"specular", "ks", "spec", "specularcolor", "specularcolour", "specularreflectance"}, {}}},
+      {"shininess",
+       {{"shininess", "shine", "ns", "specularexponent", "specpower", "specularpower",
+         "shininessexponent", "glossiness"},
+        {"alpha", "exponent", "power", "exp", "gloss", "n", "s"}}},
   };
   return m;
 }
 
-const Synonyms kPositionAttr{{"position", "pos", "vertex", "vertexposition", "vpos", "vertpos", "vertexpos",
-                              "objectposition", "modelposition", "p"},
+const Synonyms kPositionAttr{{"position", "pos", "vertex", "vertexposition", "vpos", "vertpos",
+                              "vertexpos", "objectposition", "modelposition", "p"},
                              {"point", "coord", "v"}};
-const Synonyms kNormalAttr{{"normal", "norm", "vertexnormal", "vnormal", "vertnormal", "objectnormal", "n"}, {}};
+const Synonyms kNormalAttr{
+    {"normal", "norm", "vertexnormal", "vnormal", "vertnormal", "objectnormal", "n"}, {}};
 const std::map<std::string, Synonyms>& transform_synonyms() {
   static const std::map<std::string, Synonyms> m = {
-      {"model", {{"model", "modelworld", "objecttoworld", "modeltoworld", "modelmatrix"}, {"m", "world", "object"}}},
+      {"model",
+       {{"model", "modelworld", "objecttoworld", "modeltoworld", "modelmatrix"},
+        {"m", "world", "object"}}},
       {"view", {{"view", "lookat", "worldtoview", "worldtocamera", "camera"}, {"v", "cam"}}},
       {"projection", {{"projection", "proj", "perspective", "persp", "projmatrix"}, {"p", "clip"}}},
-      {"eye", {{"eye", "viewpos", "camerapos", "campos", "eyepos", "cameraposition", "viewposition",
-                "eyeposition", "viewerpos", "viewer", "cameraeye", "eyepoint", "wseye", "eyeworld"},
-               {"camera", "cam", "e", "vieworigin"}}},
+      {"eye",
+       {{"eye", "viewpos", "camerapos", "campos", "eyepos", "cameraposition", "viewposition",
+         "eyeposition", "viewerpos", "viewer", "cameraeye", "eyepoint", "wseye", "eyeworld"},
+        {"camera", "cam", "e", "vieworigin"}}},
   };
   return m;
 }
-const Synonyms kGlobalAmbient{{"ambient", "globalambient", "ambientlight", "ambientcolor", "ambientcolour",
-                               "sceneambient", "lightambient", "la", "ambientintensity", "worldambient"},
-                              {"ia", "amb"}};
+const Synonyms kGlobalAmbient{
+    {"ambient", "globalambient", "ambientlight", "ambientcolor", "ambientcolour", "sceneambient",
+     "lightambient", "la", "ambientintensity", "worldambient"},
+    {"ia", "amb"}};
 
 spec::GlslType to_model_type(const frontend::TypeInfo& t, bool* ok) {
   *ok = t.array_size == 0;
@@ -90,8 +116,6 @@ spec::GlslType to_model_type(const frontend::TypeInfo& t, bool* ok) {
   *ok = false;
   return spec::GlslType::Float;
 }
-
-
 
 std::vector<Group> group_uniforms(const frontend::Reflection& r) {
   std::vector<Group> groups;
@@ -178,10 +202,12 @@ MemberMap map_members(const Group& g, const std::map<std::string, Synonyms>& tab
 // Every member semantic a light of any kind may have, with the model's type.
 const std::map<std::string, GlslType>& all_light_types() {
   static const std::map<std::string, GlslType> m = {
-      {"on", GlslType::Bool},         {"position", GlslType::Vec3},  {"direction", GlslType::Vec3},
-      {"ambient", GlslType::Vec3},    {"diffuse", GlslType::Vec3},   {"specular", GlslType::Vec3},
-      {"attenuation", GlslType::Float}, {"constant", GlslType::Float}, {"linear", GlslType::Float},
-      {"quadratic", GlslType::Float}, {"cutoff", GlslType::Float},   {"outer_cutoff", GlslType::Float},
+      {"on", GlslType::Bool},           {"position", GlslType::Vec3},
+      {"direction", GlslType::Vec3},    {"ambient", GlslType::Vec3},
+      {"diffuse", GlslType::Vec3},      {"specular", GlslType::Vec3},
+      {"attenuation", GlslType::Float}, {"constant", GlslType::Float},
+      {"linear", GlslType::Float},      {"quadratic", GlslType::Float},
+      {"cutoff", GlslType::Float},      {"outer_cutoff", GlslType::Float},
       {"exponent", GlslType::Float}};
   return m;
 }

@@ -48,7 +48,7 @@ struct Member {
 struct Group {
   std::string name;
   bool is_struct = false;
-  int array_size = 0;  // struct arrays: distinct elements seen
+  int array_size = 0;       // struct arrays: distinct elements seen
   frontend::TypeInfo type;  // plain uniforms
   std::vector<Member> members;
   Location where;

@@ -25,7 +25,8 @@ class Scan {
 
   bool is_atten(const Node& l) const {
     if (l.comps.size() >= 2 && in(n_.attenuation, l.comps.back())) return true;
-    return l.comps.size() == 1 && (atten_vars_.count(l.comps[0]) || lower(l.comps[0]).find("atten") != std::string::npos);
+    return l.comps.size() == 1 &&
+           (atten_vars_.count(l.comps[0]) || lower(l.comps[0]).find("atten") != std::string::npos);
   }
   bool is_cone(const Node& l) const {
     if (l.comps.size() >= 2 && in(n_.cone, l.comps.back())) return true;
@@ -65,7 +66,8 @@ class Scan {
 
   // Walks an expression that contributes to the colour: ambient leaves under a product with an
   // attenuation or a spot factor; the directional light's sign; the cutoff's context.
-  void visit(const Node& n, bool by_atten, bool by_cone, bool negated, const std::string& cutoff_ctx) {
+  void visit(const Node& n, bool by_atten, bool by_cone, bool negated,
+             const std::string& cutoff_ctx) {
     switch (n.kind) {
       case Node::Leaf: leaf(n, by_atten, by_cone, negated, cutoff_ctx); return;
       case Node::Num: return;
@@ -118,7 +120,8 @@ class Scan {
            n.kids[0]->kind == Node::Bin && n.kids[0]->op == "+";
   }
 
-  void leaf(const Node& l, bool by_atten, bool by_cone, bool negated, const std::string& cutoff_ctx) {
+  void leaf(const Node& l, bool by_atten, bool by_cone, bool negated,
+            const std::string& cutoff_ctx) {
     if (is_ambient(l)) {
       saw_ambient_ = true;
       if (by_atten && !ambient_att_line_) ambient_att_line_ = l.line;
@@ -202,7 +205,7 @@ class Scan {
 
   void run(const std::vector<Token>& t) {
     std::vector<bool> block_guard;  // one per open brace: inside a cone test's if
-    bool pending_guard = false;      // an if (cone) without braces: its next statement
+    bool pending_guard = false;     // an if (cone) without braces: its next statement
     size_t b = 0;
     for (size_t i = 0; i < t.size(); ++i) {
       const std::string& s = t[i].text;
@@ -262,17 +265,23 @@ class Scan {
     auto at = [](int line) { return "line " + std::to_string(line) + " of the fragment shader "; };
     if (ambient_att_line_) {
       out_.ambient_attenuated = true;
-      out_.evidence["ambient_attenuated"] = at(ambient_att_line_) + "multiplies an ambient colour by the attenuation";
+      out_.evidence["ambient_attenuated"] =
+          at(ambient_att_line_) + "multiplies an ambient colour by the attenuation";
     } else if (saw_ambient_ && saw_atten_) {
       out_.ambient_attenuated = false;
-      out_.evidence["ambient_attenuated"] = "the fragment shader multiplies no ambient colour by the attenuation";
+      out_.evidence["ambient_attenuated"] =
+          "the fragment shader multiplies no ambient colour by the attenuation";
     }
     if (ambient_cone_line_) {
       out_.ambient_cut_by_cone = true;
-      out_.evidence["ambient_cut_by_cone"] = at(ambient_cone_line_) + "multiplies an ambient colour by the spot factor (or adds it inside the cone test)";
+      out_.evidence["ambient_cut_by_cone"] =
+          at(ambient_cone_line_) +
+          "multiplies an ambient colour by the spot factor (or adds it inside the cone test)";
     } else if (saw_ambient_ && saw_cone_) {
       out_.ambient_cut_by_cone = false;
-      out_.evidence["ambient_cut_by_cone"] = "the fragment shader multiplies no ambient colour by the spot factor, nor adds one inside the cone test";
+      out_.evidence["ambient_cut_by_cone"] =
+          "the fragment shader multiplies no ambient colour by the spot factor, nor adds one "
+          "inside the cone test";
     }
     const auto& dir = !dir_named_.empty() ? dir_named_ : dir_other_;
     if (!dir.empty()) {
@@ -289,9 +298,11 @@ class Scan {
         for (const auto& [ctx, l] : cutoff_uses_)
           if (pick.empty() && ctx == want) pick = ctx, line = l;
       out_.cutoff_units = pick;
-      out_.evidence["cutoff_units"] = at(line) + (pick == "degrees"   ? "converts the cutoff by radians()"
-                                                : pick == "radians" ? "uses the cutoff as an angle (under cos(), or against acos())"
-                                                                    : "uses the cutoff as a cosine (no cos(), acos() or radians())");
+      out_.evidence["cutoff_units"] =
+          at(line) + (pick == "degrees" ? "converts the cutoff by radians()"
+                      : pick == "radians"
+                          ? "uses the cutoff as an angle (under cos(), or against acos())"
+                          : "uses the cutoff as a cosine (no cos(), acos() or radians())");
     }
     if (blinn_line_) {
       out_.blinn_phong = true;

@@ -26,17 +26,19 @@ void write_header(DraftState& d) {
     if (v >= d.reflection.version) versions.push_back(v);
   if (versions.empty()) versions.push_back(460);
   s["glsl"]["versions"] = versions;
-  s["glsl"]["profiles"] = ordered_json::array(
-      {d.reflection.profile == "compatibility" ? "compatibility" : "core"});
+  s["glsl"]["profiles"] =
+      ordered_json::array({d.reflection.profile == "compatibility" ? "compatibility" : "core"});
   s["files"]["vertex"] = options.vertex_file;
   s["files"]["fragment"] = options.fragment_file;
-  for (const char* key : {"attributes", "transforms", "material", "lights"}) s[key] = ordered_json::object();
+  for (const char* key : {"attributes", "transforms", "material", "lights"})
+    s[key] = ordered_json::object();
 }
 
 // The vec3 vertex input for `semantic`: the best-named one, else the one at the bundled specs'
 // location (position 0, normal 1), as a guess; inputs named like it but of another type are
 // noted and taken out.
-const frontend::InterfaceVar* pick_attribute(DraftState& d, const char* semantic, const Synonyms& syn,
+const frontend::InterfaceVar* pick_attribute(DraftState& d, const char* semantic,
+                                             const Synonyms& syn,
                                              std::set<const frontend::InterfaceVar*>& taken) {
   const frontend::InterfaceVar* best = nullptr;
   int best_score = 0;
@@ -45,8 +47,8 @@ const frontend::InterfaceVar* pick_attribute(DraftState& d, const char* semantic
     const int sc = match_score(a.name, syn);
     if (sc == 0) continue;
     if (a.type.name != "vec3" || a.type.array_size != 0) {
-      d.unmapped("vertex input " + a.name + " (" + a.type.str() + ") — named like the " +
-                     semantic + ", but the model needs a vec3",
+      d.unmapped("vertex input " + a.name + " (" + a.type.str() + ") — named like the " + semantic +
+                     ", but the model needs a vec3",
                  a.where);
       taken.insert(&a);
       continue;
@@ -60,8 +62,9 @@ const frontend::InterfaceVar* pick_attribute(DraftState& d, const char* semantic
       if (!taken.count(&a) && a.location == want && a.type.name == "vec3" && a.type.array_size == 0)
         best = &a;
     if (best)
-      d.guess(std::string("attributes.") + semantic + " is '" + best->name + "': the vec3 input at location " +
-                  std::to_string(want) + " (its name is not a known " + semantic + " name)",
+      d.guess(std::string("attributes.") + semantic + " is '" + best->name +
+                  "': the vec3 input at location " + std::to_string(want) +
+                  " (its name is not a known " + semantic + " name)",
               best->where);
   } else if (best_score == 1) {
     d.guess(std::string("attributes.") + semantic + " is '" + best->name + "' (a loose synonym)",
@@ -74,12 +77,14 @@ const frontend::InterfaceVar* pick_attribute(DraftState& d, const char* semantic
 void write_attributes(DraftState& d) {
   ordered_json& s = d.out.spec;
   std::set<const frontend::InterfaceVar*> taken;
-  for (auto [semantic, syn] : {std::pair{"position", &kPositionAttr}, std::pair{"normal", &kNormalAttr}}) {
+  for (auto [semantic, syn] :
+       {std::pair{"position", &kPositionAttr}, std::pair{"normal", &kNormalAttr}}) {
     const frontend::InterfaceVar* best = pick_attribute(d, semantic, *syn, taken);
     if (!best) {
       d.missing(std::string("attributes.") + semantic + ": no vec3 vertex input named like the " +
-                semantic + " (" + (std::string(semantic) == "position" ? "position, pos, aPos, inPosition"
-                                                                        : "normal, aNormal, inNormal") +
+                semantic + " (" +
+                (std::string(semantic) == "position" ? "position, pos, aPos, inPosition"
+                                                     : "normal, aNormal, inNormal") +
                 ", ...)");
       continue;
     }
@@ -90,7 +95,8 @@ void write_attributes(DraftState& d) {
   }
   for (const auto& a : d.reflection.attributes)
     if (!taken.count(&a))
-      d.unmapped("vertex input " + a.name + " (" + a.type.str() + ") — the model has only a position and a normal",
+      d.unmapped("vertex input " + a.name + " (" + a.type.str() +
+                     ") — the model has only a position and a normal",
                  a.where);
 }
 
@@ -116,7 +122,8 @@ void write_transforms(DraftState& d) {
     }
     if (!best) {
       if (eye && d.conventions.lights_in_view_space) continue;
-      d.missing(std::string("transforms.") + semantic + ": no " + want + " uniform named like the " +
+      d.missing(std::string("transforms.") + semantic + ": no " + want +
+                " uniform named like the " +
                 (eye ? "camera position (eye, viewPos, cameraPos, camPos, eyePos, ...)"
                      : std::string(semantic) + " matrix (" + semantic + ", " +
                            std::string(1, static_cast<char>(std::toupper(semantic[0]))) + ", " +
@@ -126,7 +133,8 @@ void write_transforms(DraftState& d) {
     }
     best->used = true;
     if (best_score == 1)
-      d.guess(std::string("transforms.") + semantic + " is '" + best->name + "' (a loose synonym)", best->where);
+      d.guess(std::string("transforms.") + semantic + " is '" + best->name + "' (a loose synonym)",
+              best->where);
     for (const auto& a : also)
       d.guess(std::string("transforms.") + semantic + " is '" + best->name + "', not '" + a +
                   "' (both are named like it)",
@@ -154,7 +162,8 @@ void write_material(DraftState& d) {
       continue;
     }
     if (material_map.score.at(r.semantic) == 1)
-      d.guess("material." + std::string(r.semantic) + " is '" + it->second->name + "' (a loose synonym)",
+      d.guess("material." + std::string(r.semantic) + " is '" + it->second->name +
+                  "' (a loose synonym)",
               it->second->where);
     m["members"][r.semantic] = field_json(it->second->name, spec::glsl_type_name(r.type));
   }
@@ -165,8 +174,9 @@ void write_material(DraftState& d) {
     if (used) continue;
     auto mm = material_map.mismatch.find(mem.name);
     d.unmapped("uniform " + material->name + "." + mem.name + " (" + mem.type.str() + ") — " +
-                   (mm != material_map.mismatch.end() ? mm->second
-                                                      : std::string("no material semantic is named like it")),
+                   (mm != material_map.mismatch.end()
+                        ? mm->second
+                        : std::string("no material semantic is named like it")),
                mem.where);
   }
 }
@@ -180,9 +190,10 @@ void write_light_count(DraftState& d, LightKind kind, const std::string& path, o
   for (auto& g : d.groups) {
     if (g.is_struct || g.used || g.type.name != "int" || g.type.array_size != 0) continue;
     const std::string n = normalize_name(g.name);
-    const bool count_like = (n.rfind("num", 0) == 0 || n.rfind("nr", 0) == 0 ||
-                             n.rfind("n", 0) == 0 || contains(n, "count") || contains(n, "number")) &&
-                            (contains(n, "light") || contains(n, "count") || contains(n, "num"));
+    const bool count_like =
+        (n.rfind("num", 0) == 0 || n.rfind("nr", 0) == 0 || n.rfind("n", 0) == 0 ||
+         contains(n, "count") || contains(n, "number")) &&
+        (contains(n, "light") || contains(n, "count") || contains(n, "num"));
     if (!count_like) continue;
     if (contains(n, kind_word(kind))) {
       count = &g, by_kind = true;
@@ -202,8 +213,8 @@ void write_light_count(DraftState& d, LightKind kind, const std::string& path, o
 
 // The light's members the conventions require; those it lacks are missing, with a hint when a
 // member of the other attenuation law or a global ambient would have served.
-ordered_json light_members(DraftState& d, LightCandidate& l, LightKind kind, const std::string& path,
-                           std::set<const Member*>& used) {
+ordered_json light_members(DraftState& d, LightCandidate& l, LightKind kind,
+                           const std::string& path, std::set<const Member*>& used) {
   const spec::Conventions& conventions = d.conventions;
   ordered_json members = ordered_json::object();
   for (const auto& r : spec::required_members(kind, conventions)) {
@@ -224,7 +235,8 @@ ordered_json light_members(DraftState& d, LightCandidate& l, LightKind kind, con
     }
     used.insert(m->second);
     if (l.members.score[r.semantic] == 1)
-      d.guess(path + "." + r.semantic + " is '" + m->second->name + "' (a loose synonym)", m->second->where);
+      d.guess(path + "." + r.semantic + " is '" + m->second->name + "' (a loose synonym)",
+              m->second->where);
     members[r.semantic] = field_json(m->second->name, spec::glsl_type_name(r.type));
   }
   return members;
@@ -250,10 +262,10 @@ ordered_json light_entry(DraftState& d, LightCandidate& l, LightKind kind) {
     if (used.count(&mem)) continue;
     auto mm = l.members.mismatch.find(mem.name);
     std::string why = mem.nested ? "a nested member: the model's members are plain"
-                      : mm != l.members.mismatch.end() ? mm->second
-                                                       : "no semantic of a " +
-                                                             std::string(spec::light_kind_name(kind)) +
-                                                             " light under these conventions is named like it";
+                      : mm != l.members.mismatch.end()
+                          ? mm->second
+                          : "no semantic of a " + std::string(spec::light_kind_name(kind)) +
+                                " light under these conventions is named like it";
     d.unmapped("uniform " + l.group->name + (l.group->array_size ? "[i]." : ".") + mem.name + " (" +
                    mem.type.str() + ") — " + why,
                mem.where);
@@ -269,8 +281,9 @@ void write_lights(DraftState& d) {
     lights_json[spec::light_kind_name(kind)] = light_entry(d, *it->second, kind);
   }
   if (lights_json.empty())
-    d.missing("lights: no struct uniform is a light (a struct with a direction is directional, with "
-              "a position a point light, with a cutoff a spot light)");
+    d.missing(
+        "lights: no struct uniform is a light (a struct with a direction is directional, with "
+        "a position a point light, with a cutoff a spot light)");
   d.out.spec["lights"] = lights_json;
 }
 
@@ -281,12 +294,14 @@ void write_tail(DraftState& d) {
   s["conventions"] = d.conv;
   if (d.global_ambient) s["global_ambient"] = field_json(d.global_ambient->name, "vec3");
   else if (conventions.global_ambient)
-    d.missing("global_ambient: \"ambient\": \"global\" needs a top-level vec3 uniform named like an ambient light");
+    d.missing(
+        "global_ambient: \"ambient\": \"global\" needs a top-level vec3 uniform named like an "
+        "ambient light");
   s["tolerance"] = {{"safety_factor", 4.0}, {"absolute_floor", 1e-6}, {"acos_floor_rad", 2e-4}};
-  s["accepted_variants"] =
-      conventions.smooth_cone || d.options.like == "learnopengl"
-          ? ordered_json::array({"specular_gated_by_ndotl", "reflect_by_hand"})
-          : ordered_json::array({"specular_gated_by_ndotl", "reflect_by_hand", "cone_test_on_cosines"});
+  s["accepted_variants"] = conventions.smooth_cone || d.options.like == "learnopengl"
+                               ? ordered_json::array({"specular_gated_by_ndotl", "reflect_by_hand"})
+                               : ordered_json::array({"specular_gated_by_ndotl", "reflect_by_hand",
+                                                      "cone_test_on_cosines"});
 }
 
 // Why a uniform the spec does not take was left out.
@@ -296,10 +311,11 @@ std::string leftover_reason(const DraftState& d, const Group& g) {
   std::string why;
   for (const auto& [semantic, syn] : transform_synonyms()) {
     if (match_score(g.name, syn) > 0) {
-      why = std::string("named like the ") + (semantic == "eye" ? "camera position" : semantic + " matrix") +
+      why = std::string("named like the ") +
+            (semantic == "eye" ? "camera position" : semantic + " matrix") +
             ", but the model needs a " + (semantic == "eye" ? "vec3" : "mat4") +
             (g.type.str() == (semantic == "eye" ? "vec3" : "mat4") ? " (another uniform took it)"
-                                                                    : ", not " + type_str(g.type));
+                                                                   : ", not " + type_str(g.type));
       break;
     }
   }
@@ -314,8 +330,10 @@ void note_leftovers(DraftState& d) {
   for (auto& g : d.groups) {
     if (g.used) continue;
     const std::string why = leftover_reason(d, g);
-    std::string type = g.is_struct ? std::string("struct") + (g.array_size ? "[" + std::to_string(g.array_size) + "]" : "")
-                                   : g.type.str();
+    std::string type =
+        g.is_struct
+            ? std::string("struct") + (g.array_size ? "[" + std::to_string(g.array_size) + "]" : "")
+            : g.type.str();
     d.unmapped("uniform " + g.name + " (" + type + ") — " + why, g.where);
   }
 }

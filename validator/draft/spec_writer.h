@@ -23,8 +23,8 @@ struct DraftState {
   const DraftOptions& options;
   DraftResult& out;
 
-  std::vector<Group> groups;           // `used` is set on what the spec takes
-  std::vector<LightCandidate> lights;  // every struct taken for a light
+  std::vector<Group> groups;                          // `used` is set on what the spec takes
+  std::vector<LightCandidate> lights;                 // every struct taken for a light
   std::map<spec::LightKind, LightCandidate*> chosen;  // one per kind, into `lights`
   Group* material = nullptr;
   MemberMap material_map;

@@ -113,10 +113,8 @@ class MacroBudget {
         seen = true;
         toks.push_back(std::move(tok));
       }
-      if (directive)
-        this->directive(toks);
-      else
-        use(toks, 0, toks.size());
+      if (directive) this->directive(toks);
+      else use(toks, 0, toks.size());
     }
     return error_;
   }
@@ -202,8 +200,8 @@ class MacroBudget {
         continue;
       }
       if (depth + 1 > kMaxMacroDepth) {
-        fail("macros nest more than " + std::to_string(kMaxMacroDepth) + " deep (at '" +
-             tok.text + "')");
+        fail("macros nest more than " + std::to_string(kMaxMacroDepth) + " deep (at '" + tok.text +
+             "')");
         return total;
       }
       std::string key = tok.text;
@@ -220,7 +218,8 @@ class MacroBudget {
           continue;
         }
         for (size_t a = 0; a < ranges.size(); ++a) {
-          const uint64_t size = measure(t, ranges[a].first, ranges[a].second, bound, depth, nullptr);
+          const uint64_t size =
+              measure(t, ranges[a].first, ranges[a].second, bound, depth, nullptr);
           if (a < m->second.params.size()) args[m->second.params[a]] = size;
           key += "\x01" + std::to_string(size);
         }
@@ -256,8 +255,9 @@ class MacroBudget {
     d.rule = rules::kCompileError.id;
     d.where = Location{file_.path, use_at_ ? use_at_->line : 1, use_at_ ? use_at_->column : 1};
     d.message = what + ": over fiatlux's preprocessor budget, so the shader is not compiled";
-    d.hint = "a macro that uses another twice doubles with every level: write the expression "
-             "out, or use a function (docs/LIMITS.md)";
+    d.hint =
+        "a macro that uses another twice doubles with every level: write the expression "
+        "out, or use a function (docs/LIMITS.md)";
     error_ = std::move(d);
   }
 
@@ -277,8 +277,8 @@ void init_glslang_once() {
   std::call_once(once, [] { glslang::InitializeProcess(); });
 }
 
-std::unique_ptr<glslang::TShader> compile_stage(const SourceFile& file, EShLanguage lang,
-                                                bool& ok, DiagnosticSink& sink) {
+std::unique_ptr<glslang::TShader> compile_stage(const SourceFile& file, EShLanguage lang, bool& ok,
+                                                DiagnosticSink& sink) {
   auto shader = std::make_unique<glslang::TShader>(lang);
   if (auto over = MacroBudget(file).run()) {
     sink.report(std::move(*over));
@@ -329,8 +329,8 @@ VersionLine find_version(const SourceFile& file) {
   while (start < file.text.size()) {
     ++line;
     size_t end = file.text.find('\n', start);
-    std::string l = file.text.substr(start, end == std::string::npos ? std::string::npos
-                                                                     : end - start);
+    std::string l =
+        file.text.substr(start, end == std::string::npos ? std::string::npos : end - start);
     std::smatch m;
     if (std::regex_search(l, m, re)) {
       try {
@@ -374,10 +374,9 @@ CompileResult compile(const SourceFile& vertex, const SourceFile& fragment, Diag
   // Link messages name no line; file them under the fragment shader, the consumer of the
   // interface, unless the message names the vertex stage.
   std::string log = program.getInfoLog();
-  const bool vertex_msg = log.find("vertex") != std::string::npos &&
-                          log.find("fragment") == std::string::npos;
-  remap_info_log(log, vertex_msg ? vertex : fragment, rules::kLinkError, rules::kLinkWarning,
-                 sink);
+  const bool vertex_msg =
+      log.find("vertex") != std::string::npos && log.find("fragment") == std::string::npos;
+  remap_info_log(log, vertex_msg ? vertex : fragment, rules::kLinkError, rules::kLinkWarning, sink);
   if (!result.linked) return result;
   // Reflect every uniform of every stage as used only by the stages that really use it.
   if (program.buildReflection(EShReflectionAllBlockVariables | EShReflectionBasicArraySuffix))

@@ -16,7 +16,7 @@ const char* stage_name(Stage s);  // "vertex", "fragment"
 
 // A GLSL type as declared, enough for the spec check and the interface rules.
 struct TypeInfo {
-  std::string name;        // "vec3", "bool", "mat4", "DirLight" (a struct's type name)
+  std::string name;  // "vec3", "bool", "mat4", "DirLight" (a struct's type name)
   bool is_struct = false;
   bool is_integer = false;  // int, uint, ivecN, uvecN (and structs holding them)
   bool has_bool = false;    // bool, bvecN (and structs holding them)
@@ -49,13 +49,13 @@ struct InterfaceVar {
 };
 
 struct Reflection {
-  int version = 0;          // #version (110 when missing)
-  std::string profile;      // "core", "compatibility" or "" (none given)
+  int version = 0;      // #version (110 when missing)
+  std::string profile;  // "core", "compatibility" or "" (none given)
   bool version_given = false;
-  Location version_where;   // the #version line of the vertex shader
-  std::vector<DeclaredUniform> uniforms;    // every declared leaf, used or not
-  std::vector<std::string> live_uniforms;   // glslang's reflection names, as it spells them
-  std::vector<InterfaceVar> attributes;     // vertex inputs
+  Location version_where;                  // the #version line of the vertex shader
+  std::vector<DeclaredUniform> uniforms;   // every declared leaf, used or not
+  std::vector<std::string> live_uniforms;  // glslang's reflection names, as it spells them
+  std::vector<InterfaceVar> attributes;    // vertex inputs
   std::vector<InterfaceVar> vertex_outputs;
   std::vector<InterfaceVar> fragment_inputs;
   std::vector<InterfaceVar> fragment_outputs;

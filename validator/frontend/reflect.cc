@@ -41,10 +41,22 @@ std::string basic_type_name(const TType& t) {
   std::string scalar;
   switch (t.getBasicType()) {
     case glslang::EbtFloat: scalar = "float"; break;
-    case glslang::EbtDouble: scalar = "double"; prefix = "d"; break;
-    case glslang::EbtInt: scalar = "int"; prefix = "i"; break;
-    case glslang::EbtUint: scalar = "uint"; prefix = "u"; break;
-    case glslang::EbtBool: scalar = "bool"; prefix = "b"; break;
+    case glslang::EbtDouble:
+      scalar = "double";
+      prefix = "d";
+      break;
+    case glslang::EbtInt:
+      scalar = "int";
+      prefix = "i";
+      break;
+    case glslang::EbtUint:
+      scalar = "uint";
+      prefix = "u";
+      break;
+    case glslang::EbtBool:
+      scalar = "bool";
+      prefix = "b";
+      break;
     case glslang::EbtSampler: return t.getSampler().getString().c_str();
     default: return t.getBasicTypeString().c_str();
   }
@@ -102,8 +114,8 @@ void flatten(const TType& t, const std::string& name, const Location& where, Sta
     for (const auto& member : *t.getStruct()) {
       const TType& mt = *member.type;
       Location mloc = where;
-      if (member.loc.line > 0) mloc = Location{where.file, member.loc.line,
-                                               member.loc.column > 0 ? member.loc.column : 1};
+      if (member.loc.line > 0)
+        mloc = Location{where.file, member.loc.line, member.loc.column > 0 ? member.loc.column : 1};
       flatten(mt, name + "." + mt.getFieldName().c_str(), mloc, stage, out, depth + 1);
     }
     return;
@@ -141,9 +153,7 @@ class DeclarationIndex {
   }
 
  private:
-  static bool word_char(char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-  }
+  static bool word_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
   void add(std::string_view name, int line, size_t col) {
     first_.emplace(std::string(name), Location{file_, line, static_cast<int>(col) + 1});
   }
@@ -169,7 +179,8 @@ class DeclarationIndex {
         while (k < l.size() && word_char(l[k])) ++k;
         if (k > j) add(l.substr(j, k - j), line, j);
       }
-      if (c == ';' || c == '=' || c == '(' || c == ')' || c == '{' || c == '}') after_keyword = false;
+      if (c == ';' || c == '=' || c == '(' || c == ')' || c == '{' || c == '}')
+        after_keyword = false;
       ++i;
     }
   }
@@ -186,9 +197,9 @@ InterfaceVar interface_var(const glslang::TIntermSymbol& sym, const SourceFile& 
   const auto& q = sym.getType().getQualifier();
   v.flat = q.flat;
   v.location = q.hasLocation() ? static_cast<int>(q.layoutLocation) : -1;
-  if (sym.getType().getBasicType() == glslang::EbtBlock) v.block = sym.getType().getTypeName().c_str();
-  v.where = sym.getLoc().line > 0 ? loc_of(sym.getLoc(), file)
-                                   : declared.find(v.name);
+  if (sym.getType().getBasicType() == glslang::EbtBlock)
+    v.block = sym.getType().getTypeName().c_str();
+  v.where = sym.getLoc().line > 0 ? loc_of(sym.getLoc(), file) : declared.find(v.name);
   return v;
 }
 
@@ -200,7 +211,8 @@ void reflect_stage(const glslang::TIntermediate& intermediate, Stage stage, cons
   if (!root || !root->getAsAggregate()) return;
   // Built on first use: most symbols carry their own position.
   std::optional<DeclarationIndex> uniforms, inputs, outputs;
-  auto index = [&](std::optional<DeclarationIndex>& idx, const char* keyword) -> const DeclarationIndex& {
+  auto index = [&](std::optional<DeclarationIndex>& idx,
+                   const char* keyword) -> const DeclarationIndex& {
     if (!idx) idx.emplace(file, keyword);
     return *idx;
   };

@@ -113,9 +113,9 @@ Expected<std::unique_ptr<RenderBackend>> RenderBackend::create(BackendKind kind)
   if (egl) return egl;
   Expected<std::unique_ptr<RenderBackend>> osmesa = create_osmesa();
   if (osmesa) return osmesa;
-  return make_error(ErrorKind::Unavailable, "no headless OpenGL 3.3 core context: " +
-                                                egl.error().message + "; " +
-                                                osmesa.error().message);
+  return make_error(ErrorKind::Unavailable,
+                    "no headless OpenGL 3.3 core context: " + egl.error().message + "; " +
+                        osmesa.error().message);
 }
 
 }  // namespace fiatlux::gl

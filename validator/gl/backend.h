@@ -34,17 +34,17 @@ const char* backend_kind_name(BackendKind k);                  // "auto", "egl",
 Expected<BackendKind> parse_backend_kind(const std::string&);  // the --backend values
 
 struct RendererInfo {
-  std::string backend;  // "egl", "egl-device", "osmesa" or "stub"
-  std::string vendor;   // GL_VENDOR
-  std::string renderer; // GL_RENDERER
-  std::string version;  // GL_VERSION
-  std::string device;   // egl-device only: the DRM node, or "software"; empty otherwise
+  std::string backend;   // "egl", "egl-device", "osmesa" or "stub"
+  std::string vendor;    // GL_VENDOR
+  std::string renderer;  // GL_RENDERER
+  std::string version;   // GL_VERSION
+  std::string device;    // egl-device only: the DRM node, or "software"; empty otherwise
 };
 
 // The GLSL types fiatlux binds. Values are stored as floats or ints, column-major for matrices.
 enum class ValueType { Bool, Int, Float, Vec2, Vec3, Vec4, Mat3, Mat4 };
 const char* value_type_glsl(ValueType t);  // "bool", "vec3", ...
-int value_type_components(ValueType t);     // 1, 3, 16, ...
+int value_type_components(ValueType t);    // 1, 3, 16, ...
 
 struct UniformValue {
   ValueType type = ValueType::Float;
@@ -57,7 +57,7 @@ struct UniformValue {
 struct ActiveUniform {
   std::string name;  // e.g. "dirLight.on", "pointLights[0].pos", "weights[0]"
   unsigned gl_type = 0;
-  int size = 1;      // array size as the driver trimmed it
+  int size = 1;  // array size as the driver trimmed it
   int location = -1;
 };
 
@@ -68,7 +68,7 @@ struct ActiveAttribute {
 };
 
 struct ProgramSource {
-  std::string vertex_path, vertex_text;      // paths only label the logs
+  std::string vertex_path, vertex_text;  // paths only label the logs
   std::string fragment_path, fragment_text;
   // Vertex-shader outputs to capture by transform feedback (names as GLSL spells them, e.g.
   // "gl_Position", "fragNormal"), interleaved in this order. Set before linking, as GL requires.
@@ -78,11 +78,11 @@ struct ProgramSource {
 using ProgramId = int;
 
 struct ProgramBuild {
-  bool ok = false;            // linked
+  bool ok = false;  // linked
   bool vertex_compiled = false;
   bool fragment_compiled = false;
   std::string vertex_log, fragment_log, link_log;  // the driver's text, unchanged
-  ProgramId id = -1;          // valid when ok
+  ProgramId id = -1;                               // valid when ok
   std::vector<ActiveUniform> uniforms;
   std::vector<ActiveAttribute> attributes;
   std::vector<int> feedback_components;  // floats per captured varying, in feedback_varyings order
@@ -95,20 +95,20 @@ struct ProgramBuild {
 enum class Primitive { Points, Triangles };
 
 struct VertexInput {
-  int location = -1;          // attribute location in the program; -1: skip this input
-  int components = 3;         // floats per vertex
-  std::vector<float> data;    // components × vertex count
+  int location = -1;        // attribute location in the program; -1: skip this input
+  int components = 3;       // floats per vertex
+  std::vector<float> data;  // components × vertex count
 };
 
 struct DrawCall {
   ProgramId program = -1;
   Primitive primitive = Primitive::Points;
-  int width = 0, height = 0;          // framebuffer size; colour is RGBA32F
-  std::vector<VertexInput> inputs;    // one per attribute
-  std::vector<uint32_t> indices;      // for Triangles; empty draws arrays
+  int width = 0, height = 0;        // framebuffer size; colour is RGBA32F
+  std::vector<VertexInput> inputs;  // one per attribute
+  std::vector<uint32_t> indices;    // for Triangles; empty draws arrays
   size_t vertex_count = 0;
-  bool capture_feedback = false;      // requires Points and no indices
-  int color_attachments = 1;          // >1 for the toolkit's own capture shader (MRT)
+  bool capture_feedback = false;  // requires Points and no indices
+  int color_attachments = 1;      // >1 for the toolkit's own capture shader (MRT)
   // GL_LEQUAL against a depth of 1 cleared before the draw. The harness sets it for point probes
   // too: llvmpipe then shares one fragment-shader variant between the points and the meshes, and
   // compiles it as one function rather than two (without a depth test it also builds a whole-tile

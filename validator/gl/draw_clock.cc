@@ -17,8 +17,7 @@ class ClockedBackend final : public RenderBackend {
     Timed t(clock_);
     return inner_->build_program(source);
   }
-  bool set_uniform(ProgramId program, const std::string& name,
-                   const UniformValue& value) override {
+  bool set_uniform(ProgramId program, const std::string& name, const UniformValue& value) override {
     return inner_->set_uniform(program, name, value);
   }
   Expected<Readback> draw(const DrawCall& call) override {

@@ -110,8 +110,12 @@ Expected<EGLContext> create_context(EGLDisplay display, const std::string& where
       return fail(unavailable("no EGL config for desktop GL on " + where));
     }
   }
-  const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                            EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+  const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                            3,
+                            EGL_CONTEXT_MINOR_VERSION,
+                            3,
+                            EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                             EGL_NONE};
   EGLContext ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs);
   if (ctx == EGL_NO_CONTEXT) {
@@ -130,9 +134,7 @@ class EglBackend final : public GlBackend {
     release_display(display_);
   }
 
-  Status start(RendererInfo base) {
-    return init_gl(std::move(base), "EGL", eglGetProcAddress);
-  }
+  Status start(RendererInfo base) { return init_gl(std::move(base), "EGL", eglGetProcAddress); }
 
  protected:
   Status make_current() override {
@@ -170,7 +172,8 @@ Expected<std::unique_ptr<RenderBackend>> create_egl_surfaceless() {
   const std::string where = "the surfaceless platform";
   const char* client = client_extensions();
   if (!has_extension(client, "EGL_MESA_platform_surfaceless")) {
-    return unavailable("the surfaceless platform is not offered (no EGL_MESA_platform_surfaceless)");
+    return unavailable(
+        "the surfaceless platform is not offered (no EGL_MESA_platform_surfaceless)");
   }
   auto get_display = egl_proc<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
   if (get_display == nullptr) return unavailable("no eglGetPlatformDisplayEXT");
@@ -188,8 +191,9 @@ Expected<std::unique_ptr<RenderBackend>> create_egl_device() {
   if (!has_extension(client, "EGL_EXT_platform_device") ||
       !(has_extension(client, "EGL_EXT_device_enumeration") ||
         has_extension(client, "EGL_EXT_device_base"))) {
-    return unavailable("the device platform is not offered (no EGL_EXT_platform_device or "
-                       "EGL_EXT_device_enumeration)");
+    return unavailable(
+        "the device platform is not offered (no EGL_EXT_platform_device or "
+        "EGL_EXT_device_enumeration)");
   }
   auto query_devices = egl_proc<PFNEGLQUERYDEVICESEXTPROC>("eglQueryDevicesEXT");
   auto query_string = egl_proc<PFNEGLQUERYDEVICESTRINGEXTPROC>("eglQueryDeviceStringEXT");
@@ -219,10 +223,10 @@ Expected<std::unique_ptr<RenderBackend>> create_egl_device() {
     if (name.empty()) name = "device " + std::to_string(i);
     const std::string where = "EGL device " + std::to_string(i) + " (" + name + ")";
     EGLDisplay display = get_display(EGL_PLATFORM_DEVICE_EXT, dev, nullptr);
-    Expected<EGLContext> ctx = display == EGL_NO_DISPLAY
-                                   ? Expected<EGLContext>(egl_failed("eglGetPlatformDisplayEXT",
-                                                                     where))
-                                   : create_context(display, where);
+    Expected<EGLContext> ctx =
+        display == EGL_NO_DISPLAY
+            ? Expected<EGLContext>(egl_failed("eglGetPlatformDisplayEXT", where))
+            : create_context(display, where);
     if (ctx) {
       RendererInfo base;
       base.backend = "egl-device";

@@ -99,12 +99,12 @@ Status GlBackend::init_gl(RendererInfo base, const char* what, GlProcLoader load
   // State that never changes afterwards, set once so draws change as little as possible.
   gl_->ClampColor(GL_CLAMP_READ_COLOR, GL_FALSE);  // read back negative and > 1 unchanged
   gl_->PixelStorei(GL_PACK_ALIGNMENT, 4);
-  gl_->PointSize(1.0f);                      // one pixel per point: one sample per vertex
-  gl_->Disable(GL_PROGRAM_POINT_SIZE);       // a shader's gl_PointSize must not change that
+  gl_->PointSize(1.0f);                 // one pixel per point: one sample per vertex
+  gl_->Disable(GL_PROGRAM_POINT_SIZE);  // a shader's gl_PointSize must not change that
   gl_->Disable(GL_DITHER);
   gl_->Disable(GL_BLEND);
-  gl_->Disable(GL_CULL_FACE);                // student meshes may wind either way
-  gl_->Disable(GL_RASTERIZER_DISCARD);       // feedback capture still rasterises the colour
+  gl_->Disable(GL_CULL_FACE);           // student meshes may wind either way
+  gl_->Disable(GL_RASTERIZER_DISCARD);  // feedback capture still rasterises the colour
   // LEQUAL, not LESS: a point probe drawn with the depth test (see DrawCall::depth_test) at the
   // far plane (window z = 1, the cleared depth) still lands.
   gl_->DepthFunc(GL_LEQUAL);
@@ -161,8 +161,8 @@ bool GlBackend::set_uniform(ProgramId id, const std::string& name, const Uniform
   auto it = programs_.find(id);
   if (it == programs_.end() || value.count < 1 || !ensure_current()) return false;
   const bool ints = value.type == ValueType::Bool || value.type == ValueType::Int;
-  const size_t needed = static_cast<size_t>(value_type_components(value.type)) *
-                        static_cast<size_t>(value.count);
+  const size_t needed =
+      static_cast<size_t>(value_type_components(value.type)) * static_cast<size_t>(value.count);
   if ((ints ? value.i.size() : value.f.size()) < needed) return false;
   drain_errors();
   const int loc = uniform_location(it->second, name);

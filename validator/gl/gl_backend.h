@@ -32,8 +32,7 @@ class GlBackend : public RenderBackend {
 
   const RendererInfo& info() const override { return info_; }
   ProgramBuild build_program(const ProgramSource& source) override;
-  bool set_uniform(ProgramId program, const std::string& name,
-                   const UniformValue& value) override;
+  bool set_uniform(ProgramId program, const std::string& name, const UniformValue& value) override;
   Expected<Readback> draw(const DrawCall& call) override;
   Expected<std::vector<BatchResult>> draw_batch(const std::vector<BatchDraw>& draws, bool tiles,
                                                 size_t* failed) override;
@@ -71,8 +70,7 @@ class GlBackend : public RenderBackend {
   // gl_program.cc
   unsigned compile_shader(unsigned stage, const std::string& text, bool* compiled,
                           std::string* log);
-  bool link_program(unsigned program, const std::vector<std::string>& feedback,
-                    std::string* log);
+  bool link_program(unsigned program, const std::vector<std::string>& feedback, std::string* log);
   void reflect(unsigned program, bool feedback, ProgramBuild* out);
 
   int uniform_location(Program& program, const std::string& name);
@@ -118,8 +116,8 @@ class GlBackend : public RenderBackend {
 
   std::vector<Target> targets_;  // a few sizes, oldest first
   unsigned vao_ = 0;
-  std::vector<unsigned> vbos_;   // by attribute location, created on first use
-  std::vector<bool> enabled_;    // attribute arrays enabled in the VAO, by location
+  std::vector<unsigned> vbos_;  // by attribute location, created on first use
+  std::vector<bool> enabled_;   // attribute arrays enabled in the VAO, by location
   unsigned index_buffer_ = 0;
   unsigned feedback_buffer_ = 0;
   unsigned feedback_query_ = 0;  // GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN

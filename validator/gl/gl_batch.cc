@@ -52,11 +52,11 @@ Expected<std::vector<BatchResult>> GlBackend::draw_batch(const std::vector<Batch
   const int w = draws.front().call.width, h = draws.front().call.height;
   for (size_t k = 0; k < draws.size(); ++k) {
     auto it = programs_.find(draws[k].call.program);
-    Status s = it == programs_.end()
-                   ? Status(make_error(ErrorKind::Internal,
-                                       "draw: unknown program id " +
-                                           std::to_string(draws[k].call.program)))
-                   : validate(draws[k].call, it->second);
+    Status s =
+        it == programs_.end()
+            ? Status(make_error(ErrorKind::Internal, "draw: unknown program id " +
+                                                         std::to_string(draws[k].call.program)))
+            : validate(draws[k].call, it->second);
     if (!s) {
       if (failed != nullptr) *failed = k;
       Error e = s.error();
@@ -121,10 +121,10 @@ std::vector<size_t> GlBackend::feedback_layout(const std::vector<BatchDraw>& dra
   *captured_vertices = 0;
   for (size_t j = 0; j < count; ++j) {
     const DrawCall& c = draws[begin + j].call;
-    const size_t floats = c.capture_feedback && c.vertex_count > 0
-                              ? static_cast<size_t>(programs_.at(c.program).feedback_floats) *
-                                    c.vertex_count
-                              : 0;
+    const size_t floats =
+        c.capture_feedback && c.vertex_count > 0
+            ? static_cast<size_t>(programs_.at(c.program).feedback_floats) * c.vertex_count
+            : 0;
     if (floats > 0) *captured_vertices += c.vertex_count;
     feedback_at[j + 1] = feedback_at[j] + floats;
   }
@@ -171,8 +171,8 @@ Status GlBackend::draw_tiles(const std::vector<BatchDraw>& draws, size_t begin, 
                              int cols, std::vector<BatchResult>& out, size_t* failed) {
   const DrawCall& first = draws[begin].call;
   const int w = first.width, h = first.height;
-  const int rows = static_cast<int>((count + static_cast<size_t>(cols) - 1) /
-                                    static_cast<size_t>(cols));
+  const int rows =
+      static_cast<int>((count + static_cast<size_t>(cols) - 1) / static_cast<size_t>(cols));
   const int width = cols * w, height = rows * h;
   // However this returns (an error, or bad_alloc from a uniform's bookkeeping), the scissor goes
   // off and the feedback query ends: draw() assumes neither.

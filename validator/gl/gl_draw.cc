@@ -30,8 +30,10 @@ Status GlBackend::validate(const DrawCall& call, const Program& program) const {
                     std::to_string(call.height) + " outside 1.." + std::to_string(max_size_));
   }
   if (call.color_attachments < 1 || call.color_attachments > max_attachments_) {
-    return bad_call(std::to_string(call.color_attachments) + " colour attachments, the driver "
-                    "allows 1.." + std::to_string(max_attachments_));
+    return bad_call(std::to_string(call.color_attachments) +
+                    " colour attachments, the driver "
+                    "allows 1.." +
+                    std::to_string(max_attachments_));
   }
   for (const VertexInput& in : call.inputs) {
     if (in.location < 0) continue;
@@ -79,11 +81,9 @@ void GlBackend::destroy_target(Target& t) {
   t = Target{};
 }
 
-Expected<GlBackend::Target*> GlBackend::target(int width, int height, int attachments,
-                                               bool depth) {
-  auto it = std::find_if(targets_.begin(), targets_.end(), [&](const Target& t) {
-    return t.width == width && t.height == height;
-  });
+Expected<GlBackend::Target*> GlBackend::target(int width, int height, int attachments, bool depth) {
+  auto it = std::find_if(targets_.begin(), targets_.end(),
+                         [&](const Target& t) { return t.width == width && t.height == height; });
   if (it == targets_.end()) {
     if (targets_.size() >= kMaxTargets) {
       destroy_target(targets_.front());
@@ -273,9 +273,9 @@ Expected<Readback> GlBackend::draw_current(const DrawCall& call, const Program& 
     GLuint written = 0;
     gl_->GetQueryObjectuiv(feedback_query_, GL_QUERY_RESULT, &written);
     if (written != call.vertex_count) {
-      return make_error(ErrorKind::Internal,
-                        "transform feedback wrote " + std::to_string(written) + " of " +
-                            std::to_string(call.vertex_count) + " vertices");
+      return make_error(ErrorKind::Internal, "transform feedback wrote " + std::to_string(written) +
+                                                 " of " + std::to_string(call.vertex_count) +
+                                                 " vertices");
     }
     out.feedback.resize(feedback_floats);
     gl_->GetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0,

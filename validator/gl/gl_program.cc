@@ -14,19 +14,40 @@ namespace {
 // Floats (32-bit words) one value of a GL type occupies in a transform feedback buffer.
 int type_words(GLenum type) {
   switch (type) {
-    case GL_FLOAT: case GL_INT: case GL_UNSIGNED_INT: case GL_BOOL: return 1;
-    case GL_FLOAT_VEC2: case GL_INT_VEC2: case GL_UNSIGNED_INT_VEC2: case GL_DOUBLE: return 2;
-    case GL_FLOAT_VEC3: case GL_INT_VEC3: case GL_UNSIGNED_INT_VEC3: return 3;
-    case GL_FLOAT_VEC4: case GL_INT_VEC4: case GL_UNSIGNED_INT_VEC4: case GL_FLOAT_MAT2:
+    case GL_FLOAT:
+    case GL_INT:
+    case GL_UNSIGNED_INT:
+    case GL_BOOL: return 1;
+    case GL_FLOAT_VEC2:
+    case GL_INT_VEC2:
+    case GL_UNSIGNED_INT_VEC2:
+    case GL_DOUBLE: return 2;
+    case GL_FLOAT_VEC3:
+    case GL_INT_VEC3:
+    case GL_UNSIGNED_INT_VEC3: return 3;
+    case GL_FLOAT_VEC4:
+    case GL_INT_VEC4:
+    case GL_UNSIGNED_INT_VEC4:
+    case GL_FLOAT_MAT2:
     case GL_DOUBLE_VEC2: return 4;
-    case GL_FLOAT_MAT2x3: case GL_FLOAT_MAT3x2: case GL_DOUBLE_VEC3: return 6;
-    case GL_FLOAT_MAT2x4: case GL_FLOAT_MAT4x2: case GL_DOUBLE_VEC4: case GL_DOUBLE_MAT2: return 8;
+    case GL_FLOAT_MAT2x3:
+    case GL_FLOAT_MAT3x2:
+    case GL_DOUBLE_VEC3: return 6;
+    case GL_FLOAT_MAT2x4:
+    case GL_FLOAT_MAT4x2:
+    case GL_DOUBLE_VEC4:
+    case GL_DOUBLE_MAT2: return 8;
     case GL_FLOAT_MAT3: return 9;
-    case GL_FLOAT_MAT3x4: case GL_FLOAT_MAT4x3: case GL_DOUBLE_MAT2x3: case GL_DOUBLE_MAT3x2:
-      return 12;
-    case GL_FLOAT_MAT4: case GL_DOUBLE_MAT2x4: case GL_DOUBLE_MAT4x2: return 16;
+    case GL_FLOAT_MAT3x4:
+    case GL_FLOAT_MAT4x3:
+    case GL_DOUBLE_MAT2x3:
+    case GL_DOUBLE_MAT3x2: return 12;
+    case GL_FLOAT_MAT4:
+    case GL_DOUBLE_MAT2x4:
+    case GL_DOUBLE_MAT4x2: return 16;
     case GL_DOUBLE_MAT3: return 18;
-    case GL_DOUBLE_MAT3x4: case GL_DOUBLE_MAT4x3: return 24;
+    case GL_DOUBLE_MAT3x4:
+    case GL_DOUBLE_MAT4x3: return 24;
     case GL_DOUBLE_MAT4: return 32;
     default: return 0;
   }
@@ -146,8 +167,8 @@ ProgramBuild GlBackend::build_program(const ProgramSource& source) {
     return out;
   }
   drain_errors();
-  GLuint vs = compile_shader(GL_VERTEX_SHADER, source.vertex_text, &out.vertex_compiled,
-                             &out.vertex_log);
+  GLuint vs =
+      compile_shader(GL_VERTEX_SHADER, source.vertex_text, &out.vertex_compiled, &out.vertex_log);
   GLuint fs = compile_shader(GL_FRAGMENT_SHADER, source.fragment_text, &out.fragment_compiled,
                              &out.fragment_log);
   GLuint program = 0;

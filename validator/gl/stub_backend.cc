@@ -85,9 +85,9 @@ class StubBackend final : public RenderBackend {
         if (in.location < 0 || in.components < 1) continue;
         const size_t n = static_cast<size_t>(in.components), begin = v * n;
         if (begin + n > in.data.size()) {
-          return make_error(ErrorKind::Internal, "draw: attribute location " +
-                                                     std::to_string(in.location) +
-                                                     " has too little data");
+          return make_error(
+              ErrorKind::Internal,
+              "draw: attribute location " + std::to_string(in.location) + " has too little data");
         }
         attributes[in.location].assign(in.data.begin() + static_cast<std::ptrdiff_t>(begin),
                                        in.data.begin() + static_cast<std::ptrdiff_t>(begin + n));

@@ -45,10 +45,11 @@ std::string header(const json& c) {
          std::to_string(get_int(c, "students")) + "\" data-graded=\"" +
          std::to_string(get_int(c, "graded")) + "\" data-mean-fraction=\"" +
          num(get_number(c, "mean_fraction")) + "\">" + std::to_string(get_int(c, "graded")) +
-         " of " + std::to_string(get_int(c, "students")) + " submissions graded: " +
-         std::to_string(get_int(v, "pass")) + " pass, " + std::to_string(get_int(v, "fail")) +
-         " fail, " + std::to_string(get_int(v, "error")) + " error; mean score " +
-         pct(get_number(c, "mean_fraction")) + " of the points</p></header>\n";
+         " of " + std::to_string(get_int(c, "students")) +
+         " submissions graded: " + std::to_string(get_int(v, "pass")) + " pass, " +
+         std::to_string(get_int(v, "fail")) + " fail, " + std::to_string(get_int(v, "error")) +
+         " error; mean score " + pct(get_number(c, "mean_fraction")) +
+         " of the points</p></header>\n";
 }
 
 std::string histogram(const json& c) {
@@ -56,9 +57,11 @@ std::string histogram(const json& c) {
   int most = 1;
   for (const auto& b : bins) most = std::max(most, get_int(b, "students"));
   const int w = 56, h = 160;
-  std::string svg = "<svg class=\"histogram\" role=\"img\" aria-label=\"score histogram\" "
-                    "viewBox=\"0 0 " + std::to_string(w * static_cast<int>(bins.size()) + 10) +
-                    " " + std::to_string(h + 40) + "\" width=\"100%\">";
+  std::string svg =
+      "<svg class=\"histogram\" role=\"img\" aria-label=\"score histogram\" "
+      "viewBox=\"0 0 " +
+      std::to_string(w * static_cast<int>(bins.size()) + 10) + " " + std::to_string(h + 40) +
+      "\" width=\"100%\">";
   int i = 0;
   for (const auto& b : bins) {
     const int n = get_int(b, "students");
@@ -66,8 +69,9 @@ std::string histogram(const json& c) {
     const int x = 5 + i * w;
     const bool full = i == 10;
     const std::string label =
-        full ? "100%" : pct(get_number(b, "from")).substr(0, pct(get_number(b, "from")).size() - 1) +
-                            "-" + pct(get_number(b, "to"));
+        full ? "100%"
+             : pct(get_number(b, "from")).substr(0, pct(get_number(b, "from")).size() - 1) + "-" +
+                   pct(get_number(b, "to"));
     svg += "<g class=\"bin\" data-from=\"" + num(get_number(b, "from")) + "\" data-to=\"" +
            num(get_number(b, "to")) + "\" data-students=\"" + std::to_string(n) + "\"><rect x=\"" +
            std::to_string(x + 4) + "\" y=\"" + std::to_string(h - bh + 14) + "\" width=\"" +
@@ -84,8 +88,9 @@ std::string histogram(const json& c) {
 }
 
 std::string terms(const json& c) {
-  std::string t = "<section id=\"term-rates\"><h2>Pass rate per term</h2><table><thead><tr>"
-                  "<th>Term</th><th>Passed</th><th>Rate</th></tr></thead><tbody>\n";
+  std::string t =
+      "<section id=\"term-rates\"><h2>Pass rate per term</h2><table><thead><tr>"
+      "<th>Term</th><th>Passed</th><th>Rate</th></tr></thead><tbody>\n";
   for (const auto& r : c.value("terms", json::array())) {
     const double rate = get_number(r, "pass_rate");
     t += "<tr class=\"term\" data-term=\"" + esc(get_string(r, "id")) + "\" data-passed=\"" +
@@ -99,7 +104,8 @@ std::string terms(const json& c) {
   return t + "</tbody></table></section>\n";
 }
 
-std::string student_link(const std::string& name, const std::map<std::string, StudentLinks>& links) {
+std::string student_link(const std::string& name,
+                         const std::map<std::string, StudentLinks>& links) {
   auto it = links.find(name);
   if (it == links.end() || it->second.report.empty()) return esc(name);
   return "<a href=\"" + esc(url_path(it->second.report)) + "\">" + esc(name) + "</a>";
@@ -114,8 +120,7 @@ std::string mistakes(const json& c, const std::map<std::string, StudentLinks>& l
     t += "<tr class=\"mistake\" data-mistake=\"" + esc(get_string(m, "id")) +
          "\" data-students=\"" + std::to_string(get_int(m, "students")) + "\"><td><code>" +
          esc(get_string(m, "id")) + "</code></td><td class=\"num\">" +
-         std::to_string(get_int(m, "students")) + " (" + pct(get_number(m, "share")) +
-         ")</td><td>";
+         std::to_string(get_int(m, "students")) + " (" + pct(get_number(m, "share")) + ")</td><td>";
     int k = 0;
     for (const auto& w : m.value("who", json::array()))
       if (w.is_string()) t += (k++ ? ", " : "") + student_link(w.get<std::string>(), links);
@@ -144,9 +149,10 @@ std::string errors(const json& students, const std::map<std::string, StudentLink
 }
 
 std::string student_rows(const json& students, const std::map<std::string, StudentLinks>& links) {
-  std::string t = "<section id=\"students\"><h2>Students</h2><table><thead><tr><th>Student</th>"
-                  "<th>Score</th><th>Verdict</th><th>Failed terms</th><th>Mistakes</th>"
-                  "<th>Points</th></tr></thead><tbody>\n";
+  std::string t =
+      "<section id=\"students\"><h2>Students</h2><table><thead><tr><th>Student</th>"
+      "<th>Score</th><th>Verdict</th><th>Failed terms</th><th>Mistakes</th>"
+      "<th>Points</th></tr></thead><tbody>\n";
   for (const auto& s : students) {
     const std::string name = get_string(s, "name"), verdict = get_string(s, "verdict");
     std::string failed, named;
@@ -155,10 +161,10 @@ std::string student_rows(const json& students, const std::map<std::string, Stude
     for (const auto& m : s.value("mistakes", json::array()))
       if (m.is_string()) named += "<code>" + esc(m.get<std::string>()) + "</code> ";
     auto it = links.find(name);
-    const std::string explain = it != links.end() && !it->second.explain.empty()
-                                    ? "<a href=\"" + esc(url_path(it->second.explain)) +
-                                          "\">how</a>"
-                                    : "";
+    const std::string explain =
+        it != links.end() && !it->second.explain.empty()
+            ? "<a href=\"" + esc(url_path(it->second.explain)) + "\">how</a>"
+            : "";
     t += "<tr class=\"student\" data-name=\"" + esc(name) + "\" data-score=\"" +
          num(get_number(s, "score")) + "\" data-max-score=\"" + num(get_number(s, "max_score")) +
          "\"><td>" + student_link(name, links) + "</td><td class=\"num\">" +

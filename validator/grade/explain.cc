@@ -52,8 +52,7 @@ std::string policy(const json& item, const json& scoring) {
   else if (charge == "mistake")
     s = mode == "per_term" ? "per_term: every failing term costs its weight"
                            : "per_mistake: the named mistake is charged here, once";
-  else
-    s = mode + ": no named mistake explains the failure, so it is charged at this term";
+  else s = mode + ": no named mistake explains the failure, so it is charged at this term";
   if (item.contains("partial") && item["partial"].is_object())
     s += "; partial credit (" + get_string(scoring, "partial") + "): weight x " +
          std::to_string(get_int(item["partial"], "within")) + "/" +
@@ -76,8 +75,8 @@ std::string evidence(const json& t) {
     s += "  worst: probe " + get_string(w, "probe") + " pixel " +
          std::to_string(get_int(w, "pixel")) + " at " + vec(w.value("position", json())) +
          (get_string(w, "setting").empty() ? "" : " (" + get_string(w, "setting") + ")") +
-         ": expected " + vec(w.value("expected", json())) + ", got " +
-         vec(w.value("got", json())) + ", bound " + vec(w.value("bound", json())) + " (" +
+         ": expected " + vec(w.value("expected", json())) + ", got " + vec(w.value("got", json())) +
+         ", bound " + vec(w.value("bound", json())) + " (" +
          num(get_number(w, "error_over_bound")) + " times the tolerance)\n";
   }
   if (t.contains("diagnosis") && t["diagnosis"].is_object()) {
@@ -118,8 +117,8 @@ Expected<std::string> explain_text(const json& report, const std::string& term) 
     return make_error(ErrorKind::Usage, "'" + term + "' is not a scored term of this record", {},
                       "scored terms: " + ids);
   const std::string who = get_string(report, "submission");
-  std::string head = (who.empty() ? "" : "submission: " + who + "\n") + "verdict: " +
-                     get_string(report, "verdict", "?") + "; " +
+  std::string head = (who.empty() ? "" : "submission: " + who + "\n") +
+                     "verdict: " + get_string(report, "verdict", "?") + "; " +
                      report::points_str(get_number(report, "score")) + " of " +
                      report::points_str(get_number(report, "max_score")) + " points, scoring " +
                      get_string(scoring, "mode", "per_term") + ", partial credit " +
@@ -136,7 +135,8 @@ std::string explain_html(const std::string& name, const json& report) {
          "</title>\n<style>body{font:14px/1.45 system-ui,sans-serif;margin:2em;max-width:70em}"
          "pre{white-space:pre-wrap;background:#f6f7f9;padding:1em;border-radius:6px}</style>\n"
          "</head>\n<body>\n<main id=\"explain\">\n<h1>" +
-         report::xml_escape(name) + ": how each point was decided</h1>\n<p><a href=\"../summary.html\">the class</a>"
+         report::xml_escape(name) +
+         ": how each point was decided</h1>\n<p><a href=\"../summary.html\">the class</a>"
          " &middot; <a href=\"report.json\">report.json</a></p>\n<pre>" +
          report::xml_escape(body) + "</pre>\n</main>\n</body>\n</html>\n";
 }

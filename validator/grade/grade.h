@@ -22,10 +22,10 @@ struct Shard {
 };
 
 struct GradeOptions {
-  std::string spec;                  // the light-model spec (required)
-  std::string submissions;           // a folder of submission folders
-  std::string out;                   // where results go
-  int jobs = 0;                      // 0: the CPUs this process may run on
+  std::string spec;         // the light-model spec (required)
+  std::string submissions;  // a folder of submission folders
+  std::string out;          // where results go
+  int jobs = 0;             // 0: the CPUs this process may run on
   // The most seconds the GL driver may spend building and drawing the student's shaders (its GPU or
   // rasteriser time, counted by
   // the child: a loaded machine does not shorten it). Past it the submission fails: its shader

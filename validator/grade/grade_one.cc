@@ -71,7 +71,8 @@ class DrawWatchdog {
     while (!stop_) {
       const double spent = clock_.spent_s();
       if (spent > limit_s_) {
-        emit({{protocol::kRecord, protocol::kDrawLimit}, {"limit_s", limit_s_}, {"spent_s", spent}});
+        emit(
+            {{protocol::kRecord, protocol::kDrawLimit}, {"limit_s", limit_s_}, {"spent_s", spent}});
         ::_exit(kExitDrawLimit);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -90,7 +91,8 @@ void emit_result(const check::CheckResult& result, const std::vector<std::string
   const check::CheckResult shown = without_measured_cost(result);
   for (auto& [name, content] : render_formats(shown, formats, context))
     emit({{protocol::kRecord, protocol::kFile}, {"name", name}, {"content", content}});
-  emit({{protocol::kRecord, protocol::kReport}, {"report", make_report(result, context.points, context.scoring)}});
+  emit({{protocol::kRecord, protocol::kReport},
+        {"report", make_report(result, context.points, context.scoring)}});
   emit({{protocol::kRecord, protocol::kDone}});
 }
 

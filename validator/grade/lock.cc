@@ -19,10 +19,10 @@ Status OutFolderLock::acquire(const std::string& out, const std::string& what) {
   const std::string path = out + "/.fiatlux-grade.lock";
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd_ < 0)
-    return make_error(ErrorKind::Internal,
-                      "cannot write into the out folder '" + out + "' (" + path +
-                          "): " + std::strerror(errno),
-                      {}, "give an --out folder this user can write to, on a disk with room");
+    return make_error(
+        ErrorKind::Internal,
+        "cannot write into the out folder '" + out + "' (" + path + "): " + std::strerror(errno),
+        {}, "give an --out folder this user can write to, on a disk with room");
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     std::string holder;
@@ -33,8 +33,7 @@ Status OutFolderLock::acquire(const std::string& out, const std::string& what) {
     ::close(fd_);
     fd_ = -1;
     if (err != EWOULDBLOCK)
-      return make_error(ErrorKind::Internal,
-                        "cannot lock '" + path + "': " + std::strerror(err));
+      return make_error(ErrorKind::Internal, "cannot lock '" + path + "': " + std::strerror(err));
     busy_ = true;
     return make_error(ErrorKind::Usage,
                       "another " + what + " (" + (holder.empty() ? "unknown process" : holder) +

@@ -83,8 +83,8 @@ int run_merge(const MergeOptions& o) {
       auto report = nlohmann::json::parse(*text, nullptr, false);
       if (!report.is_object()) continue;
       if (origin.count(name))
-        std::cerr << "fiatlux merge: warning: '" << shown_name(name) << "' is in " << origin[name] << " and "
-                  << in.string() << "; keeping the latter\n";
+        std::cerr << "fiatlux merge: warning: '" << shown_name(name) << "' is in " << origin[name]
+                  << " and " << in.string() << "; keeping the latter\n";
       origin[name] = in.string();
       rows[name] = row_from_report(name, report);
       if (in != out) {

@@ -108,7 +108,8 @@ Decided decide(const ChildEnd& end, const GradeSettings& settings,
     d.report = make_report(d.result, context.points, context.scoring);
     d.report["draw_limit_s"] = rec.draw_limit_s;
     d.report["fail_reason"] = draw_limit_message(rec.draw_limit_s);
-    for (auto& [name, content] : render_formats(d.result, formats, context)) d.files[name] = content;
+    for (auto& [name, content] : render_formats(d.result, formats, context))
+      d.files[name] = content;
     return d;
   }
   const Failure failure = failure_reason(end, rec, settings);

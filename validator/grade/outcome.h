@@ -39,8 +39,8 @@ struct ChildEnd {
 };
 
 struct GradeSettings {
-  double timeout_s = 10;      // the student's draw time (the child enforces it)
-  double wall_limit_s = 60;   // the whole child's wall clock (the parent enforces it)
+  double timeout_s = 10;     // the student's draw time (the child enforces it)
+  double wall_limit_s = 60;  // the whole child's wall clock (the parent enforces it)
   int memory_mb = 2048;
   int cpu_cap_s = 0;
 };

@@ -26,10 +26,8 @@ std::string Progress::eta() const {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const long s = static_cast<long>(elapsed / done_ * left + 0.5);
   char buf[32];
-  if (s >= 3600)
-    std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, s / 60 % 60);
-  else
-    std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ldh%02ldm", s / 3600, s / 60 % 60);
+  else std::snprintf(buf, sizeof buf, "%ldm%02lds", s / 60, s % 60);
   return buf;
 }
 
@@ -50,16 +48,15 @@ void Progress::finished(const std::string& name, const std::string& verdict, dou
   if (verdict == "fail") ++fails_;
   if (quiet_) return;
   if (tty_) {
-    if (verdict == "error")
-      message(name + ": error: " + error);  // redraws the bar below the line
-    else
-      draw();
+    if (verdict == "error") message(name + ": error: " + error);  // redraws the bar below the line
+    else draw();
     return;
   }
   char buf[64];
   std::snprintf(buf, sizeof buf, " %g/%g (%.1f s)", score, max, seconds);
-  std::cerr << "grade: [" << (already_ + done_) << "/" << total_ << "] " << visible_text(name, false)
-            << ": " << (verdict == "error" ? "error: " + visible_text(error, false) : verdict) << buf
+  std::cerr << "grade: [" << (already_ + done_) << "/" << total_ << "] "
+            << visible_text(name, false) << ": "
+            << (verdict == "error" ? "error: " + visible_text(error, false) : verdict) << buf
             << "\n";
 }
 

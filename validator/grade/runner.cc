@@ -55,10 +55,8 @@ std::string report_text(const nlohmann::json& report) {
 void put_submission(nlohmann::json& report, const std::string& name) {
   bool escaped = false;
   report["submission"] = json_name(name, &escaped);
-  if (escaped)
-    report["submission_escaped"] = true;
-  else
-    report.erase("submission_escaped");
+  if (escaped) report["submission_escaped"] = true;
+  else report.erase("submission_escaped");
 }
 
 // A result counts as complete when report.json (written last) is whole, belongs to these inputs
@@ -71,8 +69,7 @@ bool complete(const std::string& dir, const std::string& name, const std::string
   if (!report.is_object() || get_string(report, "submission") != json_name(name) ||
       get_string(report, "inputs") != fingerprint)
     return false;
-  if (o.retry_errors &&
-      get_string(report, "verdict") == check::verdict_name(check::Verdict::Error))
+  if (o.retry_errors && get_string(report, "verdict") == check::verdict_name(check::Verdict::Error))
     return false;
   for (const auto& f : o.formats)
     if (!fs::exists(dir + "/" + format_file(f))) return false;
@@ -187,8 +184,8 @@ int GradeRun::prepare() {
   opts_ = o_;
   opts_.formats.clear();
   for (const auto& f : o_.formats)
-    if (f != "json" && std::find(opts_.formats.begin(), opts_.formats.end(), f) ==
-                           opts_.formats.end())
+    if (f != "json" &&
+        std::find(opts_.formats.begin(), opts_.formats.end(), f) == opts_.formats.end())
       opts_.formats.push_back(f);
   if (!(o_.timeout_s > 0) || o_.memory_mb < 0 || o_.jobs < 0 || o_.wall_limit_s < 0)
     return usage("--timeout must be > 0, --wall-limit, --memory and --jobs ≥ 0");
@@ -243,10 +240,8 @@ void GradeRun::select() {
       const FileIdentity id = identify_submission_file(s.dir, f, 0);
       if (why.empty() && id.state.rfind("refused: ", 0) == 0) why = id.state.substr(9);
     }
-    if (!why.empty())
-      refused_.emplace_back(s.name, why);
-    else
-      jobs_.push_back({s.name, child_argv(opts_, spec_abs_, s)});
+    if (!why.empty()) refused_.emplace_back(s.name, why);
+    else jobs_.push_back({s.name, child_argv(opts_, spec_abs_, s)});
   }
   remove_stale_temporaries(out_);
 }
@@ -324,9 +319,9 @@ bool GradeRun::run_pass(const std::vector<Job>& jobs, int parallel, std::vector<
 int GradeRun::run() {
   if (int code = prepare(); code != kExitOk) return code;
   select();
-  progress_ = std::make_unique<Progress>(static_cast<int>(selected_.size()),
-                                         static_cast<int>(rows_.size()), ::isatty(2) == 1,
-                                         o_.quiet);
+  progress_ =
+      std::make_unique<Progress>(static_cast<int>(selected_.size()), static_cast<int>(rows_.size()),
+                                 ::isatty(2) == 1, o_.quiet);
   for (const auto& e : skipped_)
     progress_->message("not graded: '" + shown_name(e.name) + "': " + e.reason);
   settings_.timeout_s = o_.timeout_s;

@@ -145,8 +145,7 @@ OpenedFile open_submission_file(const std::string& root, const std::string& rel)
     }
     if (fst.st_nlink > 1 && names_inside(root, fst.st_dev, fst.st_ino) < fst.st_nlink) {
       out.refused = so_far + " is a hard link to a file outside the submission (it has " +
-                    std::to_string(fst.st_nlink) +
-                    " names): submit a copy of the file itself";
+                    std::to_string(fst.st_nlink) + " names): submit a copy of the file itself";
       return out;
     }
     out.fd = f.release();

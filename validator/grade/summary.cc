@@ -19,7 +19,6 @@ namespace {
 // Rounded so that the file reads well and two runs agree to the digit.
 double round4(double v) { return std::round(v * 1e4) / 1e4; }
 
-
 std::string join(const std::vector<std::string>& v, const char* sep) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : sep) + x;
@@ -123,11 +122,11 @@ nlohmann::json summary_json(const std::map<std::string, StudentRow>& rows,
     nlohmann::json row = nlohmann::json::object();
     put_name(row, name);
     row.update({{"score", r.score},
-                        {"max_score", r.max_score},
-                        {"verdict", r.verdict},
-                        {"failed_terms", failed_terms(r)},
-                        {"mistakes", r.mistakes},
-                        {"error", r.error}});
+                {"max_score", r.max_score},
+                {"verdict", r.verdict},
+                {"failed_terms", failed_terms(r)},
+                {"mistakes", r.mistakes},
+                {"error", r.error}});
     if (!r.fail_reason.empty()) row["fail_reason"] = r.fail_reason;
     students.push_back(std::move(row));
     verdicts[r.verdict]++;
@@ -178,10 +177,8 @@ nlohmann::json summary_json(const std::map<std::string, StudentRow>& rows,
                         {"histogram", histogram_json(histogram)},
                         {"mistakes", with_students(ranked(mistakes, "id", n), who)},
                         {"errors", ranked(errors, "error", n)}};
-  nlohmann::json out = {{"class", cls},
-                        {"students", students},
-                        {"pending", pending_names},
-                        {"not_graded", skipped}};
+  nlohmann::json out = {
+      {"class", cls}, {"students", students}, {"pending", pending_names}, {"not_graded", skipped}};
   if (!pending_escaped.is_null()) out["pending_escaped"] = pending_escaped;
   return out;
 }
@@ -191,8 +188,8 @@ std::string summary_csv(const std::map<std::string, StudentRow>& rows,
                         const std::vector<NotGraded>& not_graded) {
   std::string s = "name,score,max_score,verdict,failed_terms,mistakes,error\n";
   for (const auto& [name, r] : rows)
-    s += csv_field(json_name(name)) + "," + num_text(r.score) + "," + num_text(r.max_score) +
-         "," + csv_field(r.verdict) + "," + csv_field(join(failed_terms(r), ";")) + "," +
+    s += csv_field(json_name(name)) + "," + num_text(r.score) + "," + num_text(r.max_score) + "," +
+         csv_field(r.verdict) + "," + csv_field(join(failed_terms(r), ";")) + "," +
          csv_field(join(r.mistakes, ";")) + "," + csv_field(r.error) + "\n";
   for (const auto& p : pending) s += csv_field(json_name(p)) + ",,,pending,,,\n";
   for (const auto& e : not_graded)
@@ -250,7 +247,8 @@ std::map<std::string, StudentLinks> student_pages(const std::string& out_dir,
       if (l.report.empty() && fs::is_regular_file(dir + "/" + f, ec)) l.report = name + "/" + f;
     const std::string page = dir + "/explain.html";
     auto now = read_whole(page);
-    if ((now && *now == r.explain_page) || (!r.explain_page.empty() && write_atomic(page, r.explain_page)))
+    if ((now && *now == r.explain_page) ||
+        (!r.explain_page.empty() && write_atomic(page, r.explain_page)))
       l.explain = name + "/explain.html";
     links[shown] = l;
   }

@@ -22,7 +22,7 @@ struct StudentRow {
   std::vector<std::pair<std::string, bool>> terms;  // scored terms in order: id, passed
   std::vector<std::string> mistakes;
   std::string error;
-  std::string fail_reason;  // a fail scored 0 without a check: the shader did not finish drawing
+  std::string fail_reason;   // a fail scored 0 without a check: the shader did not finish drawing
   std::string explain_page;  // NAME/explain.html (grade/explain.h), from the report
 };
 

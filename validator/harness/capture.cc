@@ -65,9 +65,9 @@ Expected<gl::ProgramId> build_capture_program(gl::RenderBackend& backend) {
   auto build = backend.build_program(
       {"fiatlux-capture.vert", kCaptureVertex, "fiatlux-capture.frag", kCaptureFragment, {}});
   if (!build.ok)
-    return make_error(ErrorKind::Internal, "the capture shader does not build: " +
-                                               build.vertex_log + build.fragment_log +
-                                               build.link_log);
+    return make_error(ErrorKind::Internal,
+                      "the capture shader does not build: " + build.vertex_log +
+                          build.fragment_log + build.link_log);
   return build.id;
 }
 
@@ -103,15 +103,15 @@ Expected<gl::Readback> draw_capture(gl::RenderBackend& backend, gl::ProgramId ca
 CaptureJob::CaptureJob(gl::BackendKind kind, std::vector<probes::MeshProbe> probes)
     : cancelled_(std::make_shared<std::atomic<bool>>(false)) {
   try {
-    result_ = std::async(std::launch::async,
-                       [kind, probes = std::move(probes), cancelled = cancelled_]() {
-                         try {
-                           return capture_all(kind, probes, *cancelled);
-                         } catch (const std::exception& e) {
-                           return Expected<Captures>(make_error(
-                               ErrorKind::Internal, std::string("capture: ") + e.what()));
-                         }
-                       });
+    result_ = std::async(
+        std::launch::async, [kind, probes = std::move(probes), cancelled = cancelled_]() {
+          try {
+            return capture_all(kind, probes, *cancelled);
+          } catch (const std::exception& e) {
+            return Expected<Captures>(
+                make_error(ErrorKind::Internal, std::string("capture: ") + e.what()));
+          }
+        });
   } catch (const std::system_error&) {
     // No thread to be had (a process limit): take() says so and the caller draws its own.
   }

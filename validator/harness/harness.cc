@@ -65,8 +65,8 @@ DriverProgram Harness::build(const SourceFile& vertex, const SourceFile& fragmen
   }
   probes::Probe any;
   for (const auto& [name, value] : uniforms_for(spec_, any))
-    if (!active.count(name) &&
-        std::none_of(spec_.set.begin(), spec_.set.end(), [&](const auto& f) { return f.name == name; }))
+    if (!active.count(name) && std::none_of(spec_.set.begin(), spec_.set.end(),
+                                            [&](const auto& f) { return f.name == name; }))
       out.spec_uniforms_absent.push_back(name);
   return out;
 }

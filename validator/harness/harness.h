@@ -56,16 +56,16 @@ struct ProbeResult {
 // One pixel of a mesh probe: what the capture shader saw there and what the student's wrote.
 struct MeshPixel {
   int pixel = 0;
-  int triangle = 0;          // index into the mesh's triangles
-  glm::dvec3 bary{0.0};      // perspective-correct barycentrics of the triangle's corners
-  glm::dvec3 p{0.0};         // interpolated world position (the capture shader's float value)
-  glm::vec4 got{0.0f};       // the student's colour
-  bool interior = false;     // every neighbour covered too: no coverage ambiguity at an edge
+  int triangle = 0;       // index into the mesh's triangles
+  glm::dvec3 bary{0.0};   // perspective-correct barycentrics of the triangle's corners
+  glm::dvec3 p{0.0};      // interpolated world position (the capture shader's float value)
+  glm::vec4 got{0.0f};    // the student's colour
+  bool interior = false;  // every neighbour covered too: no coverage ambiguity at an edge
 };
 
 struct MeshResult {
   std::vector<MeshPixel> pixels;  // covered by the capture draw
-  int misplaced = 0;  // covered by one draw but not the other, away from the silhouette
+  int misplaced = 0;              // covered by one draw but not the other, away from the silhouette
 };
 
 class Harness {

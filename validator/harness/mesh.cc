@@ -36,8 +36,8 @@ gl::DrawCall Harness::student_mesh_draw(const DriverProgram& program,
   return call;
 }
 
-Expected<MeshResult> Harness::run_mesh(const DriverProgram& program,
-                                       const probes::MeshProbe& probe, const gl::Readback* seen) {
+Expected<MeshResult> Harness::run_mesh(const DriverProgram& program, const probes::MeshProbe& probe,
+                                       const gl::Readback* seen) {
   // Pass 1: what every pixel's fragment sees, unless a CaptureJob drew it already.
   Expected<gl::Readback> own = gl::Readback{};
   if (seen == nullptr) {
@@ -95,8 +95,8 @@ Expected<MeshResult> Harness::run_mesh(const DriverProgram& program,
       px.bary = {bc[i], bc[i + 1], bc[i + 2]};
       px.p = {wp[i], wp[i + 1], wp[i + 2]};
       px.got = {col[i], col[i + 1], col[i + 2], col[i + 3]};
-      px.interior = interior && px.triangle >= 0 &&
-                    static_cast<size_t>(px.triangle) < mesh.triangles();
+      px.interior =
+          interior && px.triangle >= 0 && static_cast<size_t>(px.triangle) < mesh.triangles();
       out.pixels.push_back(px);
     }
   }

@@ -12,7 +12,10 @@ using gl::UniformValue;
 using gl::ValueType;
 
 UniformValue vec3(const glm::dvec3& v) {
-  return {ValueType::Vec3, {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)}, {}, 1};
+  return {ValueType::Vec3,
+          {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)},
+          {},
+          1};
 }
 UniformValue scalar(double v) { return {ValueType::Float, {static_cast<float>(v)}, {}, 1}; }
 UniformValue boolean(bool b) { return {ValueType::Bool, {}, {b ? 1 : 0}, 1}; }
@@ -42,7 +45,8 @@ UniformValue transform(const spec::Field& t, const probes::Probe& probe) {
   if (t.semantic == "modelview") return mat4(v * m);
   if (t.semantic == "mvp") return mat4(p * v * m);
   if (t.semantic == "view_projection") return mat4(p * v);
-  const glm::dmat3 n = glm::transpose(glm::inverse(glm::dmat3(t.semantic == "normal_matrix" ? m : v * m)));
+  const glm::dmat3 n =
+      glm::transpose(glm::inverse(glm::dmat3(t.semantic == "normal_matrix" ? m : v * m)));
   return t.type == spec::GlslType::Mat3 ? mat3(n) : mat4(glm::dmat4(n));
 }
 
@@ -141,7 +145,8 @@ void light_uniforms(const spec::Light& spec_light, const std::vector<Light>& lig
     return;
   }
   for (int i = 0; i < *u.array_size; ++i) {
-    const Light* l = static_cast<size_t>(i) < lights.size() ? &lights[static_cast<size_t>(i)] : nullptr;
+    const Light* l =
+        static_cast<size_t>(i) < lights.size() ? &lights[static_cast<size_t>(i)] : nullptr;
     light_members(u, i, l, spec, view, out);
   }
   if (u.count) out.emplace_back(u.count->name, integer(static_cast<int>(lights.size())));
@@ -185,11 +190,12 @@ std::vector<std::pair<std::string, UniformValue>> uniforms_for(
   std::vector<std::pair<std::string, UniformValue>> out;
   for (const auto& t : spec.transforms) {
     if (t.semantic == "eye")
-      out.emplace_back(t.name, vec3(in_light_space(spec, probe.camera.view(), probe.scene.eye, 1.0)));
-    else
-      out.emplace_back(t.name, transform(t, probe));
+      out.emplace_back(t.name,
+                       vec3(in_light_space(spec, probe.camera.view(), probe.scene.eye, 1.0)));
+    else out.emplace_back(t.name, transform(t, probe));
   }
-  if (spec.global_ambient) out.emplace_back(spec.global_ambient->name, vec3(probe.scene.global_ambient));
+  if (spec.global_ambient)
+    out.emplace_back(spec.global_ambient->name, vec3(probe.scene.global_ambient));
   const glm::dmat4 view = probe.camera.view();
   const auto& mat = probe.scene.material;
   for (const auto& m : spec.material.members) {
@@ -197,14 +203,21 @@ std::vector<std::pair<std::string, UniformValue>> uniforms_for(
     if (m.semantic == "ambient") colour(m, name, mat.ambient, out);
     if (m.semantic == "diffuse") colour(m, name, mat.diffuse, out);
     if (m.semantic == "specular") colour(m, name, mat.specular, out);
-    if (m.semantic == "shininess" && !m.is_constant()) out.emplace_back(name, scalar(mat.shininess));
+    if (m.semantic == "shininess" && !m.is_constant())
+      out.emplace_back(name, scalar(mat.shininess));
   }
   fixed_uniforms(spec, active, out);
   for (const auto& light : spec.lights) {
     switch (light.kind) {
-      case spec::LightKind::Directional: light_uniforms(light, probe.scene.dir_lights, spec, view, out); break;
-      case spec::LightKind::Point: light_uniforms(light, probe.scene.point_lights, spec, view, out); break;
-      case spec::LightKind::Spot: light_uniforms(light, probe.scene.spot_lights, spec, view, out); break;
+      case spec::LightKind::Directional:
+        light_uniforms(light, probe.scene.dir_lights, spec, view, out);
+        break;
+      case spec::LightKind::Point:
+        light_uniforms(light, probe.scene.point_lights, spec, view, out);
+        break;
+      case spec::LightKind::Spot:
+        light_uniforms(light, probe.scene.spot_lights, spec, view, out);
+        break;
     }
   }
   return out;

@@ -6,16 +6,14 @@ namespace fiatlux::hostlint {
 
 const std::vector<lint::RuleInfo>& rule_catalog() {
   static const std::vector<lint::RuleInfo> rules = {
-      {rules::kHostNameUndeclared,
-       "The host looks up a name the shaders do not declare",
+      {rules::kHostNameUndeclared, "The host looks up a name the shaders do not declare",
        "glGetUniformLocation (or glGetAttribLocation, or a wrapper such as setVec3) returns -1 for "
        "a name the shaders do not declare, and every glUniform call with that location silently "
        "does nothing: the light stays black. Usually a misspelt member or a missing array index. "
        "Each lookup is judged against its own shader program's pair (docs/RULES.md): one of "
        "another program is not judged, and where the program is unknown a name like nothing the "
        "shaders or the spec declare is a warning, and one a --host-pair pair declares is none."},
-      {rules::kHostNameInactive,
-       "The host looks up a uniform the driver optimises out",
+      {rules::kHostNameInactive, "The host looks up a uniform the driver optimises out",
        "The shaders declare the uniform but never use it in the output, so the linker drops it: "
        "the "
        "lookup returns -1 and the value the host sets goes nowhere."},

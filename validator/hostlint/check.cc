@@ -74,12 +74,9 @@ void FileChecker::run(const HostScan& scan) {
 
 FileChecker::Judge FileChecker::judge(const Lookup& l) const {
   switch (context_.programs.fit(l)) {
-    case ProgramFit::Own:
-      return Judge::Own;
-    case ProgramFit::Other:
-      return Judge::No;
-    case ProgramFit::Unknown:
-      break;
+    case ProgramFit::Own: return Judge::Own;
+    case ProgramFit::Other: return Judge::No;
+    case ProgramFit::Unknown: break;
   }
   for (const auto& other : context_.others) {  // a name of another pair: its lookup, most likely
     const auto& r = other.compiled.reflection;

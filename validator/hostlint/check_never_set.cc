@@ -140,16 +140,22 @@ void run_host_lint(const spec::Spec& spec, const frontend::CompileResult& compil
     readable.vertex_ok = readable.fragment_ok = readable.linked = true;
     readable.reflection = declared_names(vs, fs);
   }
-  const HostContext context{names_only ? readable : compiled, expected, programs, options.others,
-                            names_only, &options.driver_active};
+  const HostContext context{names_only ? readable : compiled,
+                            expected,
+                            programs,
+                            options.others,
+                            names_only,
+                            &options.driver_active};
   FileChecker checker(context, sink);
   for (const auto& scan : scans) {
     checker.run(scan);
     if (const auto& at = scan.over_budget)
       sink.report(rules::kHostMacroBudget, *at,
-                  "expanding macro '" + scan.over_budget_macro + "' here passes the host "
-                  "scanner's budget (" + std::to_string(kMaxHostExpansionTokens) +
-                      " tokens from macro bodies, or " + std::to_string(kMaxHostMacroDepth) +
+                  "expanding macro '" + scan.over_budget_macro +
+                      "' here passes the host "
+                      "scanner's budget (" +
+                      std::to_string(kMaxHostExpansionTokens) + " tokens from macro bodies, or " +
+                      std::to_string(kMaxHostMacroDepth) +
                       " levels deep): no macro is expanded from here on, so uniform names built "
                       "from one are not checked",
                   "docs/LIMITS.md: define the names as plain string literals, or pass fewer "

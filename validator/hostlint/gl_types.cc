@@ -50,10 +50,8 @@ GlslShape shape_of(const std::string& name) {
     g.base = base;
     g.n = v[3] - '0';
     g.rows = g.n;
-    if (v.size() == 6 && v[4] == 'x' && v[5] >= '2' && v[5] <= '4')
-      g.rows = v[5] - '0';
-    else if (v.size() != 4)
-      g.kind = GlslShape::Kind::Unknown;
+    if (v.size() == 6 && v[4] == 'x' && v[5] >= '2' && v[5] <= '4') g.rows = v[5] - '0';
+    else if (v.size() != 4) g.kind = GlslShape::Kind::Unknown;
   }
   return g;
 }
@@ -83,16 +81,11 @@ std::optional<GlSetter> parse_form(std::string_view s) {
     g.takes_count = true;
     s.remove_suffix(1);
   }
-  if (s == "f")
-    g.base = GlSetter::Base::Float;
-  else if (s == "i")
-    g.base = GlSetter::Base::Int;
-  else if (s == "ui")
-    g.base = GlSetter::Base::Uint;
-  else if (s == "d")
-    g.base = GlSetter::Base::Double;
-  else
-    return std::nullopt;
+  if (s == "f") g.base = GlSetter::Base::Float;
+  else if (s == "i") g.base = GlSetter::Base::Int;
+  else if (s == "ui") g.base = GlSetter::Base::Uint;
+  else if (s == "d") g.base = GlSetter::Base::Double;
+  else return std::nullopt;
   return g;
 }
 
@@ -145,26 +138,19 @@ bool setter_fits(const GlSetter& s, const frontend::TypeInfo& t) {
   const GlslShape g = shape_of(t.name);
   using B = GlSetter::Base;
   switch (g.kind) {
-    case GlslShape::Kind::Unknown:
-      return true;
-    case GlslShape::Kind::Sampler:
-      return s.rows == 0 && s.components == 1 && s.base == B::Int;
+    case GlslShape::Kind::Unknown: return true;
+    case GlslShape::Kind::Sampler: return s.rows == 0 && s.components == 1 && s.base == B::Int;
     case GlslShape::Kind::Matrix:
       return s.rows == g.rows && s.components == g.n &&
              (s.base == (g.base == 'd' ? B::Double : B::Float));
     case GlslShape::Kind::Vector:
       if (s.rows != 0 || s.components != g.n) return false;
       switch (g.base) {
-        case 'b':
-          return s.base != B::Double;
-        case 'i':
-          return s.base == B::Int;
-        case 'u':
-          return s.base == B::Uint;
-        case 'd':
-          return s.base == B::Double;
-        default:
-          return s.base == B::Float;
+        case 'b': return s.base != B::Double;
+        case 'i': return s.base == B::Int;
+        case 'u': return s.base == B::Uint;
+        case 'd': return s.base == B::Double;
+        default: return s.base == B::Float;
       }
   }
   return true;
@@ -179,14 +165,10 @@ std::string describe(const GlSetter& s) {
     return "a " + m;
   }
   switch (s.base) {
-    case B::Int:
-      return s.components == 1 ? "an int (or a bool)" : "an ivec" + n;
-    case B::Uint:
-      return s.components == 1 ? "a uint" : "a uvec" + n;
-    case B::Double:
-      return s.components == 1 ? "a double" : "a dvec" + n;
-    case B::Float:
-      break;
+    case B::Int: return s.components == 1 ? "an int (or a bool)" : "an ivec" + n;
+    case B::Uint: return s.components == 1 ? "a uint" : "a uvec" + n;
+    case B::Double: return s.components == 1 ? "a double" : "a dvec" + n;
+    case B::Float: break;
   }
   return s.components == 1 ? "a float" : "a vec" + n;
 }
@@ -195,16 +177,13 @@ std::string gl_call_for(const std::string& glsl_type) {
   const GlslShape g = shape_of(glsl_type);
   const std::string n = std::to_string(g.n);
   switch (g.kind) {
-    case GlslShape::Kind::Unknown:
-      return "";
-    case GlslShape::Kind::Sampler:
-      return "glUniform1i (the texture unit)";
+    case GlslShape::Kind::Unknown: return "";
+    case GlslShape::Kind::Sampler: return "glUniform1i (the texture unit)";
     case GlslShape::Kind::Matrix: {
       std::string m = n + (g.rows != g.n ? "x" + std::to_string(g.rows) : "");
       return "glUniformMatrix" + m + (g.base == 'd' ? "dv" : "fv");
     }
-    case GlslShape::Kind::Vector:
-      break;
+    case GlslShape::Kind::Vector: break;
   }
   const std::string suffix = g.base == 'b' || g.base == 'i' ? "i"
                              : g.base == 'u'                ? "ui"

@@ -179,17 +179,10 @@ std::vector<Token> rewrite_for_scanner(HostLanguage lang, std::vector<Token> tok
   std::vector<Token> out;
   out.reserve(tokens.size());
   switch (lang) {
-    case HostLanguage::Rust:
-      rewrite_rust(tokens, out);
-      break;
-    case HostLanguage::JavaScript:
-      rewrite_javascript(tokens, out);
-      break;
-    case HostLanguage::Python:
-      rewrite_python(tokens, out);
-      break;
-    case HostLanguage::Cpp:
-      return tokens;
+    case HostLanguage::Rust: rewrite_rust(tokens, out); break;
+    case HostLanguage::JavaScript: rewrite_javascript(tokens, out); break;
+    case HostLanguage::Python: rewrite_python(tokens, out); break;
+    case HostLanguage::Cpp: return tokens;
   }
   return out;
 }

@@ -225,27 +225,13 @@ class Lexer {
     if (at_end() || peek() == '\n') return;
     const char e = get();
     switch (e) {
-      case 'n':
-        out += '\n';
-        return;
-      case 't':
-        out += '\t';
-        return;
-      case 'r':
-        out += '\r';
-        return;
-      case 'a':
-        out += '\a';
-        return;
-      case 'b':
-        out += '\b';
-        return;
-      case 'f':
-        out += '\f';
-        return;
-      case 'v':
-        out += '\v';
-        return;
+      case 'n': out += '\n'; return;
+      case 't': out += '\t'; return;
+      case 'r': out += '\r'; return;
+      case 'a': out += '\a'; return;
+      case 'b': out += '\b'; return;
+      case 'f': out += '\f'; return;
+      case 'v': out += '\v'; return;
       case 'x': {
         uint32_t v = 0;
         while (!at_end() && is_hex(peek())) v = (v << 4) | static_cast<uint32_t>(hex_value(get()));
@@ -260,8 +246,7 @@ class Lexer {
         append_utf8(out, std::min<uint32_t>(v, 0x10FFFF));
         return;
       }
-      default:
-        break;
+      default: break;
     }
     if (e >= '0' && e <= '7') {
       uint32_t v = static_cast<uint32_t>(e - '0');

@@ -143,9 +143,8 @@ size_t Scanner::function_body(size_t i) const {
     ++k;
   }
   // TypeScript's return type: f(a: number): THREE.Material {
-  for (k = colon + 1; ts_.ident(k) || ts_.punct(k, ".") || ts_.punct(k, "<") ||
-                      ts_.punct(k, ">") || ts_.punct(k, "|") || ts_.punct(k, "[") ||
-                      ts_.punct(k, "]");)
+  for (k = colon + 1; ts_.ident(k) || ts_.punct(k, ".") || ts_.punct(k, "<") || ts_.punct(k, ">") ||
+                      ts_.punct(k, "|") || ts_.punct(k, "[") || ts_.punct(k, "]");)
     ++k;
   return k > colon + 1 && ts_.punct(k, "{") ? k : npos;
 }

@@ -54,7 +54,7 @@ struct WrapperDef {
   int program_param = -1;  // a parameter passed on as the program, -1 when none
   int value_param = -1;    // the parameter after the name (the value), -1 when none
   std::string value_type;  // that parameter's type, simplified ("vec3", "float"): for overloads
-  int arity = 0;                   // its parameters: overloads differ in them
+  int arity = 0;           // its parameters: overloads differ in them
   std::optional<GlSetter> setter;  // what the glUniform* call in its body sets
   Location where;                  // the function's name
 };

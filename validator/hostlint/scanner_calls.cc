@@ -10,8 +10,8 @@ namespace {
 // Identifiers after which a name( is still a call: C++'s, and Python's, JavaScript's and Rust's
 // keywords before an expression.
 constexpr std::array<std::string_view, 20> kBeforeCall = {
-    "return", "else", "do",  "co_return", "co_yield", "throw",  "case",  "if",    "elif", "while",
-    "not",    "and",  "or",  "in",        "assert",   "await",  "yield", "unsafe", "match", "of"};
+    "return", "else", "do", "co_return", "co_yield", "throw", "case",  "if",     "elif",  "while",
+    "not",    "and",  "or", "in",        "assert",   "await", "yield", "unsafe", "match", "of"};
 std::optional<int> int_literal(const TokenStream& ts, Range r) {
   if (r.second != r.first + 1 || ts.at(r.first).kind != TokenKind::Number) return std::nullopt;
   const std::string& s = ts.at(r.first).text;

@@ -30,11 +30,11 @@ struct Function {
   std::vector<std::string> param_types;  // simple_type of each
   size_t first_lookup = 0;               // out_.lookups and out_.sets made in its body start here
   size_t first_set = 0;
-  std::string current_program;           // the last glUseProgram(x) / x.use()
-  std::string created_program;           // x of x = glCreateProgram()
-  std::vector<std::string> shader_paths; // every shader file named in its body
+  std::string current_program;            // the last glUseProgram(x) / x.use()
+  std::string created_program;            // x of x = glCreateProgram()
+  std::vector<std::string> shader_paths;  // every shader file named in its body
   Location first_path;
-  Location where;                        // its name
+  Location where;                           // its name
   std::map<std::string, StrValue> strings;  // string variables
   std::map<std::string, int> locations;     // location variables → Lookup
   std::set<std::string> assigned;           // every variable assigned here, to anything

@@ -13,9 +13,8 @@ namespace {
 namespace fs = std::filesystem;
 
 bool is_host_source(const fs::path& p) {
-  static const std::set<std::string> exts = {".cpp", ".cc",  ".cxx", ".h",   ".hpp",
-                                             ".rs",  ".js",  ".mjs", ".cjs", ".jsx",
-                                             ".ts",  ".tsx", ".mts", ".py"};
+  static const std::set<std::string> exts = {".cpp", ".cc",  ".cxx", ".h",  ".hpp", ".rs",  ".js",
+                                             ".mjs", ".cjs", ".jsx", ".ts", ".tsx", ".mts", ".py"};
   return exts.count(to_lower(p.extension().string())) > 0;
 }
 
@@ -48,9 +47,10 @@ Expected<std::vector<std::string>> walk(const std::string& folder) {
   std::sort(found.begin(), found.end());
   if (found.empty()) {
     return make_error(ErrorKind::Input,
-                      "host folder '" + folder + "' holds no host sources (C++ .cpp .cc .cxx .h "
-                      ".hpp, Rust .rs, JavaScript/TypeScript .js .mjs .cjs .jsx .ts .tsx .mts, "
-                      "Python .py)",
+                      "host folder '" + folder +
+                          "' holds no host sources (C++ .cpp .cc .cxx .h "
+                          ".hpp, Rust .rs, JavaScript/TypeScript .js .mjs .cjs .jsx .ts .tsx .mts, "
+                          "Python .py)",
                       {}, "name the host files, or a folder that holds them");
   }
   return found;

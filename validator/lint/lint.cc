@@ -50,8 +50,8 @@ const std::vector<std::unique_ptr<Rule>>& all_rules() {
 std::vector<std::string> terms_fed_by(const std::string& semantic, const std::string& light) {
   using V = std::vector<std::string>;
   // Every lit term: a transform or a light's geometry changes them all.
-  const V lit = {"ambient", "diffuse", "specular", "attenuation", "spot", "on_flags", "sum",
-                 "interpolation", "elements"};
+  const V lit = {"ambient",  "diffuse", "specular",      "attenuation", "spot",
+                 "on_flags", "sum",     "interpolation", "elements"};
   if (semantic == "model" || semantic == "view" || semantic == "projection" ||
       semantic == "modelview" || semantic == "mvp" || semantic == "view_projection" ||
       semantic == "normal_matrix" || semantic == "view_normal_matrix") {
@@ -74,8 +74,7 @@ std::vector<std::string> terms_fed_by(const std::string& semantic, const std::st
     t = {"spot"};
   else if (semantic == "position" || semantic == "direction")
     t = {"diffuse", "specular", "attenuation", "spot"};
-  else
-    return lit;
+  else return lit;
   // A light's (or the material's) colours also show in the sum of every light and the arrays.
   for (const char* also : {"sum", "interpolation", "elements"}) t.push_back(also);
   if (light == "spot" && semantic != "cutoff" && semantic != "outer_cutoff" &&
@@ -127,8 +126,8 @@ void add_expected(std::vector<ExpectedUniform>& out, std::string name, const spe
     e.required |= f.required;
     return;
   }
-  out.push_back({std::move(name), type, std::move(role), f.where, semantic, f.required,
-                 std::move(terms)});
+  out.push_back(
+      {std::move(name), type, std::move(role), f.where, semantic, f.required, std::move(terms)});
 }
 
 // A struct's uniforms (of element `index` of an array): its members but the constants, and the

@@ -19,9 +19,8 @@ class AttributeRule : public Rule {
         for (const auto& other : refl.attributes)
           if (other.location == *f.location) a = &other;
       if (!a) {
-        std::string hint = "declare 'layout (location = " +
-                           std::to_string(f.location.value_or(0)) + ") in " + want + " " + f.name +
-                           ";' in the vertex shader";
+        std::string hint = "declare 'layout (location = " + std::to_string(f.location.value_or(0)) +
+                           ") in " + want + " " + f.name + ";' in the vertex shader";
         for (const auto& other : refl.attributes) {
           if (near_name(f.name, other.name)) {
             hint = "did you mean '" + f.name + "' for '" + other.name + "'? " + hint;
@@ -37,16 +36,18 @@ class AttributeRule : public Rule {
         continue;
       }
       if (a->type.name != want || a->type.array_size != 0) {
-        sink.report(rules::kAttributeType, a->where,
-                    "vertex input '" + a->name + "' is " + a->type.str() + "; the spec makes it " +
-                        want,
-                    "declare it as 'in " + want + " " + a->name + ";'");
+        sink.report(
+            rules::kAttributeType, a->where,
+            "vertex input '" + a->name + "' is " + a->type.str() + "; the spec makes it " + want,
+            "declare it as 'in " + want + " " + a->name + ";'");
       }
       if (!f.location) continue;
       if (a->location < 0) {
         sink.report(rules::kAttributeLocationUnset, a->where,
-                    "vertex input '" + a->name + "' has no layout location; the host binds it at "
-                    "location " + std::to_string(*f.location),
+                    "vertex input '" + a->name +
+                        "' has no layout location; the host binds it at "
+                        "location " +
+                        std::to_string(*f.location),
                     "write 'layout (location = " + std::to_string(*f.location) + ") in " + want +
                         " " + a->name + ";'");
       } else if (a->location != *f.location) {

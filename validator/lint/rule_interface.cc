@@ -55,22 +55,23 @@ class InterfaceRule : public Rule {
       for (const auto& fin : r.fragment_inputs) {
         const InterfaceVar* out = feeding_output(fin, r.vertex_outputs);
         if (!out) {
-          const std::string what = !fin.block.empty() ? "block '" + fin.block + "'"
-                                   : fin.location >= 0
-                                       ? "'" + fin.name + "' (location " +
-                                             std::to_string(fin.location) + ")"
-                                       : "'" + fin.name + "'";
-          sink.report(rules::kVaryingUnfed, fin.where,
-                      "fragment input " + what + " has no vertex output " +
-                          (fin.block.empty() ? fin.location >= 0 ? "of that name or location"
-                                                                 : "of that name"
-                                             : "block of that name") +
-                          " feeding it",
-                      fin.block.empty()
-                          ? "declare 'out " + fin.type.str() + " " + fin.name +
-                                ";' in the vertex shader and write it in main()"
-                          : "declare 'out " + fin.block + " { ... } name;' in the vertex shader "
-                            "with the same members (blocks match by block name, GLSL 4.60 4.3.9)");
+          const std::string what = !fin.block.empty()  ? "block '" + fin.block + "'"
+                                   : fin.location >= 0 ? "'" + fin.name + "' (location " +
+                                                             std::to_string(fin.location) + ")"
+                                                       : "'" + fin.name + "'";
+          sink.report(
+              rules::kVaryingUnfed, fin.where,
+              "fragment input " + what + " has no vertex output " +
+                  (fin.block.empty()
+                       ? fin.location >= 0 ? "of that name or location" : "of that name"
+                       : "block of that name") +
+                  " feeding it",
+              fin.block.empty()
+                  ? "declare 'out " + fin.type.str() + " " + fin.name +
+                        ";' in the vertex shader and write it in main()"
+                  : "declare 'out " + fin.block +
+                        " { ... } name;' in the vertex shader "
+                        "with the same members (blocks match by block name, GLSL 4.60 4.3.9)");
         } else if (out->type.str() != fin.type.str()) {
           sink.report(rules::kVaryingMismatch, fin.where,
                       "fragment input '" + fin.name + "' is " + fin.type.str() +

@@ -52,7 +52,8 @@ const std::vector<std::vector<std::string>>& synonym_groups() {
   static const std::vector<std::vector<std::string>> groups = {
       {"dir", "direction", "lightdir", "lightdirection", "dirn", "todir"},
       {"pos", "position", "location", "lightpos", "lightposition", "loc"},
-      {"cutoff", "cutoffangle", "angle", "cosCutoff", "coscutoff", "cone", "coneangle", "spotcutoff"},
+      {"cutoff", "cutoffangle", "angle", "cosCutoff", "coscutoff", "cone", "coneangle",
+       "spotcutoff"},
       {"outercutoff", "outer", "outerangle", "outercone"},
       {"atten", "attenuation", "att", "attn", "attenuationconstant", "constantattenuation"},
       {"kd", "diffuse", "diffusecolor", "diffusecolour", "diff", "diffusecoeff"},
@@ -165,8 +166,8 @@ class UniformRule : public Rule {
         if (paired.count(e)) continue;
         for (const auto* d : unknown) {
           if (taken.count(d)) continue;
-          double s = pairing_score(*e, *d, member_index(expected, e->name),
-                                   declared_index(refl, d->name));
+          double s =
+              pairing_score(*e, *d, member_index(expected, e->name), declared_index(refl, d->name));
           if (s > best) {
             best = s;
             be = e;
@@ -203,8 +204,10 @@ class UniformRule : public Rule {
 
     for (const auto* d : unknown) {
       if (taken.count(d) || !d->live) continue;
-      const std::string fixed = "if the host gives it a fixed value, add it to the spec's \"set\" "
-                                "(\"set\": {\"" + d->name + "\": VALUE})";
+      const std::string fixed =
+          "if the host gives it a fixed value, add it to the spec's \"set\" "
+          "(\"set\": {\"" +
+          d->name + "\": VALUE})";
       std::string hint = fixed + "; else make it a constant or a local variable";
       for (const auto& e : expected) {
         if (near_name(e.name, d->name) || (parent_of(e.name) == parent_of(d->name) &&
@@ -215,15 +218,17 @@ class UniformRule : public Rule {
       }
       if (d->is_sampler || d->initialized) {
         sink.report(rules::kUniformUnknown, d->where,
-                    "uniform '" + d->name + "' is used but the spec does not know it: the host "
-                    "never sets it, so it keeps " +
+                    "uniform '" + d->name +
+                        "' is used but the spec does not know it: the host "
+                        "never sets it, so it keeps " +
                         std::string(d->is_sampler ? "texture unit 0" : "its initial value"),
                     hint, d->name);
         continue;
       }
       sink.report(rules::kUniformUnknown.at(Severity::Error), d->where,
-                  "uniform '" + d->name + "' is used but the spec does not know it: the host "
-                  "never sets it, so it reads as zero",
+                  "uniform '" + d->name +
+                      "' is used but the spec does not know it: the host "
+                      "never sets it, so it reads as zero",
                   hint, d->name);
     }
   }
@@ -266,13 +271,15 @@ class UniformRule : public Rule {
       return;
     }
     if (!d.live) {
-      sink.report(rules::kUniformUnused, d.where,
-                  "'" + d.name + "' (" + e.role + ") is declared but never reaches the output: "
-                  "glGetUniformLocation can return -1 for it and the host's glUniform call then "
-                  "does nothing",
-                  "use it where the model needs it; a term that should use it is probably "
-                  "missing, or its result is overwritten",
-                  e.name);
+      sink.report(
+          rules::kUniformUnused, d.where,
+          "'" + d.name + "' (" + e.role +
+              ") is declared but never reaches the output: "
+              "glGetUniformLocation can return -1 for it and the host's glUniform call then "
+              "does nothing",
+          "use it where the model needs it; a term that should use it is probably "
+          "missing, or its result is overwritten",
+          e.name);
     }
   }
 
@@ -310,14 +317,14 @@ class UniformRule : public Rule {
     }
     auto role = e.role.substr(0, e.role.rfind(' '));  // "the point light's"
     if (role.size() > 2 && role.substr(role.size() - 2) == "'s") role.resize(role.size() - 2);
-    const std::string who = in.spec.scene.empty() ? "the spec provides"
-                                                  : "scene '" + in.spec.scene + "' provides";
-    sink.report(missing_rule(required), where_missing(in, e.name),
-                who + " uniform struct '" + root + "' (" + role +
-                    "), which the shaders never declare",
-                "the host sets it as 'uniform struct { " + members + "; } " + root +
-                    ";' with exactly these member names",
-                root);
+    const std::string who =
+        in.spec.scene.empty() ? "the spec provides" : "scene '" + in.spec.scene + "' provides";
+    sink.report(
+        missing_rule(required), where_missing(in, e.name),
+        who + " uniform struct '" + root + "' (" + role + "), which the shaders never declare",
+        "the host sets it as 'uniform struct { " + members + "; } " + root +
+            ";' with exactly these member names",
+        root);
     return root;
   }
 
@@ -344,8 +351,10 @@ class UniformRule : public Rule {
           if (root_name(e.name) == u.name) skip.insert(e.name);
       } else if (want > 0 && extent > 0 && extent != want) {
         sink.report(rules::kUniformArraySize, at,
-                    "'" + u.name + "' has " + std::to_string(extent) + " elements but the spec "
-                    "sets " + std::to_string(want),
+                    "'" + u.name + "' has " + std::to_string(extent) +
+                        " elements but the spec "
+                        "sets " +
+                        std::to_string(want),
                     "declare it as '" + u.name + "[" + std::to_string(want) + "]'", u.name);
         for (const auto& e : expected) {
           if (e.name.rfind(u.name + "[", 0) != 0) continue;

@@ -46,8 +46,9 @@ class VersionRule : public Rule {
     if (std::find(spec.glsl_profiles.begin(), spec.glsl_profiles.end(), profile) ==
         spec.glsl_profiles.end()) {
       sink.report(rules::kVersionNotAccepted, v.where,
-                  "profile '" + v.profile + "' is not accepted: the host creates a core context, "
-                  "which rejects it (glslang alone accepts it)",
+                  "profile '" + v.profile +
+                      "' is not accepted: the host creates a core context, "
+                      "which rejects it (glslang alone accepts it)",
                   "write '#version " + std::to_string(v.number) + " core'");
     }
   }

@@ -36,8 +36,14 @@ Extremes subset_extremes(const Factors& values) {
     const double a = std::abs(values.v[i]);
     if (!(a > 0.0) || !std::isfinite(a)) continue;
     e.any = true;
-    if (a < 1.0) { below *= a; has_below = true; }
-    if (a > 1.0) { above *= a; has_above = true; }
+    if (a < 1.0) {
+      below *= a;
+      has_below = true;
+    }
+    if (a > 1.0) {
+      above *= a;
+      has_above = true;
+    }
     min1 = std::min(min1, a);
     max1 = std::max(max1, a);
   }
@@ -89,7 +95,7 @@ Verdict judge(const Factors& factors, double att, const Factors& divisors) {
       v.overflow |= b.hi > kFloatMax;
     }
     if (den.any) {
-      v.flush |= den.hi > kFloatMax;    // x / inf = 0
+      v.flush |= den.hi > kFloatMax;     // x / inf = 0
       v.overflow |= den.lo < kFloatMin;  // x / 0 = inf
     }
   }
@@ -116,12 +122,15 @@ FloatRangeEffect float_range(const Scene& scene, const LightTerms& t, double f, 
   }
   // The divisor c·d·d of the attenuation, in the parts a shader multiplies.
   Factors divisors{};
-  if (t.kind != LightKind::Directional && t.attenuation != 1.0) divisors = {c, t.distance, t.distance};
+  if (t.kind != LightKind::Directional && t.attenuation != 1.0)
+    divisors = {c, t.distance, t.distance};
   const double sf = spot_factor;
   for (int i = 0; i < 3; ++i) {
     const Verdict va = judge({m.ambient[i], l_a[i]}, t.ambient_attenuation, {});
-    const Verdict vd = lit ? judge({m.diffuse[i], l_d[i], f, sf}, t.attenuation, divisors) : Verdict{};
-    const Verdict vs = lit ? judge({m.specular[i], l_s[i], g, sf}, t.attenuation, divisors) : Verdict{};
+    const Verdict vd =
+        lit ? judge({m.diffuse[i], l_d[i], f, sf}, t.attenuation, divisors) : Verdict{};
+    const Verdict vs =
+        lit ? judge({m.specular[i], l_s[i], g, sf}, t.attenuation, divisors) : Verdict{};
     if (va.flush) out.flush_ambient[i] = std::abs(t.ambient[i]);
     if (vd.flush) out.flush_diffuse[i] = std::abs(t.diffuse[i]);
     if (vs.flush) out.flush_specular[i] = std::abs(t.specular[i]);

@@ -11,9 +11,9 @@ enum class LightKind { Directional, Point, Spot };
 
 // The attenuation laws (specs' "attenuation"; docs/CONVENTIONS.md).
 enum class AttenuationLaw {
-  kInverseCD2,    // 1/(c·d²) (the slides)
-  kInverseCD,     // 1/(c·d)
-  kQuadratic,     // 1/(k_c + k_l·d + k_q·d²) (OpenGL's fixed function, most tutorials)
+  kInverseCD2,  // 1/(c·d²) (the slides)
+  kInverseCD,   // 1/(c·d)
+  kQuadratic,   // 1/(k_c + k_l·d + k_q·d²) (OpenGL's fixed function, most tutorials)
 };
 
 // How the host gives the spot cone's angles (specs' "cutoff_units"), which decides what a shader

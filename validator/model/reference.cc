@@ -41,10 +41,9 @@ void shade_common(const Conventions& conv, const Material& m, const glm::dvec3& 
     t.diffuse = gated(t.cone.in_cone, diffuse_term(m.diffuse, l_d, diffuse_cos, variant) * scale);
   if (variant.has(D::kSpecularMissing)) return;
   const double extra = variant.has(D::kSpecularTimesNdotl) ? std::max(0.0, t.n_dot_l) : 1.0;
-  t.specular =
-      gated(t.cone.in_cone,
-            specular_term(k_spec, l_spec, t.spec_cos, m.shininess, t.n_dot_l, variant) * scale *
-                extra);
+  t.specular = gated(
+      t.cone.in_cone,
+      specular_term(k_spec, l_spec, t.spec_cos, m.shininess, t.n_dot_l, variant) * scale * extra);
 }
 
 }  // namespace
@@ -197,14 +196,15 @@ SpotCone spot_cone(const Conventions& conv, const SpotLight& light, const glm::d
     double cutoff = light.cutoff;
     if (variant.has(D::kCutoffNotConverted)) cutoff = light.cutoff * 180.0 / std::numbers::pi;
     if (variant.has(D::kCutoffCosineAsAngle)) cutoff = std::cos(light.cutoff);
-    SpotCone cone = spot_cone(light.dir, l, cutoff, light.has_exponent ? light.exponent : 0.0,
-                              variant);
+    SpotCone cone =
+        spot_cone(light.dir, l, cutoff, light.has_exponent ? light.exponent : 0.0, variant);
     if (!light.has_exponent && cone.in_cone) cone.factor = 1.0;
     return cone;
   }
   SpotCone cone;
   cone.smooth = true;
-  const glm::dvec3 s = variant.has(D::kSpotDirNotNormalized) ? light.dir : glm::normalize(light.dir);
+  const glm::dvec3 s =
+      variant.has(D::kSpotDirNotNormalized) ? light.dir : glm::normalize(light.dir);
   cone.cos_angle = glm::dot(s, variant.has(D::kSpotDirSign) ? l : -l);
   cone.angle = std::acos(std::clamp(cone.cos_angle, -1.0, 1.0));
   const double cos_inner = std::cos(light.cutoff), cos_outer = std::cos(light.outer_cutoff);

@@ -135,9 +135,9 @@ struct SpotCone {
   double angle = 0.0;      // acos(cos_angle), radians
   double threshold = 0.0;  // what the test compares against: cutoff, or cutoff·π/180
   bool in_cone = true;
-  bool smooth = false;      // the smooth cone's ramp decides (no jump at its edge)
-  double intensity = 1.0;   // the smooth cone's ramp value (1 for a hard cone)
-  double factor = 1.0;  // the spot factor multiplying diffuse and specular; 0 outside
+  bool smooth = false;     // the smooth cone's ramp decides (no jump at its edge)
+  double intensity = 1.0;  // the smooth cone's ramp value (1 for a hard cone)
+  double factor = 1.0;     // the spot factor multiplying diffuse and specular; 0 outside
 };
 SpotCone spot_cone(const glm::dvec3& axis, const glm::dvec3& l, double cutoff, double exponent,
                    const Variant& variant = {});

@@ -89,7 +89,7 @@ struct SpotLight {
   glm::dvec3 ambient{0.0};  // added whenever the light is on: not attenuated, not cut by the cone
   glm::dvec3 diffuse{0.0};
   glm::dvec3 specular{0.0};
-  double attenuation = 1.0;  // c in 1/(c·d²), as for PointLight
+  double attenuation = 1.0;                              // c in 1/(c·d²), as for PointLight
   double constant = 1.0, linear = 0.0, quadratic = 0.0;  // as for PointLight
   // The smooth cone's outer half-angle (radians, > cutoff); `cutoff` is then the inner one.
   double outer_cutoff = 0.6;

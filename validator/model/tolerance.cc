@@ -255,9 +255,8 @@ void attenuation_errors(const Frame& f, const LightTerms& t, LightErrors& e) {
                ? 0.0
                : e.att * e.rel_law;
   e.aatt = t.ambient_attenuation;
-  const bool ambient_attenuated = f.conv.ambient_attenuated
-                                      ? !variant.has(D::kAmbientNotAttenuated)
-                                      : variant.has(D::kAttenuationOnAmbient);
+  const bool ambient_attenuated = f.conv.ambient_attenuated ? !variant.has(D::kAmbientNotAttenuated)
+                                                            : variant.has(D::kAttenuationOnAmbient);
   e.daatt = (t.kind != LightKind::Directional && ambient_attenuated) ? e.aatt * e.rel_law : 0.0;
 }
 
@@ -273,9 +272,9 @@ void smooth_spot_factor(const Frame& f, const SpotCone& cone, double dcos, Light
   const double dco = kU * std::abs(co) + std::sin(spot->outer_cutoff) * cfg.acos_floor;
   const double width = std::abs(ci - co);
   const double ramp = (cone.cos_angle - co) / (ci - co);
-  const double dramp = width > 0.0 ? (dcos + dco + std::abs(ramp) * (dci + dco)) / width +
-                                         4.0 * kU * std::abs(ramp)
-                                   : kInf;
+  const double dramp =
+      width > 0.0 ? (dcos + dco + std::abs(ramp) * (dci + dco)) / width + 4.0 * kU * std::abs(ramp)
+                  : kInf;
   e.sf_in = cone.intensity;
   e.dsf_in = dramp;
   if (spot->has_exponent && !f.variant.has(D::kSpotExponentMissing)) {
@@ -303,8 +302,7 @@ void spot_factor(const Frame& f, const LightTerms& t, LightErrors& e, Tolerance&
     e.near_edge = std::abs(cone.cos_angle - cone.threshold) <= margin;
   } else {
     const double dangle = acos_interval(cone.cos_angle, dcos);
-    const double margin =
-        safety * (dangle + 2.0 * kU * std::abs(cone.threshold)) + cfg.acos_floor;
+    const double margin = safety * (dangle + 2.0 * kU * std::abs(cone.threshold)) + cfg.acos_floor;
     e.near_edge = std::abs(cone.angle - cone.threshold) <= margin;
     // acos of a float that rounds past ±1 is undefined (NaN on llvmpipe): a shader that does
     // not clamp its argument may take either branch of the cone test there.
@@ -369,8 +367,7 @@ void term_bounds(const Frame& f, const LightTerms& t, const LightErrors& e, Term
   sums.delta_total += d_amb + d_diff + d_spec;
   sums.magnitude += glm::abs(t.ambient) + glm::abs(t.diffuse) + glm::abs(t.specular);
   sums.term_count += 3.0;
-  if (any_beyond_float(t.ambient) || any_beyond_float(t.diffuse) ||
-      any_beyond_float(t.specular)) {
+  if (any_beyond_float(t.ambient) || any_beyond_float(t.diffuse) || any_beyond_float(t.specular)) {
     out.out_of_range = true;
   }
 

@@ -91,10 +91,10 @@
 namespace fiatlux::model {
 
 struct ToleranceConfig {
-  double safety_factor = 4.0;          // multiplies every analytic δ (not the floors)
-  double absolute_floor = 1e-6;        // added to each component's bound
-  double acos_floor = 2e-4;            // radians, added to the cone test's angle margin
-  double position_ulps = 8.0;          // world position error, in u·|position|
+  double safety_factor = 4.0;    // multiplies every analytic δ (not the floors)
+  double absolute_floor = 1e-6;  // added to each component's bound
+  double acos_floor = 2e-4;      // radians, added to the cone test's angle margin
+  double position_ulps = 8.0;    // world position error, in u·|position|
   // The largest position magnitude a correct evaluation order may hold (tolerance() sets it from
   // the sample, the eye and the lights, in world and eye-relative frames): a shader may translate
   // to the eye first (view space, eye-relative lighting) and round there. 0: the operands alone.

@@ -44,10 +44,14 @@ nlohmann::json check_json(const check::CheckResult& r) {
     if (!t.skipped_reason.empty()) j["skipped_reason"] = t.skipped_reason;
     if (t.fit.worst) {
       const auto& w = *t.fit.worst;
-      j["worst"] = {{"probe", w.probe},   {"pixel", w.pixel},
-                    {"position", vec_json(w.p)}, {"normal", vec_json(w.n)},
-                    {"expected", vec_json(w.expected)}, {"got", vec_json(w.got)},
-                    {"bound", vec_json(w.bound)}, {"error_over_bound", num(w.ratio)}};
+      j["worst"] = {{"probe", w.probe},
+                    {"pixel", w.pixel},
+                    {"position", vec_json(w.p)},
+                    {"normal", vec_json(w.n)},
+                    {"expected", vec_json(w.expected)},
+                    {"got", vec_json(w.got)},
+                    {"bound", vec_json(w.bound)},
+                    {"error_over_bound", num(w.ratio)}};
       if (!t.worst_setting.empty()) j["worst"]["setting"] = t.worst_setting;
     } else {
       j["worst"] = nullptr;
@@ -64,42 +68,41 @@ nlohmann::json check_json(const check::CheckResult& r) {
                         {"fitted", fitted}};
       if (!d.closest.empty()) j["diagnosis"]["closest"] = d.closest;
       if (d.likely)
-        j["diagnosis"]["likely"] = {{"rule", d.likely->rule},
-                                    {"share", d.likely->share},
-                                    {"samples", d.likely->samples}};
+        j["diagnosis"]["likely"] = {
+            {"rule", d.likely->rule}, {"share", d.likely->share}, {"samples", d.likely->samples}};
     }
     terms.push_back(std::move(j));
   }
-  nlohmann::json out = {
-      {"verdict", check::verdict_name(r.verdict)},
-      {"lint", lint_json(r.lint.diagnostics)},
-      {"driver", lint_json(r.driver)},
-      {"terms", terms},
-      {"mistakes", r.mistakes},
-      {"notes", r.notes},
-      {"quality", r.quality},
-      {"scene", r.scene},
-      {"vertex_outputs",
-       [&] {
-         nlohmann::json v = nlohmann::json::array();
-         for (const auto& o : r.vertex_outputs) v.push_back({{"name", o.name}, {"holds", o.matches}});
-         return v;
-       }()},
-      {"jit", r.jit},
-      {"raster", r.raster},
-      {"renderer",
-       {{"backend", r.renderer.backend},
-        {"vendor", r.renderer.vendor},
-        {"renderer", r.renderer.renderer},
-        {"version", r.renderer.version}}},
-      {"timings",
-       {{"lint_ms", r.timings.lint_ms},
-        {"context_ms", r.timings.context_ms},
-        {"build_ms", r.timings.build_ms},
-        {"draw_ms", r.timings.draw_ms},
-        {"evaluate_ms", r.timings.evaluate_ms},
-        {"cost_ms", r.timings.cost_ms},
-        {"total_ms", r.timings.total_ms}}}};
+  nlohmann::json out = {{"verdict", check::verdict_name(r.verdict)},
+                        {"lint", lint_json(r.lint.diagnostics)},
+                        {"driver", lint_json(r.driver)},
+                        {"terms", terms},
+                        {"mistakes", r.mistakes},
+                        {"notes", r.notes},
+                        {"quality", r.quality},
+                        {"scene", r.scene},
+                        {"vertex_outputs",
+                         [&] {
+                           nlohmann::json v = nlohmann::json::array();
+                           for (const auto& o : r.vertex_outputs)
+                             v.push_back({{"name", o.name}, {"holds", o.matches}});
+                           return v;
+                         }()},
+                        {"jit", r.jit},
+                        {"raster", r.raster},
+                        {"renderer",
+                         {{"backend", r.renderer.backend},
+                          {"vendor", r.renderer.vendor},
+                          {"renderer", r.renderer.renderer},
+                          {"version", r.renderer.version}}},
+                        {"timings",
+                         {{"lint_ms", r.timings.lint_ms},
+                          {"context_ms", r.timings.context_ms},
+                          {"build_ms", r.timings.build_ms},
+                          {"draw_ms", r.timings.draw_ms},
+                          {"evaluate_ms", r.timings.evaluate_ms},
+                          {"cost_ms", r.timings.cost_ms},
+                          {"total_ms", r.timings.total_ms}}}};
   if (!r.error.empty()) out["error"] = r.error;
   if (auto c = cost_json(r.cost); !c.is_null()) out["cost"] = std::move(c);
   return out;
@@ -152,7 +155,8 @@ std::string text_with(const check::CheckResult& r, const TextStyle& style, const
     if (score)
       for (const auto& i : score->items)
         if (i.id == t.id) item = &i;
-    if (t.status != check::TermStatus::Skipped) (t.status == check::TermStatus::Pass ? pass : fail)++;
+    if (t.status != check::TermStatus::Skipped)
+      (t.status == check::TermStatus::Pass ? pass : fail)++;
     s += term_text(t, style, item);
   }
   for (const auto& n : r.notes) s += "note: " + visible_text(n) + "\n";

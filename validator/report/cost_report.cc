@@ -31,22 +31,21 @@ nlohmann::json cost_json(const check::ShaderCost& c) {
   if (!c.timed && c.vertex_spirv < 0 && c.spirv_error.empty()) return nullptr;
   nlohmann::json j = {{"informative", true}, {"scored", false}};
   if (c.timed) {
-    j["fragment"] = {{"wall_ms_per_mpixel", c.wall_ms_per_mpixel},
-                     {"query_ms_per_mpixel", c.query_ms_per_mpixel >= 0
-                                                 ? nlohmann::json(c.query_ms_per_mpixel)
-                                                 : nlohmann::json(nullptr)},
-                     {"pixels", c.pixels},
-                     {"width", c.width},
-                     {"height", c.height},
-                     {"repeats", c.repeats}};
+    j["fragment"] = {
+        {"wall_ms_per_mpixel", c.wall_ms_per_mpixel},
+        {"query_ms_per_mpixel", c.query_ms_per_mpixel >= 0 ? nlohmann::json(c.query_ms_per_mpixel)
+                                                           : nlohmann::json(nullptr)},
+        {"pixels", c.pixels},
+        {"width", c.width},
+        {"height", c.height},
+        {"repeats", c.repeats}};
   } else {
     j["fragment"] = nullptr;
     j["not_timed"] = c.not_timed;
   }
   if (c.vertex_spirv >= 0)
     j["spirv_instructions"] = {{"vertex", c.vertex_spirv}, {"fragment", c.fragment_spirv}};
-  else
-    j["spirv_error"] = c.spirv_error;
+  else j["spirv_error"] = c.spirv_error;
   return j;
 }
 

@@ -23,8 +23,8 @@ nlohmann::json test(const std::string& name, double score, double max_score, boo
 }
 
 std::string overall_output(const check::CheckResult& r, const Score& s) {
-  std::string out = "**fiatlux**: " + verdict_line(r, s) + ", scored " + scoring_words(s.rules) +
-                    ".\n";
+  std::string out =
+      "**fiatlux**: " + verdict_line(r, s) + ", scored " + scoring_words(s.rules) + ".\n";
   if (r.verdict == check::Verdict::Error) {
     out +=
         "\nThis is not a problem with your submission: the autograder could not render. "
@@ -59,7 +59,8 @@ nlohmann::json gradescope_json(const check::CheckResult& r, const ReportContext&
   tests.push_back(
       test("Lint", 0, 0, lint_ok,
            "*Checks the uniform names and types, the attributes and the stage interface against "
-           "the spec (no points of its own: the terms below are decided from the rendered output).*\n\n" +
+           "the spec (no points of its own: the terms below are decided from the rendered "
+           "output).*\n\n" +
                (findings.empty() ? "No findings.\n" : code_block(findings)),
            {"lint"}));
   if (r.verdict != check::Verdict::Error) {

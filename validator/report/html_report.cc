@@ -43,23 +43,20 @@ std::string header(const check::CheckResult& r, const ReportContext& c, const Sc
     if (t.status == check::TermStatus::Pass) ++pass;
   }
   std::string headline;
-  if (r.verdict == check::Verdict::Error)
-    headline = "The check could not run";
-  else if (!compile_errors(r).empty())
-    headline = "The shaders do not compile";
+  if (r.verdict == check::Verdict::Error) headline = "The check could not run";
+  else if (!compile_errors(r).empty()) headline = "The shaders do not compile";
   else if (r.lint.stopping() > 0)
     headline = "The harness cannot feed the shaders: nothing was rendered";
-  else if (pass == scored)
-    headline = "Every term matches the light model";
-  else
-    headline = std::to_string(pass) + " of " + std::to_string(scored) + " terms pass";
+  else if (pass == scored) headline = "Every term matches the light model";
+  else headline = std::to_string(pass) + " of " + std::to_string(scored) + " terms pass";
   char pct[16];
   std::snprintf(pct, sizeof pct, "%.0f", s.fraction() * 100.0);
   std::string h = "<header class=\"hero " + std::string(check::verdict_name(r.verdict)) +
-                  "\"><div class=\"badge\">" + verdict +
-                  "</div><div><h1>" + esc(headline) + "</h1>";
+                  "\"><div class=\"badge\">" + verdict + "</div><div><h1>" + esc(headline) +
+                  "</h1>";
   h += "<p class=\"score\">" + points_str(s.points) + " of " + points_str(s.max_points) +
-       " points</p><p class=\"rules\">scored " + esc(scoring_words(s.rules)) + "</p><div class=\"meter\" role=\"img\" aria-label=\"" + pct +
+       " points</p><p class=\"rules\">scored " + esc(scoring_words(s.rules)) +
+       "</p><div class=\"meter\" role=\"img\" aria-label=\"" + pct +
        " percent\"><span style=\"width:" + pct + "%\"></span></div>";
   h += "<p class=\"files\"><code>" + esc(base_name(c.vertex_path)) + "</code> + <code>" +
        esc(base_name(c.fragment_path)) + "</code> against <b>" + esc(c.spec_name) + "</b></p>";

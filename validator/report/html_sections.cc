@@ -73,8 +73,10 @@ std::string residual_figure(const std::vector<const check::PlotSeries*>& mine) {
   const std::string svg = residual_svg(*worst);
   if (svg.empty()) return "";
   return "<figure class=\"plot residual\" data-probe=\"" + esc(worst->probe) + "\">" + svg +
-         "<figcaption><b>Residual</b> of " + esc(worst->probe) + ": your luminance minus the "
-         "reference's against " + esc(plot_x_label(worst->x_quantity)) +
+         "<figcaption><b>Residual</b> of " + esc(worst->probe) +
+         ": your luminance minus the "
+         "reference's against " +
+         esc(plot_x_label(worst->x_quantity)) +
          "; the shape says what the code does differently (red: outside the tolerance)"
          "</figcaption></figure>";
 }
@@ -152,10 +154,11 @@ std::string difference_legend_svg() {
            "\" y1=\"16\" y2=\"20\" stroke=\"#5b6573\"/><text x=\"" + buf +
            "\" y=\"30\" text-anchor=\"middle\">" + labels[i] + "</text>";
   }
-  svg += "<text x=\"160\" y=\"44\" text-anchor=\"middle\">|difference| of the colour on "
-         "screen</text><rect x=\"10\" y=\"52\" width=\"10\" height=\"10\" rx=\"2\" fill=\"" +
-         css_hex(outline_colour()) +
-         "\"/><text x=\"25\" y=\"61\">outline: pixels outside the tolerance</text></svg>";
+  svg +=
+      "<text x=\"160\" y=\"44\" text-anchor=\"middle\">|difference| of the colour on "
+      "screen</text><rect x=\"10\" y=\"52\" width=\"10\" height=\"10\" rx=\"2\" fill=\"" +
+      css_hex(outline_colour()) +
+      "\"/><text x=\"25\" y=\"61\">outline: pixels outside the tolerance</text></svg>";
   return svg;
 }
 

@@ -118,10 +118,8 @@ PlotCounts plot_counts(const check::PlotSeries& s) {
   for (const auto& p : s.samples) {
     if (!p.decidable) continue;
     if (!p.pass) ++c.failed;
-    if (!finite(p.got))
-      ++c.not_finite;
-    else
-      ++c.drawn;
+    if (!finite(p.got)) ++c.not_finite;
+    else ++c.drawn;
   }
   return c;
 }
@@ -153,7 +151,8 @@ Drawn drawn_samples(const check::PlotSeries& s, const PlotOptions& o) {
 }
 
 // The frame's axes fitted to what is drawn; a scatter gets one square range for both.
-Frame fit_frame(const check::PlotSeries& s, const PlotOptions& o, const Drawn& drawn, bool scatter) {
+Frame fit_frame(const check::PlotSeries& s, const PlotOptions& o, const Drawn& drawn,
+                bool scatter) {
   Frame f;
   f.x.log = f.y.log = s.x_quantity == "distance";
   f.left = 52, f.right = o.width - 12.0, f.top = 26, f.bottom = o.height - 40.0;
@@ -205,8 +204,8 @@ std::string svg_open(const check::PlotSeries& s, const PlotOptions& o) {
 // The frame, its grid lines and their tick labels.
 std::string grid(const Frame& f) {
   const double left = f.left, right = f.right, top = f.top, bottom = f.bottom;
-  std::string svg = "<rect class=\"frame\" x=\"" + fmt("%.0f", left) + "\" y=\"" + fmt("%.0f", top) +
-                    "\" width=\"" + fmt("%.0f", right - left) + "\" height=\"" +
+  std::string svg = "<rect class=\"frame\" x=\"" + fmt("%.0f", left) + "\" y=\"" +
+                    fmt("%.0f", top) + "\" width=\"" + fmt("%.0f", right - left) + "\" height=\"" +
                     fmt("%.0f", bottom - top) + "\"/>";
   for (double t : f.x.ticks()) {
     const double px = f.x.map(t);

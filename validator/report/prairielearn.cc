@@ -74,15 +74,15 @@ nlohmann::json build(const check::CheckResult& r, const ReportContext& context,
       if (!plot.empty())
         images.push_back(image(term_title(item.id) + ": yours against the reference", plot));
     }
-    tests.push_back({{"name", term_title(item.id)},
-                     {"description", term_what(item.id)},
-                     {"points", item.points},
-                     {"max_points", item.max_points},
-                     {"message", cut(message, b.output_chars)},
-                     {"output", cut((item.passed ? "" : "points: " + score_note(item) + "\n") +
-                                        term_plain(*t),
-                                    b.output_chars)},
-                     {"images", images}});
+    tests.push_back(
+        {{"name", term_title(item.id)},
+         {"description", term_what(item.id)},
+         {"points", item.points},
+         {"max_points", item.max_points},
+         {"message", cut(message, b.output_chars)},
+         {"output", cut((item.passed ? "" : "points: " + score_note(item) + "\n") + term_plain(*t),
+                        b.output_chars)},
+         {"images", images}});
   }
   nlohmann::json images = nlohmann::json::array();
   if (options.images && b.top_images && !r.renders.empty()) {

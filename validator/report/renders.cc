@@ -54,8 +54,8 @@ Rgb8 outline_colour() { return {255, 64, 160}; }
 
 Rgb8 difference_colour(double delta) {
   // Stops of a perceptually ordered ramp (after matplotlib's viridis), at sqrt(|Δ|).
-  static const Rgb8 stops[] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98},
-                               {253, 231, 37}};
+  static const Rgb8 stops[] = {
+      {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
   const double t = std::sqrt(std::clamp(std::isfinite(delta) ? delta : 1.0, 0.0, 1.0)) * 4.0;
   const int i = std::min(3, static_cast<int>(t));
   return mix(stops[i], stops[i + 1], t - i);

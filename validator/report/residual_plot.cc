@@ -90,7 +90,8 @@ std::string residual_svg(const check::PlotSeries& s, const PlotOptions& o) {
          ")\">yours − reference</text>";
   std::string pass, fail;
   for (const auto& p : pts)
-    (p.pass ? pass : fail) += "<circle cx=\"" + f1(X(p.x)) + "\" cy=\"" + f1(Y(p.r)) + "\" r=\"1.6\"/>";
+    (p.pass ? pass : fail) +=
+        "<circle cx=\"" + f1(X(p.x)) + "\" cy=\"" + f1(Y(p.r)) + "\" r=\"1.6\"/>";
   svg += "<g class=\"dots got\">" + pass + "</g><g class=\"dots failed\">" + fail + "</g>";
   return svg + "</svg>";
 }

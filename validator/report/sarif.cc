@@ -44,14 +44,10 @@ nlohmann::json rule_json(const std::string& id, const std::string& summary,
 std::string escape_data(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '%')
-      out += "%25";
-    else if (c == '\r')
-      out += "%0D";
-    else if (c == '\n')
-      out += "%0A";
-    else
-      out += c;
+    if (c == '%') out += "%25";
+    else if (c == '\r') out += "%0D";
+    else if (c == '\n') out += "%0A";
+    else out += c;
   }
   return out;
 }
@@ -59,12 +55,9 @@ std::string escape_data(const std::string& s) {
 std::string escape_property(const std::string& s) {
   std::string out;
   for (char c : escape_data(s)) {
-    if (c == ':')
-      out += "%3A";
-    else if (c == ',')
-      out += "%2C";
-    else
-      out += c;
+    if (c == ':') out += "%3A";
+    else if (c == ',') out += "%2C";
+    else out += c;
   }
   return out;
 }

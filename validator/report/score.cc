@@ -71,9 +71,7 @@ ScoreItem decide(const check::TermResult& t, double w, const spec::Scoring& rule
   return item;
 }
 
-std::string pts(double p) {
-  return points_str(p) + (p == 1 ? " point" : " points");
-}
+std::string pts(double p) { return points_str(p) + (p == 1 ? " point" : " points"); }
 
 }  // namespace
 
@@ -89,10 +87,9 @@ const char* charge_name(Charge c) {
 
 const std::map<std::string, double>& default_term_points() {
   static const std::map<std::string, double> points = {
-      {"ambient", 1},  {"diffuse", 2},          {"specular", 2}, {"attenuation", 1},
-      {"spot", 2},     {"on_flags", 1},         {"normal_transform", 1},
-      {"sum", 1},      {"interpolation", 1},   {"elements", 1},
-      {"position", 1}};
+      {"ambient", 1},       {"diffuse", 2},  {"specular", 2},         {"attenuation", 1},
+      {"spot", 2},          {"on_flags", 1}, {"normal_transform", 1}, {"sum", 1},
+      {"interpolation", 1}, {"elements", 1}, {"position", 1}};
   return points;
 }
 
@@ -107,8 +104,8 @@ double partial_points(double weight, double fraction, const spec::Scoring& rules
   return std::clamp(p, 0.0, weight);
 }
 
-Score score_check(const check::CheckResult& result,
-                  const std::map<std::string, double>& overrides, const spec::Scoring& rules) {
+Score score_check(const check::CheckResult& result, const std::map<std::string, double>& overrides,
+                  const spec::Scoring& rules) {
   Score s;
   s.rules = rules;
   const auto site = charge_sites(result);
@@ -145,7 +142,8 @@ std::string score_note(const ScoreItem& item) {
   }
   if (item.partial) {
     char pct[32];
-    std::snprintf(pct, sizeof pct, "%.4g%%", item.decided ? 100.0 * item.within / item.decided : 0.0);
+    std::snprintf(pct, sizeof pct, "%.4g%%",
+                  item.decided ? 100.0 * item.within / item.decided : 0.0);
     s += " (partial credit: " + std::to_string(item.within) + " of " +
          std::to_string(item.decided) + " decided samples within tolerance, " + pct + ")";
   }

@@ -36,7 +36,7 @@ enum class Charge {
 const char* charge_name(Charge c);  // "pass", "mistake", "unexplained", "excused"
 
 struct ScoreItem {
-  std::string id;      // the term id
+  std::string id;  // the term id
   double points = 0;
   double max_points = 0;
   bool passed = false;  // the term passes (an excused term does not, though it keeps its points)

@@ -187,7 +187,8 @@ std::string verdict_line(const check::CheckResult& r, const Score& s) {
   const std::string pts = points_str(s.points) + " of " + points_str(s.max_points) + " points";
   if (r.verdict == check::Verdict::Error) return "the check could not run: " + r.error;
   if (!compile_errors(r).empty()) return "the shaders do not compile: " + pts;
-  if (r.lint.stopping() > 0) return "the harness cannot feed the shaders, nothing was rendered: " + pts;
+  if (r.lint.stopping() > 0)
+    return "the harness cannot feed the shaders, nothing was rendered: " + pts;
   int pass = 0, scored = 0;
   for (const auto& t : r.terms) {
     if (t.status == check::TermStatus::Skipped) continue;

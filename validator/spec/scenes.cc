@@ -13,7 +13,8 @@ Status load_scenes(const SpecReader& r, const nlohmann::json& scenes, Spec& spec
   for (auto it = scenes.begin(); it != scenes.end(); ++it) {
     const std::string sp = SpecReader::child(ptr, it.key());
     const auto& j = it.value();
-    if (auto s = r.check_keys(j, sp, {"description", "lights", "terms", "set"}, {"lights"}); !s) return s;
+    if (auto s = r.check_keys(j, sp, {"description", "lights", "terms", "set"}, {"lights"}); !s)
+      return s;
     Scene scene;
     scene.name = it.key();
     scene.where = r.key_location(sp);

@@ -30,7 +30,7 @@ struct Field {
   // setting a name the program lacks is harmless (glGetUniformLocation returns -1), and a correct
   // shader may not need it (a view-space shader never reads the eye position).
   bool required = false;
-  Location where;               // the field's object in the spec file
+  Location where;  // the field's object in the spec file
   // "constant": the shaders hard-code the quantity (shininess 32): no uniform (`name` is empty),
   // the value in `constant` (one number, or three for a colour); the reference uses it and the
   // probes do not sweep it. "fit": true (shininess only) has a failing specular term measure it.
@@ -84,7 +84,8 @@ std::optional<CutoffUnits> parse_cutoff_units(const std::string& name);  // null
 // The attenuation laws by their spec names ("inverse_c_d2", "inverse_c_d", "quadratic"), the law
 // itself the model's (model/kinds.h).
 const char* attenuation_law_name(model::AttenuationLaw law);
-std::optional<model::AttenuationLaw> parse_attenuation_law(const std::string& name);  // nullopt: unknown
+std::optional<model::AttenuationLaw> parse_attenuation_law(
+    const std::string& name);  // nullopt: unknown
 const std::vector<std::string>& attenuation_law_names();
 struct Conventions {
   bool dir_light_dir_toward_scene = true;  // l = −normalize(dir); false: l = normalize(dir)
@@ -103,7 +104,7 @@ struct Conventions {
   }
   bool ambient_attenuated = false;
   bool ambient_cut_by_cone = false;
-  bool final_clamp_allowed = true;  // the shader may clamp its colour to [0, 1]
+  bool final_clamp_allowed = true;    // the shader may clamp its colour to [0, 1]
   bool lights_in_view_space = false;  // "light_space": "view": positions and directions × view
   bool blinn_phong = false;           // "specular": "blinn_phong": n·h, not r·v
   bool global_ambient = false;        // "ambient": "global": one L_a (Spec::global_ambient)
@@ -111,18 +112,29 @@ struct Conventions {
 
 // Feeds the per-sample error bound (validator/model/tolerance.h documents the rule).
 struct Tolerance {
-  double safety_factor = 4.0;   // multiplies the analytic float32 bound
-  double absolute_floor = 1e-6; // per colour component
-  double acos_floor_rad = 2e-4; // acos has no precision guarantee: measured llvmpipe figure, doubled
+  double safety_factor = 4.0;    // multiplies the analytic float32 bound
+  double absolute_floor = 1e-6;  // per colour component
+  double acos_floor_rad =
+      2e-4;  // acos has no precision guarantee: measured llvmpipe figure, doubled
 };
 
 // How the host program names its uniforms (`fiatlux lint --host`): the wrapper functions that take
 // a uniform's name as their first string argument, besides glGetUniformLocation itself.
 struct HostConventions {
-  std::vector<std::string> uniform_setters = {
-      "setBool", "setInt",  "setUInt", "setFloat", "setVec2",       "setVec3",
-      "setVec4", "setMat2", "setMat3", "setMat4",  "setUniform",    "setUniformValue",
-      "getUniformLocation", "uniformLocation"};
+  std::vector<std::string> uniform_setters = {"setBool",
+                                              "setInt",
+                                              "setUInt",
+                                              "setFloat",
+                                              "setVec2",
+                                              "setVec3",
+                                              "setVec4",
+                                              "setMat2",
+                                              "setMat3",
+                                              "setMat4",
+                                              "setUniform",
+                                              "setUniformValue",
+                                              "getUniformLocation",
+                                              "uniformLocation"};
 };
 
 // A value "set" gives a uniform outside the model ("phong": 1, "mode": 3, "tint": [1, 1, 1]):
@@ -140,10 +152,9 @@ struct Scene {
   std::string description;
   std::vector<std::pair<LightKind, int>> lights;
   std::vector<std::string> terms;  // empty: every term its lights call for
-  std::vector<FixedUniform> set;  // "set": its own values, overriding the spec's
+  std::vector<FixedUniform> set;   // "set": its own values, overriding the spec's
   Location where;
 };
-
 
 // How points are taken (report/score.h says the arithmetic).
 struct Scoring {
@@ -161,17 +172,17 @@ struct Spec {
   std::string path;  // the file it was loaded from
   std::string name;
   std::string description;
-  std::vector<int> glsl_versions;       // accepted #version numbers
+  std::vector<int> glsl_versions;          // accepted #version numbers
   std::vector<std::string> glsl_profiles;  // accepted profiles ("core"); empty profile = core
   std::string vertex_file = "shader.vert";
   std::string fragment_file = "shader.frag";
-  std::vector<Field> attributes;   // semantics "position", "normal"
-  std::vector<Field> transforms;   // semantics "model", "view", "projection", "eye"
-  StructUniform material;          // semantics "ambient", "diffuse", "specular", "shininess"
-  std::vector<Light> lights;       // at most one entry per kind
+  std::vector<Field> attributes;  // semantics "position", "normal"
+  std::vector<Field> transforms;  // semantics "model", "view", "projection", "eye"
+  StructUniform material;         // semantics "ambient", "diffuse", "specular", "shininess"
+  std::vector<Light> lights;      // at most one entry per kind
   Conventions conventions;
   std::optional<Field> global_ambient;  // the scene's one ambient colour, when "ambient": "global"
-  std::vector<FixedUniform> set;  // "set": uniforms outside the model, given fixed values
+  std::vector<FixedUniform> set;        // "set": uniforms outside the model, given fixed values
   Tolerance tolerance;
   std::vector<std::string> accepted_variants;
   HostConventions host;

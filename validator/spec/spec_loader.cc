@@ -17,7 +17,6 @@ namespace {
 
 using nlohmann::json;
 
-
 bool is_identifier(const std::string& s) {
   static const std::regex re("[A-Za-z_][A-Za-z0-9_]*");
   return std::regex_match(s, re);
@@ -28,15 +27,30 @@ class Loader {
   Loader(const SpecReader& r, Spec& spec) : r_(r), spec_(spec) {}
 
   Status load(const json& root) {
-    if (auto s = r_.check_keys(root, "",
-                               {"$schema", "spec_version", "name", "description", "glsl", "files",
-                                "attributes", "transforms", "material", "lights", "conventions",
-                                "global_ambient",
-                                "tolerance", "accepted_variants", "host", "points", "scoring",
-                                "partial", "partial_round_to", "partial_rounding", "scenes",
-                                "set"},
-                               {"spec_version", "name", "glsl", "attributes", "transforms",
-                                "material", "lights"});
+    if (auto s = r_.check_keys(
+            root, "", {"$schema",
+                       "spec_version",
+                       "name",
+                       "description",
+                       "glsl",
+                       "files",
+                       "attributes",
+                       "transforms",
+                       "material",
+                       "lights",
+                       "conventions",
+                       "global_ambient",
+                       "tolerance",
+                       "accepted_variants",
+                       "host",
+                       "points",
+                       "scoring",
+                       "partial",
+                       "partial_round_to",
+                       "partial_rounding",
+                       "scenes",
+                       "set"},
+            {"spec_version", "name", "glsl", "attributes", "transforms", "material", "lights"});
         !s)
       return s;
     auto version = r_.get_int(root, "", "spec_version", 1, 1);
@@ -55,7 +69,8 @@ class Loader {
     }
     // The conventions decide which members the lights need: read them first.
     if (root.contains("conventions")) {
-      if (auto s = load_conventions(r_, root.at("conventions"), "/conventions", spec_); !s) return s;
+      if (auto s = load_conventions(r_, root.at("conventions"), "/conventions", spec_); !s)
+        return s;
     }
     if (auto s = fields(root.at("attributes"), "/attributes", {"position", "normal"},
                         spec_.attributes, /*attribute=*/true);
@@ -99,8 +114,9 @@ class Loader {
   // space, and see world space (lights in world space: the model matrix) or view space (the
   // modelview, or model and view). Lighting in view space needs no camera position.
   Status transforms(const json& j, const std::string& ptr) {
-    const std::vector<std::string> all = {"model", "view", "projection", "eye", "modelview", "mvp",
-                                          "view_projection", "normal_matrix", "view_normal_matrix"};
+    const std::vector<std::string> all = {
+        "model",           "view",          "projection",        "eye", "modelview", "mvp",
+        "view_projection", "normal_matrix", "view_normal_matrix"};
     std::vector<std::string> optional = all;
     if (!spec_.conventions.lights_in_view_space)
       optional.erase(std::find(optional.begin(), optional.end(), "eye"));
@@ -111,22 +127,25 @@ class Loader {
     const bool view = has("modelview") || (has("model") && has("view"));
     const bool lit = spec_.conventions.lights_in_view_space ? view : has("model");
     if (!clip || !lit)
-      return r_.error_at(ptr, !clip ? "the transforms do not take a vertex to clip space"
-                                    : spec_.conventions.lights_in_view_space
-                                          ? "lighting in view space needs \"modelview\", or "
-                                            "\"model\" and \"view\""
-                                          : "lighting in world space needs \"model\"",
+      return r_.error_at(ptr,
+                         !clip ? "the transforms do not take a vertex to clip space"
+                         : spec_.conventions.lights_in_view_space
+                             ? "lighting in view space needs \"modelview\", or "
+                               "\"model\" and \"view\""
+                             : "lighting in world space needs \"model\"",
                          "give \"model\", \"view\" and \"projection\", or the products the "
                          "program takes (\"modelview\", \"mvp\", \"view_projection\")");
     for (const auto& f : spec_.transforms) {
       const bool normal = f.semantic == "normal_matrix" || f.semantic == "view_normal_matrix";
       const bool ok = f.semantic == "eye" ? f.type == GlslType::Vec3
-                      : normal ? f.type == GlslType::Mat3 || f.type == GlslType::Mat4
-                               : f.type == GlslType::Mat4;
+                      : normal            ? f.type == GlslType::Mat3 || f.type == GlslType::Mat4
+                                          : f.type == GlslType::Mat4;
       if (!ok)
         return r_.error_at(SpecReader::child(SpecReader::child(ptr, f.semantic), "type"),
                            "the model needs \"" + f.semantic + "\" to be a " +
-                               (f.semantic == "eye" ? "vec3" : normal ? "mat3 or a mat4" : "mat4") +
+                               (f.semantic == "eye" ? "vec3"
+                                : normal            ? "mat3 or a mat4"
+                                                    : "mat4") +
                                ", not a " + glsl_type_name(f.type));
     }
     return ok_status();
@@ -136,13 +155,15 @@ class Loader {
   Status global_ambient(const json& root) {
     if (spec_.conventions.global_ambient != root.contains("global_ambient")) {
       return spec_.conventions.global_ambient
-                 ? r_.error_at("", "\"conventions\": {\"ambient\": \"global\"} needs a top-level "
-                                   "\"global_ambient\" uniform",
+                 ? r_.error_at("",
+                               "\"conventions\": {\"ambient\": \"global\"} needs a top-level "
+                               "\"global_ambient\" uniform",
                                "for example \"global_ambient\": {\"name\": \"ambientLight\", "
                                "\"type\": \"vec3\"}")
-                 : r_.error_at("/global_ambient",
-                               "\"global_ambient\" needs \"conventions\": {\"ambient\": \"global\"}",
-                               "remove it, or set the convention");
+                 : r_.error_at(
+                       "/global_ambient",
+                       "\"global_ambient\" needs \"conventions\": {\"ambient\": \"global\"}",
+                       "remove it, or set the convention");
     }
     if (root.contains("global_ambient")) {
       auto f = field(root.at("global_ambient"), "/global_ambient", "global_ambient", false);
@@ -193,8 +214,8 @@ class Loader {
 
   Status files(const json& j, const std::string& ptr) {
     if (auto s = r_.check_keys(j, ptr, {"vertex", "fragment"}, {}); !s) return s;
-    for (auto [key, dest] : {std::pair{"vertex", &spec_.vertex_file},
-                             std::pair{"fragment", &spec_.fragment_file}}) {
+    for (auto [key, dest] :
+         {std::pair{"vertex", &spec_.vertex_file}, std::pair{"fragment", &spec_.fragment_file}}) {
       if (!j.contains(key)) continue;
       auto v = r_.get_string(j, ptr, key);
       if (!v) return v.error();
@@ -278,8 +299,9 @@ class Loader {
       if (auto s = r_.check_keys(j, ptr, keys, {"constant"}); !s) return s.error();
       return constant_field(j, ptr, m);
     }
-    auto f = field(j, ptr, sem, false,
-                   colour ? std::vector<std::string>{"scale", "times"} : std::vector<std::string>{});
+    auto f =
+        field(j, ptr, sem, false,
+              colour ? std::vector<std::string>{"scale", "times"} : std::vector<std::string>{});
     if (!f) return f;
     if (j.contains("scale")) {
       auto sc = r_.get_number(j, ptr, "scale", 0.0, 1e30);
@@ -317,8 +339,9 @@ class Loader {
                std::all_of(c.begin(), c.end(), [](const json& x) { return x.is_number(); })) {
       for (const auto& x : c) v.push_back(x.get<double>());
     } else {
-      return r_.error_at(cp, std::string("\"") + m.semantic + "\" needs a constant " +
-                                 (vec ? "colour: a number or three" : "number"),
+      return r_.error_at(cp,
+                         std::string("\"") + m.semantic + "\" needs a constant " +
+                             (vec ? "colour: a number or three" : "number"),
                          vec ? "for example [0.5, 0.5, 0.5]" : "for example 32");
     }
     for (double x : v)
@@ -416,8 +439,9 @@ class Loader {
       if (!j.contains(key)) continue;
       Light light;
       light.kind = kind;
-      if (auto s = struct_uniform(j.at(key), SpecReader::child(ptr, key), required_members(kind, spec_.conventions),
-                                  light.uniform, /*allow_array=*/true);
+      if (auto s = struct_uniform(j.at(key), SpecReader::child(ptr, key),
+                                  required_members(kind, spec_.conventions), light.uniform,
+                                  /*allow_array=*/true);
           !s)
         return s;
       spec_.lights.push_back(std::move(light));
@@ -441,8 +465,8 @@ std::string syntax_message(const std::string& what) {
 
 const std::vector<std::string>& scored_term_ids() {
   static const std::vector<std::string> ids = {
-      "ambient", "diffuse", "specular", "attenuation", "spot", "on_flags", "normal_transform",
-      "sum",     "interpolation", "elements", "position"};
+      "ambient",          "diffuse", "specular",      "attenuation", "spot",    "on_flags",
+      "normal_transform", "sum",     "interpolation", "elements",    "position"};
   return ids;
 }
 

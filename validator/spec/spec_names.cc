@@ -34,8 +34,7 @@ Status unique_members(const std::vector<Field>& fields, const std::string& owner
 
 // The top-level uniform names a struct contributes: its instance name, or, flat, each member's
 // (a shared colour once), and each "times" uniform once.
-void struct_names(const StructUniform& u,
-                         std::vector<std::pair<std::string, Location>>& names) {
+void struct_names(const StructUniform& u, std::vector<std::pair<std::string, Location>>& names) {
   std::vector<std::string> seen;
   auto once = [&](const std::string& n, const Location& at) {
     if (std::find(seen.begin(), seen.end(), n) != seen.end()) return;
@@ -61,7 +60,8 @@ Status unique_names(const Spec& spec) {
         !s)
       return s;
   std::vector<std::pair<std::string, Location>> names;
-  if (spec.global_ambient) names.emplace_back(spec.global_ambient->name, spec.global_ambient->where);
+  if (spec.global_ambient)
+    names.emplace_back(spec.global_ambient->name, spec.global_ambient->where);
   for (const auto& f : spec.transforms) names.emplace_back(f.name, f.where);
   struct_names(spec.material, names);
   for (const auto& l : spec.lights) {

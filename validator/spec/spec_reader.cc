@@ -79,8 +79,7 @@ Expected<std::string> SpecReader::get_string(const nlohmann::json& obj, const st
                                              const std::string& key) const {
   const auto& v = obj.at(key);
   if (!v.is_string()) {
-    return error_at(child(ptr, key),
-                    "\"" + key + "\" must be a string, found " + type_name(v));
+    return error_at(child(ptr, key), "\"" + key + "\" must be a string, found " + type_name(v));
   }
   auto s = v.get<std::string>();
   if (s.empty()) return error_at(child(ptr, key), "\"" + key + "\" must not be empty");
@@ -91,14 +90,12 @@ Expected<int> SpecReader::get_int(const nlohmann::json& obj, const std::string& 
                                   const std::string& key, int min, int max) const {
   const auto& v = obj.at(key);
   if (!v.is_number_integer()) {
-    return error_at(child(ptr, key),
-                    "\"" + key + "\" must be an integer, found " + type_name(v));
+    return error_at(child(ptr, key), "\"" + key + "\" must be an integer, found " + type_name(v));
   }
   auto n = v.get<long long>();
   if (n < min || n > max) {
-    return error_at(child(ptr, key), "\"" + key + "\" is " + std::to_string(n) +
-                                         ", outside " + std::to_string(min) + " to " +
-                                         std::to_string(max));
+    return error_at(child(ptr, key), "\"" + key + "\" is " + std::to_string(n) + ", outside " +
+                                         std::to_string(min) + " to " + std::to_string(max));
   }
   return static_cast<int>(n);
 }
@@ -121,8 +118,8 @@ Expected<bool> SpecReader::get_bool(const nlohmann::json& obj, const std::string
                                     const std::string& key) const {
   const auto& v = obj.at(key);
   if (!v.is_boolean()) {
-    return error_at(child(ptr, key), "\"" + key + "\" must be true or false, found " +
-                                         type_name(v));
+    return error_at(child(ptr, key),
+                    "\"" + key + "\" must be true or false, found " + type_name(v));
   }
   return v.get<bool>();
 }

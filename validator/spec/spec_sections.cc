@@ -48,23 +48,23 @@ std::string convention_reason(const Conventions& c, const std::string& message) 
 
 Status load_conventions(const SpecReader& r, const json& j, const std::string& ptr, Spec& spec) {
   if (auto s = r.check_keys(j, ptr,
-                             {"directional_dir", "spot_dir", "cutoff_units", "cutoff", "cone",
-                              "attenuation", "ambient_attenuated", "ambient_cut_by_cone",
-                              "final_clamp", "light_space", "specular", "ambient"},
-                             {});
+                            {"directional_dir", "spot_dir", "cutoff_units", "cutoff", "cone",
+                             "attenuation", "ambient_attenuated", "ambient_cut_by_cone",
+                             "final_clamp", "light_space", "specular", "ambient"},
+                            {});
       !s)
     return s;
   auto& c = spec.conventions;
-  auto choice = [&](const char* key, std::vector<std::string> choices,
-                    auto&& apply) -> Status {
+  auto choice = [&](const char* key, std::vector<std::string> choices, auto&& apply) -> Status {
     if (!j.contains(key)) return ok_status();
     auto v = r.get_choice(j, ptr, key, choices);
     if (!v) return v.error();
     apply(*v);
     return ok_status();
   };
-  if (auto s = choice("directional_dir", {"toward_scene", "toward_light"},
-                      [&](const std::string& v) { c.dir_light_dir_toward_scene = v == "toward_scene"; });
+  if (auto s =
+          choice("directional_dir", {"toward_scene", "toward_light"},
+                 [&](const std::string& v) { c.dir_light_dir_toward_scene = v == "toward_scene"; });
       !s)
     return s;
   if (auto s = choice("spot_dir", {"away_from_light"}, [&](const std::string&) {}); !s) return s;
@@ -108,14 +108,12 @@ Status load_conventions(const SpecReader& r, const json& j, const std::string& p
 }
 
 Status load_tolerance(const SpecReader& r, const json& j, const std::string& ptr, Spec& spec) {
-  if (auto s = r.check_keys(j, ptr, {"safety_factor", "absolute_floor", "acos_floor_rad"}, {});
-      !s)
+  if (auto s = r.check_keys(j, ptr, {"safety_factor", "absolute_floor", "acos_floor_rad"}, {}); !s)
     return s;
   auto& t = spec.tolerance;
-  for (auto [key, dest, lo, hi] :
-       {std::tuple{"safety_factor", &t.safety_factor, 1.0, 1000.0},
-        std::tuple{"absolute_floor", &t.absolute_floor, 0.0, 0.1},
-        std::tuple{"acos_floor_rad", &t.acos_floor_rad, 0.0, 0.1}}) {
+  for (auto [key, dest, lo, hi] : {std::tuple{"safety_factor", &t.safety_factor, 1.0, 1000.0},
+                                   std::tuple{"absolute_floor", &t.absolute_floor, 0.0, 0.1},
+                                   std::tuple{"acos_floor_rad", &t.acos_floor_rad, 0.0, 0.1}}) {
     if (!j.contains(key)) continue;
     auto v = r.get_number(j, ptr, key, lo, hi);
     if (!v) return v.error();
@@ -128,9 +126,8 @@ Status load_variants(const SpecReader& r, const json& j, const std::string& ptr,
   if (!j.is_array()) return r.error_at(ptr, "\"accepted_variants\" must be an array of ids");
   for (size_t i = 0; i < j.size(); ++i) {
     const std::string ip = ptr + "/" + std::to_string(i);
-    if (!j[i].is_string() ||
-        std::find(kAcceptedVariantIds.begin(), kAcceptedVariantIds.end(), j[i]) ==
-            kAcceptedVariantIds.end()) {
+    if (!j[i].is_string() || std::find(kAcceptedVariantIds.begin(), kAcceptedVariantIds.end(),
+                                       j[i]) == kAcceptedVariantIds.end()) {
       std::string list;
       for (const auto& v : kAcceptedVariantIds) list += (list.empty() ? "" : ", ") + v;
       return r.error_at(ip, "unknown accepted variant " + j[i].dump(), "known: " + list);
@@ -151,7 +148,7 @@ Status load_host(const SpecReader& r, const json& j, const std::string& ptr, Spe
   for (size_t i = 0; i < list.size(); ++i) {
     if (!list[i].is_string() || !is_c_identifier(list[i].get<std::string>()))
       return r.error_at(sp + "/" + std::to_string(i), "a uniform setter is a C++ function name",
-                         "for example \"setVec3\" (no class, no parentheses)");
+                        "for example \"setVec3\" (no class, no parentheses)");
     spec.host.uniform_setters.push_back(list[i].get<std::string>());
   }
   return ok_status();
@@ -195,7 +192,8 @@ Status load_scoring(const SpecReader& r, const json& root, Spec& spec) {
     if (!v) return v.error();
     spec.scoring.rounding = *v;
   }
-  const bool rounding_given = root.contains("partial_round_to") || root.contains("partial_rounding");
+  const bool rounding_given =
+      root.contains("partial_round_to") || root.contains("partial_rounding");
   if (rounding_given && spec.scoring.partial != "samples")
     return r.error_at(root.contains("partial_round_to") ? "/partial_round_to" : "/partial_rounding",
                       "partial credit's rounding needs \"partial\": \"samples\"",
@@ -206,7 +204,8 @@ Status load_scoring(const SpecReader& r, const json& root, Spec& spec) {
 Status load_set(const SpecReader& r, const nlohmann::json& j, const std::string& ptr,
                 std::vector<FixedUniform>& out) {
   if (auto s = r.expect_object(j, ptr); !s) return s;
-  static const std::regex identifier("[A-Za-z_][A-Za-z0-9_]*(\\[[0-9]+\\])?(\\.[A-Za-z_][A-Za-z0-9_]*)*");
+  static const std::regex identifier(
+      "[A-Za-z_][A-Za-z0-9_]*(\\[[0-9]+\\])?(\\.[A-Za-z_][A-Za-z0-9_]*)*");
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string vp = SpecReader::child(ptr, it.key());
     FixedUniform f;
@@ -222,7 +221,8 @@ Status load_set(const SpecReader& r, const nlohmann::json& j, const std::string&
     } else if (v.is_number()) {
       f.value = {v.get<double>()};
     } else if (v.is_array() && !v.empty() && v.size() <= 4 &&
-               std::all_of(v.begin(), v.end(), [](const nlohmann::json& x) { return x.is_number(); })) {
+               std::all_of(v.begin(), v.end(),
+                           [](const nlohmann::json& x) { return x.is_number(); })) {
       for (const auto& x : v) f.value.push_back(x.get<double>());
     } else {
       return r.error_at(vp, "a fixed uniform's value is a number, a bool or up to 4 numbers",

@@ -19,7 +19,8 @@ void main() { gl_Position = vec4(position, 1.0); }
 TEST(Cost, SpirvCountsGrowWithTheShadersWork) {
   const auto vs = file("a.vert", kVs);
   ShaderCost small, big;
-  count_spirv(vs, file("a.frag", "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n"),
+  count_spirv(vs,
+              file("a.frag", "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n"),
               small);
   count_spirv(vs, file("b.frag", R"(#version 330 core
 uniform vec3 a;
@@ -29,7 +30,8 @@ void main() {
   float s = pow(max(dot(n, vec3(0.0, 0.0, 1.0)), 0.0), 16.0);
   c = vec4(n * s + cross(n, a), 1.0);
 }
-)"), big);
+)"),
+              big);
   EXPECT_TRUE(small.spirv_error.empty()) << small.spirv_error;
   EXPECT_GT(small.vertex_spirv, 0);
   EXPECT_EQ(small.vertex_spirv, big.vertex_spirv);  // the same vertex stage

@@ -23,7 +23,7 @@ struct Opinion {
 };
 
 Opinion ask(const std::string& fragment_text, bool second_opinion = true,
-           gl::BackendKind backend = gl::BackendKind::Auto) {
+            gl::BackendKind backend = gl::BackendKind::Auto) {
   const std::string dir = std::string(FIATLUX_SOURCE_DIR) + "/shaders/reference/";
   auto spec = spec::load_spec(std::string(FIATLUX_SOURCE_DIR) + "/specs/cse167.json");
   EXPECT_TRUE(spec.ok());
@@ -80,7 +80,8 @@ TEST(DriverOpinion, WhatOnlyGlslangRejectsIsSaid) {
 TEST(DriverOpinion, NotAskedForLintErrorsThatCompile) {
   // A misnamed uniform compiles in glslang: nothing to ask the driver about, nothing said.
   std::string f = reference_frag();
-  for (std::size_t at; (at = f.find("pointLight")) != std::string::npos;) f.replace(at, 10, "pointLite");
+  for (std::size_t at; (at = f.find("pointLight")) != std::string::npos;)
+    f.replace(at, 10, "pointLite");
   const auto o = ask(f);
   EXPECT_GT(o.result.lint.errors(), 0);
   EXPECT_EQ(o.result.verdict, Verdict::Fail);
@@ -102,7 +103,8 @@ TEST(DriverOpinion, ADriverThatAcceptsIsNamedWithTheAdvice) {
   EXPECT_TRUE(o.accepts);
   EXPECT_FALSE(o.rejects);
   bool advice = false;
-  for (const auto& n : o.result.notes) advice |= n.find("fix the errors above") != std::string::npos;
+  for (const auto& n : o.result.notes)
+    advice |= n.find("fix the errors above") != std::string::npos;
   EXPECT_TRUE(advice);
 }
 

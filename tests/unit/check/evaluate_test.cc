@@ -111,9 +111,7 @@ void separates_every_pair(const model::Conventions& conventions, bool only_new) 
   }
 }
 
-TEST(Catalogue, TheProbesSeparateEveryPairThatIsNotEquivalent) {
-  separates_every_pair({}, false);
-}
+TEST(Catalogue, TheProbesSeparateEveryPairThatIsNotEquivalent) { separates_every_pair({}, false); }
 
 TEST(Catalogue, EachConventionsProbesSeparateItsOwnMistakes) {
   for (const auto& [name, c] : convention_sets()) {
@@ -164,9 +162,9 @@ TEST(Catalogue, CoversEveryIdOfTheModel) {
 TEST(Score, AcceptedVariantPassesWithANote) {
   const auto spec = default_spec();
   const auto probes = all_probes();
-  auto terms = score_terms(spec, observe(probes, {model::Variant::of(
-                                                     model::Deviation::kSpecularGatedByNdotl)}),
-                           eval_settings(spec));
+  auto terms = score_terms(
+      spec, observe(probes, {model::Variant::of(model::Deviation::kSpecularGatedByNdotl)}),
+      eval_settings(spec));
   bool noted = false;
   for (const auto& t : terms) {
     EXPECT_NE(t.status, TermStatus::Fail) << t.id;

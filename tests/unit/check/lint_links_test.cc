@@ -30,9 +30,14 @@ TEST(LintLinks, AFindingLinksOnlyToTheFailingTermsItsUniformFeeds) {
   CheckResult r;
   auto& sink = r.lint.diagnostics;
   sink.report({Severity::Warning, "uniform-missing", {"f.frag", 1, 1}, "no eye", "", "eye"});
-  sink.report({Severity::Error, "uniform-misspelled", {"f.frag", 30, 5}, "atten", "",
+  sink.report({Severity::Error,
+               "uniform-misspelled",
+               {"f.frag", 30, 5},
+               "atten",
+               "",
                "pointLight.attenuation"});
-  sink.report({Severity::Error, "uniform-unknown", {"f.frag", 8, 1}, "mode reads zero", "", "mode"});
+  sink.report(
+      {Severity::Error, "uniform-unknown", {"f.frag", 8, 1}, "mode reads zero", "", "mode"});
   sink.report({Severity::Warning, "compile-warning", {"f.frag", 9, 1}, "no subject"});
   r.terms = {term("ambient", TermStatus::Fail), term("specular", TermStatus::Fail),
              term("attenuation", TermStatus::Fail), term("diffuse", TermStatus::Pass)};

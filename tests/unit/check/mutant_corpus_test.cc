@@ -36,7 +36,8 @@ struct Case {
 
 void scan(const fs::path& corpus, const std::string& prefix, const std::string& spec,
           std::vector<Case>& out) {
-  static const std::regex mutant(R"(// fiatlux-mutant: term=(\w+) mistake=(\w+)(?: likely=(\w+))?(?: fitted=(\w+))?)");
+  static const std::regex mutant(
+      R"(// fiatlux-mutant: term=(\w+) mistake=(\w+)(?: likely=(\w+))?(?: fitted=(\w+))?)");
   static const std::regex correct(R"(// fiatlux-correct: .*?(variant=(\w+))?\s*$)");
   for (const auto& e : fs::directory_iterator(corpus)) {
     if (!e.is_directory() || !fs::exists(e.path() / "shader.frag")) continue;
@@ -89,10 +90,11 @@ class CorpusSummary : public ::testing::Environment {
  public:
   void TearDown() override {
     if (tally.mutants + tally.correct == 0) return;
-    std::printf("mutant corpus: %d/%d mutants detected, %d/%d named right, %d/%d correct variant "
-                "runs passing\n",
-                tally.detected, tally.mutants, tally.named, tally.mutants, tally.correct_pass,
-                tally.correct);
+    std::printf(
+        "mutant corpus: %d/%d mutants detected, %d/%d named right, %d/%d correct variant "
+        "runs passing\n",
+        tally.detected, tally.mutants, tally.named, tally.mutants, tally.correct_pass,
+        tally.correct);
   }
 };
 const auto* const kEnv = ::testing::AddGlobalTestEnvironment(new CorpusSummary);
@@ -132,7 +134,8 @@ TEST_P(Mutants, FailsTheStatedTermWithTheStatedMistake) {
                         << term->diagnosis->explanation;
     const auto& likely = term->diagnosis ? term->diagnosis->likely : std::nullopt;
     const std::string got = likely ? likely->rule : "";
-    EXPECT_EQ(got, c.likely) << c.term << ": " << (term->diagnosis ? term->diagnosis->explanation : "");
+    EXPECT_EQ(got, c.likely) << c.term << ": "
+                             << (term->diagnosis ? term->diagnosis->explanation : "");
     if (!c.fitted.empty()) {
       ASSERT_TRUE(term->diagnosis.has_value());
       EXPECT_TRUE(term->diagnosis->fitted.count(c.fitted))
@@ -171,9 +174,8 @@ TEST_P(CorrectVariants, PassEveryTerm) {
   if (r.verdict == Verdict::Error) GTEST_SKIP() << "backend unavailable: " << r.error;
   ++tally.correct;
   for (const auto& t : r.terms)
-    EXPECT_NE(t.status, TermStatus::Fail)
-        << t.id << ": " << t.fit.failed << " samples failed"
-        << (t.diagnosis ? "; " + t.diagnosis->explanation : "");
+    EXPECT_NE(t.status, TermStatus::Fail) << t.id << ": " << t.fit.failed << " samples failed"
+                                          << (t.diagnosis ? "; " + t.diagnosis->explanation : "");
   EXPECT_EQ(r.verdict, Verdict::Pass);
   if (!c.variant.empty()) {
     bool noted = false;
@@ -205,8 +207,8 @@ INSTANTIATE_TEST_SUITE_P(
                        ::testing::Values(gl::BackendKind::Egl, gl::BackendKind::OSMesa),
                        ::testing::Values(Quality::Quick, Quality::Standard, Quality::Thorough)),
     [](const auto& p) {
-      return std::get<0>(p.param).name + "_" + gl::backend_kind_name(std::get<1>(p.param)) +
-             "_" + quality_name(std::get<2>(p.param));
+      return std::get<0>(p.param).name + "_" + gl::backend_kind_name(std::get<1>(p.param)) + "_" +
+             quality_name(std::get<2>(p.param));
     });
 
 class ThoroughMutants : public ::testing::TestWithParam<Case> {};

@@ -101,7 +101,8 @@ INSTANTIATE_TEST_SUITE_P(
 // rendering; on one thread such a pair then makes no GL context at all.
 TEST(Parallel, OnOneThreadALintFailureMakesNoContext) {
   for (bool parallel : {false, true}) {
-    const auto r = check_pair("tests/lint/cases/compile_error", "shader.vert", "shader.frag", parallel);
+    const auto r =
+        check_pair("tests/lint/cases/compile_error", "shader.vert", "shader.frag", parallel);
     EXPECT_EQ(r.verdict, Verdict::Fail) << parallel;
     EXPECT_GT(r.lint.stopping(), 0) << parallel;
     EXPECT_EQ(r.jit, "") << "nothing was rendered";

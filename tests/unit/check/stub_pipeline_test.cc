@@ -65,7 +65,8 @@ struct Lit {
   glm::vec3 color() const {
     glm::vec3 out(0.0f);
     if (u.on("dirLight.on"))
-      out += ambient("dirLight") + diffuse_specular(glm::normalize(-u.v3("dirLight.dir")), "dirLight");
+      out +=
+          ambient("dirLight") + diffuse_specular(glm::normalize(-u.v3("dirLight.dir")), "dirLight");
     for (const std::string light : {"pointLight", "spotLight"}) {
       if (!u.on(light + ".on")) continue;
       const glm::vec3 to = u.v3(light + ".pos") - p;
@@ -166,7 +167,8 @@ TEST(StubPipeline, UnclampedDiffuseFailsTheClampAndIsNamed) {
   const auto r = check_on_stub(Mistake::DiffuseUnclamped);
   EXPECT_EQ(r.verdict, Verdict::Fail);
   bool named = false;
-  for (const auto& t : r.terms) named |= t.status == TermStatus::Fail && names(t, "diffuse_unclamped");
+  for (const auto& t : r.terms)
+    named |= t.status == TermStatus::Fail && names(t, "diffuse_unclamped");
   EXPECT_TRUE(named);
 }
 

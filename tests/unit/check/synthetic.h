@@ -71,7 +71,8 @@ inline harness::ProbeResult synthesize(const probes::Probe& p, const Hypothesis&
 }
 
 // Each probe observed as `h` would draw it.
-inline std::vector<Observation> observe(const std::vector<probes::Probe>& probes, const Hypothesis& h) {
+inline std::vector<Observation> observe(const std::vector<probes::Probe>& probes,
+                                        const Hypothesis& h) {
   std::vector<Observation> obs;
   for (const auto& p : probes) {
     Observation o;

@@ -47,8 +47,8 @@ TEST(Source, RejectsBadFilesWithTheirNameAndPosition) {
 
 TEST(Strings, Utf8Validation) {
   EXPECT_EQ(first_invalid_utf8("plain"), std::string::npos);
-  EXPECT_EQ(first_invalid_utf8("\xc0\xaf"), 0u);          // overlong '/'
-  EXPECT_EQ(first_invalid_utf8("ab\xed\xa0\x80"), 2u);    // a surrogate
+  EXPECT_EQ(first_invalid_utf8("\xc0\xaf"), 0u);        // overlong '/'
+  EXPECT_EQ(first_invalid_utf8("ab\xed\xa0\x80"), 2u);  // a surrogate
   EXPECT_EQ(first_invalid_utf8("\xf0\x9f\x92\xa1"), std::string::npos);
 }
 

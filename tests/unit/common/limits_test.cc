@@ -54,8 +54,8 @@ TEST(Limits, JsonDepthSkipsStrings) {
   using limits::json_depth_exceeded;
   EXPECT_FALSE(json_depth_exceeded("[\"[[[[{{{{\"]", 1));
   EXPECT_FALSE(json_depth_exceeded("[\"\\\"[[[[\"]", 1));  // an escaped quote does not end it
-  EXPECT_EQ(json_depth_exceeded("[\"\\\\\"[", 1), 5u);      // an escaped backslash does
-  EXPECT_FALSE(json_depth_exceeded("]]]]}}}}[", 1));        // stray closers do not go below 0
+  EXPECT_EQ(json_depth_exceeded("[\"\\\\\"[", 1), 5u);     // an escaped backslash does
+  EXPECT_FALSE(json_depth_exceeded("]]]]}}}}[", 1));       // stray closers do not go below 0
 }
 
 TEST(Limits, JsonDepthOfAHostileInputIsFoundWithoutRecursion) {

@@ -19,9 +19,10 @@ std::string line(const std::string& text, int number) {
 }
 
 TEST(Stages, SplitsAtTheMarkersKeepingLineNumbers) {
-  const SourceFile f{"both.shader",
-                     "// shared comment\n#shader vertex\n#version 330 core\nvoid main() {}\n"
-                     "  #shader   fragment\n#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1); }\n"};
+  const SourceFile f{
+      "both.shader",
+      "// shared comment\n#shader vertex\n#version 330 core\nvoid main() {}\n"
+      "  #shader   fragment\n#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1); }\n"};
   auto s = split_stages(f);
   ASSERT_TRUE(s.ok()) << s.error().format();
   EXPECT_EQ(s->vertex.path, "both.shader");

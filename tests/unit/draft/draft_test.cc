@@ -50,7 +50,8 @@ std::map<std::string, std::string> names(const json& s) {
     for (auto& [k, v] : l.at("members").items()) out["lights." + kind + "." + k] = v.at("name");
     if (l.contains("array")) {
       out["lights." + kind + ".size"] = std::to_string(l.at("array").at("size").get<int>());
-      if (l.at("array").contains("count")) out["lights." + kind + ".count"] = l.at("array").at("count").at("name");
+      if (l.at("array").contains("count"))
+        out["lights." + kind + ".count"] = l.at("array").at("count").at("name");
     }
   }
   return out;
@@ -96,8 +97,10 @@ TEST(Draft, LearnOpenGLWithoutLikeReadsTheConventions) {
   EXPECT_EQ(c.at("directional_dir"), "toward_scene");
   EXPECT_EQ(c.at("specular"), "phong");
   // Every convention not read from a name is said to be a guess.
-  for (const char* key : {"cutoff_units", "ambient_attenuated", "ambient_cut_by_cone", "directional_dir", "specular"})
-    EXPECT_TRUE(any_note(d.guesses, std::string("conventions.") + key)) << key << "\n" << all(d.guesses);
+  for (const char* key :
+       {"cutoff_units", "ambient_attenuated", "ambient_cut_by_cone", "directional_dir", "specular"})
+    EXPECT_TRUE(any_note(d.guesses, std::string("conventions.") + key)) << key << "\n"
+                                                                        << all(d.guesses);
   EXPECT_TRUE(spec::parse_spec("draft.json", d.spec.dump(2)));
 }
 
@@ -133,9 +136,11 @@ std::string subst(std::string s, const std::map<std::string, std::string>& m) {
 }
 
 TEST(Draft, SynonymsMapAndLooseOnesAreGuesses) {
-  const std::string vert = subst(kVert, {{"%POS%", "inPosition"}, {"%NORMAL%", "inNormal"},
-                                         {"%VU%", "uniform mat4 uModel; uniform mat4 uView; uniform mat4 P;"},
-                                         {"%GLPOS%", "P * uView * uModel * vec4(inPosition, 1.0)"}});
+  const std::string vert =
+      subst(kVert, {{"%POS%", "inPosition"},
+                    {"%NORMAL%", "inNormal"},
+                    {"%VU%", "uniform mat4 uModel; uniform mat4 uView; uniform mat4 P;"},
+                    {"%GLPOS%", "P * uView * uModel * vec4(inPosition, 1.0)"}});
   const std::string frag = R"(#version 330 core
 in vec3 p; in vec3 nn;
 uniform vec3 cameraPos;
@@ -176,27 +181,37 @@ std::string frag_with(const std::string& decls, const std::string& body = "") {
          "\nout vec4 c;\nvoid main() { vec3 r = p + nn;\n" + body + "\nc = vec4(r, 1.0); }\n";
 }
 std::string plain_vert() {
-  return subst(kVert, {{"%POS%", "position"}, {"%NORMAL%", "normal"},
+  return subst(kVert, {{"%POS%", "position"},
+                       {"%NORMAL%", "normal"},
                        {"%VU%", "uniform mat4 model; uniform mat4 view; uniform mat4 projection;"},
                        {"%GLPOS%", "projection * view * model * vec4(position, 1.0)"}});
 }
-const char* kMaterial = "uniform struct { vec3 ambient; vec3 diffuse; vec3 specular; float shininess; } material;";
-const char* kDir = "uniform struct { vec3 dir; vec3 ambient; vec3 diffuse; vec3 specular; } dirLight;";
+const char* kMaterial =
+    "uniform struct { vec3 ambient; vec3 diffuse; vec3 specular; float shininess; } material;";
+const char* kDir =
+    "uniform struct { vec3 dir; vec3 ambient; vec3 diffuse; vec3 specular; } dirLight;";
 
 TEST(Draft, TypeMismatchesAreNotMappedAndSaySo) {
-  const std::string vert = subst(kVert, {{"%POS%", "position"}, {"%NORMAL%", "normal"},
-                                         {"%VU%", "uniform mat4 model; uniform mat3 view; uniform mat4 projection;"},
-                                         {"%GLPOS%", "projection * mat4(view) * model * vec4(position, 1.0)"}});
+  const std::string vert =
+      subst(kVert, {{"%POS%", "position"},
+                    {"%NORMAL%", "normal"},
+                    {"%VU%", "uniform mat4 model; uniform mat3 view; uniform mat4 projection;"},
+                    {"%GLPOS%", "projection * mat4(view) * model * vec4(position, 1.0)"}});
   const std::string frag = frag_with(
       std::string("uniform vec3 eye;\n") +
-      "uniform struct { vec3 ambient; vec3 diffuse; vec3 specular; int shininess; } material;\n" + kDir);
+      "uniform struct { vec3 ambient; vec3 diffuse; vec3 specular; int shininess; } material;\n" +
+      kDir);
   auto d = draft_spec(reflect(vert, frag), {});
   EXPECT_FALSE(d.complete());
   EXPECT_TRUE(any_note(d.missing, "transforms.view")) << all(d.missing);
   EXPECT_TRUE(any_note(d.missing, "material.shininess")) << all(d.missing);
-  EXPECT_TRUE(any_note(d.unmapped, "uniform view (mat3) — named like the view matrix, but the model needs a mat4, not a mat3"))
+  EXPECT_TRUE(any_note(
+      d.unmapped,
+      "uniform view (mat3) — named like the view matrix, but the model needs a mat4, not a mat3"))
       << all(d.unmapped);
-  EXPECT_TRUE(any_note(d.unmapped, "material.shininess (int) — named like the shininess member, but the model needs a float"))
+  EXPECT_TRUE(any_note(
+      d.unmapped,
+      "material.shininess (int) — named like the shininess member, but the model needs a float"))
       << all(d.unmapped);
 }
 
@@ -205,7 +220,8 @@ TEST(Draft, ArraysOfLightsWithACount) {
       std::string("uniform vec3 eye;\n") + kMaterial +
       "\nstruct P { vec3 pos; vec3 ambient; vec3 diffuse; vec3 specular; float attenuation; };\n"
       "uniform P lights[8];\nuniform int nrPointLights;\n"
-      "struct S { vec3 pos; vec3 dir; float cosCutoff; float spotExponent; vec3 ambient; vec3 diffuse; "
+      "struct S { vec3 pos; vec3 dir; float cosCutoff; float spotExponent; vec3 ambient; vec3 "
+      "diffuse; "
       "vec3 specular; float attenuation; };\nuniform S spots[2];\nuniform int numSpots;\n");
   auto d = draft_spec(reflect(plain_vert(), frag), {});
   ASSERT_TRUE(d.complete()) << all(d.missing);
@@ -222,11 +238,14 @@ TEST(Draft, ArraysOfLightsWithACount) {
 }
 
 TEST(Draft, AStructThatIsNoLightIsNotMapped) {
-  const std::string frag = frag_with(std::string("uniform vec3 eye;\n") + kMaterial + "\n" + kDir +
-                                     "\nuniform struct { vec3 color; float density; } fog;\nuniform float time;");
+  const std::string frag =
+      frag_with(std::string("uniform vec3 eye;\n") + kMaterial + "\n" + kDir +
+                "\nuniform struct { vec3 color; float density; } fog;\nuniform float time;");
   auto d = draft_spec(reflect(plain_vert(), frag), {});
   ASSERT_TRUE(d.complete()) << all(d.missing);
-  EXPECT_TRUE(any_note(d.unmapped, "uniform fog (struct) — a struct with no position, direction or cutoff member is no light"))
+  EXPECT_TRUE(any_note(
+      d.unmapped,
+      "uniform fog (struct) — a struct with no position, direction or cutoff member is no light"))
       << all(d.unmapped);
   EXPECT_TRUE(any_note(d.unmapped, "uniform time (float) — no semantic")) << all(d.unmapped);
   const auto s = json::parse(d.spec.dump());
@@ -235,28 +254,35 @@ TEST(Draft, AStructThatIsNoLightIsNotMapped) {
 }
 
 TEST(Draft, AmbiguousNamesAreReportedAsGuesses) {
-  const std::string frag = frag_with(std::string("uniform vec3 camPos;\nuniform vec3 eye;\n") + kMaterial + "\n" + kDir +
-                                     "\nuniform struct { vec3 pos; vec3 ambient; vec3 diffuse; vec3 specular; float attenuation; } lampA;"
-                                     "\nuniform struct { vec3 pos; vec3 ambient; vec3 diffuse; vec3 specular; float attenuation; } pointLight;");
+  const std::string frag =
+      frag_with(std::string("uniform vec3 camPos;\nuniform vec3 eye;\n") + kMaterial + "\n" + kDir +
+                "\nuniform struct { vec3 pos; vec3 ambient; vec3 diffuse; vec3 specular; float "
+                "attenuation; } lampA;"
+                "\nuniform struct { vec3 pos; vec3 ambient; vec3 diffuse; vec3 specular; float "
+                "attenuation; } pointLight;");
   auto d = draft_spec(reflect(plain_vert(), frag), {});
   ASSERT_TRUE(d.complete()) << all(d.missing);
   const auto n = names(json::parse(d.spec.dump()));
   EXPECT_EQ(n.at("transforms.eye"), "eye");  // the semantic's own name beats a synonym
   EXPECT_TRUE(any_note(d.guesses, "transforms.eye is 'eye', not 'camPos'")) << all(d.guesses);
   EXPECT_EQ(n.at("lights.point"), "pointLight");  // the name that says its kind
-  EXPECT_TRUE(any_note(d.guesses, "two point lights: took 'pointLight', left out 'lampA'")) << all(d.guesses);
+  EXPECT_TRUE(any_note(d.guesses, "two point lights: took 'pointLight', left out 'lampA'"))
+      << all(d.guesses);
   EXPECT_TRUE(any_note(d.unmapped, "uniform camPos (vec3)")) << all(d.unmapped);
-  EXPECT_TRUE(any_note(d.unmapped, "uniform lampA (struct) — a second point light")) << all(d.unmapped);
+  EXPECT_TRUE(any_note(d.unmapped, "uniform lampA (struct) — a second point light"))
+      << all(d.unmapped);
 }
 
 TEST(Draft, AnUnmappableSolutionSaysWhatIsMissing) {
-  const std::string vert = subst(kVert, {{"%POS%", "vin"}, {"%NORMAL%", "stuff"}, {"%VU%", "uniform mat4 mvp;"},
+  const std::string vert = subst(kVert, {{"%POS%", "vin"},
+                                         {"%NORMAL%", "stuff"},
+                                         {"%VU%", "uniform mat4 mvp;"},
                                          {"%GLPOS%", "mvp * vec4(vin, 1.0)"}});
   const std::string frag = frag_with("uniform vec3 tint;", "r *= tint;");
   auto d = draft_spec(reflect(vert, frag), {});
   EXPECT_FALSE(d.complete());
-  for (const char* what : {"transforms.model", "transforms.view", "transforms.projection", "transforms.eye",
-                           "material:", "lights:"})
+  for (const char* what : {"transforms.model", "transforms.view", "transforms.projection",
+                           "transforms.eye", "material:", "lights:"})
     EXPECT_TRUE(any_note(d.missing, what)) << what << "\n" << all(d.missing);
   // The two vec3 inputs at locations 0 and 1 are taken as position and normal, as guesses.
   EXPECT_TRUE(any_note(d.guesses, "attributes.position is 'vin'")) << all(d.guesses);
@@ -265,9 +291,9 @@ TEST(Draft, AnUnmappableSolutionSaysWhatIsMissing) {
 }
 
 TEST(Draft, GlobalAmbientWhenTheLightsHaveNone) {
-  const std::string frag = frag_with(
-      std::string("uniform vec3 eye;\nuniform vec3 ambientLight;\n") + kMaterial +
-      "\nuniform struct { vec3 direction; vec3 diffuse; vec3 specular; } sun;");
+  const std::string frag =
+      frag_with(std::string("uniform vec3 eye;\nuniform vec3 ambientLight;\n") + kMaterial +
+                "\nuniform struct { vec3 direction; vec3 diffuse; vec3 specular; } sun;");
   auto d = draft_spec(reflect(plain_vert(), frag), {});
   ASSERT_TRUE(d.complete()) << all(d.missing);
   const auto s = json::parse(d.spec.dump());
@@ -281,9 +307,12 @@ TEST(Draft, FormatSpecIsTheBundledStyleAndTheSameJson) {
   auto d = draft_files("shaders/reference", "cse167");
   const std::string text = format_spec(d.spec);
   EXPECT_EQ(json::parse(text), json::parse(d.spec.dump()));
-  EXPECT_NE(text.find("\"position\": { \"name\": \"position\", \"type\": \"vec3\", \"location\": 0 }"),
-            std::string::npos) << text;
-  EXPECT_NE(text.find("\"versions\": [330, 400, 410, 420, 430, 440, 450, 460]"), std::string::npos) << text;
+  EXPECT_NE(
+      text.find("\"position\": { \"name\": \"position\", \"type\": \"vec3\", \"location\": 0 }"),
+      std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\"versions\": [330, 400, 410, 420, 430, 440, 450, 460]"), std::string::npos)
+      << text;
   EXPECT_TRUE(spec::parse_spec("draft.json", text));
 }
 

@@ -64,8 +64,8 @@ BatchDraw draw_for(ProgramId program, int d) {
     value.data.insert(value.data.end(), {static_cast<float>(k), static_cast<float>(d), -1.5f,
                                          1.0f / static_cast<float>(k + 1)});
   }
-  pos.data.insert(pos.data.end(), {1.0f, pixel_centre_ndc(2, kH), 0.0f});  // right edge
-  pos.data.insert(pos.data.end(), {pixel_centre_ndc(3, kW), 1.0f, 0.0f});  // top edge
+  pos.data.insert(pos.data.end(), {1.0f, pixel_centre_ndc(2, kH), 0.0f});   // right edge
+  pos.data.insert(pos.data.end(), {pixel_centre_ndc(3, kW), 1.0f, 0.0f});   // top edge
   pos.data.insert(pos.data.end(), {-1.0f, pixel_centre_ndc(1, kH), 0.0f});  // left edge
   pos.data.insert(pos.data.end(), {pixel_centre_ndc(5, kW), -1.0f, 0.0f});  // bottom edge
   for (int e = 0; e < 4; ++e) value.data.insert(value.data.end(), {99.0f, 99.0f, 99.0f, 99.0f});
@@ -105,8 +105,7 @@ TEST_P(GlBatch, TilesGiveWhatEachDrawGivesAlone) {
       if (k == 2 * kW + kW - 1 || k == (kH - 1) * kW + 3 || k == kW || k == 5) continue;
       if (d == 3 || k % 2 != static_cast<int>(d % 2))
         EXPECT_EQ(t.attachments[0][i], -7.0f) << "draw " << d << " pixel " << k;
-      else
-        EXPECT_EQ(t.attachments[0][i], static_cast<float>(k) + 0.25f * static_cast<float>(d));
+      else EXPECT_EQ(t.attachments[0][i], static_cast<float>(k) + 0.25f * static_cast<float>(d));
     }
   }
   EXPECT_TRUE((*tiled)[3].readback.feedback.empty());
@@ -133,7 +132,8 @@ TEST_P(GlBatch, DrawsOfManyPointsTakeSeveralRounds) {
   ASSERT_TRUE(alone.ok()) << alone.error().message;
   ASSERT_TRUE(tiled.ok()) << tiled.error().message;
   for (size_t d = 0; d < draws.size(); ++d) {
-    EXPECT_TRUE(same_floats((*alone)[d].readback.attachments[0], (*tiled)[d].readback.attachments[0]))
+    EXPECT_TRUE(
+        same_floats((*alone)[d].readback.attachments[0], (*tiled)[d].readback.attachments[0]))
         << "draw " << d;
     EXPECT_TRUE(same_floats((*alone)[d].readback.feedback, (*tiled)[d].readback.feedback)) << d;
     EXPECT_EQ((*tiled)[d].readback.feedback.size(), draws[d].call.vertex_count * 7) << d;

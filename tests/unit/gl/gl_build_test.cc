@@ -63,8 +63,8 @@ TEST_P(GlContext, IndexedTrianglesWithAndWithoutDepthTest) {
   call.width = call.height = 16;
   call.vertex_count = 8;
   call.inputs = {
-      VertexInput{0, 3, {-1, -1, 0.5f, 1, -1, 0.5f, 1, 0.5f, 0.5f, -1, 0.5f, 0.5f,  // far
-                         -1, -1, -0.5f, 0, -1, -0.5f, 0, 1, -0.5f, -1, 1, -0.5f}},  // near
+      VertexInput{0, 3, {-1, -1, 0.5f,  1, -1, 0.5f,  1, 0.5f, 0.5f,  -1, 0.5f, 0.5f,     // far
+                         -1, -1, -0.5f, 0, -1, -0.5f, 0, 1,    -0.5f, -1, 1,    -0.5f}},  // near
       VertexInput{1, 3, {0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0}},
   };
   call.indices = {4, 5, 6, 4, 6, 7, 0, 1, 2, 0, 2, 3};
@@ -78,15 +78,15 @@ TEST_P(GlContext, IndexedTrianglesWithAndWithoutDepthTest) {
   call.depth_test = true;
   Expected<Readback> r = backend_->draw(call);
   ASSERT_TRUE(r.ok()) << r.error().message;
-  EXPECT_EQ(pixel(*r, 3, 4), red);     // near quad in front
-  EXPECT_EQ(pixel(*r, 12, 4), green);  // only the far quad
-  EXPECT_EQ(pixel(*r, 3, 14), red);    // near quad above the far one
-  EXPECT_EQ(pixel(*r, 12, 14), clear); // nothing there
+  EXPECT_EQ(pixel(*r, 3, 4), red);      // near quad in front
+  EXPECT_EQ(pixel(*r, 12, 4), green);   // only the far quad
+  EXPECT_EQ(pixel(*r, 3, 14), red);     // near quad above the far one
+  EXPECT_EQ(pixel(*r, 12, 14), clear);  // nothing there
 
   call.depth_test = false;
   r = backend_->draw(call);
   ASSERT_TRUE(r.ok()) << r.error().message;
-  EXPECT_EQ(pixel(*r, 3, 4), green);   // drawn last, no depth test
+  EXPECT_EQ(pixel(*r, 3, 4), green);  // drawn last, no depth test
   EXPECT_EQ(pixel(*r, 3, 14), red);
 }
 
@@ -121,8 +121,8 @@ void main() { o = v_color; }
 }
 
 TEST_P(GlContext, MissingFeedbackVaryingRelinksWithoutFeedback) {
-  ProgramBuild b = backend_->build_program(
-      source(kGoodVs, kGoodFs, {"gl_Position", "no_such_output"}));
+  ProgramBuild b =
+      backend_->build_program(source(kGoodVs, kGoodFs, {"gl_Position", "no_such_output"}));
   ASSERT_TRUE(b.ok) << b.link_log;
   EXPECT_TRUE(b.feedback_dropped);
   EXPECT_TRUE(b.feedback_components.empty());
@@ -211,7 +211,7 @@ TEST(GlCreate, DestroyingOtherBackendsLeavesOneWorking) {
     ASSERT_TRUE(p.ok);
     EXPECT_EQ(draw_with(**other, p.id), before);
     EXPECT_EQ(draw_with(kept, kept_program.id), before);  // interleaved
-  }  // `other` destroyed here
+  }                                                       // `other` destroyed here
   EXPECT_EQ(draw_with(kept, kept_program.id), before);
 }
 

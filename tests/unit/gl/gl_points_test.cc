@@ -58,9 +58,14 @@ ProgramSource points_source() {
 
 // value.y cycles through these; they must pass through a flat varying and readback unchanged.
 const std::vector<float>& specials() {
-  static const std::vector<float> v = {
-      std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
-      -std::numeric_limits<float>::infinity(), -0.0f, 0.0f, 1e30f, -1e-30f, 2.5f};
+  static const std::vector<float> v = {std::numeric_limits<float>::quiet_NaN(),
+                                       std::numeric_limits<float>::infinity(),
+                                       -std::numeric_limits<float>::infinity(),
+                                       -0.0f,
+                                       0.0f,
+                                       1e30f,
+                                       -1e-30f,
+                                       2.5f};
   return v;
 }
 
@@ -75,12 +80,12 @@ DrawCall points_call(ProgramId program) {
   call.vertex_count = static_cast<size_t>(kW * kH);
   VertexInput pos{0, 3, {}}, value{1, 4, {}};
   for (int k = 0; k < kW * kH; ++k) {
-    pos.data.insert(pos.data.end(), {pixel_centre_ndc(k % kW, kW), pixel_centre_ndc(k / kW, kH),
-                                     0.0f});
-    value.data.insert(value.data.end(),
-                      {static_cast<float>(k), specials()[static_cast<size_t>(k) % 8],
-                       -(static_cast<float>(k) / 4.0f + 1.0f),
-                       1.1f + static_cast<float>(k) / 100.0f});
+    pos.data.insert(pos.data.end(),
+                    {pixel_centre_ndc(k % kW, kW), pixel_centre_ndc(k / kW, kH), 0.0f});
+    value.data.insert(
+        value.data.end(),
+        {static_cast<float>(k), specials()[static_cast<size_t>(k) % 8],
+         -(static_cast<float>(k) / 4.0f + 1.0f), 1.1f + static_cast<float>(k) / 100.0f});
   }
   call.inputs = {pos, value};
   return call;
@@ -164,8 +169,8 @@ TEST_P(GlPoints, FeedbackCapturesPositionAndVec3WhileStillRasterising) {
   for (size_t k = 0; k < call.vertex_count; ++k) {
     const float* pos = &call.inputs[0].data[k * 3];
     const float* val = &call.inputs[1].data[k * 4];
-    expected.insert(expected.end(), {pos[0], pos[1], pos[2], 1.0f, val[0] * 2.0f, val[1] * 2.0f,
-                                     val[2] * 2.0f});
+    expected.insert(expected.end(),
+                    {pos[0], pos[1], pos[2], 1.0f, val[0] * 2.0f, val[1] * 2.0f, val[2] * 2.0f});
   }
   EXPECT_TRUE(same_floats(r->feedback, expected));
   // GL_RASTERIZER_DISCARD stays off: the colour is drawn in the same pass.

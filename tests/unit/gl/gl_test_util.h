@@ -100,9 +100,9 @@ inline ::testing::AssertionResult same_floats(const std::vector<float>& a,
   }
   for (size_t k = 0; k < a.size(); ++k) {
     if (!same_float(a[k], b[k])) {
-      return ::testing::AssertionFailure() << "element " << k << ": " << a[k] << " (0x" << std::hex
-                                           << bits(a[k]) << ") vs " << b[k] << " (0x"
-                                           << bits(b[k]) << ")";
+      return ::testing::AssertionFailure()
+             << "element " << k << ": " << a[k] << " (0x" << std::hex << bits(a[k]) << ") vs "
+             << b[k] << " (0x" << bits(b[k]) << ")";
     }
   }
   return ::testing::AssertionSuccess();

@@ -64,7 +64,7 @@ class GlUniforms : public BackendTest {
     ProgramSource s;
     s.vertex_text = kEchoVs;
     s.fragment_text = kEchoFs;
-    s.feedback_varyings = {"gl_Position", "e_scalars", "e_vec2", "e_vec3", "e_vec4",
+    s.feedback_varyings = {"gl_Position", "e_scalars", "e_vec2",  "e_vec3",   "e_vec4",
                            "e_mat3",      "e_mat4",    "e_light", "e_weights"};
     return program("echo", s);
   }
@@ -109,8 +109,8 @@ TEST_P(GlUniforms, EveryValueTypeRoundTrips) {
   EXPECT_TRUE(
       backend_->set_uniform(id, "weights", floats(ValueType::Float, {11.0f, 12.0f, 13.0f}, 3)));
 
-  std::vector<float> expected = {1.0f, -7.0f, 0.1f, 0.0f, -1e30f, 2.0f, 3.0f, -0.0f, 5.0f,
-                                 6.0f, 7.0f,  8.0f, 9.5f};
+  std::vector<float> expected = {1.0f,  -7.0f, 0.1f, 0.0f, -1e30f, 2.0f, 3.0f,
+                                 -0.0f, 5.0f,  6.0f, 7.0f, 8.0f,   9.5f};
   expected.insert(expected.end(), m3.begin(), m3.end());  // column-major in, column-major out
   expected.insert(expected.end(), m4.begin(), m4.end());
   expected.insert(expected.end(), {0.5f, 0.25f, 0.125f, 42.0f, 11.0f, 12.0f, 13.0f, -3.0f});

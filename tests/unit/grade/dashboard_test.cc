@@ -45,7 +45,8 @@ TEST(Dashboard, ThePageHoldsTheSummarysFiguresAndEscapesNames) {
   std::map<std::string, StudentLinks> links = {{"bob", {"bob/report.html", "bob/explain.html"}},
                                                {"cy <b>", {"cy <b>/report.txt", ""}}};
   const std::string page = dashboard_html(j, links);
-  EXPECT_NE(page.find("data-mistake=\"attenuation_linear\" data-students=\"2\""), std::string::npos);
+  EXPECT_NE(page.find("data-mistake=\"attenuation_linear\" data-students=\"2\""),
+            std::string::npos);
   EXPECT_NE(page.find("class=\"errored\" data-name=\"di\""), std::string::npos);
   EXPECT_NE(page.find("timed out after 10 s"), std::string::npos);
   EXPECT_NE(page.find("<a href=\"bob/report.html\">bob</a>"), std::string::npos);
@@ -59,28 +60,54 @@ TEST(Dashboard, ThePageHoldsTheSummarysFiguresAndEscapesNames) {
 
 nlohmann::json student_record() {
   nlohmann::json terms = nlohmann::json::array();
-  terms.push_back({{"id", "attenuation"}, {"status", "fail"}, {"samples", 2048},
-                   {"decidable", 2048}, {"failed", 2048}, {"undecidable", 0}, {"misplaced", 0},
-                   {"probes", {"attenuation.c_0.25"}}, {"notes", nlohmann::json::array()},
-                   {"worst", {{"probe", "attenuation.c_0.25"}, {"pixel", 630},
-                              {"position", {0.1, 1.5, -1.9}}, {"expected", {0.0592, 0.0638, 0.0371}},
-                              {"got", {0.2655, 0.268, 0.1706}}, {"bound", {1.8e-6, 1.8e-6, 1.5e-6}},
-                              {"error_over_bound", 114000.0}}},
-                   {"diagnosis", {{"mistake", "attenuation_linear"},
-                                  {"explanation", "your light falls off as 1/(c d)"},
-                                  {"fitted", {{"attenuation_exponent", 1.0}}}}}});
-  terms.push_back({{"id", "sum"}, {"status", "fail"}, {"decidable", 1022}, {"failed", 550},
+  terms.push_back({{"id", "attenuation"},
+                   {"status", "fail"},
+                   {"samples", 2048},
+                   {"decidable", 2048},
+                   {"failed", 2048},
+                   {"undecidable", 0},
+                   {"misplaced", 0},
+                   {"probes", {"attenuation.c_0.25"}},
+                   {"notes", nlohmann::json::array()},
+                   {"worst",
+                    {{"probe", "attenuation.c_0.25"},
+                     {"pixel", 630},
+                     {"position", {0.1, 1.5, -1.9}},
+                     {"expected", {0.0592, 0.0638, 0.0371}},
+                     {"got", {0.2655, 0.268, 0.1706}},
+                     {"bound", {1.8e-6, 1.8e-6, 1.5e-6}},
+                     {"error_over_bound", 114000.0}}},
+                   {"diagnosis",
+                    {{"mistake", "attenuation_linear"},
+                     {"explanation", "your light falls off as 1/(c d)"},
+                     {"fitted", {{"attenuation_exponent", 1.0}}}}}});
+  terms.push_back({{"id", "sum"},
+                   {"status", "fail"},
+                   {"decidable", 1022},
+                   {"failed", 550},
                    {"probes", {"sum.all_lights"}}});
   nlohmann::json items = nlohmann::json::array();
-  items.push_back({{"id", "attenuation"}, {"points", 0}, {"max_points", 1}, {"passed", false},
-                   {"charge", "mistake"}, {"mistakes", {"attenuation_linear"}},
+  items.push_back({{"id", "attenuation"},
+                   {"points", 0},
+                   {"max_points", 1},
+                   {"passed", false},
+                   {"charge", "mistake"},
+                   {"mistakes", {"attenuation_linear"}},
                    {"note", "mistake `attenuation_linear` charged here: 0 of 1 point"}});
-  items.push_back({{"id", "sum"}, {"points", 1}, {"max_points", 1}, {"passed", false},
-                   {"charge", "excused"}, {"charged_under", "attenuation"},
+  items.push_back({{"id", "sum"},
+                   {"points", 1},
+                   {"max_points", 1},
+                   {"passed", false},
+                   {"charge", "excused"},
+                   {"charged_under", "attenuation"},
                    {"note", "fails because of `attenuation_linear`, charged under Attenuation"}});
-  return {{"submission", "bob"}, {"verdict", "fail"}, {"score", 1}, {"max_score", 2},
+  return {{"submission", "bob"},
+          {"verdict", "fail"},
+          {"score", 1},
+          {"max_score", 2},
           {"scoring", {{"mode", "per_mistake"}, {"partial", "none"}}},
-          {"terms", terms}, {"score_items", items}};
+          {"terms", terms},
+          {"score_items", items}};
 }
 
 TEST(Explain, EachPointWithItsProbesSamplesMistakeAndRule) {

@@ -20,7 +20,9 @@ namespace fiatlux::grade {
 namespace {
 
 // ESC ] 0 ; title BEL, then C1 CSI (U+009B as UTF-8) "31m", DEL, and a formula.
-const std::string kHostile = "#include \"\x1b]0;pwned\x07\" \xc2\x9b" "31m\x7f =cmd|' /C calc'!A0";
+const std::string kHostile =
+    "#include \"\x1b]0;pwned\x07\" \xc2\x9b"
+    "31m\x7f =cmd|' /C calc'!A0";
 
 // No C0 control but newline and tab, no DEL, no C1. JSON (`json`) is data, not display: it
 // escapes every C0 control (\u001b) and keeps DEL and C1, valid JSON text, as the message had them.
@@ -58,7 +60,9 @@ check::CheckResult hostile_result() {
 TEST(Escaping, VisibleTextMakesEveryControlVisibleAndKeepsTheRest) {
   EXPECT_EQ(visible_text("plain text, \\ and é\n\tok"), "plain text, \\ and é\n\tok");
   EXPECT_EQ(visible_text("a\x1b]0;t\x07z"), "a\\x1b]0;t\\x07z");
-  EXPECT_EQ(visible_text("\xc2\x9b" "31m\x7f"), "\\u009b31m\\x7f");
+  EXPECT_EQ(visible_text("\xc2\x9b"
+                         "31m\x7f"),
+            "\\u009b31m\\x7f");
   EXPECT_EQ(visible_text("bad\xff\xfe"), "bad\\xff\\xfe");
   EXPECT_EQ(visible_text("cr\r"), "cr\\x0d");
   EXPECT_EQ(visible_text("crlf\r\n"), "crlf\r\n");
@@ -117,7 +121,8 @@ TEST(Escaping, EveryFormat) {
   expect_clean(rep.dump(), "report.json", true);
 
   // The grade's own text report, and the summary of a class whose error and name are hostile.
-  for (auto& [file, content] : render_formats(r, {"text"}, ctx)) expect_clean(content, "report.txt");
+  for (auto& [file, content] : render_formats(r, {"text"}, ctx))
+    expect_clean(content, "report.txt");
   std::map<std::string, StudentRow> rows;
   StudentRow row;
   row.name = "=cmd|' /C calc'!A0";

@@ -63,7 +63,9 @@ TEST(Failure, EachWayAChildCanEnd) {
   EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason, "the GL driver crashed (SIGSEGV)");
   e.timed_out = true;
   e.wait_status = signaled(SIGKILL);
-  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason, "fiatlux's own work on this submission ran past its 60 s safety limit (not the student's doing: the shader's draws stayed within the 10 s limit)");
+  EXPECT_EQ(failure_reason(e, parse_records(e.out), s).reason,
+            "fiatlux's own work on this submission ran past its 60 s safety limit (not the "
+            "student's doing: the shader's draws stayed within the 10 s limit)");
   e.timed_out = false;
   e.out = kLint + R"({"record":"oom"})"
                   "\n";
@@ -113,9 +115,13 @@ TEST(Decide, AnErrorKeepsWhatLintFoundAndScoresZeroOfTheFullTotal) {
   auto d = decide(e, settings(), tmpl, {"text"}, {});
   EXPECT_FALSE(d.from_child);
   EXPECT_TRUE(d.wall_limit);  // the runner grades it once more, alone
-  EXPECT_EQ(d.error, "fiatlux's own work on this submission ran past its 60 s safety limit (not the student's doing: the shader's draws stayed within the 10 s limit)");
+  EXPECT_EQ(d.error,
+            "fiatlux's own work on this submission ran past its 60 s safety limit (not the "
+            "student's doing: the shader's draws stayed within the 10 s limit)");
   EXPECT_EQ(d.report["verdict"], "error");
-  EXPECT_EQ(d.report["error"], "fiatlux's own work on this submission ran past its 60 s safety limit (not the student's doing: the shader's draws stayed within the 10 s limit)");
+  EXPECT_EQ(d.report["error"],
+            "fiatlux's own work on this submission ran past its 60 s safety limit (not the "
+            "student's doing: the shader's draws stayed within the 10 s limit)");
   // The writers see a failed submission, not a broken grader ("tell the course staff").
   EXPECT_EQ(d.result.verdict, check::Verdict::Fail);
   EXPECT_EQ(d.report["error_stage"], "render");

@@ -39,13 +39,14 @@ TEST(Uniforms, EverySpecNameIsSetWithTheSpecsConventions) {
   auto spec = default_spec();
   const auto probe = spot_probe();
   auto u = as_map(uniforms_for(spec, probe));
-  for (const char* name : {"model", "view", "projection", "eye", "material.shininess",
-                           "dirLight.on", "dirLight.dir", "pointLight.attenuation",
-                           "spotLight.cutoff", "spotLight.exponent", "spotLight.dir"})
+  for (const char* name :
+       {"model", "view", "projection", "eye", "material.shininess", "dirLight.on", "dirLight.dir",
+        "pointLight.attenuation", "spotLight.cutoff", "spotLight.exponent", "spotLight.dir"})
     EXPECT_TRUE(u.count(name)) << name;
   EXPECT_EQ(u["spotLight.on"].i, std::vector<int>{1});
   EXPECT_EQ(u["dirLight.on"].i, std::vector<int>{0});  // the spot probe has no directional light
-  EXPECT_FLOAT_EQ(u["spotLight.cutoff"].f[0], static_cast<float>(probe.scene.spot_lights[0].cutoff));
+  EXPECT_FLOAT_EQ(u["spotLight.cutoff"].f[0],
+                  static_cast<float>(probe.scene.spot_lights[0].cutoff));
   EXPECT_EQ(u["model"].type, gl::ValueType::Mat4);
   EXPECT_EQ(u["model"].f.size(), 16u);
 
@@ -63,7 +64,8 @@ TEST(Uniforms, DirectionTowardTheLightIsNegated) {
   auto a = as_map(uniforms_for(spec, probe))["dirLight.dir"].f;
   spec.conventions.dir_light_dir_toward_scene = false;
   auto b = as_map(uniforms_for(spec, probe))["dirLight.dir"].f;
-  for (int k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(a[static_cast<size_t>(k)], -b[static_cast<size_t>(k)]);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_FLOAT_EQ(a[static_cast<size_t>(k)], -b[static_cast<size_t>(k)]);
 }
 
 TEST(Uniforms, ArraysOfLightsSetEveryElementAndTheCount) {
@@ -95,8 +97,8 @@ gl::StubVertex transform_shader(const gl::StubUniforms& u, const gl::StubAttribu
 
 TEST(Harness, PointsLandOnTheirPixelsUnderAnyModelMatrix) {
   for (bool wrong : {false, true}) {
-    auto backend = gl::make_stub_backend(
-        [wrong](const gl::StubUniforms& u, const gl::StubAttributes& a) {
+    auto backend =
+        gl::make_stub_backend([wrong](const gl::StubUniforms& u, const gl::StubAttributes& a) {
           return transform_shader(u, a, wrong);
         });
     const auto spec = default_spec();

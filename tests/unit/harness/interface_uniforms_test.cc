@@ -36,8 +36,9 @@ probes::Probe probe_with_lights() {
   return p;
 }
 
-std::multimap<std::string, gl::UniformValue> sent(const spec::Spec& s, const probes::Probe& p,
-                                                  const std::vector<gl::ActiveUniform>* active = nullptr) {
+std::multimap<std::string, gl::UniformValue> sent(
+    const spec::Spec& s, const probes::Probe& p,
+    const std::vector<gl::ActiveUniform>* active = nullptr) {
   std::multimap<std::string, gl::UniformValue> out;
   for (auto& [name, value] : uniforms_for(s, p, active)) out.emplace(name, value);
   return out;
@@ -71,8 +72,8 @@ TEST(InterfaceUniforms, ConstantsAreNotSentAndScalesDivide) {
 
 TEST(InterfaceUniforms, SetIsSentInTheDeclaredType) {
   const auto spec = load("fixed_uniforms");
-  std::vector<gl::ActiveUniform> active = {{"mode", 0x1404}, {"useLighting", 0x8B56},
-                                           {"tint", 0x8B51}};
+  std::vector<gl::ActiveUniform> active = {
+      {"mode", 0x1404}, {"useLighting", 0x8B56}, {"tint", 0x8B51}};
   auto u = sent(spec, probe_with_lights(), &active);
   ASSERT_EQ(u.count("mode"), 1u);
   EXPECT_EQ(u.find("mode")->second.type, gl::ValueType::Int);
@@ -94,7 +95,7 @@ TEST(InterfaceUniforms, TheTransformsProductsComeFromTheProbe) {
   const auto& n = u.find("uNormalMatrix")->second;
   EXPECT_EQ(n.type, gl::ValueType::Mat3);
   ASSERT_EQ(n.f.size(), 9u);
-  EXPECT_FLOAT_EQ(n.f[4], 0.5f);   // inverse transpose of diag(1, 2, 4)
+  EXPECT_FLOAT_EQ(n.f[4], 0.5f);  // inverse transpose of diag(1, 2, 4)
   EXPECT_FLOAT_EQ(n.f[8], 0.25f);
   const glm::dmat4 mvp = p.camera.projection() * p.camera.view() * p.model_matrix;
   EXPECT_FLOAT_EQ(u.find("uMVP")->second.f[5], static_cast<float>(mvp[1][1]));

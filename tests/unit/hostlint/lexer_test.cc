@@ -150,10 +150,10 @@ TEST(ScriptLexer, LanguageByExtension) {
 }
 
 TEST(ScriptLexer, RustStringsAndGlCalls) {
-  EXPECT_EQ(lex_as(HostLanguage::Rust,
-                   "gl::GetUniformLocation(p, c\"eye\".as_ptr()); // x\nr#\"a\"b\"#"),
-            "I:gl@1:1 P:::@1:3 I:glGetUniformLocation@1:5 P:(@1:23 I:p@1:24 P:,@1:25 S:eye@1:27 "
-            "P:)@1:42 P:;@1:43 S:a\"b@2:1");
+  EXPECT_EQ(
+      lex_as(HostLanguage::Rust, "gl::GetUniformLocation(p, c\"eye\".as_ptr()); // x\nr#\"a\"b\"#"),
+      "I:gl@1:1 P:::@1:3 I:glGetUniformLocation@1:5 P:(@1:23 I:p@1:24 P:,@1:25 S:eye@1:27 "
+      "P:)@1:42 P:;@1:43 S:a\"b@2:1");
   // CString::new(x).unwrap() is the string x; format! is format; a lifetime is not a literal.
   EXPECT_EQ(lex_as(HostLanguage::Rust, "CString::new(format!(\"l[{}]\", i)).unwrap() 'a"),
             "I:CString@1:1 P:::@1:8 I:string@1:10 P:(@1:13 I:format@1:14 P:(@1:21 S:l[{}]@1:22 "
@@ -164,11 +164,11 @@ TEST(ScriptLexer, JavaScriptTemplatesAndWebGl) {
   EXPECT_EQ(lex_as(HostLanguage::JavaScript, "gl.uniform1f(l, `p[${i}].on`) /* c */"),
             "I:gl@1:1 P:.@1:3 I:glUniform1f@1:4 P:(@1:13 I:l@1:14 P:,@1:15 P:(@1:17 S:p[@1:17 "
             "P:+@1:17 I:i@1:17 P:+@1:17 S:].on@1:17 P:)@1:17 P:)@1:29");
-  EXPECT_EQ(lex_as(HostLanguage::JavaScript,
-                   "uniforms: { eye: { value: e }, 'a.b': { value: 1 } }"),
-            "I:uniforms@1:1 P::@1:9 P:(@1:11 I:ShaderMaterial.uniforms@1:13 P:(@1:13 S:eye@1:13 "
-            "P:)@1:13 P:,@1:32 I:ShaderMaterial.uniforms@1:32 P:(@1:32 S:a.b@1:32 P:)@1:32 "
-            "P:)@1:52");
+  EXPECT_EQ(
+      lex_as(HostLanguage::JavaScript, "uniforms: { eye: { value: e }, 'a.b': { value: 1 } }"),
+      "I:uniforms@1:1 P::@1:9 P:(@1:11 I:ShaderMaterial.uniforms@1:13 P:(@1:13 S:eye@1:13 "
+      "P:)@1:13 P:,@1:32 I:ShaderMaterial.uniforms@1:32 P:(@1:32 S:a.b@1:32 P:)@1:32 "
+      "P:)@1:52");
 }
 
 TEST(ScriptLexer, PythonBlocksAndStrings) {

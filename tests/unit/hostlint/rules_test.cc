@@ -280,12 +280,12 @@ TEST(HostRules, ShadersThatDoNotCompileAreCheckedByTheirDeclarations) {
             (V{"host-name-undeclared 8:5", "host-name-undeclared 11:5"}));
   EXPECT_EQ(at(s, "DirectionalLight.cpp", 11, 5).hint, "did you mean 'dirLight.dir'?");
   // Struct members, arrays of structs and basic arrays all read; no type is judged.
-  auto arrays = host_lint(kArrays, {"tests/hostlint/rules/loops.cpp"},
-                          read(kArrays.fragment).text + "\n}\n");
+  auto arrays =
+      host_lint(kArrays, {"tests/hostlint/rules/loops.cpp"}, read(kArrays.fragment).text + "\n}\n");
   EXPECT_EQ(in(arrays, "loops.cpp"), (V{"host-name-undeclared 20:25", "host-name-undeclared 23:21",
                                         "host-name-undeclared 27:47"}));
-  auto types = host_lint(kArrays, {"tests/hostlint/rules/types.cpp"},
-                         read(kArrays.fragment).text + "\n}\n");
+  auto types =
+      host_lint(kArrays, {"tests/hostlint/rules/types.cpp"}, read(kArrays.fragment).text + "\n}\n");
   EXPECT_EQ(in(types, "types.cpp"), V{});
   // Nothing readable: nothing is judged against it.
   auto none = host_lint(kReference, {"tests/hostlint/slides_misspelt/DirectionalLight.cpp"},
@@ -316,7 +316,10 @@ TEST(HostRules, AMacroBombIsScannedWithinTheBudgetAndSaysWhere) {
   EXPECT_EQ(scan.over_budget->file, "bomb.cpp");
   EXPECT_EQ(scan.over_budget->line, 33);
   EXPECT_FALSE(scan.over_budget_macro.empty());
-  const auto small = scan_host(SourceFile{"small.cpp", "#define N \"dirLight.on\"\nvoid f(unsigned p) { glGetUniformLocation(p, N); }\n"}, ScanOptions{});
+  const auto small = scan_host(
+      SourceFile{"small.cpp",
+                 "#define N \"dirLight.on\"\nvoid f(unsigned p) { glGetUniformLocation(p, N); }\n"},
+      ScanOptions{});
   EXPECT_FALSE(small.over_budget.has_value());
 }
 
@@ -350,12 +353,11 @@ bool mentions(const std::vector<std::string>& messages, const std::string& name)
 TEST(HostProjects, CppRendererWithFourPrograms) {
   const std::string dir = "tests/hostlint/projects/renderer";
   auto s = host_lint(kReference, {dir});
-  EXPECT_EQ(in(s, "Renderer.cpp"),
-            (V{"host-name-unresolved 17:27", "host-name-undeclared 50:18",
-               "host-name-undeclared 55:18", "host-uniform-type 69:5",
-               "host-lookup-per-frame 69:56", "host-uniform-type 70:12",
-               "host-name-undeclared 71:27", "host-lookup-per-frame 93:51",
-               "host-name-undeclared 98:48", "host-name-undeclared 99:47"}));
+  EXPECT_EQ(in(s, "Renderer.cpp"), (V{"host-name-unresolved 17:27", "host-name-undeclared 50:18",
+                                      "host-name-undeclared 55:18", "host-uniform-type 69:5",
+                                      "host-lookup-per-frame 69:56", "host-uniform-type 70:12",
+                                      "host-name-undeclared 71:27", "host-lookup-per-frame 93:51",
+                                      "host-name-undeclared 98:48", "host-name-undeclared 99:47"}));
   EXPECT_EQ(in(s, "ShaderProgram.cpp"), V{});  // the wrappers' own bodies pass the name on
   EXPECT_EQ(in(s, "ShaderProgram.h"), V{});
   // A member written atten in C++ and attenuation in GLSL, through a found wrapper.
@@ -382,8 +384,7 @@ TEST(HostProjects, CppRendererWithFourPrograms) {
     EXPECT_FALSE(mentions(judged, other)) << other;
   // Never set: material.* is set through a table of names; spotLight.exponent only by the
   // particles' program, which is not the lit one's.
-  EXPECT_EQ(in(s, "shader.frag"), (V{"host-uniform-never-set 30:11",
-                                     "host-uniform-never-set 37:11",
+  EXPECT_EQ(in(s, "shader.frag"), (V{"host-uniform-never-set 30:11", "host-uniform-never-set 37:11",
                                      "host-uniform-never-set 38:11"}));
   EXPECT_EQ(at(s, "shader.frag", 38, 11).message,
             "no host code sets 'spotLight.exponent' (the spot light's exponent): it reads as zero");
@@ -412,12 +413,12 @@ TEST(HostProjects, WrappersAreFoundByTheirBodies) {
                        "location(0, ) no type", "setFlag(0, bool) an int (or a bool)",
                        "setUniform4Vec(0, vec4) a vec4"}));
   // A free function taking the program first: the name is its second parameter.
-  const auto scans = scan_project(
-      {SourceFile{"u.cpp",
-                  "void setVec(GLuint p, const char* n, const float* v) {\n"
-                  "  glUniform3fv(glGetUniformLocation(p, n), 1, v);\n}\n"
-                  "void draw(GLuint lit) { setVec(lit, \"eye\", e); }\n"}},
-      ScanOptions{});
+  const auto scans =
+      scan_project({SourceFile{"u.cpp",
+                               "void setVec(GLuint p, const char* n, const float* v) {\n"
+                               "  glUniform3fv(glGetUniformLocation(p, n), 1, v);\n}\n"
+                               "void draw(GLuint lit) { setVec(lit, \"eye\", e); }\n"}},
+                   ScanOptions{});
   ASSERT_EQ(scans.front().wrappers.size(), 1u);
   EXPECT_EQ(scans.front().wrappers.front().program_param, 0);
   EXPECT_EQ(scans.front().wrappers.front().name_param, 1);
@@ -428,10 +429,9 @@ TEST(HostProjects, WrappersAreFoundByTheirBodies) {
 
 TEST(HostProjects, RustHost) {
   auto s = host_lint(kReference, {"tests/hostlint/projects/rust"});
-  EXPECT_EQ(in(s, "scene.rs"),
-            (V{"host-lookup-per-frame 21:61", "host-name-undeclared 25:60",
-               "host-uniform-type 27:17", "host-name-unresolved 30:64",
-               "host-name-undeclared 41:71", "host-name-undeclared 41:88"}));
+  EXPECT_EQ(in(s, "scene.rs"), (V{"host-lookup-per-frame 21:61", "host-name-undeclared 25:60",
+                                  "host-uniform-type 27:17", "host-name-unresolved 30:64",
+                                  "host-name-undeclared 41:71", "host-name-undeclared 41:88"}));
   EXPECT_EQ(at(s, "scene.rs", 25, 60).hint, "did you mean 'dirLight.dir'?");  // CString::new
   EXPECT_EQ(at(s, "scene.rs", 27, 17).hint, "use glUniform1f");
   EXPECT_EQ(at(s, "scene.rs", 41, 71).message,
@@ -442,10 +442,9 @@ TEST(HostProjects, RustHost) {
 
 TEST(HostProjects, JavaScriptAndTypeScriptHost) {
   auto s = host_lint(kReference, {"tests/hostlint/projects/webgl"});
-  EXPECT_EQ(in(s, "main.js"),
-            (V{"host-name-undeclared 10:40", "host-name-unresolved 14:45",
-               "host-lookup-per-frame 22:48", "host-uniform-type 23:6",
-               "host-name-undeclared 24:47"}));
+  EXPECT_EQ(in(s, "main.js"), (V{"host-name-undeclared 10:40", "host-name-unresolved 14:45",
+                                 "host-lookup-per-frame 22:48", "host-uniform-type 23:6",
+                                 "host-name-undeclared 24:47"}));
   EXPECT_EQ(at(s, "main.js", 14, 45).message,
             "fiatlux cannot check the name glGetUniformLocation is given: it is built at run time "
             "from 'member' ('pointLight.*')");
@@ -458,9 +457,8 @@ TEST(HostProjects, JavaScriptAndTypeScriptHost) {
 
 TEST(HostProjects, PythonHost) {
   auto s = host_lint(kReference, {"tests/hostlint/projects/python"});
-  EXPECT_EQ(in(s, "renderer.py"),
-            (V{"host-name-undeclared 13:52", "host-name-unresolved 16:56",
-               "host-uniform-type 17:9", "host-lookup-per-frame 21:53"}));
+  EXPECT_EQ(in(s, "renderer.py"), (V{"host-name-undeclared 13:52", "host-name-unresolved 16:56",
+                                     "host-uniform-type 17:9", "host-lookup-per-frame 21:53"}));
   EXPECT_EQ(at(s, "renderer.py", 13, 52).hint, "did you mean 'spotLight.cutoff'?");
   EXPECT_EQ(at(s, "renderer.py", 21, 53).message,
             "'Renderer::draw_axes' runs every frame (by its name) and looks up 2 locations each "

@@ -277,16 +277,17 @@ TEST(ScannerPrograms, BuildsFromShaderFiles) {
 }
 
 TEST(ScannerPrograms, ALookupsProgram) {
-  const auto s = scan("void draw(Shader& param) {\n"
-                      "  lit.setVec3(\"eye\", e);\n"
-                      "  glGetUniformLocation(m_sky->ID, \"sky\");\n"
-                      "  glUseProgram(axes);\n"
-                      "  glGetUniformLocation(ID, name);\n"
-                      "  setFloat(\"x\", 1.0f);\n"
-                      "  fx.use();\n"
-                      "  setFloat(\"y\", 1.0f);\n"
-                      "  param.setInt(\"z\", 1);\n"
-                      "}\n");
+  const auto s = scan(
+      "void draw(Shader& param) {\n"
+      "  lit.setVec3(\"eye\", e);\n"
+      "  glGetUniformLocation(m_sky->ID, \"sky\");\n"
+      "  glUseProgram(axes);\n"
+      "  glGetUniformLocation(ID, name);\n"
+      "  setFloat(\"x\", 1.0f);\n"
+      "  fx.use();\n"
+      "  setFloat(\"y\", 1.0f);\n"
+      "  param.setInt(\"z\", 1);\n"
+      "}\n");
   std::string got;
   for (const auto& l : s.lookups)
     got += (got.empty() ? "" : " ") + display_name(l.name.pattern) + "=" + l.program +

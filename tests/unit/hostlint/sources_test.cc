@@ -55,8 +55,8 @@ TEST(HostSources, UnreadablePathsAreInputErrorsNamingThem) {
 }
 
 TEST(HostSources, FoldersHoldOtherHostLanguagesToo) {
-  for (const auto& [folder, count] : std::vector<std::pair<std::string, size_t>>{
-           {"python", 2}, {"rust", 1}, {"webgl", 2}}) {
+  for (const auto& [folder, count] :
+       std::vector<std::pair<std::string, size_t>>{{"python", 2}, {"rust", 1}, {"webgl", 2}}) {
     auto files = load_host_sources({kSource + "/tests/hostlint/projects/" + folder});
     ASSERT_TRUE(files.ok()) << folder;
     EXPECT_EQ(files->size(), count) << folder;

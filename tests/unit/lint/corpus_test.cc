@@ -87,8 +87,8 @@ TEST_P(LintCorpus, ReportsExactlyTheExpectedDiagnostics) {
         EXPECT_GT(d.where.line == 0 ? 1 : d.where.column, 0);
       }
     }
-    EXPECT_TRUE(found) << "expected " << e.rule << " at " << e.stage << ":" << e.line
-                       << "; got:\n" << all.str();
+    EXPECT_TRUE(found) << "expected " << e.rule << " at " << e.stage << ":" << e.line << "; got:\n"
+                       << all.str();
   }
   for (size_t i = 0; i < used.size(); ++i) {
     const auto& d = result.diagnostics.items()[i];

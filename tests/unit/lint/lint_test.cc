@@ -70,8 +70,9 @@ TEST(Lint, MisspelledMemberNamesTheSpecName) {
 
 TEST(Lint, CompileErrorIsRemappedWithLineAndColumn) {
   auto vs = file("shaders/reference/shader.vert");
-  auto fs = inline_file("student.frag", "#version 330 core\nout vec4 color;\nvoid main() {\n"
-                                        "  color = vec4(lightColour, 1.0);\n}\n");
+  auto fs = inline_file("student.frag",
+                        "#version 330 core\nout vec4 color;\nvoid main() {\n"
+                        "  color = vec4(lightColour, 1.0);\n}\n");
   auto r = run_lint(default_spec(), vs, fs);
   ASSERT_GE(r.errors(), 1);
   const auto& d = r.diagnostics.items().front();
@@ -96,8 +97,9 @@ TEST(Lint, LegacyGlFragColorIsAFragmentOutput) {
   SourceFile fs{"legacy.frag", "#version 120\nvoid main() { gl_FragColor = vec4(1.0); }\n"};
   EXPECT_FALSE(run_lint(default_spec(), vs, fs).diagnostics.has_rule("fragment-output"));
   fs.text = "#version 150 compatibility\nvoid main() { gl_FragData[0] = vec4(1.0); }\n";
-  vs.text = "#version 150 compatibility\nin vec3 position;\nvoid main() { gl_Position = "
-            "vec4(position, 1.0); }\n";
+  vs.text =
+      "#version 150 compatibility\nin vec3 position;\nvoid main() { gl_Position = "
+      "vec4(position, 1.0); }\n";
   EXPECT_FALSE(run_lint(default_spec(), vs, fs).diagnostics.has_rule("fragment-output"));
   // A legacy shader that writes nothing still has no colour.
   fs.text = "#version 120\nvoid main() { vec4 c = vec4(1.0); }\n";
@@ -197,7 +199,8 @@ TEST(Lint, ASynonymIsPairedWithTheMissingNameInOneError) {
   while ((pos = fs.text.find("pointLight.pos ")) != std::string::npos)
     fs.text.replace(pos, 15, "pointLight.position ");
   auto r = run_lint(default_spec(), vs, fs);
-  ASSERT_EQ(r.errors(), 1) << (r.diagnostics.items().empty() ? "" : r.diagnostics.items()[0].message);
+  ASSERT_EQ(r.errors(), 1) << (r.diagnostics.items().empty() ? ""
+                                                             : r.diagnostics.items()[0].message);
   const auto& d = r.diagnostics.items().front();
   EXPECT_EQ(d.rule, "uniform-misspelled");
   EXPECT_EQ(d.subject, "pointLight.pos");

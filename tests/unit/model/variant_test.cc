@@ -20,12 +20,10 @@ using testing::SceneGen;
 TEST(DeviationIds, AreExactlyModelMdsFormulaIdsPlusTheAcceptedVariant) {
   // docs/MODEL.md "Known mistakes", less the three that change the inputs rather than the formula.
   const std::set<std::string> want = {
-      "diffuse_unclamped",      "specular_unclamped", "reflect_wrong_sign",
-      "view_vector_reversed",   "blinn_phong",        "light_dir_sign",
-      "attenuation_missing",    "attenuation_linear", "attenuation_on_ambient",
-      "cutoff_cosine",          "cutoff_degrees",     "spot_exponent_missing",
-      "spot_dir_sign",          "light_on_ignored",   "ambient_missing",
-      "specular_gated_by_ndotl",
+      "diffuse_unclamped", "specular_unclamped", "reflect_wrong_sign", "view_vector_reversed",
+      "blinn_phong", "light_dir_sign", "attenuation_missing", "attenuation_linear",
+      "attenuation_on_ambient", "cutoff_cosine", "cutoff_degrees", "spot_exponent_missing",
+      "spot_dir_sign", "light_on_ignored", "ambient_missing", "specular_gated_by_ndotl",
       // docs/CONVENTIONS.md: the mistakes that only exist under another convention.
       "phong_instead_of_blinn", "ambient_not_attenuated", "attenuation_squared",
       "attenuation_terms_swapped", "cutoff_not_converted", "cutoff_cosine_as_angle",
@@ -33,9 +31,9 @@ TEST(DeviationIds, AreExactlyModelMdsFormulaIdsPlusTheAcceptedVariant) {
       // A direction uniform used without normalize() (probes set non-unit lengths).
       "dir_not_normalized", "spot_dir_not_normalized",
       // The substitution rules (check/substitutions.cc): one input or factor swapped.
-      "ambient_uses_kd", "specular_uses_kd",
-      "specular_uses_light_diffuse", "diffuse_toward_eye", "specular_times_ndotl",
-      "diffuse_missing", "specular_missing", "cone_inverted", "cone_full_angle"};
+      "ambient_uses_kd", "specular_uses_kd", "specular_uses_light_diffuse", "diffuse_toward_eye",
+      "specular_times_ndotl", "diffuse_missing", "specular_missing", "cone_inverted",
+      "cone_full_angle"};
   std::set<std::string> got;
   for (Deviation d : all_deviations()) {
     const std::string id = deviation_id(d);
@@ -208,9 +206,11 @@ std::vector<FlagCase> flag_cases() {
     cases.push_back({D::kSpecularUsesLightDiffuse, spec_colour, with_dir(dvec3(-0.6, 0, -0.8))});
     // The eye straight above the normal and the light from the side: n·v = 1, n·l = 0.8; with
     // the light straight above too, n·v = n·l.
-    cases.push_back({D::kDiffuseTowardEye, with_dir(dvec3(-0.6, 0, -0.8)), with_dir(dvec3(0, 0, -1))});
+    cases.push_back(
+        {D::kDiffuseTowardEye, with_dir(dvec3(-0.6, 0, -0.8)), with_dir(dvec3(0, 0, -1))});
     // n·l = 0.8 scales the specular; with the light straight above, n·l = 1.
-    cases.push_back({D::kSpecularTimesNdotl, with_dir(dvec3(-0.6, 0, -0.8)), with_dir(dvec3(0, 0, -1))});
+    cases.push_back(
+        {D::kSpecularTimesNdotl, with_dir(dvec3(-0.6, 0, -0.8)), with_dir(dvec3(0, 0, -1))});
     Sample no_diffuse = with_dir(dvec3(-0.6, 0, -0.8));
     no_diffuse.scene.material.diffuse = dvec3(0);
     cases.push_back({D::kDiffuseMissing, with_dir(dvec3(-0.6, 0, -0.8)), no_diffuse});
@@ -263,8 +263,8 @@ std::vector<FlagCase> flag_cases() {
       s.scene.spot_lights[0].outer_cutoff = 0.5;
       return s;
     };
-    cases.push_back({D::kSpotEdgeHard, smooth(with_spot(0.4, 0.3, 2.0)),
-                     smooth(with_spot(0.0, 0.3, 2.0))});
+    cases.push_back(
+        {D::kSpotEdgeHard, smooth(with_spot(0.4, 0.3, 2.0)), smooth(with_spot(0.0, 0.3, 2.0))});
     cases.push_back({D::kSpotIntensityUnclamped, smooth(with_spot(0.0, 0.3, 2.0)),
                      smooth(with_spot(0.4, 0.3, 2.0))});
   }

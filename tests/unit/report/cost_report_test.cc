@@ -24,9 +24,10 @@ check::ShaderCost measured() {
 
 TEST(CostReport, TextLineSaysInformativeAndGivesBothMeasures) {
   const std::string s = cost_text(measured());
-  EXPECT_EQ(s, "cost (informative, not scored): fragment 74.9 ms per million shaded pixels (65536 "
-               "pixels of a 256x256 render, median of 3 draws); SPIR-V instructions: vertex 34, "
-               "fragment 251\n");
+  EXPECT_EQ(s,
+            "cost (informative, not scored): fragment 74.9 ms per million shaded pixels (65536 "
+            "pixels of a 256x256 render, median of 3 draws); SPIR-V instructions: vertex 34, "
+            "fragment 251\n");
   check::ShaderCost counts_only;
   counts_only.vertex_spirv = 3;
   counts_only.fragment_spirv = 5;

@@ -43,10 +43,12 @@ TEST(SampleWords, TheWorstSampleOnOneLineInShortVectors) {
   w.expected = {0.0641234567, 0.0681234567, 0.0401234567};
   w.got = {0.281234567, 0.281234567, 0.181234567};
   w.ratio = 114123.456;
-  const std::string s = worst_words(w, "at 3.2 units from the point light, straight above the surface");
-  EXPECT_EQ(s, "probe attenuation.c_0.25, at 3.2 units from the point light, straight above the "
-               "surface: expected (0.06412, 0.06812, 0.04012), got (0.2812, 0.2812, 0.1812), "
-               "1.141e+05 times the tolerance");
+  const std::string s =
+      worst_words(w, "at 3.2 units from the point light, straight above the surface");
+  EXPECT_EQ(s,
+            "probe attenuation.c_0.25, at 3.2 units from the point light, straight above the "
+            "surface: expected (0.06412, 0.06812, 0.04012), got (0.2812, 0.2812, 0.1812), "
+            "1.141e+05 times the tolerance");
   EXPECT_NE(worst_words(w).find("at (0, 0, 0) facing (0, 0, 0)"), std::string::npos);
 }
 

@@ -65,8 +65,9 @@ TEST(ScoreRules, PerMistakeTakesOnlyTheMistakesPointsAtItsOwnTerm) {
     EXPECT_FALSE(i.passed) << id;
     EXPECT_DOUBLE_EQ(i.points, i.max_points) << id;
     EXPECT_EQ(i.charged_under, "attenuation") << id;
-    EXPECT_NE(score_note(i).find("fails because of `attenuation_linear`, charged under Attenuation"),
-              std::string::npos)
+    EXPECT_NE(
+        score_note(i).find("fails because of `attenuation_linear`, charged under Attenuation"),
+        std::string::npos)
         << score_note(i);
   }
 }
@@ -95,8 +96,8 @@ TEST(ScoreRules, UnexplainedFailuresAreChargedPerTerm) {
   auto r = one_mistake();
   check::Diagnosis none;
   none.explanation = "no known mistake explains this term";
-  r.terms[4].diagnosis = none;         // sum: unexplained
-  r.terms[5].diagnosis.reset();        // interpolation: no diagnosis at all
+  r.terms[4].diagnosis = none;   // sum: unexplained
+  r.terms[5].diagnosis.reset();  // interpolation: no diagnosis at all
   const Score s = score_check(r, {}, rules("per_mistake"));
   EXPECT_EQ(item(s, "sum").charge, Charge::Unexplained);
   EXPECT_EQ(item(s, "interpolation").charge, Charge::Unexplained);
@@ -145,9 +146,10 @@ TEST(ScoreRules, PartialRoundingHasNoFloatingPointSurprises) {
 
 TEST(ScoreRules, PartialCreditLeavesExcusedTermsWholeAndUnrenderedOnesAtZero) {
   const Score s = score_check(one_mistake(), {}, rules("per_mistake", "samples"));
-  EXPECT_DOUBLE_EQ(item(s, "sum").points, 1);  // excused: its weight, no fraction
+  EXPECT_DOUBLE_EQ(item(s, "sum").points, 1);          // excused: its weight, no fraction
   EXPECT_DOUBLE_EQ(item(s, "attenuation").points, 0);  // 1024 of 1024 failed
-  const Score none = score_check(testing::compile_error_result(), {}, rules("per_mistake", "samples"));
+  const Score none =
+      score_check(testing::compile_error_result(), {}, rules("per_mistake", "samples"));
   EXPECT_DOUBLE_EQ(none.points, 0);
 }
 

@@ -89,9 +89,9 @@ TEST(SpecScoring, AnUnknownValueIsAnErrorAtItsPosition) {
   EXPECT_EQ(s.error().where.column, 14) << s.error().format();  // the value
   EXPECT_NE(s.error().message.find("did you mean \"per_mistake\""), std::string::npos)
       << s.error().message;
-  for (const char* bad : {R"("partial": "pixels")", R"("partial": "samples", "partial_round_to": 0)",
-                          R"("partial": "samples", "partial_rounding": "sideways")",
-                          R"("partial_round_to": 0.5)"}) {
+  for (const char* bad :
+       {R"("partial": "pixels")", R"("partial": "samples", "partial_round_to": 0)",
+        R"("partial": "samples", "partial_rounding": "sideways")", R"("partial_round_to": 0.5)"}) {
     auto b = with_keys(bad);
     ASSERT_FALSE(b.ok()) << bad;
     EXPECT_EQ(b.error().where.line, 2) << bad << ": " << b.error().format();

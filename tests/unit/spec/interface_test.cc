@@ -62,7 +62,8 @@ std::string flat(const std::string& material = "", const std::string& light = ""
          R"(
       }
     }
-  })" + extra + R"(
+  })" + extra +
+         R"(
 })";
 }
 
@@ -186,7 +187,8 @@ TEST(SpecInterface, BadConstantsAreErrorsAtTheirValue) {
       "ambient": { "name": "ka", "type": "vec3" },
       "diffuse": { "name": "kd", "type": "vec3" },
       "specular": { "name": "ks", "type": "vec3" },
-      "shininess": )" + s);
+      "shininess": )" +
+                s);
   };
   auto msg = error_of(with_shininess(R"({ "constant": [32, 1, 2] })"));
   EXPECT_NE(msg.find("\"shininess\" needs a constant number"), std::string::npos) << msg;
@@ -211,9 +213,7 @@ TEST(SpecInterface, BadConstantsAreErrorsAtTheirValue) {
 }
 
 TEST(SpecInterface, SetGivesUniformsOutsideTheModelAValue) {
-  auto spec = parse_spec(
-      "specs/x.json",
-      flat("", "", R"(,
+  auto spec = parse_spec("specs/x.json", flat("", "", R"(,
   "set": { "phong": 1, "useTexture": false, "tint": [1, 0.5, 0.25] },
   "scenes": { "plain": { "lights": { "point": 1 }, "set": { "phong": 0 } } })"));
   ASSERT_TRUE(spec.ok()) << spec.error().format();
@@ -250,20 +250,43 @@ TEST(SpecInterface, TheLoaderAgreesWithTheSchema) {
   using nlohmann::json;
   const json base = json::parse(read("specs/cse167.json"));
   const std::vector<std::pair<const char*, std::function<void(json&)>>> bad = {
-      {"scale on a position", [](json& s) { s["lights"]["point"]["members"]["position"]["scale"] = 2; }},
+      {"scale on a position",
+       [](json& s) { s["lights"]["point"]["members"]["position"]["scale"] = 2; }},
       {"zero scale", [](json& s) { s["material"]["members"]["diffuse"]["scale"] = 0; }},
-      {"times not an identifier", [](json& s) { s["material"]["members"]["diffuse"]["times"] = "2x"; }},
-      {"constant position", [](json& s) { s["lights"]["point"]["members"]["position"] = {{"constant", 1}}; }},
+      {"times not an identifier",
+       [](json& s) { s["material"]["members"]["diffuse"]["times"] = "2x"; }},
+      {"constant position",
+       [](json& s) {
+         s["lights"]["point"]["members"]["position"] = {{"constant", 1}};
+       }},
       {"constant with a name",
-       [](json& s) { s["material"]["members"]["shininess"] = {{"constant", 32}, {"name", "s"}}; }},
-      {"zero constant shininess", [](json& s) { s["material"]["members"]["shininess"] = {{"constant", 0}}; }},
+       [](json& s) {
+         s["material"]["members"]["shininess"] = {{"constant", 32}, {"name", "s"}};
+       }},
+      {"zero constant shininess",
+       [](json& s) {
+         s["material"]["members"]["shininess"] = {{"constant", 0}};
+       }},
       {"constant colour of two numbers",
-       [](json& s) { s["material"]["members"]["specular"] = {{"constant", {1, 2}}}; }},
+       [](json& s) {
+         s["material"]["members"]["specular"] = {{"constant", {1, 2}}};
+       }},
       {"fit on a colour constant",
-       [](json& s) { s["material"]["members"]["specular"] = {{"constant", 1}, {"fit", true}}; }},
-      {"set value a string", [](json& s) { s["set"] = {{"mode", "phong"}}; }},
-      {"set name not an identifier", [](json& s) { s["set"] = {{"2x", 1}}; }},
-      {"set value of five numbers", [](json& s) { s["set"] = {{"v", {1, 2, 3, 4, 5}}}; }},
+       [](json& s) {
+         s["material"]["members"]["specular"] = {{"constant", 1}, {"fit", true}};
+       }},
+      {"set value a string",
+       [](json& s) {
+         s["set"] = {{"mode", "phong"}};
+       }},
+      {"set name not an identifier",
+       [](json& s) {
+         s["set"] = {{"2x", 1}};
+       }},
+      {"set value of five numbers",
+       [](json& s) {
+         s["set"] = {{"v", {1, 2, 3, 4, 5}}};
+       }},
       {"no way to clip space", [](json& s) { s["transforms"].erase("projection"); }},
       {"world-space lighting without the model matrix",
        [](json& s) {
@@ -272,7 +295,9 @@ TEST(SpecInterface, TheLoaderAgreesWithTheSchema) {
        }},
       {"a mat3 model matrix", [](json& s) { s["transforms"]["model"]["type"] = "mat3"; }},
       {"a vec3 normal matrix",
-       [](json& s) { s["transforms"]["normal_matrix"] = {{"name", "n"}, {"type", "vec3"}}; }},
+       [](json& s) {
+         s["transforms"]["normal_matrix"] = {{"name", "n"}, {"type", "vec3"}};
+       }},
   };
   for (const auto& [what, edit] : bad) {
     json s = base;
@@ -288,7 +313,8 @@ TEST(SpecInterface, TheLoaderAgreesWithTheSchema) {
   s["lights"]["directional"].erase("name");
   s["lights"]["directional"]["members"] = {
       {"direction", {{"name", "lightDir"}, {"type", "vec3"}}},
-      {"ambient", {{"name", "lightColor"}, {"type", "vec3"}, {"scale", 0.1}, {"times", "intensity"}}},
+      {"ambient",
+       {{"name", "lightColor"}, {"type", "vec3"}, {"scale", 0.1}, {"times", "intensity"}}},
       {"diffuse", {{"name", "lightColor"}, {"type", "vec3"}, {"times", "intensity"}}},
       {"specular", {{"constant", {0.5, 0.5, 0.5}}}}};
   s["material"]["members"]["shininess"] = {{"constant", 32}, {"fit", true}};
@@ -332,8 +358,8 @@ TEST(SpecInterface, TransformsThatCannotReachClipSpaceAreAnErrorWithAHint) {
 
 // Every spec of the corpus of interfaces loads.
 TEST(SpecInterface, TheCorpusSpecsLoad) {
-  for (const char* dir : {"flat", "shared_color", "constants", "constant_shininess", "fixed_uniforms",
-                          "transforms", "transforms_view"}) {
+  for (const char* dir : {"flat", "shared_color", "constants", "constant_shininess",
+                          "fixed_uniforms", "transforms", "transforms_view"}) {
     auto spec = load_spec(kSource + "/tests/conventions/" + dir + "/spec.json");
     EXPECT_TRUE(spec.ok()) << dir << ": " << (spec.ok() ? "" : spec.error().format());
   }

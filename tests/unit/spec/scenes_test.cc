@@ -16,7 +16,8 @@ std::string with_scenes(const std::string& scenes) {
   auto text = default_text();
   auto at = text.find("\"scenes\": {");
   auto end = text.rfind("}\n}");
-  return text.substr(0, at) + "\"scenes\": " + scenes + "\n}\n" + (end == std::string::npos ? "" : "");
+  return text.substr(0, at) + "\"scenes\": " + scenes + "\n}\n" +
+         (end == std::string::npos ? "" : "");
 }
 
 TEST(Scenes, TheDefaultSpecHasTheSlidesThreeStages) {

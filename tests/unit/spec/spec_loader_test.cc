@@ -60,8 +60,8 @@ TEST(SpecLoader, ConventionsAreReadIntoEnumsOnce) {
   EXPECT_EQ(spec->conventions.attenuation_law, model::AttenuationLaw::kInverseCD);
   EXPECT_EQ(spec->conventions.attenuation, "inverse_c_d");  // the name, kept beside the law
   // An unknown law is an error at its value's file:line:col.
-  const std::string bad = error_of(edited("\"attenuation\": \"inverse_c_d2\"",
-                                          "\"attenuation\": \"inverse_d\""));
+  const std::string bad =
+      error_of(edited("\"attenuation\": \"inverse_c_d2\"", "\"attenuation\": \"inverse_d\""));
   EXPECT_EQ(bad.rfind("specs/x.json:69:20: error: \"attenuation\" is \"inverse_d\", not one of "
                       "\"inverse_c_d2\", \"inverse_c_d\", \"quadratic\"",
                       0),
@@ -99,15 +99,16 @@ TEST(SpecLoader, WrongTypePointsAtTheValue) {
 }
 
 TEST(SpecLoader, MissingFieldPointsAtItsObject) {
-  EXPECT_EQ(error_of(edited("\"diffuse\":     { \"name\": \"diffuse\",     \"type\": \"vec3\" },",
-                            "")),
-            "specs/x.json:40:18: error: missing required key \"diffuse\"");
+  EXPECT_EQ(
+      error_of(edited("\"diffuse\":     { \"name\": \"diffuse\",     \"type\": \"vec3\" },", "")),
+      "specs/x.json:40:18: error: missing required key \"diffuse\"");
 }
 
 TEST(SpecLoader, OnFlagsAreOptionalOtherMembersFollowTheConventions) {
   // A light without "on" is always on.
   auto no_on = parse_spec("specs/x.json", edited("\"on\":          { \"name\": \"on\",          "
-                                                 "\"type\": \"bool\" },", ""));
+                                                 "\"type\": \"bool\" },",
+                                                 ""));
   ASSERT_TRUE(no_on.ok()) << no_on.error().format();
   EXPECT_EQ(no_on->light(LightKind::Point)->uniform.member("on"), nullptr);
   // The quadratic law takes constant, linear and quadratic instead of "attenuation".
@@ -120,8 +121,9 @@ TEST(SpecLoader, OnFlagsAreOptionalOtherMembersFollowTheConventions) {
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.error().hint.find("\"attenuation\": \"quadratic\" law takes"), std::string::npos)
         << r.error().hint;
-    auto smooth = parse_spec("specs/x.json", edited("\"cutoff\": \"half_angle\"",
-                                                    "\"cutoff\": \"half_angle\", \"cone\": \"smooth\""));
+    auto smooth = parse_spec(
+        "specs/x.json",
+        edited("\"cutoff\": \"half_angle\"", "\"cutoff\": \"half_angle\", \"cone\": \"smooth\""));
     ASSERT_FALSE(smooth.ok());
     EXPECT_NE(smooth.error().message.find("outer_cutoff"), std::string::npos);
     EXPECT_NE(smooth.error().hint.find("\"cone\": \"smooth\" needs"), std::string::npos)
@@ -130,12 +132,13 @@ TEST(SpecLoader, OnFlagsAreOptionalOtherMembersFollowTheConventions) {
   EXPECT_EQ(error_of(edited("\"cutoff_units\": \"radians\"", "\"cutoff_units\": \"furlongs\"")),
             "specs/x.json:67:21: error: \"cutoff_units\" is \"furlongs\", not one of \"radians\", "
             "\"degrees\", \"cosine\"");
-  const std::string global = error_of(edited("\"ambient_attenuated\": false",
-                                             "\"ambient\": \"global\", \"ambient_attenuated\": false"));
+  const std::string global = error_of(edited(
+      "\"ambient_attenuated\": false", "\"ambient\": \"global\", \"ambient_attenuated\": false"));
   EXPECT_NE(global.find("error: unknown key \"ambient\""), std::string::npos) << global;
   {
-    auto r = parse_spec("specs/x.json", edited("\"ambient_attenuated\": false",
-                                               "\"ambient\": \"global\", \"ambient_attenuated\": false"));
+    auto r = parse_spec("specs/x.json",
+                        edited("\"ambient_attenuated\": false",
+                               "\"ambient\": \"global\", \"ambient_attenuated\": false"));
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.error().hint.find("\"global_ambient\" uniform holds it"), std::string::npos)
         << r.error().hint;
@@ -172,8 +175,7 @@ TEST(SpecLoader, NotAnIdentifier) {
 
 TEST(SpecLoader, UnknownAcceptedVariant) {
   auto msg = error_of(edited("\"reflect_by_hand\"", "\"reflect_by_foot\""));
-  EXPECT_EQ(msg.substr(0, msg.find(" \"")),
-            "specs/x.json:75:52: error: unknown accepted variant");
+  EXPECT_EQ(msg.substr(0, msg.find(" \"")), "specs/x.json:75:52: error: unknown accepted variant");
 }
 
 TEST(SpecLoader, SameUniformNameTwice) {
@@ -194,8 +196,7 @@ TEST(SpecLoader, TwoQuantitiesBoundToOneNameAreRejected) {
   EXPECT_EQ(msg.rfind("specs/x.json:", 0), 0u) << "at its file:line:col: " << msg;
   msg = error_of(edited(R"("normal":   { "name": "normal",   "type": "vec3", "location": 1 })",
                         R"("normal":   { "name": "position", "type": "vec3", "location": 1 })"));
-  EXPECT_NE(msg.find("\"attributes\" binds \"position\" and \"normal\""), std::string::npos)
-      << msg;
+  EXPECT_NE(msg.find("\"attributes\" binds \"position\" and \"normal\""), std::string::npos) << msg;
   msg = error_of(edited(R"("on":          { "name": "on",          "type": "bool" },
         "position":    { "name": "pos",         "type": "vec3" },
         "ambient":     { "name": "ambient",     "type": "vec3" },)",
