@@ -15,6 +15,14 @@ expect 0 " terms pass, 0 fail" -- "$bin" check --backend osmesa "$ref/shader.ver
 expect 1 "mistake diffuse_unclamped" -- "$bin" check "$mut/diffuse_unclamped/shader.vert" "$mut/diffuse_unclamped/shader.frag"
 expect 1 "your light falls off as d^-1.00, the model says d^-2" -- \
   "$bin" check "$mut/attenuation_linear/shader.vert" "$mut/attenuation_linear/shader.frag"
+# GLSL ES in an OpenGL ES context, legacy GLSL in a compatibility one, as the spec's versions say;
+# shaders read where web courses keep them. OSMesa has no ES: the check's error, never a fail.
+es="$src/tests/conventions/glsl_es"
+expect 0 "(egl, OpenGL ES 3." -- "$bin" check --quality quick --spec "$es/spec.json" --extract js "$src/tests/combined/webgl2.js"
+expect 0 " terms pass, 0 fail" -- "$bin" check --quality quick --spec "$es/spec.json" --extract html "$src/tests/combined/webgl1.html"
+expect 3 "OSMesa gives no OpenGL ES context" -- "$bin" check --quality quick --backend osmesa --spec "$es/spec.json" "$es/correct_300es/shader.vert" "$es/correct_300es/shader.frag"
+expect 0 "(Compatibility Profile)" -- "$bin" check --quality quick --spec "$src/tests/conventions/legacy/spec.json" "$src/tests/conventions/legacy/correct_120/shader.vert" "$src/tests/conventions/legacy/correct_120/shader.frag"
+expect 0 " terms pass, 0 fail" -- "$bin" check --quality quick "$src/tests/combined/ifdef_stages.glsl"
 # Lint findings are reported, but only the output decides: the slides' pair is rendered and fails
 # because the driver rejects it, not because of the lint.
 expect 1 "[varying-bool]" -- "$bin" check "$src/shaders/examples/seed-slides/shader.vert" "$src/shaders/examples/seed-slides/shader.frag"

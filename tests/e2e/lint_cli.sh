@@ -29,6 +29,35 @@ expect 1 "typo.glsl:114:18: error:" -- "$bin" lint "$src/tests/combined/typo.gls
 printf '#shader vertex\nvoid main() {}\n#shader geometry\n' >"$tmp/geom.shader"
 expect 2 "$tmp/geom.shader:3:9: error: unknown stage 'geometry'" -- "$bin" lint "$tmp/geom.shader"
 
+# GLSL ES and legacy GLSL under specs that accept them: no false error at ES-only or legacy lines;
+# under the default (desktop core) spec, one finding at the #version line, with the line to write.
+es="$src/tests/conventions/glsl_es" legacy="$src/tests/conventions/legacy"
+expect 0 "0 errors, 0 warnings" -- "$bin" lint --spec "$es/spec.json" "$es/correct_100/shader.vert" "$es/correct_100/shader.frag"
+expect 0 "0 errors" -- "$bin" lint --spec "$es/spec.json" "$es/correct_300es/shader.vert" "$es/correct_300es/shader.frag"
+expect 0 "0 errors, 0 warnings" -- "$bin" lint --spec "$legacy/spec.json" "$legacy/correct_120/shader.vert" "$legacy/correct_120/shader.frag"
+expect 1 "correct_300es/shader.frag:1:1: error: #version 300 is not one the spec accepts (330, 400, 410, 420, 430, 440, 450, 460) [version-not-accepted]" -- \
+  "$bin" lint "$es/correct_300es/shader.vert" "$es/correct_300es/shader.frag"
+expect 1 "hint: use '#version 330 core'" -- "$bin" lint "$legacy/correct_120/shader.vert" "$legacy/correct_120/shader.frag"
+expect 1 "hint: use '#version 100'" -- "$bin" lint --spec "$es/spec.json" "$ref/shader.vert" "$ref/shader.frag"
+
+# Shaders inside a script or a page: every diagnostic at the script's own line and column.
+expect 0 "0 errors" -- "$bin" lint --spec "$es/spec.json" --extract js "$src/tests/combined/webgl2.js"
+expect 1 "webgl2_typo.ts:88:30: error: 'fragPoss': undeclared identifier" -- "$bin" lint --spec "$es/spec.json" --extract js "$src/tests/combined/webgl2_typo.ts"
+expect 0 "0 errors" -- "$bin" lint --spec "$es/spec.json" --extract html "$src/tests/combined/webgl1.html"
+expect 1 "webgl2.js:7:30: error: #version 300 is not one the spec accepts" -- "$bin" lint --extract js "$src/tests/combined/webgl2.js"
+expect 0 "0 errors, 0 warnings" -- "$bin" lint "$src/tests/combined/ifdef_stages.glsl"
+expect 2 "no vertex shader in the script's template literals" -- "$bin" lint --extract js "$ref/shader.frag"
+expect 2 "--extract reads both stages from one file" -- "$bin" lint --extract js "$ref/shader.vert" "$ref/shader.frag"
+
+# Host-substituted macros: --define (or the spec's "defines") as glslangValidator -D; a message
+# still points at the file's own line.
+printf '#version 330 core\nuniform float w[N];\nout vec4 c;\nvoid main() { c = vec4(w[N - 1]) + undefinedName; }\n' >"$tmp/n.frag"
+expect 1 "$tmp/n.frag:2:" -- "$bin" lint "$ref/shader.vert" "$tmp/n.frag"
+expect 1 "$tmp/n.frag:4:" -- "$bin" lint --define N=4 "$ref/shader.vert" "$tmp/n.frag"
+out=$("$bin" lint --define N=4 "$ref/shader.vert" "$tmp/n.frag" 2>&1)
+case $out in *"n.frag:2:"*) echo "FAIL: --define N=4 still reports line 2"; fails=$((fails + 1)) ;; *) passes=$((passes + 1)) ;; esac
+expect 2 "--define 4N=1: not NAME=VALUE" -- "$bin" lint --define 4N=1 "$ref/shader.vert" "$ref/shader.frag"
+
 # Bad usage and bad input: exit 2 with the file named, never a crash.
 expect 2 "" -- "$bin" lint "$ref/shader.vert"
 expect 2 "" -- "$bin" lint --format xml "$ref/shader.vert" "$ref/shader.frag"

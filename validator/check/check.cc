@@ -9,6 +9,7 @@
 #include "check/check_steps.h"
 #include "check/diagnose.h"
 #include "check/prefetch.h"
+#include "common/glsl_version.h"
 #include "harness/capture.h"
 #include "harness/harness.h"
 
@@ -156,7 +157,7 @@ BackendSource::BackendSource(gl::RenderBackend& given) : backend_(&given) {}
 Expected<gl::RenderBackend*> BackendSource::get() {
   if (backend_) return backend_;
   if (failed_) return *failed_;
-  auto made = gl::RenderBackend::create(*kind_);
+  auto made = gl::RenderBackend::create(*kind_, api_);
   if (!made) {
     failed_ = made.error();
     return *failed_;
@@ -344,8 +345,30 @@ auto timed(double& ms, Step step) {
   return step();
 }
 
+// The context the spec's host makes for this pair: the one its #version line means (GLSL ES in
+// an ES context, legacy GLSL in a compatibility one) when the spec accepts that version and
+// profile, else the core context of a desktop host (where Mesa still compiles GLSL ES).
+gl::ContextApi context_api_for(const spec::Spec& spec, const SourceFile& vertex) {
+  const VersionLine v = find_version(vertex);
+  const GlslProfile profile = v.glsl_profile();
+  const auto& versions = spec.glsl_versions;
+  const auto& profiles = spec.glsl_profiles;
+  const bool accepted =
+      std::find(versions.begin(), versions.end(), v.number == 0 ? 110 : v.number) !=
+          versions.end() &&
+      std::find(profiles.begin(), profiles.end(), glsl_profile_name(profile)) != profiles.end();
+  if (!accepted) return gl::ContextApi::Core;
+  switch (profile) {
+    case GlslProfile::ES: return gl::ContextApi::ES;
+    case GlslProfile::Compatibility: return gl::ContextApi::Compatibility;
+    case GlslProfile::Core: break;
+  }
+  return gl::ContextApi::Core;
+}
+
 void run_stages(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
                 const CheckOptions& options, BackendSource& source, CheckResult& out) {
+  source.use_api(context_api_for(spec, vertex));
   // The report names the driver settings only once something was rendered. On two threads they are
   // set now, before the other thread starts; on one, once the lint has passed.
   DriverSettings driver;

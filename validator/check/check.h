@@ -123,11 +123,14 @@ class BackendSource {
   explicit BackendSource(gl::RenderBackend& given);
 
   Expected<gl::RenderBackend*> get();  // made on the first call; the same one after
+  // The API of the context it makes (before the first get(); a given backend keeps its own).
+  void use_api(gl::ContextApi api) { api_ = api; }
   // The kind it makes, for a second context beside it (the capture pass); none for a given one.
   std::optional<gl::BackendKind> kind() const { return kind_; }
 
  private:
   std::optional<gl::BackendKind> kind_;
+  gl::ContextApi api_ = gl::ContextApi::Core;
   gl::DrawClock* clock_ = nullptr;
   gl::RenderBackend* backend_ = nullptr;
   std::unique_ptr<gl::RenderBackend> owned_;

@@ -23,6 +23,8 @@ struct PairOptions {
   std::string scene;  // a scene of the spec (spec/scenes.h); empty: the whole spec
   std::string vertex;
   std::string fragment;
+  std::vector<std::string> defines;  // --define NAME=VALUE, over the spec's "defines"
+  std::string extract;               // --extract js|html: the stages inside a script or page
 };
 
 void add_pair_options(CLI::App& cmd, PairOptions& opts);

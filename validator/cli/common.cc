@@ -1,6 +1,8 @@
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -8,6 +10,7 @@
 #include <system_error>
 
 #include "cli/commands.h"
+#include "common/embedded.h"
 #include "common/stages.h"
 #include "spec/scenes.h"
 
@@ -39,12 +42,49 @@ void add_pair_options(CLI::App& cmd, PairOptions& opts) {
       ->required();
   cmd.add_option("fragment", opts.fragment,
                  "The fragment shader (left out when the first file holds both stages)");
+  cmd.add_option("-D,--define", opts.defines,
+                 "NAME=VALUE (or NAME): a macro the host defines before compiling, as "
+                 "glslangValidator -D; overrides the spec's \"defines\"")
+      ->allow_extra_args(false);
+  cmd.add_option("--extract", opts.extract,
+                 "js: the shaders are template literals in the JavaScript or TypeScript file "
+                 "given; html: <script type=\"x-shader/x-vertex\"> and x-fragment elements of "
+                 "the page given")
+      ->check(CLI::IsMember({"js", "html"}));
 }
 
+namespace {
+
+// The spec's defines, then each --define over them (a name given again takes the new value).
+Expected<std::vector<Define>> merged_defines(const spec::Spec& spec,
+                                             const std::vector<std::string>& given) {
+  std::vector<Define> out = spec.defines;
+  for (const auto& g : given) {
+    const size_t eq = g.find('=');
+    Define d{g.substr(0, eq), eq == std::string::npos ? "1" : g.substr(eq + 1)};
+    const bool name_ok = !d.name.empty() && !std::isdigit(static_cast<unsigned char>(d.name[0])) &&
+                         std::all_of(d.name.begin(), d.name.end(), [](char c) {
+                           return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+                         });
+    if (!name_ok || d.value.find('\n') != std::string::npos) {
+      return make_error(ErrorKind::Usage, "--define " + g + ": not NAME=VALUE", {},
+                        "write --define NUM_POINT_LIGHTS=4 (a macro name, then its value)");
+    }
+    auto same =
+        std::find_if(out.begin(), out.end(), [&](const Define& o) { return o.name == d.name; });
+    if (same != out.end()) *same = d;
+    else out.push_back(d);
+  }
+  return out;
+}
+
+}  // namespace
+
 void reclaim_positional(std::vector<std::string>& greedy, PairOptions& pair) {
-  if (!pair.fragment.empty() || greedy.empty()) return;
+  if (!pair.fragment.empty() || greedy.empty() || !pair.extract.empty()) return;
   auto one = load_text_file(pair.vertex, "shader file");
-  if (!one || has_stage_markers(*one)) return;  // a combined file, or an error load_pair reports
+  // A combined file, or an error load_pair reports.
+  if (!one || has_stage_markers(*one) || stage_macros(*one).found()) return;
   pair.fragment = pair.vertex;
   pair.vertex = greedy.back();
   greedy.pop_back();
@@ -59,19 +99,46 @@ Expected<spec::Spec> load_pair_spec(const PairOptions& opts) {
 Expected<LoadedPair> load_pair(const PairOptions& opts) {
   auto spec = load_pair_spec(opts);
   if (!spec) return spec.error();
-  if (opts.fragment.empty()) {
-    // One file: both stages in it, split at their marker lines (common/stages.h).
-    auto both = load_text_file(opts.vertex, "shader file");
-    if (!both) return both.error();
-    auto stages = split_stages(*both);
-    if (!stages) return stages.error();
-    return LoadedPair{std::move(*spec), std::move(stages->vertex), std::move(stages->fragment)};
+  auto defines = merged_defines(*spec, opts.defines);
+  if (!defines) return defines.error();
+  if (!opts.extract.empty() && !opts.fragment.empty()) {
+    return make_error(ErrorKind::Usage, "--extract reads both stages from one file", {},
+                      "give the one script or page, without a second file");
   }
-  auto vs = load_text_file(opts.vertex, "vertex shader");
-  if (!vs) return vs.error();
-  auto fs = load_text_file(opts.fragment, "fragment shader");
-  if (!fs) return fs.error();
-  return LoadedPair{std::move(*spec), std::move(*vs), std::move(*fs)};
+  LoadedPair out{std::move(*spec), {}, {}};
+  std::vector<Define> vertex_only, fragment_only;  // a one-file pair's stage macros
+  if (!opts.extract.empty() || opts.fragment.empty()) {
+    // One file holding both stages: a script or page (--extract), marker lines
+    // (common/stages.h), or a stage macro tested by #ifdef (common/embedded.h).
+    auto both = load_text_file(opts.vertex, opts.extract.empty() ? "shader file" : "source file");
+    if (!both) return both.error();
+    Expected<StagePair> stages = make_error(ErrorKind::Internal, "");
+    if (!opts.extract.empty()) {
+      stages = extract_stages(*both, opts.extract);
+    } else if (const StageMacros macros = stage_macros(*both);
+               !has_stage_markers(*both) && macros.found()) {
+      stages = split_by_macros(*both, macros);
+      vertex_only = stages->vertex.defines;
+      fragment_only = stages->fragment.defines;
+    } else {
+      stages = split_stages(*both);
+    }
+    if (!stages) return stages.error();
+    out.vertex = std::move(stages->vertex);
+    out.fragment = std::move(stages->fragment);
+  } else {
+    auto vs = load_text_file(opts.vertex, "vertex shader");
+    if (!vs) return vs.error();
+    auto fs = load_text_file(opts.fragment, "fragment shader");
+    if (!fs) return fs.error();
+    out.vertex = std::move(*vs);
+    out.fragment = std::move(*fs);
+  }
+  out.vertex.defines = vertex_only;
+  out.fragment.defines = fragment_only;
+  for (auto* stage : {&out.vertex, &out.fragment})
+    stage->defines.insert(stage->defines.end(), defines->begin(), defines->end());
+  return out;
 }
 
 int report_error(const Error& e) {

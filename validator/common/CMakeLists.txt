@@ -1,1 +1,2 @@
-fiatlux_library(common SOURCES diagnostics.cc location.cc source.cc stages.cc strings.cc)
+fiatlux_library(common SOURCES diagnostics.cc embedded.cc glsl_version.cc location.cc source.cc stages.cc
+                        strings.cc)

@@ -4,15 +4,27 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "common/expected.h"
 #include "common/limits.h"
+#include "common/location.h"
 
 namespace fiatlux {
+
+// A macro the host defines before compiling, as `glslangValidator -D` or a host that substitutes
+// NUM_POINT_LIGHTS does: `fiatlux --define NAME=VALUE`, or the spec's "defines".
+struct Define {
+  std::string name, value;
+};
 
 struct SourceFile {
   std::string path;  // as the user named it; used in every diagnostic
   std::string text;
+  std::vector<Define> defines = {};  // compiled as if defined after the #version line
+  // Where the #version line stands in the user's file when it was moved to the first line (GLSL
+  // ES wants it before any newline; common/glsl_version.h hoist_version): find_version says this.
+  Location version_at = {};
 };
 
 struct SourceLimits {

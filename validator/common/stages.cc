@@ -1,5 +1,7 @@
 #include "common/stages.h"
 
+#include "common/glsl_version.h"
+
 #include <cctype>
 #include <optional>
 #include <utility>
@@ -118,6 +120,8 @@ Expected<StagePair> split_stages(const SourceFile& file) {
       if (!last) *text += '\n';
     }
   }
+  hoist_version(out.vertex);
+  hoist_version(out.fragment);
   return out;
 }
 

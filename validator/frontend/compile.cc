@@ -289,6 +289,10 @@ std::unique_ptr<glslang::TShader> compile_stage(const SourceFile& file, EShLangu
   const int length = static_cast<int>(file.text.size());
   const char* name = file.path.c_str();
   shader->setStringsWithLengthsAndNames(&text, &length, &name, 1);
+  // The host's defines, as glslangValidator -D gives them: a preamble after the #version line,
+  // which leaves every line of the file at its number.
+  const std::string preamble = define_lines(file);
+  if (!preamble.empty()) shader->setPreamble(preamble.c_str());
   // Plain desktop GLSL as a GL driver sees it: no client API, no SPIR-V target. (With
   // EShClientOpenGL glslang demands Vulkan-style layouts on every uniform.)
   shader->setEnvInput(glslang::EShSourceGlsl, lang, glslang::EShClientNone, 0);
@@ -319,34 +323,6 @@ const InterfaceVar* Reflection::attribute(const std::string& n) const {
   for (const auto& a : attributes)
     if (a.name == n) return &a;
   return nullptr;
-}
-
-VersionLine find_version(const SourceFile& file) {
-  static const std::regex re(R"(^[ \t]*#[ \t]*version[ \t]+(\d+)(?:[ \t]+(\w+))?)");
-  VersionLine v;
-  int line = 0;
-  size_t start = 0;
-  while (start < file.text.size()) {
-    ++line;
-    size_t end = file.text.find('\n', start);
-    std::string l =
-        file.text.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    std::smatch m;
-    if (std::regex_search(l, m, re)) {
-      try {
-        v.number = std::stoi(m[1]);
-      } catch (...) {
-        v.number = -1;
-      }
-      v.profile = m[2];
-      v.where = Location{file.path, line, static_cast<int>(l.find('#')) + 1};
-      return v;
-    }
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  v.where = Location{file.path, 1, 1};
-  return v;
 }
 
 CompileResult compile(const SourceFile& vertex, const SourceFile& fragment, DiagnosticSink& sink) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "common/glsl_version.h"
 #include "common/diagnostics.h"
 #include "common/source.h"
 
@@ -76,12 +77,8 @@ struct CompileResult {
 // "compile-warning" / "link-error", at the user's file, line and column.
 CompileResult compile(const SourceFile& vertex, const SourceFile& fragment, DiagnosticSink& sink);
 
-// The #version line of a shader: number, profile and location (line 0 when absent).
-struct VersionLine {
-  int number = 0;
-  std::string profile;
-  Location where;
-};
-VersionLine find_version(const SourceFile& file);
+// The #version line of a shader (common/glsl_version.h).
+using fiatlux::find_version;
+using fiatlux::VersionLine;
 
 }  // namespace fiatlux::frontend

@@ -12,14 +12,15 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_program(FIATLUX_GLAD_EXECUTABLE glad REQUIRED)
 
 # --reproducible: use the Khronos XML bundled with glad instead of fetching it from the network.
-# --extensions= (empty): no extensions, only core 4.5 entry points; glad loads what the context's
-# version offers, so a 3.3 context still loads.
+# --extensions= (empty): no extensions; the compatibility profile's 4.5 entry points, core's and
+# the fixed-function matrix and array state that legacy GLSL reads. glad loads what the context's
+# version offers, so a 3.3 core context or an OpenGL ES 3 context still loads.
 set(glad_dir ${CMAKE_CURRENT_BINARY_DIR}/glad)
 add_custom_command(
   OUTPUT ${glad_dir}/src/gl.c ${glad_dir}/include/glad/gl.h ${glad_dir}/include/KHR/khrplatform.h
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${glad_dir}
   COMMAND ${FIATLUX_GLAD_EXECUTABLE} --reproducible --quiet --out-path ${glad_dir}
-          --api gl:core=4.5 --extensions= c --mx
+          --api gl:compatibility=4.5 --extensions= c --mx
   COMMENT "Generating the GL loader with glad"
   VERBATIM)
 add_library(fiatlux_glad STATIC ${glad_dir}/src/gl.c)

@@ -100,22 +100,40 @@ Expected<std::vector<BatchResult>> RenderBackend::draw_batch(const std::vector<B
   return out;
 }
 
-Expected<std::unique_ptr<RenderBackend>> RenderBackend::create(BackendKind kind) {
+const char* context_api_words(ContextApi api) {
+  switch (api) {
+    case ContextApi::Core: return "OpenGL 3.3 core";
+    case ContextApi::Compatibility: return "OpenGL compatibility-profile";
+    case ContextApi::ES: return "OpenGL ES 3";
+  }
+  return "OpenGL";
+}
+
+const char* context_api_name(ContextApi a) {
+  switch (a) {
+    case ContextApi::Core: return "core";
+    case ContextApi::Compatibility: return "compatibility";
+    case ContextApi::ES: return "es";
+  }
+  return "?";
+}
+
+Expected<std::unique_ptr<RenderBackend>> RenderBackend::create(BackendKind kind, ContextApi api) {
   switch (kind) {
     case BackendKind::Stub: return make_stub_backend(stub_position_shader);
-    case BackendKind::Egl: prepare_mesa_environment(); return create_egl_surfaceless();
-    case BackendKind::EglDevice: prepare_mesa_environment(); return create_egl_device();
-    case BackendKind::OSMesa: prepare_mesa_environment(); return create_osmesa();
+    case BackendKind::Egl: prepare_mesa_environment(); return create_egl_surfaceless(api);
+    case BackendKind::EglDevice: prepare_mesa_environment(); return create_egl_device(api);
+    case BackendKind::OSMesa: prepare_mesa_environment(); return create_osmesa(api);
     case BackendKind::Auto: break;
   }
   prepare_mesa_environment();
-  Expected<std::unique_ptr<RenderBackend>> egl = create_egl_surfaceless();
+  Expected<std::unique_ptr<RenderBackend>> egl = create_egl_surfaceless(api);
   if (egl) return egl;
-  Expected<std::unique_ptr<RenderBackend>> osmesa = create_osmesa();
+  Expected<std::unique_ptr<RenderBackend>> osmesa = create_osmesa(api);
   if (osmesa) return osmesa;
-  return make_error(ErrorKind::Unavailable,
-                    "no headless OpenGL 3.3 core context: " + egl.error().message + "; " +
-                        osmesa.error().message);
+  return make_error(ErrorKind::Unavailable, std::string("no headless ") + context_api_words(api) +
+                                                " context: " + egl.error().message + "; " +
+                                                osmesa.error().message);
 }
 
 }  // namespace fiatlux::gl

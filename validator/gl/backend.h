@@ -1,9 +1,10 @@
 // The GL seam: one abstract RenderBackend, created by kind, with a stub for unit tests.
 //
 // Lifecycle (one backend = one GL context, owned by one thread):
-//   1. RenderBackend::create(kind) makes a headless desktop GL 3.3+ core context current, or fails
-//      with an Error saying why (no EGL display, no OSMesa, ...). BackendKind::Auto tries EGL
-//      surfaceless, then OSMesa, and info().backend says which it got.
+//   1. RenderBackend::create(kind, api) makes a headless context current — desktop GL 3.3+ core,
+//      desktop compatibility (legacy GLSL) or OpenGL ES 3 — or fails with an Error saying why (no
+//      EGL display, no OSMesa, OSMesa has no ES, ...). BackendKind::Auto tries EGL surfaceless,
+//      then OSMesa, and info().backend says which it got.
 //   2. build_program() compiles and links a vertex + fragment pair through the driver. It always
 //      returns the driver's info logs; ProgramBuild::ok says whether linking succeeded. Several
 //      programs may live at once (the student's, and the toolkit's own capture shader).
@@ -33,8 +34,25 @@ enum class BackendKind { Auto, Egl, EglDevice, OSMesa, Stub };
 const char* backend_kind_name(BackendKind k);                  // "auto", "egl", ...
 Expected<BackendKind> parse_backend_kind(const std::string&);  // the --backend values
 
+// The API a context speaks, chosen from the shaders' #version lines (check/check.cc): desktop
+// core for GLSL 1.40 and later; desktop compatibility for legacy GLSL (1.10-1.30, or a
+// "compatibility" profile), whose built-ins gl_Vertex, gl_Normal, gl_ModelViewMatrix, ... the
+// fixed-function state feeds; OpenGL ES 3 for GLSL ES 1.00 and 3.x.
+enum class ContextApi { Core, Compatibility, ES };
+const char* context_api_name(ContextApi a);  // "core", "compatibility", "es"
+
+// Built-in vertex inputs of legacy GLSL, fed through the fixed-function arrays of a
+// compatibility context (VertexInput::fixed).
+enum class FixedArray { None, Vertex, Normal };
+
+// The fixed-function matrices a compatibility context keeps, set with set_uniform under these
+// names (column-major mat4); gl_ModelViewProjectionMatrix and gl_NormalMatrix follow from them.
+inline constexpr const char* kModelViewMatrix = "gl_ModelViewMatrix";
+inline constexpr const char* kProjectionMatrix = "gl_ProjectionMatrix";
+
 struct RendererInfo {
-  std::string backend;   // "egl", "egl-device", "osmesa" or "stub"
+  std::string backend;  // "egl", "egl-device", "osmesa" or "stub"
+  ContextApi api = ContextApi::Core;
   std::string vendor;    // GL_VENDOR
   std::string renderer;  // GL_RENDERER
   std::string version;   // GL_VERSION
@@ -95,9 +113,10 @@ struct ProgramBuild {
 enum class Primitive { Points, Triangles };
 
 struct VertexInput {
-  int location = -1;        // attribute location in the program; -1: skip this input
-  int components = 3;       // floats per vertex
-  std::vector<float> data;  // components × vertex count
+  int location = -1;                    // attribute location in the program; -1: skip this input
+  int components = 3;                   // floats per vertex
+  std::vector<float> data;              // components × vertex count
+  FixedArray fixed = FixedArray::None;  // a legacy built-in input instead (location ignored)
 };
 
 struct DrawCall {
@@ -158,10 +177,13 @@ struct BatchResult {
 class RenderBackend {
  public:
   virtual ~RenderBackend() = default;
-  static Expected<std::unique_ptr<RenderBackend>> create(BackendKind kind);
+  static Expected<std::unique_ptr<RenderBackend>> create(BackendKind kind,
+                                                         ContextApi api = ContextApi::Core);
 
   virtual const RendererInfo& info() const = 0;
   virtual ProgramBuild build_program(const ProgramSource& source) = 0;
+  // In a compatibility context, kModelViewMatrix and kProjectionMatrix load the fixed-function
+  // matrices instead (true when loaded; false in other contexts).
   // False when the driver has no location for `name` (optimised out or never declared): the
   // caller records it; it is not an error. Also false when the program id is unknown, the value
   // holds fewer than components × count numbers, or the driver rejects the call (a type that does

@@ -89,8 +89,9 @@ void release_display(EGLDisplay d) {
   eglTerminate(d);
 }
 
-// Initialises `display` and creates a 3.3 core context on it; `where` names it in errors.
-Expected<EGLContext> create_context(EGLDisplay display, const std::string& where) {
+// Initialises `display` and creates a context of `api` on it (3.3 core, 3.3 compatibility or
+// ES 3.0, each the least it accepts: Mesa gives its highest); `where` names it in errors.
+Expected<EGLContext> create_context(EGLDisplay display, ContextApi api, const std::string& where) {
   if (!initialize_display(display)) return egl_failed("eglInitialize", where);
   auto fail = [&](Error e) -> Expected<EGLContext> {
     release_display(display);
@@ -100,26 +101,37 @@ Expected<EGLContext> create_context(EGLDisplay display, const std::string& where
   if (!has_extension(ext, "EGL_KHR_surfaceless_context")) {
     return fail(unavailable("no EGL_KHR_surfaceless_context on " + where));
   }
-  if (!eglBindAPI(EGL_OPENGL_API)) return fail(egl_failed("eglBindAPI(EGL_OPENGL_API)", where));
+  const bool es = api == ContextApi::ES;
+  if (!eglBindAPI(es ? EGL_OPENGL_ES_API : EGL_OPENGL_API)) {
+    return fail(
+        egl_failed(es ? "eglBindAPI(EGL_OPENGL_ES_API)" : "eglBindAPI(EGL_OPENGL_API)", where));
+  }
   EGLConfig config = EGL_NO_CONFIG_KHR;
   if (!has_extension(ext, "EGL_KHR_no_config_context") &&
       !has_extension(ext, "EGL_MESA_configless_context")) {
-    const EGLint want[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    const EGLint want[] = {EGL_RENDERABLE_TYPE, es ? EGL_OPENGL_ES3_BIT_KHR : EGL_OPENGL_BIT,
+                           EGL_NONE};
     EGLint n = 0;
     if (!eglChooseConfig(display, want, &config, 1, &n) || n < 1) {
-      return fail(unavailable("no EGL config for desktop GL on " + where));
+      return fail(
+          unavailable(std::string("no EGL config for ") + context_api_words(api) + " on " + where));
     }
   }
-  const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+  const EGLint profile = api == ContextApi::Compatibility
+                             ? EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT
+                             : EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT;
+  const EGLint desktop[] = {EGL_CONTEXT_MAJOR_VERSION,
                             3,
                             EGL_CONTEXT_MINOR_VERSION,
                             3,
                             EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                            profile,
                             EGL_NONE};
-  EGLContext ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs);
+  const EGLint gles[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0, EGL_NONE};
+  EGLContext ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, es ? gles : desktop);
   if (ctx == EGL_NO_CONTEXT) {
-    return fail(egl_failed("eglCreateContext (OpenGL 3.3 core)", where));
+    return fail(
+        egl_failed(std::string("eglCreateContext (") + context_api_words(api) + ")", where));
   }
   return ctx;
 }
@@ -168,7 +180,7 @@ const char* client_extensions() {
 
 }  // namespace
 
-Expected<std::unique_ptr<RenderBackend>> create_egl_surfaceless() {
+Expected<std::unique_ptr<RenderBackend>> create_egl_surfaceless(ContextApi api) {
   const std::string where = "the surfaceless platform";
   const char* client = client_extensions();
   if (!has_extension(client, "EGL_MESA_platform_surfaceless")) {
@@ -179,14 +191,15 @@ Expected<std::unique_ptr<RenderBackend>> create_egl_surfaceless() {
   if (get_display == nullptr) return unavailable("no eglGetPlatformDisplayEXT");
   EGLDisplay display = get_display(EGL_PLATFORM_SURFACELESS_MESA, nullptr, nullptr);
   if (display == EGL_NO_DISPLAY) return egl_failed("eglGetPlatformDisplayEXT", where);
-  Expected<EGLContext> ctx = create_context(display, where);
+  Expected<EGLContext> ctx = create_context(display, api, where);
   if (!ctx) return ctx.error();
   RendererInfo base;
   base.backend = "egl";
+  base.api = api;
   return start(display, *ctx, where, std::move(base));
 }
 
-Expected<std::unique_ptr<RenderBackend>> create_egl_device() {
+Expected<std::unique_ptr<RenderBackend>> create_egl_device(ContextApi api) {
   const char* client = client_extensions();
   if (!has_extension(client, "EGL_EXT_platform_device") ||
       !(has_extension(client, "EGL_EXT_device_enumeration") ||
@@ -226,10 +239,11 @@ Expected<std::unique_ptr<RenderBackend>> create_egl_device() {
     Expected<EGLContext> ctx =
         display == EGL_NO_DISPLAY
             ? Expected<EGLContext>(egl_failed("eglGetPlatformDisplayEXT", where))
-            : create_context(display, where);
+            : create_context(display, api, where);
     if (ctx) {
       RendererInfo base;
       base.backend = "egl-device";
+      base.api = api;
       base.device = name;
       Expected<std::unique_ptr<RenderBackend>> b = start(display, *ctx, where, std::move(base));
       if (b) return b;
@@ -239,7 +253,8 @@ Expected<std::unique_ptr<RenderBackend>> create_egl_device() {
     if (reason.rfind("EGL: ", 0) == 0) reason.erase(0, 5);
     reasons += (reasons.empty() ? "" : "; ") + reason;
   }
-  return make_error(ErrorKind::Unavailable, "EGL: no device gave a 3.3 core context: " + reasons);
+  return make_error(ErrorKind::Unavailable, std::string("EGL: no device gave an ") +
+                                                context_api_words(api) + " context: " + reasons);
 }
 
 }  // namespace fiatlux::gl

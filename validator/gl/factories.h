@@ -8,8 +8,11 @@
 
 namespace fiatlux::gl {
 
-Expected<std::unique_ptr<RenderBackend>> create_egl_surfaceless();
-Expected<std::unique_ptr<RenderBackend>> create_egl_device();
-Expected<std::unique_ptr<RenderBackend>> create_osmesa();
+// "OpenGL 3.3 core", "OpenGL ES 3", ...: the context an error says could not be made.
+const char* context_api_words(ContextApi api);
+
+Expected<std::unique_ptr<RenderBackend>> create_egl_surfaceless(ContextApi api);
+Expected<std::unique_ptr<RenderBackend>> create_egl_device(ContextApi api);
+Expected<std::unique_ptr<RenderBackend>> create_osmesa(ContextApi api);
 
 }  // namespace fiatlux::gl

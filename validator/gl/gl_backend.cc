@@ -1,10 +1,12 @@
 // GlBackend: context switching, loading, info, uniforms. Programs are in gl_program.cc, drawing
 // in gl_draw.cc.
 #include "gl/gl_backend.h"
+#include "gl/factories.h"
 
 #include <glad/gl.h>
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 #include <utility>
 
@@ -30,6 +32,16 @@ const char* gl_error_name(GLenum e) {
 std::string gl_string(const GladGLContext& gl, GLenum name) {
   const GLubyte* s = gl.GetString(name);
   return s ? std::string(reinterpret_cast<const char*>(s)) : std::string();
+}
+
+bool has_gl_extension(const GladGLContext& gl, const char* name) {
+  GLint n = 0;
+  gl.GetIntegerv(GL_NUM_EXTENSIONS, &n);
+  for (GLint k = 0; k < n; ++k) {
+    const auto* e = reinterpret_cast<const char*>(gl.GetStringi(GL_EXTENSIONS, k));
+    if (e != nullptr && std::strcmp(e, name) == 0) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -73,12 +85,18 @@ Status GlBackend::init_gl(RendererInfo base, const char* what, GlProcLoader load
                       std::string(what) + ": could not load the GL entry points (glGetString)");
   }
   int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
-  if (major * 10 + minor < 33) {
+  es_ = base.api == ContextApi::ES;
+  if (major * 10 + minor < (es_ ? 30 : 33)) {
     // glad left the 3.x entry points NULL: shutdown_gl must not call them.
-    return make_error(ErrorKind::Unavailable, std::string(what) + ": got OpenGL " +
-                                                  std::to_string(major) + "." +
-                                                  std::to_string(minor) + ", need 3.3 core");
+    return make_error(ErrorKind::Unavailable,
+                      std::string(what) + ": got OpenGL " + std::string(es_ ? "ES " : "") +
+                          std::to_string(major) + "." + std::to_string(minor) + ", need " +
+                          context_api_words(base.api));
   }
+  // glad loads by the context's version number: an ES 3.x context leaves the desktop 4.1 entry
+  // point glClearDepthf, which ES 3.0 has, unloaded.
+  if (gl_->ClearDepthf == nullptr)
+    gl_->ClearDepthf = reinterpret_cast<PFNGLCLEARDEPTHFPROC>(load("glClearDepthf"));
   loaded_ = true;
   info_ = std::move(base);
   info_.vendor = gl_string(*gl_, GL_VENDOR);
@@ -96,11 +114,21 @@ Status GlBackend::init_gl(RendererInfo base, const char* what, GlProcLoader load
   // 32: draw() keeps its glDrawBuffers list on the stack; no driver offers more than 8 today.
   max_attachments_ = std::min({draw_buffers, attachments, 32});
 
+  if (es_ && !has_gl_extension(*gl_, "GL_EXT_color_buffer_float")) {
+    return make_error(ErrorKind::Unavailable,
+                      std::string(what) +
+                          ": this OpenGL ES context cannot render to float framebuffers (no "
+                          "GL_EXT_color_buffer_float)");
+  }
   // State that never changes afterwards, set once so draws change as little as possible.
-  gl_->ClampColor(GL_CLAMP_READ_COLOR, GL_FALSE);  // read back negative and > 1 unchanged
   gl_->PixelStorei(GL_PACK_ALIGNMENT, 4);
-  gl_->PointSize(1.0f);                 // one pixel per point: one sample per vertex
-  gl_->Disable(GL_PROGRAM_POINT_SIZE);  // a shader's gl_PointSize must not change that
+  if (!es_) {
+    // ES reads float framebuffers unclamped and draws points of the size the shader writes
+    // (one pixel when it writes none, as Mesa does); desktop GL needs telling.
+    gl_->ClampColor(GL_CLAMP_READ_COLOR, GL_FALSE);  // read back negative and > 1 unchanged
+    gl_->PointSize(1.0f);                            // one pixel per point: one sample per vertex
+    gl_->Disable(GL_PROGRAM_POINT_SIZE);             // a shader's gl_PointSize must not change that
+  }
   gl_->Disable(GL_DITHER);
   gl_->Disable(GL_BLEND);
   gl_->Disable(GL_CULL_FACE);           // student meshes may wind either way
@@ -129,6 +157,8 @@ void GlBackend::shutdown_gl() {
     for (unsigned b : vbos_) {
       if (b != 0) gl_->DeleteBuffers(1, &b);
     }
+    for (unsigned b : {fixed_vertex_buffer_, fixed_normal_buffer_})
+      if (b != 0) gl_->DeleteBuffers(1, &b);
     gl_->DeleteBuffers(1, &index_buffer_);
     gl_->DeleteBuffers(1, &feedback_buffer_);
     gl_->DeleteQueries(1, &feedback_query_);
@@ -165,6 +195,17 @@ bool GlBackend::set_uniform(ProgramId id, const std::string& name, const Uniform
       static_cast<size_t>(value_type_components(value.type)) * static_cast<size_t>(value.count);
   if ((ints ? value.i.size() : value.f.size()) < needed) return false;
   drain_errors();
+  // Derived by a compatibility context from the two matrices it loads: nothing to send.
+  if (name == "gl_NormalMatrix" || name == "gl_ModelViewProjectionMatrix")
+    return info_.api == ContextApi::Compatibility;
+  if (name == kModelViewMatrix || name == kProjectionMatrix) {
+    if (info_.api != ContextApi::Compatibility || value.type != ValueType::Mat4) return false;
+    gl_->MatrixMode(name == kModelViewMatrix ? GL_MODELVIEW : GL_PROJECTION);
+    gl_->LoadMatrixf(value.f.data());
+    if (gl_->GetError() == GL_NO_ERROR) return true;
+    drain_errors();
+    return false;
+  }
   const int loc = uniform_location(it->second, name);
   if (loc < 0) return false;
   use_program(it->second.name);
@@ -184,6 +225,17 @@ bool GlBackend::set_uniform(ProgramId id, const std::string& name, const Uniform
   if (gl_->GetError() == GL_NO_ERROR) return true;
   drain_errors();
   return false;
+}
+
+Status GlBackend::read_buffer(unsigned target, size_t bytes, void* into, const char* what) {
+  if (!es_) {
+    gl_->GetBufferSubData(target, 0, static_cast<GLsizeiptr>(bytes), into);
+    return check(what);
+  }
+  void* mapped = gl_->MapBufferRange(target, 0, static_cast<GLsizeiptr>(bytes), GL_MAP_READ_BIT);
+  if (mapped != nullptr) std::memcpy(into, mapped, bytes);
+  gl_->UnmapBuffer(target);
+  return check(what);
 }
 
 }  // namespace fiatlux::gl

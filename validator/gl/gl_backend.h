@@ -84,6 +84,8 @@ class GlBackend : public RenderBackend {
   Status bind_and_clear(int width, int height, const DrawCall& call);
   void destroy_target(Target& target);
   Status bind_inputs(const DrawCall& call);
+  // A legacy built-in input (gl_Vertex, gl_Normal) through the fixed-function arrays.
+  void bind_fixed_array(const VertexInput& in, size_t vertex_count);
   Expected<Readback> draw_current(const DrawCall& call, const Program& program);
   void issue_draw(const DrawCall& call);  // the glDraw* call alone, inputs already bound
 
@@ -103,8 +105,12 @@ class GlBackend : public RenderBackend {
   // gl_timing.cc: DrawCall::timed_repeats, after draw_current left its state bound.
   Expected<DrawTiming> time_draws(const DrawCall& call);
 
+  // Reads `bytes` of the buffer bound to `target` (glGetBufferSubData; ES maps it instead).
+  Status read_buffer(unsigned target, size_t bytes, void* into, const char* what);
+
   std::unique_ptr<GladGLContext> gl_;
   bool loaded_ = false;
+  bool es_ = false;  // an OpenGL ES context: no glClampColor, glPointSize, glGetBufferSubData
   RendererInfo info_;
   std::map<ProgramId, Program> programs_;
   ProgramId next_id_ = 1;
@@ -118,6 +124,7 @@ class GlBackend : public RenderBackend {
   unsigned vao_ = 0;
   std::vector<unsigned> vbos_;  // by attribute location, created on first use
   std::vector<bool> enabled_;   // attribute arrays enabled in the VAO, by location
+  unsigned fixed_vertex_buffer_ = 0, fixed_normal_buffer_ = 0;  // FixedArray inputs
   unsigned index_buffer_ = 0;
   unsigned feedback_buffer_ = 0;
   unsigned feedback_query_ = 0;  // GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN

@@ -162,9 +162,8 @@ Status GlBackend::read_feedback(size_t captured_vertices, std::vector<float>& fe
                                                " vertices");
   }
   gl_->BindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback_buffer_);
-  gl_->GetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0,
-                        static_cast<GLsizeiptr>(feedback.size() * sizeof(float)), feedback.data());
-  return check("glGetBufferSubData (transform feedback)");
+  return read_buffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback.size() * sizeof(float), feedback.data(),
+                     "reading the transform feedback");
 }
 
 Status GlBackend::draw_tiles(const std::vector<BatchDraw>& draws, size_t begin, size_t count,

@@ -140,7 +140,14 @@ Status GlBackend::bind_inputs(const DrawCall& call) {
   // The VAO stays bound for the backend's life; attribute arrays a previous draw enabled and
   // this one does not feed fall back to the generic value (0,0,0,1).
   std::vector<bool> used(enabled_.size(), false);
+  bool vertex_array = false, normal_array = false;
   for (const VertexInput& in : call.inputs) {
+    if (in.fixed != FixedArray::None) {
+      if (info_.api != ContextApi::Compatibility) continue;  // no such input outside legacy GLSL
+      bind_fixed_array(in, call.vertex_count);
+      (in.fixed == FixedArray::Vertex ? vertex_array : normal_array) = true;
+      continue;
+    }
     if (in.location < 0) continue;  // the program has no such attribute
     const size_t loc = static_cast<size_t>(in.location);
     if (vbos_[loc] == 0) gl_->GenBuffers(1, &vbos_[loc]);
@@ -159,6 +166,10 @@ Status GlBackend::bind_inputs(const DrawCall& call) {
       enabled_[loc] = false;
     }
   }
+  if (info_.api == ContextApi::Compatibility) {
+    if (!vertex_array) gl_->DisableClientState(GL_VERTEX_ARRAY);
+    if (!normal_array) gl_->DisableClientState(GL_NORMAL_ARRAY);
+  }
   if (Status s = check("uploading vertex inputs (glBufferData, glVertexAttribPointer)"); !s) {
     return s;
   }
@@ -170,6 +181,23 @@ Status GlBackend::bind_inputs(const DrawCall& call) {
     if (Status s = check("uploading indices (glBufferData)"); !s) return s;
   }
   return ok_status();
+}
+
+void GlBackend::bind_fixed_array(const VertexInput& in, size_t vertex_count) {
+  const bool vertex = in.fixed == FixedArray::Vertex;
+  unsigned& buffer = vertex ? fixed_vertex_buffer_ : fixed_normal_buffer_;
+  if (buffer == 0) gl_->GenBuffers(1, &buffer);
+  gl_->BindBuffer(GL_ARRAY_BUFFER, buffer);
+  const size_t floats = static_cast<size_t>(in.components) * vertex_count;
+  gl_->BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(floats * sizeof(float)), in.data.data(),
+                  GL_STREAM_DRAW);
+  if (vertex) {
+    gl_->VertexPointer(in.components, GL_FLOAT, 0, nullptr);
+    gl_->EnableClientState(GL_VERTEX_ARRAY);
+  } else {
+    gl_->NormalPointer(GL_FLOAT, 0, nullptr);  // gl_Normal has three components
+    gl_->EnableClientState(GL_NORMAL_ARRAY);
+  }
 }
 
 Expected<Readback> GlBackend::draw(const DrawCall& call) {
@@ -206,7 +234,7 @@ Status GlBackend::bind_and_clear(int width, int height, const DrawCall& call) {
   }
   gl_->ClearColor(call.clear_color[0], call.clear_color[1], call.clear_color[2],
                   call.clear_color[3]);
-  gl_->ClearDepth(1.0);
+  gl_->ClearDepthf(1.0f);
   gl_->Clear(GL_COLOR_BUFFER_BIT | (call.depth_test ? GL_DEPTH_BUFFER_BIT : 0u));
   return check("clearing the framebuffer (glDrawBuffers, glClear)");
 }
@@ -278,10 +306,10 @@ Expected<Readback> GlBackend::draw_current(const DrawCall& call, const Program& 
                                                  " vertices");
     }
     out.feedback.resize(feedback_floats);
-    gl_->GetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0,
-                          static_cast<GLsizeiptr>(feedback_floats * sizeof(float)),
-                          out.feedback.data());
-    if (Status s = check("glGetBufferSubData (transform feedback)"); !s) return s.error();
+    if (Status s = read_buffer(GL_TRANSFORM_FEEDBACK_BUFFER, feedback_floats * sizeof(float),
+                               out.feedback.data(), "reading the transform feedback");
+        !s)
+      return s.error();
   }
   out.timing = timing;
   return out;

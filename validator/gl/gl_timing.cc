@@ -38,13 +38,14 @@ Expected<DrawTiming> GlBackend::time_draws(const DrawCall& call) {
     gl_->Clear(clear);
     gl_->Finish();
     const auto t0 = Clock::now();
-    gl_->BeginQuery(GL_TIME_ELAPSED, timer);
+    // OpenGL ES has no time query (GL_TIME_ELAPSED is desktop GL's): the wall time alone.
+    if (!es_) gl_->BeginQuery(GL_TIME_ELAPSED, timer);
     issue_draw(call);
-    gl_->EndQuery(GL_TIME_ELAPSED);
+    if (!es_) gl_->EndQuery(GL_TIME_ELAPSED);
     gl_->Finish();
     wall.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     GLuint64 ns = 0;
-    gl_->GetQueryObjectui64v(timer, GL_QUERY_RESULT, &ns);
+    if (!es_) gl_->GetQueryObjectui64v(timer, GL_QUERY_RESULT, &ns);
     if (ns > 0) query.push_back(static_cast<double>(ns) / 1e6);
   }
   gl_->DeleteQueries(1, &timer);

@@ -82,9 +82,10 @@ class OSMesaBackend final : public GlBackend {
     api_.destroy(context_);
   }
 
-  Status start() {
+  Status start(ContextApi context_api) {
     RendererInfo base;
     base.backend = "osmesa";
+    base.api = context_api;
     return init_gl(std::move(base), "OSMesa", load_osmesa_proc);
   }
 
@@ -108,7 +109,12 @@ class OSMesaBackend final : public GlBackend {
 
 }  // namespace
 
-Expected<std::unique_ptr<RenderBackend>> create_osmesa() {
+Expected<std::unique_ptr<RenderBackend>> create_osmesa(ContextApi context_api) {
+  if (context_api == ContextApi::ES) {
+    return make_error(ErrorKind::Unavailable,
+                      "OSMesa gives no OpenGL ES context (GLSL ES needs one): use --backend egl");
+  }
+  const bool compat = context_api == ContextApi::Compatibility;
   const int attribs[] = {OSMESA_FORMAT,
                          OSMESA_RGBA,
                          OSMESA_DEPTH_BITS,
@@ -118,7 +124,7 @@ Expected<std::unique_ptr<RenderBackend>> create_osmesa() {
                          OSMESA_ACCUM_BITS,
                          0,
                          OSMESA_PROFILE,
-                         OSMESA_CORE_PROFILE,
+                         compat ? OSMESA_COMPAT_PROFILE : OSMESA_CORE_PROFILE,
                          OSMESA_CONTEXT_MAJOR_VERSION,
                          3,
                          OSMESA_CONTEXT_MINOR_VERSION,
@@ -130,10 +136,11 @@ Expected<std::unique_ptr<RenderBackend>> create_osmesa() {
   OSMesaContext context = api->create(attribs, nullptr);
   if (context == nullptr) {
     return make_error(ErrorKind::Unavailable,
-                      "OSMesa: OSMesaCreateContextAttribs failed for an OpenGL 3.3 core context");
+                      std::string("OSMesa: OSMesaCreateContextAttribs failed for an ") +
+                          context_api_words(context_api) + " context");
   }
   auto backend = std::make_unique<OSMesaBackend>(*api, context);
-  Status s = backend->start();
+  Status s = backend->start(context_api);
   if (!s) return s.error();
   return std::unique_ptr<RenderBackend>(std::move(backend));
 }

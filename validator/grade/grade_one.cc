@@ -128,6 +128,7 @@ int run_grade_one(const GradeOneOptions& opts) {
                 report_context(*spec, nullptr, nullptr, opts.version));
     return kExitOk;
   }
+  vs->defines = fs->defines = spec->defines;  // the host's macros, as the spec gives them
   auto lint = lint::run_lint(*spec, *vs, *fs);
   emit({{protocol::kRecord, protocol::kLint}, {"lint", report::lint_json(lint.diagnostics)}});
 

@@ -61,9 +61,21 @@ Expected<Captures> capture_all(gl::BackendKind kind, const std::vector<probes::M
 
 }  // namespace
 
+// The capture shaders as an OpenGL ES context takes them: GLSL ES 3.20 has gl_PrimitiveID in the
+// fragment stage, and every float at full precision.
+static std::string as_es(const char* text) {
+  std::string s = text;
+  const std::string core = "#version 330 core\n";
+  return "#version 320 es\nprecision highp float;\nprecision highp int;\n" + s.substr(core.size());
+}
+
 Expected<gl::ProgramId> build_capture_program(gl::RenderBackend& backend) {
-  auto build = backend.build_program(
-      {"fiatlux-capture.vert", kCaptureVertex, "fiatlux-capture.frag", kCaptureFragment, {}});
+  const bool es = backend.info().api == gl::ContextApi::ES;
+  auto build = backend.build_program({"fiatlux-capture.vert",
+                                      es ? as_es(kCaptureVertex) : kCaptureVertex,
+                                      "fiatlux-capture.frag",
+                                      es ? as_es(kCaptureFragment) : kCaptureFragment,
+                                      {}});
   if (!build.ok)
     return make_error(ErrorKind::Internal,
                       "the capture shader does not build: " + build.vertex_log +

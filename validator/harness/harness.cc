@@ -6,11 +6,27 @@
 #include <regex>
 #include <set>
 
+#include "common/glsl_version.h"
 #include "common/rule_ids.h"
 #include "common/strings.h"
 #include "frontend/info_log.h"
 
 namespace fiatlux::harness {
+namespace {
+
+// The text the driver compiles: the host's defines in, and in GLSL ES every float at full
+// precision, as desktop browsers compute WebGL (mediump and lowp are hints there). llvmpipe, on a
+// CPU with F16C, computes mediump at 16 bits: a correct `precision mediump float;` pair then
+// misses every term by far more than the fp32 tolerance (docs/PLATFORM.md).
+std::string driver_text(const SourceFile& file) {
+  if (find_version(file).glsl_profile() != GlslProfile::ES) return text_with_defines(file);
+  SourceFile full = file;
+  full.defines.push_back({"mediump", "highp"});
+  full.defines.push_back({"lowp", "highp"});
+  return text_with_defines(full);
+}
+
+}  // namespace
 
 void remap_driver_log(const std::string& log, const SourceFile& file, const RuleId& rule,
                       DiagnosticSink& sink) {
@@ -37,7 +53,8 @@ void remap_driver_log(const std::string& log, const SourceFile& file, const Rule
 DriverProgram Harness::build(const SourceFile& vertex, const SourceFile& fragment,
                              DiagnosticSink& sink, const std::vector<std::string>& outputs) {
   DriverProgram out;
-  gl::ProgramSource src{vertex.path, vertex.text, fragment.path, fragment.text, {"gl_Position"}};
+  gl::ProgramSource src{
+      vertex.path, driver_text(vertex), fragment.path, driver_text(fragment), {"gl_Position"}};
   for (const auto& o : outputs) src.feedback_varyings.push_back(o);
   out.build = backend_.build_program(src);
   if (out.build.ok && !out.build.feedback_dropped) out.captured_outputs = outputs;
@@ -65,8 +82,9 @@ DriverProgram Harness::build(const SourceFile& vertex, const SourceFile& fragmen
   }
   probes::Probe any;
   for (const auto& [name, value] : uniforms_for(spec_, any))
-    if (!active.count(name) && std::none_of(spec_.set.begin(), spec_.set.end(),
-                                            [&](const auto& f) { return f.name == name; }))
+    if (!active.count(name) && name.rfind("gl_", 0) != 0 &&
+        std::none_of(spec_.set.begin(), spec_.set.end(),
+                     [&](const auto& f) { return f.name == name; }))
       out.spec_uniforms_absent.push_back(name);
   return out;
 }
@@ -88,6 +106,9 @@ void Harness::locate_inputs(const DriverProgram& program, gl::VertexInput& pos,
     return false;
   };
   const bool pos_fixed = host_feeds_fixed(pa), nrm_fixed = host_feeds_fixed(na);
+  // Legacy GLSL's built-in inputs come through the fixed-function arrays.
+  if (pa && pa->name == "gl_Vertex") pos.fixed = gl::FixedArray::Vertex;
+  if (na && na->name == "gl_Normal") nrm.fixed = gl::FixedArray::Normal;
   for (const auto& a : program.build.attributes) {
     if (pa && a.name == pa->name && !pos_fixed) pos.location = a.location;
     if (na && a.name == na->name && !nrm_fixed) nrm.location = a.location;

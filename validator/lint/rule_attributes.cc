@@ -1,4 +1,5 @@
 // attribute-missing, attribute-type, attribute-location, attribute-location-unset.
+#include "common/glsl_version.h"
 #include "lint/rules.h"
 
 namespace fiatlux::lint {
@@ -11,6 +12,8 @@ class AttributeRule : public Rule {
   void run(const LintInput& in, DiagnosticSink& sink) const override {
     const auto& refl = in.compiled.reflection;
     for (const auto& f : in.spec.attributes) {
+      // gl_Vertex and gl_Normal: legacy GLSL declares them, the fixed-function arrays feed them.
+      if (f.name.rfind("gl_", 0) == 0) continue;
       const std::string want = glsl_name(f.type);
       const auto* a = refl.attribute(f.name);
       // The host binds by location where the spec fixes one: a vertex input of another name at
@@ -42,6 +45,11 @@ class AttributeRule : public Rule {
             "declare it as 'in " + want + " " + a->name + ";'");
       }
       if (!f.location) continue;
+      // GLSL ES 1.00 and desktop GLSL before 3.30 cannot say a location: the host binds the input
+      // by name (glBindAttribLocation or glGetAttribLocation), as fiatlux does.
+      const int version = in.compiled.reflection.version;
+      if (a->location < 0 && (version == 100 || (version < 330 && !is_es_version(version))))
+        continue;
       if (a->location < 0) {
         sink.report(rules::kAttributeLocationUnset, a->where,
                     "vertex input '" + a->name +

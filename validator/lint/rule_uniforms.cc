@@ -132,6 +132,9 @@ class UniformRule : public Rule {
     std::set<std::string> missing_structs;
     for (const auto& e : expected) {
       if (skip.count(e.name)) continue;
+      // A legacy built-in (gl_ModelViewMatrix, gl_NormalMatrix, ...) is declared by GLSL itself
+      // and fed by the compatibility context's fixed-function state.
+      if (e.name.rfind("gl_", 0) == 0) continue;
       if (const auto* d = refl.uniform(e.name)) {
         check_declared(e, *d, sink);
         continue;

@@ -11,6 +11,7 @@
 
 #include "common/expected.h"
 #include "common/location.h"
+#include "common/source.h"
 #include "model/kinds.h"
 
 namespace fiatlux::spec {
@@ -183,6 +184,9 @@ struct Spec {
   Conventions conventions;
   std::optional<Field> global_ambient;  // the scene's one ambient colour, when "ambient": "global"
   std::vector<FixedUniform> set;        // "set": uniforms outside the model, given fixed values
+  // "defines": macros the host defines before compiling ({"NUM_POINT_LIGHTS": 4}), by
+  // name; `--define NAME=VALUE` adds or overrides one.
+  std::vector<Define> defines;
   Tolerance tolerance;
   std::vector<std::string> accepted_variants;
   HostConventions host;

@@ -2,11 +2,14 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <regex>
 
 #include "common/limits.h"
 #include "common/source.h"
+#include "common/strings.h"
+#include "common/glsl_version.h"
 #include "spec/spec.h"
 #include "spec/scenes.h"
 #include "spec/spec_sections.h"
@@ -49,7 +52,8 @@ class Loader {
                        "partial_round_to",
                        "partial_rounding",
                        "scenes",
-                       "set"},
+                       "set",
+                       "defines"},
             {"spec_version", "name", "glsl", "attributes", "transforms", "material", "lights"});
         !s)
       return s;
@@ -103,6 +107,9 @@ class Loader {
     }
     if (root.contains("scenes")) {
       if (auto s = load_scenes(r_, root.at("scenes"), spec_); !s) return s;
+    }
+    if (root.contains("defines")) {
+      if (auto s = defines(root.at("defines"), "/defines"); !s) return s;
     }
     return unique_names(spec_);
   }
@@ -184,32 +191,69 @@ class Loader {
       return r_.error_at(vptr, "\"versions\" must be a non-empty array of #version numbers",
                          "for example [330, 400, 410, 420, 430, 440, 450, 460]");
     }
-    static const std::vector<int> known = {110, 120, 130, 140, 150, 330, 400,
-                                           410, 420, 430, 440, 450, 460};
     for (size_t i = 0; i < versions.size(); ++i) {
       const std::string ip = vptr + "/" + std::to_string(i);
-      if (!versions[i].is_number_integer() ||
-          std::find(known.begin(), known.end(), versions[i].get<long long>()) == known.end()) {
-        return r_.error_at(ip, "not a desktop GLSL version: " + versions[i].dump(),
-                           "use one of 110 120 130 140 150 330 400 410 420 430 440 450 460");
+      const long long n = versions[i].is_number_integer() ? versions[i].get<long long>() : 0;
+      if (!is_desktop_version(static_cast<int>(n)) && !is_es_version(static_cast<int>(n))) {
+        return r_.error_at(ip, "not a GLSL version: " + versions[i].dump(),
+                           "use one of 110 120 130 140 150 330 400 410 420 430 440 450 460 "
+                           "(desktop GLSL) or 100 300 310 320 (GLSL ES)");
       }
-      spec_.glsl_versions.push_back(versions[i].get<int>());
+      spec_.glsl_versions.push_back(static_cast<int>(n));
     }
     if (j.contains("profiles")) {
       const auto& p = j.at("profiles");
       const std::string pp = SpecReader::child(ptr, "profiles");
       if (!p.is_array()) return r_.error_at(pp, "\"profiles\" must be an array of strings");
       for (size_t i = 0; i < p.size(); ++i) {
-        if (!p[i].is_string() || (p[i] != "core" && p[i] != "compatibility")) {
+        if (!p[i].is_string() || (p[i] != "core" && p[i] != "compatibility" && p[i] != "es")) {
           return r_.error_at(pp + "/" + std::to_string(i),
-                             "a profile is \"core\" or \"compatibility\"");
+                             "a profile is \"core\", \"compatibility\" or \"es\"");
         }
         spec_.glsl_profiles.push_back(p[i].get<std::string>());
       }
     } else {
-      spec_.glsl_profiles = {"core"};
+      // Each version in the profile its #version line means without a word: 330 core, 120
+      // (legacy: compatibility), 100 and 300 es.
+      for (int v : spec_.glsl_versions) {
+        const std::string name = glsl_profile_name(profile_of(v, ""));
+        if (std::find(spec_.glsl_profiles.begin(), spec_.glsl_profiles.end(), name) ==
+            spec_.glsl_profiles.end())
+          spec_.glsl_profiles.push_back(name);
+      }
     }
     return ok_status();
+  }
+
+  Status defines(const json& j, const std::string& ptr) {
+    if (!j.is_object()) {
+      return r_.error_at(ptr, "\"defines\" must be an object of macro names and values",
+                         "for example {\"NUM_POINT_LIGHTS\": 4}");
+    }
+    for (const auto& [name, value] : j.items()) {
+      const std::string at = SpecReader::child(ptr, name);
+      if (!is_macro_name(name)) {
+        return r_.error_at(at, "not a macro name: \"" + name + "\"",
+                           "a macro name is letters, digits and _, not starting with a digit, "
+                           "and not starting with GL_");
+      }
+      std::string text;
+      if (value.is_number_integer()) text = std::to_string(value.get<long long>());
+      else if (value.is_number()) text = format_double(value.get<double>());
+      else if (value.is_string() && value.get<std::string>().find('\n') == std::string::npos)
+        text = value.get<std::string>();
+      else return r_.error_at(at, "a define's value is a number or a one-line string");
+      spec_.defines.push_back({name, text});
+    }
+    return ok_status();
+  }
+
+  static bool is_macro_name(const std::string& n) {
+    if (n.empty() || std::isdigit(static_cast<unsigned char>(n[0])) || n.rfind("GL_", 0) == 0)
+      return false;
+    return std::all_of(n.begin(), n.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+    });
   }
 
   Status files(const json& j, const std::string& ptr) {

@@ -165,7 +165,42 @@ TEST(SpecLoader, DuplicateKeyIsRejected) {
 
 TEST(SpecLoader, UnknownGlslVersion) {
   EXPECT_EQ(error_of(edited("[330, 400", "[335, 400")),
-            "specs/x.json:6:26: error: not a desktop GLSL version: 335");
+            "specs/x.json:6:26: error: not a GLSL version: 335");
+}
+
+TEST(SpecLoader, GlslEsVersionsAndTheirProfile) {
+  // GLSL ES 1.00 and 3.00 are versions a WebGL course accepts; without "profiles" each version is
+  // taken in the profile its #version line means without a word.
+  const std::string text =
+      edited(R"("versions": [330, 400, 410, 420, 430, 440, 450, 460], "profiles": ["core"])",
+             R"("versions": [100, 300, 120, 330])");
+  auto spec = parse_spec("specs/x.json", text);
+  ASSERT_TRUE(spec) << spec.error().message;
+  EXPECT_EQ(spec->glsl_versions, (std::vector<int>{100, 300, 120, 330}));
+  EXPECT_EQ(spec->glsl_profiles, (std::vector<std::string>{"es", "compatibility", "core"}));
+  EXPECT_EQ(error_of(edited("\"profiles\": [\"core\"]", "\"profiles\": [\"webgl\"]")),
+            "specs/x.json:6:80: error: a profile is \"core\", \"compatibility\" or \"es\"");
+}
+
+TEST(SpecLoader, DefinesAreMacrosTheHostDefines) {
+  auto spec =
+      parse_spec("specs/x.json", edited("\"spec_version\": 1,",
+                                        "\"spec_version\": 1, \"defines\": {\"NUM_POINT_LIGHTS\": "
+                                        "4, \"SCALE\": 0.5, \"MODE\": \"PHONG\"},"));
+  ASSERT_TRUE(spec) << spec.error().message;
+  ASSERT_EQ(spec->defines.size(), 3u);
+  EXPECT_EQ(spec->defines[0].name, "MODE");
+  EXPECT_EQ(spec->defines[0].value, "PHONG");
+  EXPECT_EQ(spec->defines[1].name, "NUM_POINT_LIGHTS");
+  EXPECT_EQ(spec->defines[1].value, "4");
+  EXPECT_EQ(spec->defines[2].value, "0.5");
+  const std::string bad =
+      error_of(edited("\"spec_version\": 1,", "\"spec_version\": 1, \"defines\": {\"GL_ES\": 1},"));
+  EXPECT_NE(bad.find("error: not a macro name: \"GL_ES\""), std::string::npos) << bad;
+  const std::string list =
+      error_of(edited("\"spec_version\": 1,", "\"spec_version\": 1, \"defines\": {\"N\": [1]},"));
+  EXPECT_NE(list.find("a define's value is a number or a one-line string"), std::string::npos)
+      << list;
 }
 
 TEST(SpecLoader, NotAnIdentifier) {
