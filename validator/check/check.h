@@ -48,6 +48,8 @@ struct Diagnosis {
 
 struct TermResult {
   std::string id;  // "diffuse", "specular", ..., "position"
+  // What the term checks, in the words of the spec it ran under (check::term_description).
+  std::string what;
   TermStatus status = TermStatus::Skipped;
   std::vector<std::string> probes;  // probe ids that scored this term
   Fit fit;                          // against the hypothesis that decided the status

@@ -1,6 +1,7 @@
 #include "check/diagnose.h"
 #include "check/fitted.h"
 #include "check/substitutions.h"
+#include "check/wording.h"
 
 #include <algorithm>
 #include <cmath>
@@ -519,6 +520,9 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
   }
   for (const auto& f : failing) {
     Diagnosis d = decide_term(f, explains, ev, settings, rule_verdicts);
+    // The catalogue's and the rules' texts are templates: in the spec's conventions and names.
+    d.explanation = expand(d.explanation, spec);
+    d.hint = expand(d.hint, spec);
     add_fitted(f.kind, spec, f.observed, d);
     f.term->diagnosis = std::move(d);
   }

@@ -16,8 +16,10 @@ void diagnose_terms(const spec::Spec& spec, const std::vector<Observation>& obs,
 
 // Fitted quantities, exposed for tests.
 // The log-log slope of the measured falloff of diffuse + specular with distance (−2 for the
-// model); nullopt when too few samples carry signal.
-std::optional<double> fitted_attenuation_exponent(const std::vector<const Observation*>& obs);
+// model's inverse-square law); nullopt when too few samples carry signal. `of_model`: the same fit
+// of the exact model's output over the same samples (the quadratic law has no single power).
+std::optional<double> fitted_attenuation_exponent(const std::vector<const Observation*>& obs,
+                                                  bool of_model = false);
 // The shininess a directional-light probe's measured highlight fits (median over samples of
 // log(specular / k_s L_s) / log(r·v)); nullopt for other probes or too little signal.
 std::optional<double> fitted_shininess(const Observation& o);

@@ -8,6 +8,7 @@
 
 #include "check/diagnose.h"
 #include "check/mistakes.h"
+#include "check/wording.h"
 
 namespace fiatlux::check {
 namespace {
@@ -80,32 +81,23 @@ void add_fitted(probes::Term term, const spec::Spec& spec,
   if (term == probes::Term::Attenuation && relevant_to(d.mistakes, Fitted::AttenuationExponent)) {
     if (auto k = fitted_attenuation_exponent(mine)) {
       d.fitted["attenuation_exponent"] = *k;
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.2f", *k + 0.0);
-      d.explanation += "; your light falls off as d^" + std::string(buf) + ", the model says d^-2";
+      d.explanation +=
+          falloff_sentence(*k, fitted_attenuation_exponent(mine, true).value_or(0.0), spec);
     }
   }
   if (term == probes::Term::Spot && !mine.empty() && relevant_to(d.mistakes, Fitted::ConeEdge)) {
     if (auto edge = fitted_cone_edge(mine)) {
       d.fitted["cone_edge_rad"] = *edge;
       const auto& spots = mine.front()->probe->scene.spot_lights;
-      if (!spots.empty()) {
-        const double cutoff = spots.front().cutoff;
-        std::string why;
-        if (std::abs(*edge - std::acos(cutoff)) < 0.05)
-          why = " = acos(" + diagnosis_number(cutoff) + ")?";
-        if (std::abs(*edge - cutoff * M_PI / 180.0) < 0.02) why = " = the cutoff read as degrees?";
-        // A cone that ends where the model's does is no clue: said only when it ends elsewhere.
-        if (std::abs(*edge - cutoff) > 0.02)
-          d.explanation += "; your cone ends at about " + diagnosis_number(*edge) +
-                           " rad, the probe's cutoff is " + diagnosis_number(cutoff) + " rad" + why;
-      }
+      if (!spots.empty())
+        d.explanation +=
+            cone_edge_sentence(*edge, spots.front().cutoff, spots.front().outer_cutoff, spec);
     }
   }
-  (void)spec;
 }
 
-std::optional<double> fitted_attenuation_exponent(const std::vector<const Observation*>& obs) {
+std::optional<double> fitted_attenuation_exponent(const std::vector<const Observation*>& obs,
+                                                  bool of_model) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int n = 0;
   for (const auto* o : obs) {
@@ -119,7 +111,8 @@ std::optional<double> fitted_attenuation_exponent(const std::vector<const Observ
       const auto exact = model::shade(probe.scene, surf);
       const auto flat = model::shade(probe.scene, surf,
                                      model::Variant::of(model::Deviation::kAttenuationMissing));
-      const glm::dvec3 got(o->result.color[i]);
+      const glm::dvec3 got = of_model ? exact.ambient + exact.diffuse + exact.specular
+                                      : glm::dvec3(o->result.color[i]);
       const double lit = (flat.diffuse.x + flat.diffuse.y + flat.diffuse.z) +
                          (flat.specular.x + flat.specular.y + flat.specular.z);
       const double signal =

@@ -3,6 +3,7 @@
 
 #include "check/check.h"
 #include "check/conventions.h"
+#include "check/wording.h"
 
 namespace fiatlux::check {
 
@@ -172,6 +173,7 @@ std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Ob
   for (auto term : all_terms()) {
     TermResult r;
     r.id = probes::term_id(term);
+    r.what = term_description(r.id, spec);
     std::vector<const Observation*> mine;
     for (const auto& o : obs)
       if (o.term() == term) {

@@ -71,7 +71,7 @@ const std::vector<SubstitutionRule>& substitution_rules() {
   static const std::vector<SubstitutionRule> rules = {
       rule("ambient_uses_kd", "ambient", Variant::of(D::kAmbientUsesKd),
            "your ambient term follows the material's diffuse colour (k_d), not its ambient k_a",
-           "the ambient term is material.ambient * light.ambient"),
+           "the ambient term is {ambient_code}"),
       rule("diffuse_toward_eye", "diffuse", Variant::of(D::kDiffuseTowardEye),
            "your diffuse term follows the direction to the eye, not the direction to the light: "
            "max(0, n.v) where the model has max(0, n.l)",
@@ -79,35 +79,37 @@ const std::vector<SubstitutionRule>& substitution_rules() {
       rule("diffuse_missing", "diffuse", Variant::of(D::kDiffuseMissing),
            "your output has no diffuse term: it stays the same however the light meets the "
            "surface",
-           "add material.diffuse * light.diffuse * max(0.0, dot(n, l))"),
+           "add {material.diffuse} * {light.diffuse} * max(0.0, dot(n, l))"),
       rule("specular_uses_kd", "specular", Variant::of(D::kSpecularUsesKd),
            "your specular term follows the material's diffuse colour (k_d), not its specular k_s",
-           "the specular term is material.specular * light.specular * pow(max(0.0, dot(r, v)), "
-           "shininess)"),
+           "the specular term is {material.specular} * {light.specular} * pow(max(0.0, "
+           "{spec_cos}), {material.shininess})"),
       rule("specular_uses_light_diffuse", "specular", Variant::of(D::kSpecularUsesLightDiffuse),
            "your specular term follows the light's diffuse colour, not its specular colour",
-           "the specular term is material.specular * light.specular * pow(...)"),
+           "the specular term is {material.specular} * {light.specular} * pow(...)"),
       rule("specular_times_ndotl", "specular", Variant::of(D::kSpecularTimesNdotl),
            "your specular term is multiplied by max(0, n.l) as well: the highlight dims where the "
            "light meets the surface at a slant",
-           "the specular term has no n.l factor: k_s * L_s * pow(max(0.0, dot(r, v)), shininess)"),
+           "the specular term has no n.l factor: k_s * L_s * pow(max(0.0, {spec_cos}), "
+           "{material.shininess})"),
       rule("specular_missing", "specular", Variant::of(D::kSpecularMissing),
            "your output has no specular term: no highlight anywhere",
-           "add material.specular * light.specular * pow(max(0.0, dot(r, v)), shininess)"),
+           "add {material.specular} * {light.specular} * pow(max(0.0, {spec_cos}), "
+           "{material.shininess})"),
       rule("lit_missing", "spot", Variant::of({D::kDiffuseMissing, D::kSpecularMissing}),
            "the light adds only its ambient term: its diffuse and specular never reach the output",
            "add the light's diffuse + specular, attenuated, to the result"),
       rule("cone_inverted", "spot", Variant::of(D::kConeInverted),
            "your spot cone is inverted: lit outside the cutoff and dark inside it",
-           "a point is in the cone when acos(dot(s, -l)) <= cutoff"),
+           "a point is in the cone when {cone_code}"),
       rule("cone_full_angle", "spot", Variant::of(D::kConeFullAngle),
            "your cone is half as wide as the model's: the cutoff is used as the full opening "
            "angle, where it is the half-angle from the axis",
-           "compare the angle from the axis with the cutoff itself: acos(dot(s, -l)) <= cutoff"),
+           "compare the angle from the axis with the cutoff itself: {cone_code}"),
       rule("first_elements", "elements", Variant{},
            "only the first {k} of the {n} lights in your array contribute (elements 0 to {k-1}): "
            "your loop stops before the count",
-           "loop up to the count: for (int i = 0; i < numLights; ++i)",
+           "loop up to the count: for (int i = 0; i < {count}; ++i)",
            SubstitutionRule::Kind::FirstElements),
       rule("output_scaled", "sum", Variant{},
            "your whole output is the model's times {k}: a factor the model does not have (a "

@@ -71,7 +71,7 @@ nlohmann::json gradescope_json(const check::CheckResult& r, const ReportContext&
       std::vector<std::string> tags = {item.id};
       if (t->diagnosis)
         for (const auto& m : t->diagnosis->mistakes) tags.push_back(m);
-      std::string output = "*Checks " + term_what(item.id) + ".*\n\n";
+      std::string output = "*Checks " + t->what + ".*\n\n";
       if (!item.passed) output += "**Points:** " + score_note(item) + "\n\n" + term_markdown(*t);
       tests.push_back(test(term_title(item.id), item.points, item.max_points, item.passed,
                            output + (item.passed ? term_markdown(*t) : ""), tags));

@@ -92,7 +92,7 @@ std::string terms_table(const check::CheckResult& r, const Score& s) {
         has_plot ? "<a href=\"#term-" + term.id + "\">" + esc(term_title(term.id)) + "</a>"
                  : esc(term_title(term.id));
     t += "<tr class=\"term " + status + "\" data-term=\"" + esc(term.id) + "\"><td>" + title +
-         "<div class=\"what\">" + esc(term_what(term.id)) + "</div></td>";
+         "<div class=\"what\">" + esc(term.what) + "</div></td>";
     t += "<td><span class=\"status " + status + "\">" + status + "</span></td>";
     t += "<td class=\"num\">" + points + "</td>";
     t += "<td>" + esc(term_summary(term, false)) + "</td>";

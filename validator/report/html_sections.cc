@@ -206,7 +206,7 @@ std::string html_plots_section(const check::CheckResult& r) {
     const std::string status = check::term_status_name(term.status);
     s += "<article class=\"term-plots " + status + "\" id=\"term-" + esc(term.id) + "\"><h3>" +
          esc(term_title(term.id)) + " <span class=\"status " + status + "\">" + status +
-         "</span></h3><p class=\"note\">" + esc(term_what(term.id)) + "</p>";
+         "</span></h3><p class=\"note\">" + esc(term.what) + "</p>";
     if (term.diagnosis) {
       const std::string m = term_mistake(term);
       s += "<div class=\"diagnosis\"><p><b>" +

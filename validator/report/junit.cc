@@ -74,7 +74,7 @@ std::string junit_xml(const check::CheckResult& r, const ReportContext& context)
         if (!mistake.empty() && mistake != "unexplained") message += " (mistake " + mistake + ")";
         cases += "><failure" + attr("message", message) +
                  attr("type", mistake.empty() ? "fail" : mistake) + ">" +
-                 xml_escape(term_what(t.id) + "\n" + points_line(t.id) + term_plain(t)) +
+                 xml_escape(t.what + "\n" + points_line(t.id) + term_plain(t)) +
                  "</failure></testcase>\n";
         break;
       }

@@ -76,7 +76,7 @@ nlohmann::json build(const check::CheckResult& r, const ReportContext& context,
     }
     tests.push_back(
         {{"name", term_title(item.id)},
-         {"description", term_what(item.id)},
+         {"description", t->what},
          {"points", item.points},
          {"max_points", item.max_points},
          {"message", cut(message, b.output_chars)},

@@ -10,39 +10,19 @@
 namespace fiatlux::report {
 namespace {
 
-struct TermWords {
-  const char* title;
-  const char* what;
-};
-
-const std::map<std::string, TermWords>& words() {
-  static const std::map<std::string, TermWords> w = {
-      {"ambient",
-       {"Ambient", "k_a·L_a from every light, not attenuated and not cut by the spot cone"}},
-      {"diffuse", {"Diffuse", "k_d·L_d·max(0, n·l) under a directional light, n·l from -1 to 1"}},
-      {"specular",
-       {"Specular", "k_s·L_s·max(0, r·v)^α with r = reflect(-l, n), for shininess 1 to 1000"}},
-      {"attenuation",
-       {"Attenuation", "1/(c·d²) on a point light's diffuse and specular, d from 0.1 to 100"}},
-      {"spot",
-       {"Spot cone", "in the cone when acos(ŝ·(-l)) ≤ cutoff, then scaled by (ŝ·(-l))^exponent"}},
-      {"on_flags",
-       {"Light on flags", "a light whose 'on' is false adds nothing, ambient included"}},
-      {"normal_transform",
-       {"Normal transform",
-        "normals mapped by the inverse transpose of the model matrix, then renormalised"}},
-      {"sum", {"Sum of the lights", "every light on at once: the lights' terms add up"}},
-      {"interpolation",
-       {"Per-pixel lighting",
-        "lighting evaluated per pixel on real triangles, the interpolated normal renormalised"}},
-      {"elements",
-       {"Arrays of lights",
-        "each element of an array of lights alone (the count uniform "
-        "honoured), then all of them at once"}},
-      {"position",
-       {"Vertex position",
-        "gl_Position = projection·view·model·position: each sample lands on its "
-        "own pixel"}},
+const std::map<std::string, const char*>& titles() {
+  static const std::map<std::string, const char*> w = {
+      {"ambient", "Ambient"},
+      {"diffuse", "Diffuse"},
+      {"specular", "Specular"},
+      {"attenuation", "Attenuation"},
+      {"spot", "Spot cone"},
+      {"on_flags", "Light on flags"},
+      {"normal_transform", "Normal transform"},
+      {"sum", "Sum of the lights"},
+      {"interpolation", "Per-pixel lighting"},
+      {"elements", "Arrays of lights"},
+      {"position", "Vertex position"},
   };
   return w;
 }
@@ -79,13 +59,8 @@ Details details(const check::TermResult& t) {
 }  // namespace
 
 std::string term_title(const std::string& id) {
-  auto it = words().find(id);
-  return it == words().end() ? id : it->second.title;
-}
-
-std::string term_what(const std::string& id) {
-  auto it = words().find(id);
-  return it == words().end() ? "" : it->second.what;
+  auto it = titles().find(id);
+  return it == titles().end() ? id : it->second;
 }
 
 std::string short_num(double v) {

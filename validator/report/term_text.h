@@ -13,7 +13,8 @@
 namespace fiatlux::report {
 
 std::string term_title(const std::string& id);  // "Diffuse", "Spot cone", ...
-std::string term_what(const std::string& id);   // what the term checks, one sentence
+// What a term checks is TermResult::what: one sentence in the words of the spec the check ran
+// under (check/wording.h), the same in every format.
 
 // "0 of 1024 samples failed; max error 1.35e-07", "21382 samples, 0 off their pixel",
 // "skipped: the spec has no point light", or why nothing was rendered.

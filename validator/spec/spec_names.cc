@@ -1,5 +1,5 @@
 // The spec checked whole for names (spec_sections.h, unique_names): no two quantities bound to one
-// uniform where the model forbids it.
+// uniform where the model forbids it, and no "times" factor bound to a uniform of another type.
 #include <algorithm>
 
 #include "spec/spec_sections.h"
@@ -32,6 +32,29 @@ Status unique_members(const std::vector<Field>& fields, const std::string& owner
   return ok_status();
 }
 
+// A "times" uniform is a float of its own: naming one of the struct's own uniforms (a flat
+// member, or the struct itself) would bind a colour's float factor to a uniform of another type.
+Status times_apart(const StructUniform& u, const std::string& owner) {
+  for (const auto& m : u.members) {
+    if (m.times.empty()) continue;
+    if (!u.flat() && m.times == u.name)
+      return make_error(ErrorKind::Input,
+                        owner + "'s \"" + m.semantic + "\" is multiplied by \"" + m.times +
+                            "\", the struct uniform itself",
+                        m.where, "name a float uniform of its own in \"times\"");
+    for (const auto& other : u.members)
+      if (u.flat() && !other.is_constant() && other.name == m.times)
+        return make_error(ErrorKind::Input,
+                          owner + "'s \"" + m.semantic + "\" is multiplied by \"" + m.times +
+                              "\", the " + glsl_type_name(other.type) + " uniform of \"" +
+                              other.semantic + "\" (at " + other.where.str() + ")",
+                          m.where,
+                          "a \"times\" uniform is a float of its own: give it a name no member "
+                          "uses");
+  }
+  return ok_status();
+}
+
 // The top-level uniform names a struct contributes: its instance name, or, flat, each member's
 // (a shared colour once), and each "times" uniform once.
 void struct_names(const StructUniform& u, std::vector<std::pair<std::string, Location>>& names) {
@@ -57,6 +80,11 @@ Status unique_names(const Spec& spec) {
   for (const auto& l : spec.lights)
     if (auto s = unique_members(l.uniform.members,
                                 std::string("the ") + light_kind_name(l.kind) + " light");
+        !s)
+      return s;
+  if (auto s = times_apart(spec.material, "the material"); !s) return s;
+  for (const auto& l : spec.lights)
+    if (auto s = times_apart(l.uniform, std::string("the ") + light_kind_name(l.kind) + " light");
         !s)
       return s;
   std::vector<std::pair<std::string, Location>> names;

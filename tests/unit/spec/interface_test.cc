@@ -109,6 +109,34 @@ TEST(SpecInterface, AFlatNameTakenTwiceIsAnErrorAtTheSecond) {
   EXPECT_NE(msg.find("uniform name \"lightColor\" is used twice"), std::string::npos) << msg;
 }
 
+// The spec is checked whole: a colour's "times" factor is a float uniform of its own, never one
+// of the struct's other uniforms (a vec3 read as the factor), and a scene uses only the lights the
+// spec declares; each is an error at its file:line:col with what to do.
+TEST(SpecInterface, ATimesFactorCannotBeAnotherUniform) {
+  auto msg = error_of(flat("", R"(
+        "position": { "name": "lightPos", "type": "vec3" },
+        "ambient": { "name": "lightAmbient", "type": "vec3" },
+        "diffuse": { "name": "lightColor", "type": "vec3", "times": "lightPos" },
+        "specular": { "name": "lightColor", "type": "vec3", "times": "lightPos" },
+        "attenuation": { "name": "lightAtt", "type": "float" })"));
+  EXPECT_NE(msg.find("the point light's \"diffuse\" is multiplied by \"lightPos\", the vec3 "
+                     "uniform of \"position\""),
+            std::string::npos)
+      << msg;
+  EXPECT_NE(msg.find("specs/x.json:28:20: error:"), std::string::npos) << "at the colour: " << msg;
+  EXPECT_NE(msg.find("a \"times\" uniform is a float of its own"), std::string::npos) << msg;
+}
+
+TEST(SpecInterface, ASceneNamingALightTheSpecLacksIsAnError) {
+  auto msg = error_of(flat("", "", R"(,
+  "scenes": { "part1": { "lights": { "spot": 1 } } })"));
+  EXPECT_NE(msg.find("the scene uses a spot light, but the spec's \"lights\" declares none"),
+            std::string::npos)
+      << msg;
+  EXPECT_EQ(msg.rfind("specs/x.json:", 0), 0u) << msg;
+  EXPECT_NE(msg.find("(declare \"spot\" under \"lights\")"), std::string::npos) << msg;
+}
+
 TEST(SpecInterface, AFlatLightCannotBeAnArray) {
   auto text = flat();
   text.replace(text.find("\"point\": {"), 10, "\"point\": { \"array\": { \"size\": 2 },");
