@@ -224,6 +224,7 @@ std::vector<TermResult> score_terms(const spec::Spec& spec, const std::vector<Ob
   // The vertex stage: every sample's point must land on its own pixel.
   TermResult pos;
   pos.id = "position";
+  pos.what = term_description(pos.id, spec);
   for (const auto& o : obs) {
     pos.probes.push_back(o.id());
     pos.fit.samples += static_cast<int>(o.samples());

@@ -20,7 +20,7 @@ not rendered: the shaders do not compile or link
 points: charged here (no named mistake explains it): 0 of 1 point
 not rendered: the shaders do not compile or link
 </failure></testcase>
-    <testcase classname="fiatlux.terms" name="spot" time="0"><failure message="Spot cone: not rendered: the shaders do not compile or link" type="fail">in the cone when acos(ŝ·(-l)) ≤ cutoff, then scaled by (ŝ·(-l))^exponent
+    <testcase classname="fiatlux.terms" name="spot" time="0"><failure message="Spot cone: not rendered: the shaders do not compile or link" type="fail">in the cone when acos(ŝ·(-l)) ≤ cutoff, the cutoff given in radians, then scaled by (ŝ·(-l))^exponent
 points: charged here (no named mistake explains it): 0 of 2 points
 not rendered: the shaders do not compile or link
 </failure></testcase>

@@ -38,7 +38,7 @@ not rendered: the GL driver rejects the shaders
 points: charged here (no named mistake explains it): 0 of 1 point
 not rendered: the GL driver rejects the shaders
 </failure></testcase>
-    <testcase classname="fiatlux.terms" name="spot" time="0"><failure message="Spot cone: not rendered: the GL driver rejects the shaders" type="fail">in the cone when acos(ŝ·(-l)) ≤ cutoff, then scaled by (ŝ·(-l))^exponent
+    <testcase classname="fiatlux.terms" name="spot" time="0"><failure message="Spot cone: not rendered: the GL driver rejects the shaders" type="fail">in the cone when acos(ŝ·(-l)) ≤ cutoff, the cutoff given in radians, then scaled by (ŝ·(-l))^exponent
 points: charged here (no named mistake explains it): 0 of 2 points
 not rendered: the GL driver rejects the shaders
 </failure></testcase>
