@@ -10,7 +10,15 @@ usage: check_includes.py ROOT [--doc FILE]
 Exit 0 when every edge is allowed; 1 naming each offending include as
 `file:line: seam -> seam ("include")`, a seam folder the table has no row for, a table row naming a
 seam that does not exist, a row that lets a `! seam ... -> seam` rule's seam reach its target, or a
-cycle in the table; 2 when the table cannot be read."""
+cycle in the table; 2 when the table cannot be read.
+
+A rule `~ seam -> seam ...` follows the includes themselves, header by header: no file of the
+first seam may reach a header of the others, even through other seams' headers (report reads the
+check's result and never sees a GL type), named as `file: seam reaches seam through a -> b`.
+
+A seam's internal headers (`seam/internal/...`) are its own: an include of one from any other
+seam, or from tests/, bench/ or fuzz/ outside `tests/unit/<seam>/`, fails as
+`file:line: ... includes seam's internal header "include"`, even where the edge is allowed."""
 import os
 import re
 import sys
@@ -23,7 +31,7 @@ def parse_table(text, doc):
     """The ```dependencies block as ({seam: set(allowed seams)}, [(line, seams, target)]): rows
     `seam: dep dep ...`, and rules `! seam seam ... -> target` (none of those seams may reach
     target, even through others). Raises ValueError at doc:line."""
-    table, never, inside, found = {}, [], False, False
+    table, never, unseen, inside, found = {}, [], [], False, False
     for n, line in enumerate(text.splitlines(), 1):
         stripped = line.strip()
         if not inside:
@@ -35,6 +43,12 @@ def parse_table(text, doc):
             continue
         stripped = stripped.split("#", 1)[0].strip()
         if not stripped:
+            continue
+        if stripped.startswith("~"):
+            sources, arrow, targets = stripped[1:].partition("->")
+            if not arrow or len(sources.split()) != 1 or not targets.split():
+                raise ValueError(f"{doc}:{n}: a rule is '~ seam -> seam ...', not '{line.strip()}'")
+            unseen.append((n, sources.strip(), targets.split()))
             continue
         if stripped.startswith("!"):
             sources, arrow, target = stripped[1:].partition("->")
@@ -53,7 +67,7 @@ def parse_table(text, doc):
         raise ValueError(f"{doc}: no ```dependencies block")
     if inside:
         raise ValueError(f"{doc}: the ```dependencies block is not closed")
-    return table, never
+    return table, never, unseen
 
 
 def reach(table, seam):
@@ -124,10 +138,100 @@ def edges(root, seams):
                             yield rel, n, seam, target, m.group(1)
 
 
+OUTSIDE_SEAMS = ("tests", "bench", "fuzz")
+
+
+def internal_includes(root, seams):
+    """Yield a problem for each include of another seam's internal header: from a seam's folder,
+    or from tests/, bench/ and fuzz/ (tests/unit/<seam>/ may include its own seam's)."""
+    folders = [(seam, folder) for seam, folder in sorted(seams.items())]
+    folders += [(None, name) for name in OUTSIDE_SEAMS if os.path.isdir(os.path.join(root, name))]
+    for seam, folder in folders:
+        for dirpath, dirnames, filenames in os.walk(os.path.join(root, folder)):
+            rel_dir = os.path.relpath(dirpath, root).split(os.sep)
+            if rel_dir == ["tests", "architecture"] and "fixture" in dirnames:
+                dirnames.remove("fixture")  # this test's own fixture trees
+            dirnames.sort()
+            owner, who = seam, seam
+            if seam is None:
+                who = "/".join(rel_dir[:3]) if rel_dir[:2] == ["tests", "unit"] else rel_dir[0]
+                if rel_dir[:2] == ["tests", "unit"] and len(rel_dir) > 2:
+                    owner = rel_dir[2]
+            for name in sorted(filenames):
+                if not name.endswith(SOURCE_SUFFIXES):
+                    continue
+                path = os.path.join(dirpath, name)
+                rel = os.path.relpath(path, root)
+                with open(path, encoding="utf-8", errors="replace") as f:
+                    for n, line in enumerate(f, 1):
+                        m = INCLUDE.match(line)
+                        if not m:
+                            continue
+                        parts = m.group(1).split("/")
+                        if len(parts) > 2 and parts[1] == "internal" and parts[0] in seams and \
+                                parts[0] != owner:
+                            yield (f'{rel}:{n}: {who} includes {parts[0]}\'s internal header '
+                                   f'"{m.group(1)}" (only {parts[0]} and tests/unit/{parts[0]} may)')
+
+
+def header_path(root, seams, include):
+    """The file an `#include "seam/..."` names, when it is one of the seams' headers."""
+    seam = include.split("/", 1)[0]
+    if seam not in seams or "/" not in include:
+        return None
+    path = os.path.join(root, os.path.dirname(seams[seam]), include) if seam != "probes" else \
+        os.path.join(root, include)
+    return path if os.path.isfile(path) else None
+
+
+def hidden_reach(root, seams, seam, targets, rule_line):
+    """A rule `~ seam -> target ...`: no file of `seam` reaches a header of a target, even through
+    the headers it includes (the include graph, not the table). One problem per file, naming the
+    chain of includes."""
+    cache = {}
+
+    def includes_of(path):
+        if path not in cache:
+            found = []
+            with open(path, encoding="utf-8", errors="replace") as f:
+                for line in f:
+                    m = INCLUDE.match(line)
+                    if m:
+                        found.append(m.group(1))
+            cache[path] = found
+        return cache[path]
+
+    folder = os.path.join(root, seams[seam]) if seam in seams else None
+    if not folder:
+        return
+    for dirpath, dirnames, filenames in os.walk(folder):
+        dirnames.sort()
+        for name in sorted(filenames):
+            if not name.endswith(SOURCE_SUFFIXES):
+                continue
+            start = os.path.join(dirpath, name)
+            seen, todo = {start}, [(start, [])]
+            while todo:
+                path, chain = todo.pop(0)
+                hit = None
+                for include in includes_of(path):
+                    if include.split("/", 1)[0] in targets:
+                        hit = chain + [include]
+                        break
+                    nxt = header_path(root, seams, include)
+                    if nxt and nxt not in seen:
+                        seen.add(nxt)
+                        todo.append((nxt, chain + [include]))
+                if hit:
+                    yield (f"{os.path.relpath(start, root)}: {seam} reaches {hit[-1].split('/')[0]} "
+                           f"through {' -> '.join(hit)}, which the rule at line {rule_line} forbids")
+                    break
+
+
 def check(root, doc):
     """The problems found, one line each."""
     with open(doc, encoding="utf-8") as f:
-        table, never = parse_table(f.read(), os.path.relpath(doc, root))
+        table, never, unseen = parse_table(f.read(), os.path.relpath(doc, root))
     seams = seams_of(root)
     problems = []
     for seam in sorted(seams):
@@ -147,6 +251,9 @@ def check(root, doc):
     for rel, n, src, dst, include in edges(root, seams):
         if dst not in table.get(src, set()):
             problems.append(f'{rel}:{n}: {src} -> {dst} ("{include}") is not in the dependency table')
+    problems.extend(internal_includes(root, seams))
+    for n, seam, targets in unseen:
+        problems.extend(hidden_reach(root, seams, seam, targets, n))
     return problems
 
 
@@ -176,7 +283,8 @@ def main(argv):
         print(f"check_includes: {len(problems)} problem(s); the table is docs/ARCHITECTURE.md's "
               "```dependencies block")
         return 1
-    print(f"check_includes: every include between seams is allowed")
+    print(f"check_includes: every include between seams is allowed, and no seam's internal "
+          "header is included from outside it")
     return 0
 
 
