@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "check/check.h"
 #include "check/evaluate.h"
@@ -33,6 +34,59 @@ void section(const char* name, const std::string& text) {
   std::printf("[%s]\n%s", name, text.c_str());
   if (!text.empty() && text.back() != '\n') std::printf("\n");
   std::printf("\n");
+}
+
+// One vertex buffer holds every probe's points; each probe draws its own range.
+void vertex_data(const std::vector<probes::Probe>& catalogue, const spec::Field& pa,
+                 const spec::Field& na) {
+  std::printf("[vertex data]\n%s/float/3 %s/float/3\n", pa.name.c_str(), na.name.c_str());
+  for (const auto& probe : catalogue) {
+    const glm::dmat4 inv = glm::inverse(probe.model_matrix);
+    const glm::dmat3 normal_back = glm::transpose(glm::dmat3(probe.model_matrix));
+    for (const auto& s : probe.samples) {
+      const glm::dvec3 po = glm::dvec3(inv * glm::dvec4(s.p, 1.0));
+      const glm::dvec3 no = glm::normalize(normal_back * s.n) * probe.normal_scale;
+      std::printf("%s %s %s %s %s %s\n", g(po.x).c_str(), g(po.y).c_str(), g(po.z).c_str(),
+                  g(no.x).c_str(), g(no.y).c_str(), g(no.z).c_str());
+    }
+  }
+}
+
+// One probe's uniforms, its draw of the points from `first` on and a probe per decidable sample;
+// false when a uniform cannot be written.
+bool probe_test(const spec::Spec& spec, const probes::Probe& probe,
+                const check::EvalSettings& settings, size_t first, int& probed, int& skipped) {
+  std::printf("\n# probe %s\nclear\n", probe.id.c_str());
+  for (const auto& [name, value] : harness::uniforms_for(spec, probe)) {
+    using gl::ValueType;
+    const char* type = value.type == ValueType::Bool || value.type == ValueType::Int
+                           ? "int"
+                           : gl::value_type_glsl(value.type);
+    if (value.count != 1) {
+      std::fprintf(stderr, "uniform %s: arrays are not written\n", name.c_str());
+      return false;
+    }
+    std::printf("uniform %s %s", type, name.c_str());
+    for (int v : value.i) std::printf(" %d", v);
+    for (float v : value.f) std::printf(" %s", g(v).c_str());
+    std::printf("\n");
+  }
+  std::printf("draw arrays GL_POINTS %zu %zu\n", first, probe.samples.size());
+  for (const auto& s : probe.samples) {
+    const auto pred =
+        check::predict(probe.scene, {s.p, s.n}, check::Hypothesis{}, settings.tolerance);
+    if (pred.undecidable || !std::isfinite(pred.total.x + pred.total.y + pred.total.z) ||
+        !std::isfinite(pred.bound.x + pred.bound.y + pred.bound.z)) {
+      ++skipped;
+      continue;
+    }
+    std::printf("tolerance %s %s %s 1e-6\nprobe rgba %d %d %s %s %s 1.0\n", g(pred.bound.x).c_str(),
+                g(pred.bound.y).c_str(), g(pred.bound.z).c_str(), s.pixel % probe.camera.width,
+                s.pixel / probe.camera.width, g(pred.total.x).c_str(), g(pred.total.y).c_str(),
+                g(pred.total.z).c_str());
+    ++probed;
+  }
+  return true;
 }
 
 }  // namespace
@@ -64,18 +118,7 @@ int main(int argc, char** argv) {
   section("vertex shader", vs->text);
   section("fragment shader", fs->text);
 
-  // One vertex buffer holds every probe's points; each probe draws its own range.
-  std::printf("[vertex data]\n%s/float/3 %s/float/3\n", pa->name.c_str(), na->name.c_str());
-  for (const auto& probe : catalogue) {
-    const glm::dmat4 inv = glm::inverse(probe.model_matrix);
-    const glm::dmat3 normal_back = glm::transpose(glm::dmat3(probe.model_matrix));
-    for (const auto& s : probe.samples) {
-      const glm::dvec3 po = glm::dvec3(inv * glm::dvec4(s.p, 1.0));
-      const glm::dvec3 no = glm::normalize(normal_back * s.n) * probe.normal_scale;
-      std::printf("%s %s %s %s %s %s\n", g(po.x).c_str(), g(po.y).c_str(), g(po.z).c_str(),
-                  g(no.x).c_str(), g(no.y).c_str(), g(no.z).c_str());
-    }
-  }
+  vertex_data(catalogue, *pa, *na);
 
   std::printf(
       "\n[test]\ntexture rgbw 0 (%d, %d) GL_RGBA32F\nfb tex 2d 0\n"
@@ -88,37 +131,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "probe %s is not %dx%d\n", probe.id.c_str(), copt.grid, copt.grid);
       return 2;
     }
-    std::printf("\n# probe %s\nclear\n", probe.id.c_str());
-    for (const auto& [name, value] : harness::uniforms_for(*spec, probe)) {
-      using gl::ValueType;
-      const char* type = value.type == ValueType::Bool || value.type == ValueType::Int
-                             ? "int"
-                             : gl::value_type_glsl(value.type);
-      if (value.count != 1) {
-        std::fprintf(stderr, "uniform %s: arrays are not written\n", name.c_str());
-        return 2;
-      }
-      std::printf("uniform %s %s", type, name.c_str());
-      for (int v : value.i) std::printf(" %d", v);
-      for (float v : value.f) std::printf(" %s", g(v).c_str());
-      std::printf("\n");
-    }
-    std::printf("draw arrays GL_POINTS %zu %zu\n", first, probe.samples.size());
+    if (!probe_test(*spec, probe, settings, first, probed, skipped)) return 2;
     first += probe.samples.size();
-    for (const auto& s : probe.samples) {
-      const auto pred =
-          check::predict(probe.scene, {s.p, s.n}, check::Hypothesis{}, settings.tolerance);
-      if (pred.undecidable || !std::isfinite(pred.total.x + pred.total.y + pred.total.z) ||
-          !std::isfinite(pred.bound.x + pred.bound.y + pred.bound.z)) {
-        ++skipped;
-        continue;
-      }
-      std::printf("tolerance %s %s %s 1e-6\nprobe rgba %d %d %s %s %s 1.0\n",
-                  g(pred.bound.x).c_str(), g(pred.bound.y).c_str(), g(pred.bound.z).c_str(),
-                  s.pixel % probe.camera.width, s.pixel / probe.camera.width,
-                  g(pred.total.x).c_str(), g(pred.total.y).c_str(), g(pred.total.z).c_str());
-      ++probed;
-    }
   }
   std::fprintf(stderr, "%zu probes, %d samples probed, %d undecidable left out\n", catalogue.size(),
                probed, skipped);

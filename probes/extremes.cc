@@ -37,7 +37,7 @@ model::DirLight side_light() {
 // and results alike, and overflows past 3.4e38. A material colour of 1e-39 under a light of 1e38
 // is a term of 0.1 that a correct shader computes as 0; an attenuation 1/(c·d²) of 1e-38 is
 // denormal when a shader computes it on its own, normal when it divides the lit colour by c·d².
-// The tolerance covers both (model/float_range.h, docs/TOLERANCE.md): a term whose factors or any
+// The tolerance covers both (model/internal/float_range.h, docs/TOLERANCE.md): a term whose factors or any
 // partial product of them may flush gets a bound of the term's own size; one whose partial
 // product may overflow is out_of_range (undecidable, counted).
 void float_edge_probes(const CatalogueOptions& o, std::vector<Probe>& out) {

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # Unit tests: tests/unit/<seam>/*_test.cc become one executable per seam, linked with
 # fiatlux_<seam>, each test registered with ctest under the label of its seam.
+set(fiatlux_gl_test_seams gl harness check report grade)
 file(GLOB seam_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
 foreach(dir ${seam_dirs})
   if(NOT IS_DIRECTORY ${dir})
@@ -15,6 +16,11 @@ foreach(dir ${seam_dirs})
   endif()
   add_executable(unit_${seam} ${test_sources})
   target_link_libraries(unit_${seam} PRIVATE fiatlux_${seam} GTest::gtest GTest::gtest_main)
+  # The seams whose tests make GL contexts: the driver environment the CLI sets, set before main.
+  if(seam IN_LIST fiatlux_gl_test_seams)
+    target_sources(unit_${seam} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/driver_environment.cc)
+    target_link_libraries(unit_${seam} PRIVATE fiatlux_gl)
+  endif()
   if(EXISTS ${dir}/extra_libs.cmake)
     include(${dir}/extra_libs.cmake)
   endif()

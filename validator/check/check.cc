@@ -6,9 +6,9 @@
 #include <optional>
 #include <set>
 
-#include "check/check_steps.h"
-#include "check/diagnose.h"
-#include "check/prefetch.h"
+#include "check/internal/check_steps.h"
+#include "check/internal/diagnose.h"
+#include "check/internal/prefetch.h"
 #include "harness/capture.h"
 #include "harness/harness.h"
 
@@ -38,19 +38,17 @@ std::vector<TermResult> unrendered_terms(const spec::Spec& spec, const std::stri
   return terms;
 }
 
-// llvmpipe's settings for this process unless the user chose otherwise: lower JIT optimisation
-// (docs/QUALITY.md), and at quick and standard quality rasterising on the drawing thread
-// (LP_NUM_THREADS=0): their draws are small, and handing each to rasteriser threads cost more than
-// it saved (docs/BENCHMARKS.md); thorough's denser probes keep Mesa's threads. Mesa reads the
-// variables when it makes its first context, so the first check in a process fixes them. Set
-// before any thread of the check starts (setenv races with getenv).
+// llvmpipe's settings in this process, as the report names them: the JIT optimisation and the
+// rasteriser threads. The program set them before the first context (driver_policy, check.h);
+// the check only reads them.
+Renderer renderer_of(const gl::RendererInfo& i) {
+  return {i.backend, i.vendor, i.renderer, i.version, i.device};
+}
+
 struct DriverSettings {
   std::string jit, raster;
 };
-DriverSettings choose_driver_settings(Quality quality) {
-  const char* keep = std::getenv("FIATLUX_JIT_OPT");
-  if (!(keep && std::string(keep) == "1")) setenv("GALLIVM_PERF", "nopt", /*overwrite=*/0);
-  if (quality != Quality::Thorough) setenv("LP_NUM_THREADS", "0", /*overwrite=*/0);
+DriverSettings read_driver_settings() {
   const char* perf = std::getenv("GALLIVM_PERF");
   const char* threads = std::getenv("LP_NUM_THREADS");
   DriverSettings s;
@@ -116,7 +114,7 @@ void note_uniform_differences(const frontend::Reflection& refl, const harness::D
 void driver_second_opinion(const spec::Spec& spec, const SourceFile& vertex,
                            const SourceFile& fragment, gl::RenderBackend& backend,
                            CheckResult& out) {
-  out.renderer = backend.info();
+  out.renderer = renderer_of(backend.info());
   harness::Harness harness(backend, spec);
   // The driver's messages stay out of the report: glslang's errors already point at the lines.
   DiagnosticSink driver;
@@ -132,6 +130,13 @@ void driver_second_opinion(const spec::Spec& spec, const SourceFile& vertex,
 }
 
 }  // namespace
+
+gl::DriverPolicy driver_policy(Quality quality) {
+  gl::DriverPolicy p;
+  p.jit_nopt = true;
+  p.inline_raster = quality != Quality::Thorough;
+  return p;
+}
 
 const char* quality_name(Quality q) {
   switch (q) {
@@ -346,10 +351,8 @@ auto timed(double& ms, Step step) {
 
 void run_stages(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,
                 const CheckOptions& options, BackendSource& source, CheckResult& out) {
-  // The report names the driver settings only once something was rendered. On two threads they are
-  // set now, before the other thread starts; on one, once the lint has passed.
+  // The report names the driver settings only once something was rendered.
   DriverSettings driver;
-  if (options.parallel) driver = choose_driver_settings(options.quality);
   const Plan plan = plan_check(spec, options);
   Prefetch prefetch(spec, vertex, fragment, options, plan,
                     options.parallel ? source.kind() : std::nullopt);
@@ -363,14 +366,14 @@ void run_stages(const spec::Spec& spec, const SourceFile& vertex, const SourceFi
     out.timings.lint_ms = l.ms;
   }
   if (out.lint.stopping() > 0) return stop_at_lint(spec, vertex, fragment, options, source, out);
-  if (!prefetch.overlapped() && !options.parallel) driver = choose_driver_settings(options.quality);
+  driver = read_driver_settings();
   auto backend = timed(out.timings.context_ms, [&] { return source.get(); });
   if (!backend) {
     out.verdict = Verdict::Error;
     out.error = backend.error().message;
     return;
   }
-  out.renderer = (*backend)->info();
+  out.renderer = renderer_of((*backend)->info());
   out.jit = driver.jit;
   out.raster = driver.raster;
   harness::Harness harness(**backend, spec);

@@ -8,78 +8,23 @@
 #include <string>
 #include <vector>
 
-#include "check/cost.h"
+#include "check/internal/cost.h"
+#include "check/result.h"
 #include "check/evaluate.h"
 #include "check/samples.h"
 #include "gl/backend.h"
 #include "gl/draw_clock.h"
+#include "gl/environment.h"
 #include "lint/lint.h"
 #include "probes/catalogue.h"
 
 namespace fiatlux::check {
-
-enum class TermStatus { Pass, Fail, Skipped };
-const char* term_status_name(TermStatus s);
-
-// A check's outcome: the shaders pass, the shaders fail, or the check could not run (not the
-// student's fault). `verdict_name` is the word every report writes.
-enum class Verdict { Pass, Fail, Error };
-const char* verdict_name(Verdict v);
-
-// A substitution rule that describes a failing term no catalogued mistake explains
-// (check/substitutions.h): "likely", with the share of the term's samples it fits.
-struct Likely {
-  std::string rule;      // the rule's id
-  std::string sentence;  // in the student's terms, with the light kind when it is one light's
-  double share = 0.0;    // of the term's decided samples, the share it fits (≥ kLikelyShare)
-  int samples = 0;       // the term's decided samples
-};
-
-// What the diagnosis concluded for a failing term (filled by diagnose.cc).
-struct Diagnosis {
-  std::vector<std::string> mistakes;  // ids that explain the output (equivalents together)
-  std::string explanation, hint;
-  double residual = 0.0;                 // the best fit's worst error / bound (≤ 1 fits)
-  std::string closest;                   // when unexplained: the closest entry
-  std::map<std::string, double> fitted;  // e.g. "attenuation_exponent": 1.0
-  std::optional<Likely> likely;          // when unexplained: the substitution rule that fits best
-  bool explained() const { return !mistakes.empty(); }
-};
-
-struct TermResult {
-  std::string id;  // "diffuse", "specular", ..., "position"
-  TermStatus status = TermStatus::Skipped;
-  std::vector<std::string> probes;  // probe ids that scored this term
-  Fit fit;                          // against the hypothesis that decided the status
-  int misplaced = 0;
-  std::vector<std::string> notes;  // accepted variant matched, ...
-  // Indices into CheckResult::lint.diagnostics of the findings that may explain this failing term
-  // (a uniform it needs that the shaders never declare, a misspelt name, one that reads zero).
-  std::vector<int> lint_refs;
-  std::string skipped_reason;
-  std::optional<Diagnosis> diagnosis;
-  // A failing term's worst sample in the words of its probe's scene ("at 3.202 units from the
-  // point light, straight above the surface"): sample_setting() of fit.worst; "" when none.
-  std::string worst_setting;
-};
 
 // Where a shaded point stands in a scene, in words, for each light that is on (at most two):
 // the distance to a point or spot light, the angle from the spot's axis, and the light's angle
 // from the normal ("straight above the surface", "at 40° from the normal", "at a grazing angle",
 // "behind the surface"). "" for a scene lit in view space (its positions are not the world's).
 std::string sample_setting(const model::Scene& scene, const glm::dvec3& p, const glm::dvec3& n);
-
-// A vertex-shader output captured by transform feedback, and what it was found to hold.
-struct VertexOutput {
-  std::string name;
-  std::string matches;  // e.g. "the world-space position (model * position)"; "" if nothing fits
-  bool normal_matrix_missing = false;
-};
-
-struct Timings {
-  double lint_ms = 0, context_ms = 0, build_ms = 0, draw_ms = 0, evaluate_ms = 0, total_ms = 0;
-  double cost_ms = 0;  // the informative cost (SPIR-V counts, timed draws), within total_ms
-};
 
 // What a check spends to reach its verdict (docs/QUALITY.md has the measured trade):
 //   quick     point probes only on a 16×16 grid, single-mistake diagnosis
@@ -91,6 +36,13 @@ struct Timings {
 enum class Quality { Quick, Standard, Thorough };
 const char* quality_name(Quality q);
 Expected<Quality> parse_quality(const std::string& s);
+
+// The driver environment a check at `quality` runs best in (gl/environment.h): no shader cache,
+// the JIT optimisation off, and at quick and standard quality rasterising on the drawing thread
+// (LP_NUM_THREADS=0: their draws are small, and handing each to rasteriser threads cost more than
+// it saved, docs/BENCHMARKS.md); thorough's denser probes keep Mesa's threads. The program sets it
+// before its first check (Mesa reads it at the first context); run_check only reads it.
+gl::DriverPolicy driver_policy(Quality quality);
 
 struct CheckOptions {
   gl::BackendKind backend = gl::BackendKind::Auto;
@@ -134,28 +86,8 @@ class BackendSource {
   std::optional<Error> failed_;
 };
 
-struct CheckResult {
-  Verdict verdict = Verdict::Error;
-  lint::LintResult lint;
-  DiagnosticSink driver;  // the GL driver's own compile and link messages
-  std::vector<TermResult> terms;
-  std::vector<std::string> notes;
-  std::vector<std::string> mistakes;  // every id the diagnosis named
-  gl::RendererInfo renderer;
-  std::vector<VertexOutput> vertex_outputs;
-  std::string scene;    // the spec's scene in force, if one was selected
-  std::string quality;  // "quick" | "standard" | "thorough"
-  std::string jit;      // the llvmpipe JIT setting in effect ("nopt", "default")
-  std::string raster;   // llvmpipe's rasteriser threads: "inline" (LP_NUM_THREADS=0), "default"
-  Timings timings;
-  ShaderCost cost;    // informative only (cost.h): never scored, never in a golden
-  std::string error;  // when the verdict is Error: what went wrong (not the student's fault)
-  std::vector<PlotSeries> series;    // with keep_samples: every probe's samples, for plots
-  std::vector<RenderImage> renders;  // with keep_samples: the lit sphere on a plane
-};
-
 // The check's stages, in order (check.cc): plan (the probes and settings), lint (beside the
-// context, check/prefetch.h), build (the driver's compile and link), draw (every probe), score (term
+// context, check/internal/prefetch.h), build (the driver's compile and link), draw (every probe), score (term
 // by term), diagnose (the failing terms), report data (pictures, cost, verdict, notes). A stage
 // that stops the check fills the verdict; timings are recorded at the one exit.
 CheckResult run_check(const spec::Spec& spec, const SourceFile& vertex, const SourceFile& fragment,

@@ -1,4 +1,4 @@
-#include "check/cost.h"
+#include "check/internal/cost.h"
 
 #include "check/samples.h"
 

@@ -13,7 +13,7 @@
 #include <mutex>
 #include <vector>
 
-#include "check/cost.h"
+#include "check/internal/cost.h"
 
 namespace fiatlux::check {
 namespace {

@@ -1,6 +1,6 @@
-#include "check/diagnose.h"
-#include "check/fitted.h"
-#include "check/substitutions.h"
+#include "check/internal/diagnose.h"
+#include "check/internal/fitted.h"
+#include "check/internal/substitutions.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "check/check_steps.h"
+#include "check/internal/check_steps.h"
 
 namespace fiatlux::check {
 namespace {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "check/result.h"
 #include "harness/harness.h"
 #include "model/tolerance.h"
 #include "model/variant.h"
@@ -54,32 +55,6 @@ struct EvalSettings {
   bool enough(size_t failed) const {
     return (stop_at_first_failure && failed > 0) || failed > max_failed;
   }
-};
-
-// One sample's comparison.
-struct SampleEval {
-  std::string probe;  // the probe's id
-  int index = 0;      // into probe.samples
-  int pixel = 0;
-  glm::dvec3 p{0.0}, n{0.0};  // the sample's world position and normal
-  bool decidable = true;
-  bool pass = true;
-  glm::dvec3 expected{0.0}, got{0.0}, bound{0.0};
-  double ratio = 0.0;  // max over components of error / bound
-};
-
-struct Fit {
-  int samples = 0;  // landed samples considered
-  int decidable = 0;
-  int failed = 0;
-  int undecidable = 0;
-  int nan = 0, inf = 0;        // in the measured colours
-  int clamped = 0;             // samples that pass only as the model's colour clamped to [0, 1]
-  double max_abs_error = 0.0;  // over decidable samples
-  double max_rel_error = 0.0;
-  double max_ratio = 0.0;  // worst error / bound; ≤ 1 everywhere means the hypothesis fits
-  std::optional<SampleEval> worst;
-  bool fits() const { return failed == 0 && decidable > 0; }
 };
 
 // What a hypothesis predicts at one surface point: the colour, its bound, and whether float32

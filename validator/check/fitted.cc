@@ -1,4 +1,4 @@
-#include "check/fitted.h"
+#include "check/internal/fitted.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <set>
 #include <sstream>
 
-#include "check/diagnose.h"
-#include "check/mistakes.h"
+#include "check/internal/diagnose.h"
+#include "check/internal/mistakes.h"
 
 namespace fiatlux::check {
 namespace {

@@ -1,4 +1,4 @@
-#include "check/mistakes.h"
+#include "check/internal/mistakes.h"
 
 #include <iterator>
 

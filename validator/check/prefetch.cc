@@ -1,4 +1,4 @@
-#include "check/prefetch.h"
+#include "check/internal/prefetch.h"
 
 #include <chrono>
 

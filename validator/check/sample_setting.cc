@@ -6,17 +6,14 @@
 #include <vector>
 
 #include "check/check.h"
+#include "common/strings.h"
 
 namespace fiatlux::check {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string num(double v) { return short_num(v); }
 
 // The light's direction l (unit) against the normal n.
 std::string incidence(const glm::dvec3& n, const glm::dvec3& l) {

@@ -2,7 +2,7 @@
 #include <algorithm>
 
 #include "check/check.h"
-#include "check/conventions.h"
+#include "check/internal/conventions.h"
 
 namespace fiatlux::check {
 

@@ -1,7 +1,7 @@
 // The accepted variants the output cannot tell from the model, noted from the shaders' source.
 #include <cctype>
 
-#include "check/check_steps.h"
+#include "check/internal/check_steps.h"
 
 namespace fiatlux::check {
 namespace {

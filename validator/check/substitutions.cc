@@ -1,5 +1,5 @@
-#include "check/substitutions.h"
-#include "check/fitted.h"
+#include "check/internal/substitutions.h"
+#include "check/internal/fitted.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,13 +11,10 @@
 #include <vector>
 
 #include "check/check.h"
-#include "cli/commands.h"
+#include "cli/internal/commands.h"
 #include "report/atomic_write.h"
 #include "report/check_report.h"
-#include "report/gradescope.h"
-#include "report/html_report.h"
-#include "report/junit.h"
-#include "report/prairielearn.h"
+#include "report/formats.h"
 #include "common/strings.h"
 #include "grade/result.h"
 #include "grade/sandbox.h"
@@ -61,22 +58,17 @@ void add_check_command(CLI::App& app, CheckCommandOptions& opts) {
 
 namespace {
 
-using Outputs = std::vector<std::pair<std::string, const std::string*>>;
+// Each output flag's format (report/formats.h) and FILE.
+using Outputs = std::vector<std::pair<const report::ReportFormat*, const std::string*>>;
 
 // Prints the summary (unless an output goes to stdout), writes every output FILE, and gives the
 // exit status.
 int finish_check(const check::CheckResult& result, bool crashed, const Outputs& outputs,
                  bool to_stdout, const report::ReportContext& context) {
   if (!to_stdout) std::cout << report::check_text(result, {stdout_is_terminal()}, context);
-  for (const auto& [flag, file] : outputs) {
+  for (const auto& [format, file] : outputs) {
     if (file->empty()) continue;
-    std::string text;
-    if (flag == "--json") text = report::check_json(result, context).dump(2) + "\n";
-    if (flag == "--gradescope") text = report::gradescope_json(result, context).dump(2) + "\n";
-    if (flag == "--prairielearn") text = report::prairielearn_json(result, context).dump() + "\n";
-    if (flag == "--junit") text = report::junit_xml(result, context);
-    if (flag == "--html") text = report::html_report(result, context);
-    if (auto written = report::write_file_atomic(*file, text); !written)
+    if (auto written = report::write_file_atomic(*file, format->write(result, context)); !written)
       return report_error(written.error());
   }
   if (result.verdict == check::Verdict::Error) {
@@ -164,16 +156,18 @@ int run_check_command(const CheckCommandOptions& opts) {
   copt.quality = *check::parse_quality(opts.quality);
   copt.diagnose = !opts.no_diagnose;
   copt.parallel = !opts.serial;
-  copt.keep_samples = !opts.html_file.empty() || !opts.prairielearn_file.empty();
 
   // Every output FILE; at most one may be "-" (stdout), and then the text summary is not printed.
-  const Outputs outputs = {{"--json", &opts.json_file},
-                           {"--gradescope", &opts.gradescope_file},
-                           {"--prairielearn", &opts.prairielearn_file},
-                           {"--junit", &opts.junit_file},
-                           {"--html", &opts.html_file}};
+  const Outputs outputs = {{report::find_format("json"), &opts.json_file},
+                           {report::find_format("gradescope"), &opts.gradescope_file},
+                           {report::find_format("prairielearn"), &opts.prairielearn_file},
+                           {report::find_format("junit"), &opts.junit_file},
+                           {report::find_format("html"), &opts.html_file}};
   int to_stdout = 0;
-  for (const auto& [flag, file] : outputs) to_stdout += *file == "-";
+  for (const auto& [format, file] : outputs) {
+    to_stdout += *file == "-";
+    if (!file->empty() && format->needs_samples) copt.keep_samples = true;
+  }
   if (to_stdout > 1)
     return report_error(make_error(ErrorKind::Usage, "only one output can go to stdout ('-')", {},
                                    "give the others a file name"));
@@ -187,6 +181,7 @@ int run_check_command(const CheckCommandOptions& opts) {
   context.points = spec.points;
   context.scoring = spec.scoring;
   context.version = FIATLUX_VERSION;
+  set_driver_environment(check::driver_policy(copt.quality));
   return check_in_child(spec, vs, fs, copt, [&](const check::CheckResult& result, bool crashed) {
     return finish_check(result, crashed, outputs, to_stdout > 0, context);
   });

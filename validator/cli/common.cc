@@ -7,8 +7,9 @@
 #include <iostream>
 #include <system_error>
 
-#include "cli/commands.h"
+#include "cli/internal/commands.h"
 #include "common/stages.h"
+#include "gl/environment.h"
 #include "spec/scenes.h"
 
 namespace fiatlux::cli {
@@ -83,6 +84,11 @@ int report_error(const Error& e) {
     case ErrorKind::Internal: return kExitInternal;
   }
   return kExitInternal;
+}
+
+void set_driver_environment(const gl::DriverPolicy& policy) {
+  for (const auto& v : gl::driver_environment(policy, std::getenv))
+    ::setenv(v.name.c_str(), v.value.c_str(), /*overwrite=*/0);
 }
 
 bool stdout_is_terminal() { return ::isatty(STDOUT_FILENO) == 1 && !std::getenv("NO_COLOR"); }

@@ -3,7 +3,7 @@
 
 #include <iostream>
 
-#include "cli/commands.h"
+#include "cli/internal/commands.h"
 #include "common/source.h"
 #include "grade/explain.h"
 

@@ -2,7 +2,8 @@
 // graded in). The work is in validator/grade; docs/GRADING.md is the manual.
 #include <CLI/CLI.hpp>
 
-#include "cli/commands.h"
+#include "check/check.h"
+#include "cli/internal/commands.h"
 #include "grade/grade.h"
 
 namespace fiatlux::cli {
@@ -116,6 +117,10 @@ int run_grade_one_command(const GradeOneCommandOptions& opts) {
   g.version = opts.version;
   g.serial = opts.serial;
   g.draw_limit_s = opts.draw_limit_s;
+  // The child's driver environment, before its check makes a context (the parent's child_env
+  // gives it LP_NUM_THREADS=0 already, unless the user chose a number).
+  if (auto quality = check::parse_quality(opts.quality))
+    set_driver_environment(check::driver_policy(*quality));
   return grade::run_grade_one(g);
 }
 

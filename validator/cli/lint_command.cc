@@ -4,7 +4,7 @@
 #include <optional>
 #include <set>
 
-#include "cli/commands.h"
+#include "cli/internal/commands.h"
 #include "common/source.h"
 #include "gl/backend.h"
 #include "hostlint/hostlint.h"
@@ -63,6 +63,7 @@ Expected<std::vector<hostlint::OtherPair>> load_host_pairs(const std::vector<std
 // The uniforms the GL driver keeps in the linked pair, when a driver is present (headless EGL or
 // OSMesa); nothing when none is, or the driver does not link the pair.
 std::optional<std::set<std::string>> driver_active(const SourceFile& vs, const SourceFile& fs) {
+  set_driver_environment(gl::DriverPolicy{});  // the shader cache's policy alone
   auto backend = gl::RenderBackend::create(gl::BackendKind::Auto);
   if (!backend) return std::nullopt;
   const auto build = (*backend)->build_program({vs.path, vs.text, fs.path, fs.text, {}});

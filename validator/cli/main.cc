@@ -4,7 +4,7 @@
 #include <exception>
 #include <iostream>
 
-#include "cli/commands.h"
+#include "cli/internal/commands.h"
 
 int main(int argc, char** argv) {
   using namespace fiatlux;

@@ -7,7 +7,7 @@
 #include <iostream>
 
 #include "check/check.h"
-#include "cli/commands.h"
+#include "cli/internal/commands.h"
 #include "draft/draft.h"
 #include "frontend/frontend.h"
 #include "report/atomic_write.h"
@@ -94,6 +94,7 @@ int check_under_draft(const SpecCommandOptions& opts, const spec::Spec& loaded,
   copt.backend = *kind;
   copt.quality = *check::parse_quality(opts.quality);
   copt.cost = false;
+  set_driver_environment(check::driver_policy(copt.quality));
   const auto checked = check::run_check(loaded, vs, fs, copt);
   if (checked.verdict == check::Verdict::Error) {
     std::cerr << "check: skipped: no GL driver (" << checked.error

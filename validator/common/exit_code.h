@@ -1,6 +1,6 @@
 // How a fiatlux process ends: one set of exit codes for the CLI's subcommands (`lint`, `check`,
 // `spec`, `explain`, `grade`, `merge`) and the grade child (`grade-one`, whose codes its parent
-// reads: grade/protocol.h).
+// reads: grade/internal/protocol.h).
 #pragma once
 
 namespace fiatlux {

@@ -66,6 +66,12 @@ std::vector<std::string> split_lines(const std::string& text) {
   return lines;
 }
 
+std::string short_num(double v, int significant) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", significant, v);
+  return buf;
+}
+
 std::string format_double(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";

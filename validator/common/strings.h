@@ -19,6 +19,10 @@ std::string to_lower(std::string_view s);
 std::vector<std::string> split_lines(const std::string& text);
 // Shortest decimal that reads back to the same double ("%.17g" trimmed): reports round-trip.
 std::string format_double(double v);
+// The number as people read it in a report's words: `significant` digits, printf's %g
+// ("0.25", "1.5e-05", "3.202"); every report, the explanation and the dashboard write numbers
+// through it, while the JSON keeps every digit (format_double).
+std::string short_num(double v, int significant = 4);
 std::string json_escape(std::string_view s);
 
 // Text from an untrusted source (a compiler message echoing a shader, a folder name) made safe to

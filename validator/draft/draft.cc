@@ -6,9 +6,9 @@
 #include <map>
 #include <optional>
 
-#include "draft/reflected.h"
-#include "draft/spec_writer.h"
-#include "draft/source_hints.h"
+#include "draft/internal/reflected.h"
+#include "draft/internal/spec_writer.h"
+#include "draft/internal/source_hints.h"
 #include "spec/spec.h"
 
 namespace fiatlux::draft {

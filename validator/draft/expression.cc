@@ -1,5 +1,5 @@
 // The tokenizer and the Pratt parser of expression.h.
-#include "draft/expression.h"
+#include "draft/internal/expression.h"
 
 #include <cctype>
 

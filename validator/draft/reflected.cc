@@ -1,5 +1,5 @@
 // The reflected uniforms regrouped and matched to the model's semantics (reflected.h).
-#include "draft/reflected.h"
+#include "draft/internal/reflected.h"
 
 #include <cctype>
 

@@ -1,7 +1,7 @@
 // Reads a fragment shader's statements for the conventions names cannot tell (source_hints.h).
-#include "draft/source_hints.h"
+#include "draft/internal/source_hints.h"
 
-#include "draft/expression.h"
+#include "draft/internal/expression.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,5 +1,5 @@
 // draft_spec's second half: the spec JSON (spec_writer.h).
-#include "draft/spec_writer.h"
+#include "draft/internal/spec_writer.h"
 
 #include <set>
 

@@ -14,7 +14,7 @@
 #include "common/rule_ids.h"
 #include "frontend/frontend.h"
 #include "frontend/info_log.h"
-#include "frontend/reflect.h"
+#include "frontend/internal/reflect.h"
 
 namespace fiatlux::frontend {
 namespace {

@@ -1,4 +1,4 @@
-#include "frontend/reflect.h"
+#include "frontend/internal/reflect.h"
 
 #include <glslang/Include/intermediate.h>
 #include <glslang/MachineIndependent/localintermediate.h>

@@ -1,32 +1,13 @@
 // Names, value types and RenderBackend::create.
 #include "gl/backend.h"
 
-#include <cstdlib>
-#include <mutex>
 #include <string>
 
-#include "gl/factories.h"
+#include "gl/internal/factories.h"
 #include "gl/stub_backend.h"
 
 namespace fiatlux::gl {
 namespace {
-
-// Mesa keeps compiled shaders in ~/.cache/mesa_shader_cache by default. With a warm cache the
-// first draw of a program costs ~3 ms instead of ~200 ms of llvmpipe JIT, so results (timings)
-// and behaviour would depend on the home directory: whether it exists, is writable, and what
-// earlier runs left there. Unless the user chose a cache policy, run without one. Done once,
-// before the first context, because Mesa reads the variables when it creates its screen.
-void prepare_mesa_environment() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    const char* chosen[] = {"MESA_SHADER_CACHE_DISABLE", "MESA_SHADER_CACHE_DIR",
-                            "MESA_GLSL_CACHE_DISABLE", "MESA_GLSL_CACHE_DIR"};  // old names
-    for (const char* name : chosen) {
-      if (std::getenv(name) != nullptr) return;
-    }
-    setenv("MESA_SHADER_CACHE_DISABLE", "true", 0);
-  });
-}
 
 constexpr BackendKind kKinds[] = {BackendKind::Auto, BackendKind::Egl, BackendKind::EglDevice,
                                   BackendKind::OSMesa, BackendKind::Stub};
@@ -103,12 +84,11 @@ Expected<std::vector<BatchResult>> RenderBackend::draw_batch(const std::vector<B
 Expected<std::unique_ptr<RenderBackend>> RenderBackend::create(BackendKind kind) {
   switch (kind) {
     case BackendKind::Stub: return make_stub_backend(stub_position_shader);
-    case BackendKind::Egl: prepare_mesa_environment(); return create_egl_surfaceless();
-    case BackendKind::EglDevice: prepare_mesa_environment(); return create_egl_device();
-    case BackendKind::OSMesa: prepare_mesa_environment(); return create_osmesa();
+    case BackendKind::Egl: return create_egl_surfaceless();
+    case BackendKind::EglDevice: return create_egl_device();
+    case BackendKind::OSMesa: return create_osmesa();
     case BackendKind::Auto: break;
   }
-  prepare_mesa_environment();
   Expected<std::unique_ptr<RenderBackend>> egl = create_egl_surfaceless();
   if (egl) return egl;
   Expected<std::unique_ptr<RenderBackend>> osmesa = create_osmesa();

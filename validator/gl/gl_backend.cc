@@ -1,6 +1,6 @@
 // GlBackend: context switching, loading, info, uniforms. Programs are in gl_program.cc, drawing
 // in gl_draw.cc.
-#include "gl/gl_backend.h"
+#include "gl/internal/gl_backend.h"
 
 #include <glad/gl.h>
 

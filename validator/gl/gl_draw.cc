@@ -10,7 +10,7 @@
 #include <new>
 #include <string>
 
-#include "gl/gl_backend.h"
+#include "gl/internal/gl_backend.h"
 
 namespace fiatlux::gl {
 namespace {

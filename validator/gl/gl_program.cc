@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "gl/gl_backend.h"
+#include "gl/internal/gl_backend.h"
 
 namespace fiatlux::gl {
 namespace {

@@ -14,7 +14,7 @@
 #include <chrono>
 #include <vector>
 
-#include "gl/gl_backend.h"
+#include "gl/internal/gl_backend.h"
 
 namespace fiatlux::gl {
 namespace {

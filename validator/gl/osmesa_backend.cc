@@ -16,8 +16,8 @@
 #include <string>
 #include <utility>
 
-#include "gl/factories.h"
-#include "gl/gl_backend.h"
+#include "gl/internal/factories.h"
+#include "gl/internal/gl_backend.h"
 
 namespace fiatlux::gl {
 namespace {

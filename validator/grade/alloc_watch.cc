@@ -1,4 +1,4 @@
-#include "grade/alloc_watch.h"
+#include "grade/internal/alloc_watch.h"
 
 #include <signal.h>
 #include <unistd.h>
@@ -11,36 +11,11 @@
 #include "common/exit_code.h"
 
 namespace {
+volatile std::sig_atomic_t g_watching = 0;  // set by install_crash_handlers: the grade-one child
 volatile std::sig_atomic_t g_failed = 0;
 const char* g_line = nullptr;
 int g_exit = fiatlux::kExitOutOfMemory;
 }  // namespace
-
-#if !FIATLUX_GRADE_ASAN
-extern "C" {
-void* __libc_malloc(size_t size);
-void* __libc_calloc(size_t n, size_t size);
-void* __libc_realloc(void* p, size_t size);
-}
-
-extern "C" void* malloc(size_t size) noexcept {
-  void* p = __libc_malloc(size);
-  if (!p && size) g_failed = 1;
-  return p;
-}
-
-extern "C" void* calloc(size_t n, size_t size) noexcept {
-  void* p = __libc_calloc(n, size);
-  if (!p && n && size) g_failed = 1;
-  return p;
-}
-
-extern "C" void* realloc(void* ptr, size_t size) noexcept {
-  void* p = __libc_realloc(ptr, size);
-  if (!p && size) g_failed = 1;
-  return p;
-}
-#endif  // !FIATLUX_GRADE_ASAN
 
 namespace fiatlux::grade {
 namespace {
@@ -59,9 +34,14 @@ extern "C" void on_fatal_signal(int) {
 
 bool allocation_failed() { return g_failed != 0; }
 
+void note_allocation_failure() {
+  if (g_watching) g_failed = 1;
+}
+
 void install_crash_handlers(const char* oom_line, int oom_exit) {
   g_line = oom_line;
   g_exit = oom_exit;
+  g_watching = 1;
   static char alt_stack[64 * 1024];
   stack_t ss{};
   ss.ss_sp = alt_stack;

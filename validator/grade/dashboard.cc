@@ -1,13 +1,14 @@
-#include "grade/dashboard.h"
+#include "grade/internal/dashboard.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 
-#include "grade/json_get.h"
+#include "grade/internal/json_get.h"
 #include "report/term_text.h"
 #include "report/xml.h"
+#include "common/strings.h"
 
 namespace fiatlux::grade {
 namespace {
@@ -22,11 +23,7 @@ std::string pct(double f) {
   return buf;
 }
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string num(double v) { return short_num(v, 6); }
 
 const char* kCss =
     "body{font:14px/1.45 system-ui,sans-serif;margin:0;color:#1d2330;background:#f4f5f8}"

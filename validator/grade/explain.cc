@@ -2,20 +2,17 @@
 
 #include <cstdio>
 
-#include "grade/json_get.h"
+#include "grade/internal/json_get.h"
 #include "report/term_text.h"
 #include "report/xml.h"
+#include "common/strings.h"
 
 namespace fiatlux::grade {
 namespace {
 
 using nlohmann::json;
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
+std::string num(double v) { return short_num(v); }
 
 std::string vec(const json& v) {
   if (!v.is_array() || v.size() != 3) return "?";

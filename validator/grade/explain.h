@@ -2,7 +2,7 @@
 // read from the record alone (report.json): for every scored term its probes, the samples that
 // failed, the worst one, the mistake and its evidence (the explanation, the fit to within the
 // tolerance, the fitted quantities), and the scoring rule that decided its points. The dashboard
-// (grade/dashboard.h) links each student's page of the same text (NAME/explain.html).
+// (grade/internal/dashboard.h) links each student's page of the same text (NAME/explain.html).
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -13,7 +13,7 @@ namespace fiatlux::grade {
 
 // `run_grade` and `run_merge` return common/exit_code.h's codes (kExitOk, kExitUsage,
 // kExitInternal), or signal_exit_status of the SIGINT or SIGTERM that stopped a grading (what was
-// done is kept, the summary reflects it); `run_grade_one` the child's (grade/protocol.h).
+// done is kept, the summary reflects it); `run_grade_one` the child's (grade/internal/protocol.h).
 inline constexpr double kWallLimitFactor = 6;
 
 struct Shard {

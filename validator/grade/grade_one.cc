@@ -1,4 +1,4 @@
-// The child's side of the protocol (grade/protocol.h, docs/GRADING.md): one JSON object per line
+// The child's side of the protocol (grade/internal/protocol.h, docs/GRADING.md): one JSON object per line
 // on stdout, and a watchdog thread that ends the child with a "draw_limit" record when the
 // student's draws run past --timeout.
 #include <unistd.h>
@@ -11,11 +11,12 @@
 #include <new>
 #include <thread>
 
-#include "grade/alloc_watch.h"
+#include "grade/internal/alloc_watch.h"
+#include "check/check.h"
 #include "grade/grade.h"
-#include "grade/protocol.h"
+#include "grade/internal/protocol.h"
 #include "grade/result.h"
-#include "grade/submission_files.h"
+#include "grade/internal/submission_files.h"
 #include "report/lint_report.h"
 #include "spec/scenes.h"
 

@@ -1,4 +1,4 @@
-#include "grade/lock.h"
+#include "grade/internal/lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -7,7 +7,8 @@
 #include <cerrno>
 #include <cstring>
 
-#include "grade/files.h"
+#include "grade/internal/files.h"
+#include "report/atomic_write.h"
 
 namespace fiatlux::grade {
 
@@ -51,7 +52,7 @@ Status OutFolderLock::acquire(const std::string& out, const std::string& what) {
 
 Status check_writable(const std::string& dir) {
   const std::string probe = dir + "/.fiatlux-write-check";
-  auto st = write_atomic(probe, std::string(4096, '\n'));
+  auto st = report::write_file_atomic(probe, std::string(4096, '\n'), ErrorKind::Internal);
   ::unlink(probe.c_str());
   if (!st)
     return make_error(ErrorKind::Internal,

@@ -5,11 +5,12 @@
 #include <map>
 #include <set>
 
-#include "grade/files.h"
+#include "grade/internal/files.h"
+#include "report/atomic_write.h"
 #include "grade/grade.h"
-#include "grade/names.h"
-#include "grade/submissions.h"
-#include "grade/summary.h"
+#include "grade/internal/names.h"
+#include "grade/internal/submissions.h"
+#include "grade/internal/summary.h"
 
 namespace fiatlux::grade {
 namespace {
@@ -28,7 +29,10 @@ Status copy_result(const fs::path& from, const fs::path& to) {
   for (const auto& f : files) {
     auto text = read_whole(f.string());
     if (!text) return make_error(ErrorKind::Internal, "cannot read '" + f.string() + "'");
-    if (auto st = write_atomic((to / f.filename()).string(), *text); !st) return st;
+    if (auto st =
+            report::write_file_atomic((to / f.filename()).string(), *text, ErrorKind::Internal);
+        !st)
+      return st;
   }
   return ok_status();
 }

@@ -1,4 +1,4 @@
-#include "grade/names.h"
+#include "grade/internal/names.h"
 
 #include <cstdio>
 

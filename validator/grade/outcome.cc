@@ -1,13 +1,13 @@
-#include "grade/outcome.h"
+#include "grade/internal/outcome.h"
 
-#include "grade/json_get.h"
+#include "grade/internal/json_get.h"
 #include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdio>
 
 #include "grade/result.h"
-#include "grade/protocol.h"
+#include "grade/internal/protocol.h"
 #include "grade/sandbox.h"
 
 namespace fiatlux::grade {

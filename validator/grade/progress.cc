@@ -1,4 +1,4 @@
-#include "grade/progress.h"
+#include "grade/internal/progress.h"
 
 #include <cstdio>
 #include <iostream>

@@ -1,15 +1,13 @@
 #include "grade/result.h"
 
+#include "check/check.h"
 #include "common/rule_ids.h"
 #include "grade/grade.h"
 #include "common/strings.h"
-#include "grade/json_get.h"
-#include "grade/outcome.h"
+#include "grade/internal/json_get.h"
+#include "grade/internal/outcome.h"
 #include "report/check_report.h"
-#include "report/gradescope.h"
-#include "report/html_report.h"
-#include "report/junit.h"
-#include "report/prairielearn.h"
+#include "report/formats.h"
 #include "report/score.h"
 
 namespace fiatlux::grade {
@@ -163,21 +161,20 @@ DiagnosticSink diagnostics_from_json(const nlohmann::json& lint) {
 }
 
 std::vector<std::string> format_names() {
-  return {"text", "gradescope", "prairielearn", "junit", "html"};
+  std::vector<std::string> names;
+  for (const auto& f : report::report_formats())
+    if (std::string(f.name) != "json") names.push_back(f.name);  // report.json: make_report
+  return names;
 }
 
 std::string format_file(const std::string& format) {
-  if (format == "text") return "report.txt";
-  if (format == "gradescope") return "gradescope.json";
-  if (format == "prairielearn") return "prairielearn.json";
-  if (format == "junit") return "junit.xml";
-  if (format == "html") return "report.html";
-  return "report." + format;
+  const auto* f = report::find_format(format);
+  return f ? f->file : "report." + format;
 }
 
 bool formats_need_samples(const std::vector<std::string>& formats) {
-  for (const auto& f : formats)
-    if (f == "html" || f == "prairielearn") return true;
+  for (const auto& name : formats)
+    if (const auto* f = report::find_format(name); f && f->needs_samples) return true;
   return false;
 }
 
@@ -199,19 +196,14 @@ std::vector<std::pair<std::string, std::string>> render_formats(
     const check::CheckResult& result, const std::vector<std::string>& formats,
     const report::ReportContext& context) {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& f : formats) {
-    std::string text;
-    if (f == "text") {
-      text = report::check_text(result, {false}, context);
-      // check_text prints the error of a grader's failure; a submission's failure leads with it.
-      if (!result.error.empty() && result.verdict != check::Verdict::Error)
-        text = "error: " + visible_text(result.error) + "\n" + text;
-    }
-    if (f == "gradescope") text = report::gradescope_json(result, context).dump(2) + "\n";
-    if (f == "prairielearn") text = report::prairielearn_json(result, context).dump() + "\n";
-    if (f == "junit") text = report::junit_xml(result, context);
-    if (f == "html") text = report::html_report(result, context);
-    out.emplace_back(format_file(f), std::move(text));
+  for (const auto& name : formats) {
+    const auto* f = report::find_format(name);
+    if (!f) continue;  // prepare() refused it
+    std::string text = f->write(result, context);
+    // check_text prints the error of a grader's failure; a submission's failure leads with it.
+    if (name == "text" && !result.error.empty() && result.verdict != check::Verdict::Error)
+      text = "error: " + visible_text(result.error) + "\n" + text;
+    out.emplace_back(f->file, std::move(text));
   }
   return out;
 }

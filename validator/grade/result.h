@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "check/check.h"
+#include "check/result.h"
 #include "report/context.h"
 #include "spec/spec.h"
 

@@ -15,19 +15,21 @@
 #include <optional>
 #include <set>
 
-#include "grade/alloc_watch.h"
-#include "grade/files.h"
+#include "grade/internal/alloc_watch.h"
+#include "check/check.h"
+#include "grade/internal/files.h"
+#include "report/atomic_write.h"
 #include "grade/grade.h"
-#include "grade/json_get.h"
-#include "grade/lock.h"
-#include "grade/names.h"
-#include "grade/outcome.h"
-#include "grade/progress.h"
+#include "grade/internal/json_get.h"
+#include "grade/internal/lock.h"
+#include "grade/internal/names.h"
+#include "grade/internal/outcome.h"
+#include "grade/internal/progress.h"
 #include "grade/result.h"
-#include "grade/scheduler.h"
-#include "grade/submissions.h"
-#include "grade/submission_files.h"
-#include "grade/summary.h"
+#include "grade/internal/scheduler.h"
+#include "grade/internal/submissions.h"
+#include "grade/internal/submission_files.h"
+#include "grade/internal/summary.h"
 #include "common/strings.h"
 #include "spec/scenes.h"
 #include "spec/spec.h"
@@ -174,12 +176,12 @@ class GradeRun {
 };
 
 int GradeRun::prepare() {
+  const auto names = format_names();
   for (const auto& f : o_.formats) {
-    const auto names = format_names();
-    if (std::find(names.begin(), names.end(), f) == names.end() && f != "json")
-      return usage(
-          "unknown --format '" + f +
-          "' (json is always written; others: text, gradescope, prairielearn, junit, html)");
+    if (std::find(names.begin(), names.end(), f) != names.end() || f == "json") continue;
+    std::string others;
+    for (const auto& n : names) others += (others.empty() ? "" : ", ") + n;
+    return usage("unknown --format '" + f + "' (json is always written; others: " + others + ")");
   }
   opts_ = o_;
   opts_.formats.clear();
@@ -262,8 +264,10 @@ void GradeRun::save(const std::string& name, Decided& d, double wall_s) {
   const std::string dir = out_ + "/" + name;
   Status st = make_dirs(dir);
   for (auto it = d.files.begin(); st && it != d.files.end(); ++it)
-    st = write_atomic(dir + "/" + it->first, it->second);
-  if (st) st = write_atomic(dir + "/report.json", report_text(d.report));  // last: the mark
+    st = report::write_file_atomic(dir + "/" + it->first, it->second, ErrorKind::Internal);
+  if (st)
+    st = report::write_file_atomic(dir + "/report.json", report_text(d.report),
+                                   ErrorKind::Internal);  // last: the mark
   if (!st) {
     const std::string& m = st.error().message;
     const size_t colon = m.rfind(": ");

@@ -1,4 +1,4 @@
-#include "grade/scheduler.h"
+#include "grade/internal/scheduler.h"
 
 #include <poll.h>
 #include <signal.h>
@@ -12,7 +12,7 @@
 #include <chrono>
 #include <csignal>
 
-#include "grade/files.h"
+#include "grade/internal/files.h"
 
 namespace fiatlux::grade {
 namespace {

@@ -1,4 +1,4 @@
-#include "grade/submission_files.h"
+#include "grade/internal/submission_files.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,4 +1,4 @@
-#include "grade/submissions.h"
+#include "grade/internal/submissions.h"
 
 #include <sys/stat.h>
 
@@ -7,8 +7,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "grade/files.h"
-#include "grade/submission_files.h"
+#include "grade/internal/files.h"
+#include "grade/internal/submission_files.h"
 
 namespace fiatlux::grade {
 namespace fs = std::filesystem;

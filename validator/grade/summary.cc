@@ -1,4 +1,4 @@
-#include "grade/summary.h"
+#include "grade/internal/summary.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +6,13 @@
 
 #include <filesystem>
 
-#include "grade/dashboard.h"
+#include "grade/internal/dashboard.h"
 #include "grade/explain.h"
-#include "grade/files.h"
-#include "grade/json_get.h"
-#include "grade/names.h"
+#include "grade/internal/files.h"
+#include "report/atomic_write.h"
+#include "report/formats.h"
+#include "grade/internal/json_get.h"
+#include "grade/internal/names.h"
 #include "common/strings.h"
 
 namespace fiatlux::grade {
@@ -25,11 +27,7 @@ std::string join(const std::vector<std::string>& v, const char* sep) {
   return s;
 }
 
-std::string num_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string num_text(double v) { return short_num(v, 6); }
 
 std::vector<std::string> failed_terms(const StudentRow& r) {
   std::vector<std::string> out;
@@ -243,12 +241,16 @@ std::map<std::string, StudentLinks> student_pages(const std::string& out_dir,
     std::error_code ec;
     if (escaped || !fs::is_directory(dir, ec)) continue;
     StudentLinks l;
-    for (const char* f : {"report.html", "report.txt", "report.json"})
+    // The page a person reads first: the HTML report, else the text, else report.json.
+    for (const char* format : {"html", "text", "json"}) {
+      const std::string f = report::find_format(format)->file;
       if (l.report.empty() && fs::is_regular_file(dir + "/" + f, ec)) l.report = name + "/" + f;
+    }
     const std::string page = dir + "/explain.html";
     auto now = read_whole(page);
     if ((now && *now == r.explain_page) ||
-        (!r.explain_page.empty() && write_atomic(page, r.explain_page)))
+        (!r.explain_page.empty() &&
+         report::write_file_atomic(page, r.explain_page, ErrorKind::Internal)))
       l.explain = name + "/explain.html";
     links[shown] = l;
   }
@@ -263,12 +265,14 @@ Status write_summary(const std::string& out_dir, const std::map<std::string, Stu
   // Every name is valid UTF-8 by now (names.h); replace is the backstop for any other string.
   const nlohmann::json summary = summary_json(rows, pending, not_graded);
   const std::string json = summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
-  auto st = write_atomic(out_dir + "/summary.json", json + "\n");
+  auto st = report::write_file_atomic(out_dir + "/summary.json", json + "\n", ErrorKind::Internal);
   if (!st) return st;
-  st = write_atomic(out_dir + "/summary.csv", summary_csv(rows, pending, not_graded));
+  st = report::write_file_atomic(out_dir + "/summary.csv", summary_csv(rows, pending, not_graded),
+                                 ErrorKind::Internal);
   if (!st) return st;
-  return write_atomic(out_dir + "/summary.html",
-                      dashboard_html(summary, student_pages(out_dir, rows)));
+  return report::write_file_atomic(out_dir + "/summary.html",
+                                   dashboard_html(summary, student_pages(out_dir, rows)),
+                                   ErrorKind::Internal);
 }
 
 }  // namespace fiatlux::grade

@@ -1,7 +1,7 @@
 // host-name-undeclared, host-name-inactive, host-uniform-type, host-name-unresolved and
 // host-lookup-per-frame: each file's lookups against the compiled pair. host-uniform-never-set
 // (check_never_set.cc) runs over all files together.
-#include "hostlint/check.h"
+#include "hostlint/internal/check.h"
 
 #include <algorithm>
 #include <map>
@@ -9,7 +9,7 @@
 
 #include "common/rule_ids.h"
 #include "common/strings.h"
-#include "hostlint/match.h"
+#include "hostlint/internal/match.h"
 #include "lint/rules.h"
 
 namespace fiatlux::hostlint {

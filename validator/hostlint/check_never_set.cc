@@ -3,11 +3,11 @@
 #include <set>
 
 #include "common/rule_ids.h"
-#include "hostlint/preprocess.h"
-#include "hostlint/check.h"
-#include "hostlint/declarations.h"
+#include "hostlint/internal/preprocess.h"
+#include "hostlint/internal/check.h"
+#include "hostlint/internal/declarations.h"
 #include "hostlint/hostlint.h"
-#include "hostlint/match.h"
+#include "hostlint/internal/match.h"
 
 namespace fiatlux::hostlint {
 namespace {

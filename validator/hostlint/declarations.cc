@@ -1,11 +1,11 @@
-#include "hostlint/declarations.h"
+#include "hostlint/internal/declarations.h"
 
 #include <array>
 #include <map>
 #include <set>
 
-#include "hostlint/preprocess.h"
-#include "hostlint/token_stream.h"
+#include "hostlint/internal/preprocess.h"
+#include "hostlint/internal/token_stream.h"
 
 namespace fiatlux::hostlint {
 namespace {

@@ -1,4 +1,4 @@
-#include "hostlint/gl_types.h"
+#include "hostlint/internal/gl_types.h"
 
 #include <cctype>
 

@@ -9,7 +9,7 @@
 #include <cctype>
 #include <set>
 
-#include "hostlint/lexer.h"
+#include "hostlint/internal/lexer.h"
 
 namespace fiatlux::hostlint {
 namespace {

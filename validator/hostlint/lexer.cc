@@ -1,4 +1,4 @@
-#include "hostlint/lexer.h"
+#include "hostlint/internal/lexer.h"
 
 #include <algorithm>
 #include <array>

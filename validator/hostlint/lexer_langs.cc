@@ -6,7 +6,7 @@
 #include <array>
 #include <cctype>
 
-#include "hostlint/lexer.h"
+#include "hostlint/internal/lexer.h"
 
 namespace fiatlux::hostlint {
 namespace {

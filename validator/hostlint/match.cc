@@ -1,4 +1,4 @@
-#include "hostlint/match.h"
+#include "hostlint/internal/match.h"
 
 #include <cctype>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-#include "hostlint/names.h"
+#include "hostlint/internal/names.h"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "hostlint/preprocess.h"
+#include "hostlint/internal/preprocess.h"
 
 #include <cstdlib>
 #include <map>

@@ -1,4 +1,4 @@
-#include "hostlint/programs.h"
+#include "hostlint/internal/programs.h"
 
 #include <set>
 

@@ -3,7 +3,7 @@
 #include <cctype>
 
 #include "common/strings.h"
-#include "hostlint/scanner_impl.h"
+#include "hostlint/internal/scanner_impl.h"
 
 namespace fiatlux::hostlint {
 namespace detail {

@@ -2,7 +2,7 @@
 // assignments that give string and location variables their values.
 #include <cstdlib>
 
-#include "hostlint/scanner_impl.h"
+#include "hostlint/internal/scanner_impl.h"
 
 namespace fiatlux::hostlint::detail {
 namespace {

@@ -1,4 +1,4 @@
-#include "hostlint/token_stream.h"
+#include "hostlint/internal/token_stream.h"
 
 namespace fiatlux::hostlint {
 

@@ -1,4 +1,4 @@
-#include "model/float_range.h"
+#include "model/internal/float_range.h"
 
 #include <cmath>
 #include <limits>

@@ -1,6 +1,6 @@
 #include "model/tolerance.h"
 
-#include "model/float_range.h"
+#include "model/internal/float_range.h"
 
 #include <algorithm>
 #include <cmath>

@@ -47,7 +47,7 @@
 //
 // Floors. absolute_floor (default 1e−6) absorbs denormal flushing (docs/PLATFORM.md: denormals flush to
 // zero) and exact-zero terms. Where a flush or an overflow can change a term by more than that (a
-// denormal factor beside a huge one, a partial product past FLT_MAX), model/float_range.h widens
+// denormal factor beside a huge one, a partial product past FLT_MAX), model/internal/float_range.h widens
 // the term's bound to its own size or marks the sample out_of_range (docs/TOLERANCE.md). acos has
 // no guaranteed precision (GLSL table); llvmpipe is up to 1.6e−4 rad off near ±1, so acos_floor
 // defaults to 2e−4 rad.

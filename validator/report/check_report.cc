@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "common/strings.h"
-#include "report/cost_report.h"
+#include "report/internal/cost_report.h"
 #include "report/score.h"
 #include "report/term_text.h"
 
@@ -24,55 +24,62 @@ std::string vec_str(const glm::dvec3& v) {
   return "(" + format_double(v.x) + ", " + format_double(v.y) + ", " + format_double(v.z) + ")";
 }
 
+namespace {
+
+// One term's object in report.json's "terms".
+nlohmann::json term_json(const check::TermResult& t) {
+  nlohmann::json j = {{"id", t.id},
+                      {"status", check::term_status_name(t.status)},
+                      {"samples", t.fit.samples},
+                      {"decidable", t.fit.decidable},
+                      {"failed", t.fit.failed},
+                      {"undecidable", t.fit.undecidable},
+                      {"misplaced", t.misplaced},
+                      {"nan", t.fit.nan},
+                      {"inf", t.fit.inf},
+                      {"max_abs_error", num(t.fit.max_abs_error)},
+                      {"max_rel_error", num(t.fit.max_rel_error)},
+                      {"probes", t.probes},
+                      {"notes", t.notes}};
+  if (!t.lint_refs.empty()) j["lint_refs"] = t.lint_refs;
+  if (!t.skipped_reason.empty()) j["skipped_reason"] = t.skipped_reason;
+  if (t.fit.worst) {
+    const auto& w = *t.fit.worst;
+    j["worst"] = {{"probe", w.probe},
+                  {"pixel", w.pixel},
+                  {"position", vec_json(w.p)},
+                  {"normal", vec_json(w.n)},
+                  {"expected", vec_json(w.expected)},
+                  {"got", vec_json(w.got)},
+                  {"bound", vec_json(w.bound)},
+                  {"error_over_bound", num(w.ratio)}};
+    if (!t.worst_setting.empty()) j["worst"]["setting"] = t.worst_setting;
+  } else {
+    j["worst"] = nullptr;
+  }
+  if (t.diagnosis) {
+    const auto& d = *t.diagnosis;
+    nlohmann::json fitted = nlohmann::json::object();
+    for (const auto& [k, v] : d.fitted) fitted[k] = num(v);
+    j["diagnosis"] = {{"mistake", d.explained() ? d.mistakes.front() : "unexplained"},
+                      {"mistakes", d.mistakes},
+                      {"residual", num(d.residual)},
+                      {"explanation", d.explanation},
+                      {"hint", d.hint},
+                      {"fitted", fitted}};
+    if (!d.closest.empty()) j["diagnosis"]["closest"] = d.closest;
+    if (d.likely)
+      j["diagnosis"]["likely"] = {
+          {"rule", d.likely->rule}, {"share", d.likely->share}, {"samples", d.likely->samples}};
+  }
+  return j;
+}
+
+}  // namespace
+
 nlohmann::json check_json(const check::CheckResult& r) {
   nlohmann::json terms = nlohmann::json::array();
-  for (const auto& t : r.terms) {
-    nlohmann::json j = {{"id", t.id},
-                        {"status", check::term_status_name(t.status)},
-                        {"samples", t.fit.samples},
-                        {"decidable", t.fit.decidable},
-                        {"failed", t.fit.failed},
-                        {"undecidable", t.fit.undecidable},
-                        {"misplaced", t.misplaced},
-                        {"nan", t.fit.nan},
-                        {"inf", t.fit.inf},
-                        {"max_abs_error", num(t.fit.max_abs_error)},
-                        {"max_rel_error", num(t.fit.max_rel_error)},
-                        {"probes", t.probes},
-                        {"notes", t.notes}};
-    if (!t.lint_refs.empty()) j["lint_refs"] = t.lint_refs;
-    if (!t.skipped_reason.empty()) j["skipped_reason"] = t.skipped_reason;
-    if (t.fit.worst) {
-      const auto& w = *t.fit.worst;
-      j["worst"] = {{"probe", w.probe},
-                    {"pixel", w.pixel},
-                    {"position", vec_json(w.p)},
-                    {"normal", vec_json(w.n)},
-                    {"expected", vec_json(w.expected)},
-                    {"got", vec_json(w.got)},
-                    {"bound", vec_json(w.bound)},
-                    {"error_over_bound", num(w.ratio)}};
-      if (!t.worst_setting.empty()) j["worst"]["setting"] = t.worst_setting;
-    } else {
-      j["worst"] = nullptr;
-    }
-    if (t.diagnosis) {
-      const auto& d = *t.diagnosis;
-      nlohmann::json fitted = nlohmann::json::object();
-      for (const auto& [k, v] : d.fitted) fitted[k] = num(v);
-      j["diagnosis"] = {{"mistake", d.explained() ? d.mistakes.front() : "unexplained"},
-                        {"mistakes", d.mistakes},
-                        {"residual", num(d.residual)},
-                        {"explanation", d.explanation},
-                        {"hint", d.hint},
-                        {"fitted", fitted}};
-      if (!d.closest.empty()) j["diagnosis"]["closest"] = d.closest;
-      if (d.likely)
-        j["diagnosis"]["likely"] = {
-            {"rule", d.likely->rule}, {"share", d.likely->share}, {"samples", d.likely->samples}};
-    }
-    terms.push_back(std::move(j));
-  }
+  for (const auto& t : r.terms) terms.push_back(term_json(t));
   nlohmann::json out = {{"verdict", check::verdict_name(r.verdict)},
                         {"lint", lint_json(r.lint.diagnostics)},
                         {"driver", lint_json(r.driver)},

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "check/check.h"
+#include "check/result.h"
 #include "report/context.h"
 #include "report/lint_report.h"
 

@@ -1,4 +1,4 @@
-#include "report/cost_report.h"
+#include "report/internal/cost_report.h"
 
 #include <cstdio>
 

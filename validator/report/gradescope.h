@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "check/check.h"
+#include "check/result.h"
 #include "report/context.h"
 
 namespace fiatlux::report {

@@ -8,6 +8,7 @@
 #include "report/score.h"
 #include "report/term_text.h"
 #include "report/xml.h"
+#include "common/strings.h"
 
 namespace fiatlux::report {
 namespace {
@@ -96,11 +97,10 @@ std::string terms_table(const check::CheckResult& r, const Score& s) {
     t += "<td><span class=\"status " + status + "\">" + status + "</span></td>";
     t += "<td class=\"num\">" + points + "</td>";
     t += "<td>" + esc(term_summary(term, false)) + "</td>";
-    char err[32];
-    std::snprintf(err, sizeof err, "%.3g", term.fit.max_abs_error);
+    const std::string err = short_num(term.fit.max_abs_error, 3);
     const bool measured = term.status != check::TermStatus::Skipped && term.fit.decidable > 0 &&
                           term.id != "position";
-    t += "<td class=\"num\">" + (measured ? std::string(err) : "&mdash;") + "</td><td>";
+    t += "<td class=\"num\">" + (measured ? err : "&mdash;") + "</td><td>";
     const std::string mistake = term_mistake(term);
     if (!mistake.empty()) {
       t += "<code>" + esc(mistake) + "</code><div class=\"explain\">" +

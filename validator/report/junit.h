@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "check/check.h"
+#include "check/result.h"
 #include "report/context.h"
 
 namespace fiatlux::report {

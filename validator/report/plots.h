@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <string>
 
-#include "check/samples.h"
+#include "check/result.h"
 
 namespace fiatlux::report {
 

@@ -1,4 +1,4 @@
-#include "report/png.h"
+#include "report/internal/png.h"
 
 #include <png.h>
 

@@ -13,7 +13,7 @@
 
 #include <cstddef>
 
-#include "check/check.h"
+#include "check/result.h"
 #include "report/context.h"
 
 namespace fiatlux::report {

@@ -8,8 +8,8 @@
 
 #include <string>
 
-#include "check/samples.h"
-#include "report/png.h"
+#include "check/result.h"
+#include "report/internal/png.h"
 
 namespace fiatlux::report {
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "report/xml.h"
+#include "common/strings.h"
 
 namespace fiatlux::report {
 namespace {
@@ -18,11 +19,7 @@ std::string f1(double v) {
   return buf;
 }
 
-std::string g3(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
+std::string g3(double v) { return short_num(v, 3); }
 
 struct Point {
   double x, r;

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "check/samples.h"
+#include "check/result.h"
 #include "report/plots.h"
 
 namespace fiatlux::report {

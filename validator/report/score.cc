@@ -4,8 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "check/mistakes.h"
+#include "check/result.h"
 #include "report/term_text.h"
+#include "common/strings.h"
 
 namespace fiatlux::report {
 namespace {
@@ -141,9 +142,8 @@ std::string score_note(const ScoreItem& item) {
     case Charge::Unexplained: s = "charged here (no named mistake explains it): " + of; break;
   }
   if (item.partial) {
-    char pct[32];
-    std::snprintf(pct, sizeof pct, "%.4g%%",
-                  item.decided ? 100.0 * item.within / item.decided : 0.0);
+    const std::string pct =
+        short_num(item.decided ? 100.0 * item.within / item.decided : 0.0) + "%";
     s += " (partial credit: " + std::to_string(item.within) + " of " +
          std::to_string(item.decided) + " decided samples within tolerance, " + pct + ")";
   }

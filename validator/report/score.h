@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "check/check.h"
+#include "check/result.h"
 #include "report/context.h"
 #include "spec/spec.h"
 

@@ -6,6 +6,7 @@
 
 #include "common/rule_ids.h"
 #include "report/lint_report.h"
+#include "common/strings.h"
 
 namespace fiatlux::report {
 namespace {
@@ -88,12 +89,6 @@ std::string term_what(const std::string& id) {
   return it == words().end() ? "" : it->second.what;
 }
 
-std::string short_num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
 std::string worst_words(const check::SampleEval& w, const std::string& setting) {
   const std::string where =
       setting.empty() ? "at " + short_vec(w.p) + " facing " + short_vec(w.n) : setting;
@@ -105,11 +100,7 @@ std::string short_vec(const glm::dvec3& v) {
   return "(" + short_num(v.x) + ", " + short_num(v.y) + ", " + short_num(v.z) + ")";
 }
 
-std::string points_str(double p) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", p);
-  return buf;
-}
+std::string points_str(double p) { return short_num(p, 3); }
 
 std::string term_summary(const check::TermResult& t, bool with_max_error) {
   if (t.status == check::TermStatus::Skipped) return "skipped: " + t.skipped_reason;
@@ -123,9 +114,7 @@ std::string term_summary(const check::TermResult& t, bool with_max_error) {
   if (t.fit.nan) s += ", " + std::to_string(t.fit.nan) + " NaN";
   if (t.fit.inf) s += ", " + std::to_string(t.fit.inf) + " Inf";
   if (!with_max_error) return s;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", t.fit.max_abs_error);
-  return s + "; max error " + buf;
+  return s + "; max error " + short_num(t.fit.max_abs_error, 3);
 }
 
 std::string term_mistake(const check::TermResult& t) {

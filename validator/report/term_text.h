@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "check/check.h"
+#include "check/result.h"
 #include "report/score.h"
 
 namespace fiatlux::report {
@@ -38,7 +38,6 @@ std::vector<Diagnostic> compile_errors(const check::CheckResult& r);
 std::string findings_text(const check::CheckResult& r);
 
 std::string points_str(double p);            // "2", "1.5", "0.333"
-std::string short_num(double v);             // %.4g: what people read; the JSON keeps every digit
 std::string short_vec(const glm::dvec3& v);  // "(0.25, 0.5, 1)" at %.4g
 // A failing term's worst sample on one line: "probe attenuation.c_0.25, at 3.202 units from the
 // point light, straight above the surface: expected (0.05919, 0.06384, 0.03712), got (0.2655,

@@ -1,4 +1,4 @@
-#include "spec/json_positions.h"
+#include "spec/internal/json_positions.h"
 
 #include <cctype>
 #include <cstring>

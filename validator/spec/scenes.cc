@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "common/strings.h"
-#include "spec/spec_sections.h"
+#include "spec/internal/spec_sections.h"
 
 namespace fiatlux::spec {
 

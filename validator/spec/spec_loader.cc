@@ -9,8 +9,8 @@
 #include "common/source.h"
 #include "spec/spec.h"
 #include "spec/scenes.h"
-#include "spec/spec_sections.h"
-#include "spec/spec_reader.h"
+#include "spec/internal/spec_sections.h"
+#include "spec/internal/spec_reader.h"
 
 namespace fiatlux::spec {
 namespace {

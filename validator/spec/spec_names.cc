@@ -2,7 +2,7 @@
 // uniform where the model forbids it.
 #include <algorithm>
 
-#include "spec/spec_sections.h"
+#include "spec/internal/spec_sections.h"
 
 namespace fiatlux::spec {
 namespace {

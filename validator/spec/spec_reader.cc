@@ -1,4 +1,4 @@
-#include "spec/spec_reader.h"
+#include "spec/internal/spec_reader.h"
 
 #include <algorithm>
 #include <cmath>

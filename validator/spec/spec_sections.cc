@@ -1,6 +1,6 @@
 // The spec's optional sections — conventions, tolerance, accepted variants, host, points — each
 // read by one function with the same positions and messages as the rest of the loader.
-#include "spec/spec_sections.h"
+#include "spec/internal/spec_sections.h"
 
 #include <algorithm>
 #include <regex>

@@ -4,7 +4,7 @@
 #include "check/check.h"
 #include "probes/catalogue.h"
 #include "probes/mesh.h"
-#include "check/cost.h"
+#include "check/internal/cost.h"
 
 namespace fiatlux::check {
 namespace {

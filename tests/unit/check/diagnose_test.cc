@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "check/check.h"
-#include "check/diagnose.h"
-#include "check/mistakes.h"
+#include "check/internal/diagnose.h"
+#include "check/internal/mistakes.h"
 #include "synthetic.h"
 
 namespace fiatlux::check {

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "check/check.h"
-#include "check/diagnose.h"
-#include "check/mistakes.h"
+#include "check/internal/diagnose.h"
+#include "check/internal/mistakes.h"
 #include "gl/stub_backend.h"
 #include "model/reference.h"
 #include "synthetic.h"

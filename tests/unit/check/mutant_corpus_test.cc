@@ -9,7 +9,7 @@
 #include <set>
 
 #include "check/check.h"
-#include "check/mistakes.h"
+#include "check/internal/mistakes.h"
 
 namespace fiatlux::check {
 namespace {

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "common/source.h"
-#include "draft/source_hints.h"
+#include "draft/internal/source_hints.h"
 #include "frontend/frontend.h"
 #include "spec/spec.h"
 

@@ -170,7 +170,8 @@ TEST(GlCreate, AutoReportsWhichBackendItGot) {
     EXPECT_NE(b.error().message.find("OSMesa"), std::string::npos) << b.error().message;
     GTEST_SKIP() << b.error().message;
   }
-  // create() chose a shader-cache policy unless the user did (see backend.cc).
+  // The shader-cache policy the CLI sets unless the user chose one, set here by the tests' own
+  // setup (tests/unit/driver_environment.cc, gl/environment.h): create() sets nothing.
   if (!std::getenv("MESA_SHADER_CACHE_DIR") && !std::getenv("MESA_GLSL_CACHE_DIR") &&
       !std::getenv("MESA_GLSL_CACHE_DISABLE")) {
     EXPECT_NE(std::getenv("MESA_SHADER_CACHE_DISABLE"), nullptr);

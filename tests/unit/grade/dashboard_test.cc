@@ -1,10 +1,10 @@
-// The class dashboard (grade/dashboard.h) holds summary.json's figures; explain (grade/explain.h)
+// The class dashboard (grade/internal/dashboard.h) holds summary.json's figures; explain (grade/explain.h)
 // reads how each point was decided from a record.
 #include <gtest/gtest.h>
 
-#include "grade/dashboard.h"
+#include "grade/internal/dashboard.h"
 #include "grade/explain.h"
-#include "grade/summary.h"
+#include "grade/internal/summary.h"
 
 namespace fiatlux::grade {
 namespace {

@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include "common/strings.h"
-#include "grade/names.h"
+#include "grade/internal/names.h"
 #include "grade/result.h"
-#include "grade/summary.h"
+#include "grade/internal/summary.h"
 #include "report/check_report.h"
 #include "report/gradescope.h"
 #include "report/html_report.h"

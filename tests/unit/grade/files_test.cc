@@ -1,11 +1,12 @@
-#include "grade/files.h"
+#include "grade/internal/files.h"
+#include "report/atomic_write.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 
-#include "grade/submissions.h"
+#include "grade/internal/submissions.h"
 
 namespace fiatlux::grade {
 namespace {
@@ -27,21 +28,22 @@ size_t entries(const std::string& dir) {
 TEST(Files, WriteAtomicReplacesWholeAndLeavesNoTemporary) {
   TempDir t;
   const std::string p = t.path + "/report.json";
-  ASSERT_TRUE(write_atomic(p, "first"));
-  ASSERT_TRUE(write_atomic(p, "second, longer"));
+  ASSERT_TRUE(report::write_file_atomic(p, "first", ErrorKind::Internal));
+  ASSERT_TRUE(report::write_file_atomic(p, "second, longer", ErrorKind::Internal));
   EXPECT_EQ(read_whole(p).value_or(""), "second, longer");
   EXPECT_EQ(entries(t.path), 1u);
 }
 
 TEST(Files, WriteAtomicIntoAMissingFolderFails) {
   TempDir t;
-  EXPECT_FALSE(write_atomic(t.path + "/no/such/file", "x"));
+  EXPECT_FALSE(report::write_file_atomic(t.path + "/no/such/file", "x", ErrorKind::Internal));
 }
 
 TEST(Files, StaleTemporariesAreRemovedAndNothingElse) {
   TempDir t;
-  ASSERT_TRUE(write_atomic(t.path + "/keep.txt", "k"));
-  ASSERT_TRUE(write_atomic(t.path + "/.fiatlux-tmp.report.json.123", "half"));
+  ASSERT_TRUE(report::write_file_atomic(t.path + "/keep.txt", "k", ErrorKind::Internal));
+  ASSERT_TRUE(report::write_file_atomic(t.path + "/.fiatlux-tmp.report.json.123", "half",
+                                        ErrorKind::Internal));
   remove_stale_temporaries(t.path);
   EXPECT_TRUE(fs::exists(t.path + "/keep.txt"));
   EXPECT_EQ(entries(t.path), 1u);
@@ -83,7 +85,7 @@ TEST(Submissions, ListsFoldersSortedLeavingOutFilesDotsAndTheOutput) {
   TempDir t;
   for (const char* d : {"zoe", "adam", ".git", "out", "mia"})
     fs::create_directories(t.path + "/" + d);
-  ASSERT_TRUE(write_atomic(t.path + "/notes.txt", "x"));
+  ASSERT_TRUE(report::write_file_atomic(t.path + "/notes.txt", "x", ErrorKind::Internal));
   std::vector<NotGraded> skipped;
   auto subs = list_submissions(t.path, t.path + "/out", skipped);
   ASSERT_EQ(subs.size(), 3u);
@@ -102,12 +104,14 @@ TEST(Submissions, FingerprintFollowsTheShadersAndTheSpec) {
   TempDir t;
   Submission s{"a", t.path};
   const auto none = inputs_fingerprint("spec", s, "shader.vert", "shader.frag");
-  ASSERT_TRUE(write_atomic(t.path + "/shader.frag", "void main() {}"));
+  ASSERT_TRUE(
+      report::write_file_atomic(t.path + "/shader.frag", "void main() {}", ErrorKind::Internal));
   const auto one = inputs_fingerprint("spec", s, "shader.vert", "shader.frag");
   EXPECT_NE(none, one);
   EXPECT_EQ(one, inputs_fingerprint("spec", s, "shader.vert", "shader.frag"));
   EXPECT_NE(one, inputs_fingerprint("spec v2", s, "shader.vert", "shader.frag"));
-  ASSERT_TRUE(write_atomic(t.path + "/shader.frag", "void main() { }"));
+  ASSERT_TRUE(
+      report::write_file_atomic(t.path + "/shader.frag", "void main() { }", ErrorKind::Internal));
   EXPECT_NE(one, inputs_fingerprint("spec", s, "shader.vert", "shader.frag"));
 }
 

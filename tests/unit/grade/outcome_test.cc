@@ -1,9 +1,10 @@
 // How a child's end becomes the submission's result, without running one: fabricated ends.
-#include "grade/outcome.h"
+#include "grade/internal/outcome.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include "check/check.h"
 #include "common/rule_ids.h"
 #include "grade/result.h"
 #include "report/lint_report.h"

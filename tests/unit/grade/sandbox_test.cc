@@ -12,8 +12,8 @@
 #include <map>
 #include <sstream>
 
-#include "grade/outcome.h"
-#include "grade/scheduler.h"
+#include "grade/internal/outcome.h"
+#include "grade/internal/scheduler.h"
 
 namespace fiatlux::grade {
 namespace {

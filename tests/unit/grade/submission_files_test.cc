@@ -1,6 +1,6 @@
 // A submission's files are read without following links, and what is not a plain file of its own
 // is refused with the reason the student reads.
-#include "grade/submission_files.h"
+#include "grade/internal/submission_files.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>

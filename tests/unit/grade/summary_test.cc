@@ -1,4 +1,4 @@
-#include "grade/summary.h"
+#include "grade/internal/summary.h"
 
 #include <gtest/gtest.h>
 

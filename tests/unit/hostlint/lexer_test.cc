@@ -1,9 +1,9 @@
 // The host-source tokenizer: kinds, spellings, decoded literals and line:col positions.
-#include "hostlint/lexer.h"
+#include "hostlint/internal/lexer.h"
 
 #include <gtest/gtest.h>
 
-#include "hostlint/preprocess.h"
+#include "hostlint/internal/preprocess.h"
 
 namespace fiatlux::hostlint {
 namespace {

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "hostlint/hostlint.h"
-#include "hostlint/scanner.h"
+#include "hostlint/internal/scanner.h"
 
 namespace fiatlux::hostlint {
 namespace {

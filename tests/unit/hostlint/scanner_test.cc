@@ -1,10 +1,10 @@
 // The scanner: which calls are lookups, the names it reads (and where), the sets it links to
 // them, and the scopes that run every frame.
-#include "hostlint/scanner.h"
+#include "hostlint/internal/scanner.h"
 
 #include <gtest/gtest.h>
 
-#include "hostlint/gl_types.h"
+#include "hostlint/internal/gl_types.h"
 #include "spec/spec.h"
 
 namespace fiatlux::hostlint {

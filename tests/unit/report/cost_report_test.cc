@@ -3,7 +3,7 @@
 
 #include "fixtures.h"
 #include "report/check_report.h"
-#include "report/cost_report.h"
+#include "report/internal/cost_report.h"
 #include "report/score.h"
 
 namespace fiatlux::report {

@@ -8,7 +8,7 @@
 #include "fixtures.h"
 #include "report/html_report.h"
 #include "report/plots.h"
-#include "report/png.h"
+#include "report/internal/png.h"
 #include "report/renders.h"
 
 namespace fiatlux::report {

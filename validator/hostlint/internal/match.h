@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "frontend/frontend.h"
-#include "hostlint/names.h"
+#include "hostlint/internal/names.h"
 
 namespace fiatlux::hostlint {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "hostlint/hostlint.h"
-#include "hostlint/scanner.h"
+#include "hostlint/internal/scanner.h"
 
 namespace fiatlux::hostlint {
 

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "check/check.h"
+#include "check/result.h"
 #include "report/context.h"
 
 namespace fiatlux::grade {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "grade/outcome.h"
+#include "grade/internal/outcome.h"
 #include "grade/sandbox.h"
 
 namespace fiatlux::grade {

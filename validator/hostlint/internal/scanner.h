@@ -11,8 +11,8 @@
 
 #include "common/location.h"
 #include "common/source.h"
-#include "hostlint/gl_types.h"
-#include "hostlint/names.h"
+#include "hostlint/internal/gl_types.h"
+#include "hostlint/internal/names.h"
 
 namespace fiatlux::hostlint {
 

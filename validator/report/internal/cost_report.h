@@ -1,11 +1,11 @@
-// The informative cost of a check (check/cost.h) in the text and JSON reports: marked as such,
+// The informative cost of a check (check/internal/cost.h) in the text and JSON reports: marked as such,
 // never scored. Empty (null) when nothing was measured.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "check/cost.h"
+#include "check/result.h"
 
 namespace fiatlux::report {
 

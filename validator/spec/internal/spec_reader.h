@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "common/expected.h"
-#include "spec/json_positions.h"
+#include "spec/internal/json_positions.h"
 
 namespace fiatlux::spec {
 

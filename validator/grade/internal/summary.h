@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "common/expected.h"
-#include "grade/submissions.h"
+#include "grade/internal/submissions.h"
 
 namespace fiatlux::grade {
 
@@ -46,7 +46,7 @@ std::string summary_csv(const std::map<std::string, StudentRow>& rows,
 // The few lines a TA reads on the terminal when the run ends.
 std::string summary_text(const nlohmann::json& summary);
 
-// OUT/summary.json, OUT/summary.csv and the dashboard OUT/summary.html (grade/dashboard.h),
+// OUT/summary.json, OUT/summary.csv and the dashboard OUT/summary.html (grade/internal/dashboard.h),
 // atomically, and each graded student's OUT/NAME/explain.html where it is not already up to date.
 Status write_summary(const std::string& out_dir, const std::map<std::string, StudentRow>& rows,
                      const std::vector<std::string>& pending,

@@ -6,8 +6,8 @@
 #include "common/diagnostics.h"
 #include "frontend/frontend.h"
 #include "hostlint/hostlint.h"
-#include "hostlint/programs.h"
-#include "hostlint/scanner.h"
+#include "hostlint/internal/programs.h"
+#include "hostlint/internal/scanner.h"
 #include "lint/lint.h"
 #include "spec/spec.h"
 

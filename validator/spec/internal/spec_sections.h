@@ -6,7 +6,7 @@
 #include <string>
 
 #include "spec/spec.h"
-#include "spec/spec_reader.h"
+#include "spec/internal/spec_reader.h"
 
 namespace fiatlux::spec {
 

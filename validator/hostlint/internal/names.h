@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "hostlint/token_stream.h"
+#include "hostlint/internal/token_stream.h"
 
 namespace fiatlux::hostlint {
 

@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "hostlint/preprocess.h"
-#include "hostlint/scanner.h"
+#include "hostlint/internal/preprocess.h"
+#include "hostlint/internal/scanner.h"
 
 namespace fiatlux::hostlint::detail {
 

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "check/check.h"
-#include "check/mistakes.h"
+#include "check/internal/mistakes.h"
 
 namespace fiatlux::check {
 

@@ -9,6 +9,7 @@
 #include "common/exit_code.h"
 #include "common/expected.h"
 #include "common/source.h"
+#include "gl/environment.h"
 #include "spec/spec.h"
 
 namespace CLI {
@@ -45,6 +46,9 @@ std::string default_spec_path();
 // Prints an Error to stderr and returns the exit code its kind calls for.
 int report_error(const Error& e);
 bool stdout_is_terminal();
+// Sets the driver environment (gl/environment.h) the way `policy` asks, where the user chose
+// nothing: called by each command before it makes a GL context, while one thread runs.
+void set_driver_environment(const gl::DriverPolicy& policy);
 
 struct LintOptions {
   PairOptions pair;

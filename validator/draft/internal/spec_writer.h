@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "draft/draft.h"
-#include "draft/reflected.h"
+#include "draft/internal/reflected.h"
 
 namespace fiatlux::draft::detail {
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "check/check.h"
-#include "check/check_steps.h"
+#include "check/internal/check_steps.h"
 #include "harness/capture.h"
 
 namespace fiatlux::check {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "common/location.h"
-#include "hostlint/lexer.h"
+#include "hostlint/internal/lexer.h"
 
 namespace fiatlux::hostlint {
 

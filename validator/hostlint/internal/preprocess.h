@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "hostlint/lexer.h"
+#include "hostlint/internal/lexer.h"
 
 namespace fiatlux::hostlint {
 

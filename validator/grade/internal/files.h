@@ -1,6 +1,6 @@
-// Files that survive a crash: every result is written to a temporary name in its folder, synced,
-// renamed over the final name and the folder synced, so a reader sees the old file or the new one,
-// never half of one.
+// A grade run's files: folders, whole reads, the temporaries a killed writer left, stable hashes.
+// Every file is written by report/atomic_write.h (a temporary in its folder, synced, renamed over
+// the final name, the folder synced), so a reader sees the old file or the new one, never half.
 #pragma once
 
 #include <cstdint>
@@ -11,16 +11,13 @@
 
 namespace fiatlux::grade {
 
-// Writes `content` to `path` atomically (temporary file, fsync, rename, fsync of the folder).
-Status write_atomic(const std::string& path, const std::string& content);
-
 // Creates `path` and its parents; an existing folder is fine.
 Status make_dirs(const std::string& path);
 
 // The whole file, or nullopt when it cannot be read. At most `max_bytes` are read.
 std::optional<std::string> read_whole(const std::string& path, size_t max_bytes = 64u << 20);
 
-// Removes the temporary files a killed writer left in `dir` (names write_atomic uses).
+// Removes the temporary files a killed writer left in `dir` (names starting with report::kTemporaryPrefix).
 void remove_stale_temporaries(const std::string& dir);
 
 // Removes a folder and everything under it; errors are ignored.
