@@ -1,7 +1,7 @@
-#include "check/diagnose.h"
-#include "check/fitted.h"
-#include "check/substitutions.h"
-#include "check/wording.h"
+#include "check/internal/diagnose.h"
+#include "check/internal/fitted.h"
+#include "check/internal/substitutions.h"
+#include "check/internal/wording.h"
 
 #include <algorithm>
 #include <cmath>

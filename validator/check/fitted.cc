@@ -1,4 +1,4 @@
-#include "check/fitted.h"
+#include "check/internal/fitted.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <set>
 #include <sstream>
 
-#include "check/diagnose.h"
-#include "check/mistakes.h"
-#include "check/wording.h"
+#include "check/internal/diagnose.h"
+#include "check/internal/mistakes.h"
+#include "check/internal/wording.h"
 
 namespace fiatlux::check {
 namespace {

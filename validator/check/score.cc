@@ -2,8 +2,8 @@
 #include <algorithm>
 
 #include "check/check.h"
-#include "check/conventions.h"
-#include "check/wording.h"
+#include "check/internal/conventions.h"
+#include "check/internal/wording.h"
 
 namespace fiatlux::check {
 

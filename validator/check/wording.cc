@@ -1,4 +1,4 @@
-#include "check/wording.h"
+#include "check/internal/wording.h"
 
 #include <cmath>
 #include <cstdio>
@@ -6,7 +6,7 @@
 #include <map>
 #include <optional>
 
-#include "check/mistakes.h"
+#include "check/internal/mistakes.h"
 
 namespace fiatlux::check {
 namespace {

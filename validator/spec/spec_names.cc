@@ -2,7 +2,7 @@
 // uniform where the model forbids it, and no "times" factor bound to a uniform of another type.
 #include <algorithm>
 
-#include "spec/spec_sections.h"
+#include "spec/internal/spec_sections.h"
 
 namespace fiatlux::spec {
 namespace {

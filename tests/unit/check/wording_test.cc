@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "check/conventions.h"
-#include "check/mistakes.h"
-#include "check/substitutions.h"
-#include "check/wording.h"
+#include "check/internal/conventions.h"
+#include "check/internal/mistakes.h"
+#include "check/internal/substitutions.h"
+#include "check/internal/wording.h"
 #include "model/reference.h"
 #include "spec/spec.h"
 
