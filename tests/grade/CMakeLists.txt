@@ -1,5 +1,5 @@
 # `fiatlux grade` end to end (each script says what it proves). Unit tests: tests/unit/grade.
-set(grade_tests grade_hostile grade_hostile_class grade_deterministic grade_load command_limits grade_resume grade_shard grade_scene dashboard_browser autograder_gradescope
+set(grade_tests grade_hostile grade_hostile_class grade_deterministic grade_load command_limits grade_resume grade_shard grade_scene grade_web dashboard_browser autograder_gradescope
                 autograder_prairielearn)
 foreach(name ${grade_tests})
   add_test(NAME grade.${name}

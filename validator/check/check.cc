@@ -335,6 +335,7 @@ void report_stage(const spec::Spec& spec, const SourceFile& vertex, const Source
   }
   out.verdict = failed ? Verdict::Fail : Verdict::Pass;
   note_source_variants(vertex, fragment, out.terms);
+  note_half_precision(fragment, plan, out.terms);
   link_lint_to_terms(spec, out);
 }
 

@@ -107,23 +107,12 @@ Expected<LoadedPair> load_pair(const PairOptions& opts) {
                       "give the one script or page, without a second file");
   }
   LoadedPair out{std::move(*spec), {}, {}};
-  std::vector<Define> vertex_only, fragment_only;  // a one-file pair's stage macros
   if (!opts.extract.empty() || opts.fragment.empty()) {
     // One file holding both stages: a script or page (--extract), marker lines
     // (common/stages.h), or a stage macro tested by #ifdef (common/embedded.h).
     auto both = load_text_file(opts.vertex, opts.extract.empty() ? "shader file" : "source file");
     if (!both) return both.error();
-    Expected<StagePair> stages = make_error(ErrorKind::Internal, "");
-    if (!opts.extract.empty()) {
-      stages = extract_stages(*both, opts.extract);
-    } else if (const StageMacros macros = stage_macros(*both);
-               !has_stage_markers(*both) && macros.found()) {
-      stages = split_by_macros(*both, macros);
-      vertex_only = stages->vertex.defines;
-      fragment_only = stages->fragment.defines;
-    } else {
-      stages = split_stages(*both);
-    }
+    auto stages = stages_of_file(*both, opts.extract);
     if (!stages) return stages.error();
     out.vertex = std::move(stages->vertex);
     out.fragment = std::move(stages->fragment);
@@ -135,8 +124,6 @@ Expected<LoadedPair> load_pair(const PairOptions& opts) {
     out.vertex = std::move(*vs);
     out.fragment = std::move(*fs);
   }
-  out.vertex.defines = vertex_only;
-  out.fragment.defines = fragment_only;
   for (auto* stage : {&out.vertex, &out.fragment})
     stage->defines.insert(stage->defines.end(), defines->begin(), defines->end());
   return out;

@@ -179,6 +179,13 @@ StageMacros stage_macros(const SourceFile& file) {
   return out;
 }
 
+Expected<StagePair> stages_of_file(const SourceFile& file, const std::string& from) {
+  if (!from.empty()) return extract_stages(file, from);
+  if (const StageMacros macros = stage_macros(file); !has_stage_markers(file) && macros.found())
+    return split_by_macros(file, macros);
+  return split_stages(file);
+}
+
 StagePair split_by_macros(const SourceFile& file, const StageMacros& macros) {
   StagePair out{file, file};
   out.vertex.defines.push_back({macros.vertex, "1"});

@@ -30,4 +30,9 @@ StageMacros stage_macros(const SourceFile& file);
 // The file twice, each stage with its macro defined as 1 (SourceFile::defines).
 StagePair split_by_macros(const SourceFile& file, const StageMacros& macros);
 
+// One file holding both stages, however it holds them: a script or page when `from` is "js" or
+// "html", else marker lines (common/stages.h) or stage macros. Each stage's defines are its stage
+// macro's, if any.
+Expected<StagePair> stages_of_file(const SourceFile& file, const std::string& from);
+
 }  // namespace fiatlux

@@ -37,7 +37,7 @@ bool is_desktop_version(int number) {
 }
 
 GlslProfile profile_of(int number, const std::string& word) {
-  if (word == "es" || number == 100) return GlslProfile::ES;
+  if (word == "es" || is_es_version(number)) return GlslProfile::ES;  // no desktop 100 or 300
   if (word == "compatibility") return GlslProfile::Compatibility;
   if (word == "core") return GlslProfile::Core;
   // No word: GLSL before 1.40 has no profiles and is legacy; 1.50 and later default to core.

@@ -13,6 +13,7 @@
 
 #include "grade/internal/alloc_watch.h"
 #include "check/check.h"
+#include "common/embedded.h"
 #include "grade/grade.h"
 #include "grade/internal/protocol.h"
 #include "grade/result.h"
@@ -121,15 +122,25 @@ int run_grade_one(const GradeOneOptions& opts) {
   }
   // Names relative to the submission: reports read "shader.frag:3:7", wherever the class lives.
   // No link is followed and nothing but the submission's own plain files is read.
-  auto vs = load_submission_file(".", spec->vertex_file, "vertex shader");
-  auto fs = vs ? load_submission_file(".", spec->fragment_file, "fragment shader") : vs;
+  Expected<SourceFile> vs = make_error(ErrorKind::Internal, ""), fs = vs;
+  if (spec->vertex_file == spec->fragment_file) {
+    // One file holding both stages (the spec's "files": {"both": ...}): split as `check` does.
+    auto one = load_submission_file(".", spec->vertex_file, "shader file");
+    auto stages = one ? stages_of_file(*one, spec->extract) : Expected<StagePair>(one.error());
+    vs = stages ? Expected<SourceFile>(stages->vertex) : Expected<SourceFile>(stages.error());
+    fs = stages ? Expected<SourceFile>(stages->fragment) : vs;
+  } else {
+    vs = load_submission_file(".", spec->vertex_file, "vertex shader");
+    fs = vs ? load_submission_file(".", spec->fragment_file, "fragment shader") : vs;
+  }
   if (!vs || !fs) {
     const Error& e = !vs ? vs.error() : fs.error();
     emit_result(error_result(unrendered_template(*spec), e.message, {}), opts.formats,
                 report_context(*spec, nullptr, nullptr, opts.version));
     return kExitOk;
   }
-  vs->defines = fs->defines = spec->defines;  // the host's macros, as the spec gives them
+  for (auto* stage : {&*vs, &*fs})  // the host's macros, as the spec gives them
+    stage->defines.insert(stage->defines.end(), spec->defines.begin(), spec->defines.end());
   auto lint = lint::run_lint(*spec, *vs, *fs);
   emit({{protocol::kRecord, protocol::kLint}, {"lint", report::lint_json(lint.diagnostics)}});
 

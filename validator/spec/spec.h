@@ -176,7 +176,8 @@ struct Spec {
   std::vector<int> glsl_versions;          // accepted #version numbers
   std::vector<std::string> glsl_profiles;  // accepted profiles ("core"); empty profile = core
   std::string vertex_file = "shader.vert";
-  std::string fragment_file = "shader.frag";
+  std::string fragment_file = "shader.frag";  // the same name as vertex_file: one file holds both
+  std::string extract;  // "files.extract": "js" or "html", the one file's kind (common/embedded.h)
   std::vector<Field> attributes;  // semantics "position", "normal"
   std::vector<Field> transforms;  // semantics "model", "view", "projection", "eye"
   StructUniform material;         // semantics "ambient", "diffuse", "specular", "shininess"

@@ -18,6 +18,33 @@
 namespace fiatlux::spec {
 namespace {
 
+// The spec's top-level keys, and those it must have.
+const std::vector<std::string> kTopLevelKeys = {"$schema",
+                                                "spec_version",
+                                                "name",
+                                                "description",
+                                                "glsl",
+                                                "files",
+                                                "attributes",
+                                                "transforms",
+                                                "material",
+                                                "lights",
+                                                "conventions",
+                                                "global_ambient",
+                                                "tolerance",
+                                                "accepted_variants",
+                                                "host",
+                                                "points",
+                                                "scoring",
+                                                "partial",
+                                                "partial_round_to",
+                                                "partial_rounding",
+                                                "scenes",
+                                                "set",
+                                                "defines"};
+const std::vector<std::string> kRequiredKeys = {"spec_version", "name",     "glsl",  "attributes",
+                                                "transforms",   "material", "lights"};
+
 using nlohmann::json;
 
 bool is_identifier(const std::string& s) {
@@ -30,33 +57,7 @@ class Loader {
   Loader(const SpecReader& r, Spec& spec) : r_(r), spec_(spec) {}
 
   Status load(const json& root) {
-    if (auto s = r_.check_keys(
-            root, "", {"$schema",
-                       "spec_version",
-                       "name",
-                       "description",
-                       "glsl",
-                       "files",
-                       "attributes",
-                       "transforms",
-                       "material",
-                       "lights",
-                       "conventions",
-                       "global_ambient",
-                       "tolerance",
-                       "accepted_variants",
-                       "host",
-                       "points",
-                       "scoring",
-                       "partial",
-                       "partial_round_to",
-                       "partial_rounding",
-                       "scenes",
-                       "set",
-                       "defines"},
-            {"spec_version", "name", "glsl", "attributes", "transforms", "material", "lights"});
-        !s)
-      return s;
+    if (auto s = r_.check_keys(root, "", kTopLevelKeys, kRequiredKeys); !s) return s;
     auto version = r_.get_int(root, "", "spec_version", 1, 1);
     if (!version) return version.error();
     auto name = r_.get_string(root, "", "name");
@@ -257,9 +258,15 @@ class Loader {
   }
 
   Status files(const json& j, const std::string& ptr) {
-    if (auto s = r_.check_keys(j, ptr, {"vertex", "fragment"}, {}); !s) return s;
+    if (auto s = r_.check_keys(j, ptr, {"vertex", "fragment", "both", "extract"}, {}); !s) return s;
+    if (j.contains("both") && (j.contains("vertex") || j.contains("fragment"))) {
+      return r_.error_at(SpecReader::child(ptr, "both"),
+                         "\"both\" names the one file holding both stages: give it, or "
+                         "\"vertex\" and \"fragment\", not both");
+    }
     for (auto [key, dest] :
-         {std::pair{"vertex", &spec_.vertex_file}, std::pair{"fragment", &spec_.fragment_file}}) {
+         {std::pair{"vertex", &spec_.vertex_file}, std::pair{"fragment", &spec_.fragment_file},
+          std::pair{"both", &spec_.vertex_file}}) {
       if (!j.contains(key)) continue;
       auto v = r_.get_string(j, ptr, key);
       if (!v) return v.error();
@@ -268,6 +275,22 @@ class Loader {
                            "a submission's file name must be a plain name, not a path");
       }
       *dest = *v;
+      if (std::string(key) == "both") spec_.fragment_file = *v;
+    }
+    if (j.contains("extract")) {
+      auto e = r_.get_string(j, ptr, "extract");
+      if (!e) return e.error();
+      if (*e != "js" && *e != "html") {
+        return r_.error_at(SpecReader::child(ptr, "extract"),
+                           "\"extract\" is \"js\" (template literals of a script) or \"html\" "
+                           "(x-shader script elements of a page)");
+      }
+      if (!j.contains("both")) {
+        return r_.error_at(SpecReader::child(ptr, "extract"),
+                           "\"extract\" reads the one file \"both\" names",
+                           "add \"both\": \"main.js\" (the file's name in each submission)");
+      }
+      spec_.extract = *e;
     }
     return ok_status();
   }

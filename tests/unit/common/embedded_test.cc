@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "common/glsl_version.h"
+
 namespace fiatlux {
 namespace {
 
@@ -26,9 +30,13 @@ TEST(Embedded, TemplateLiteralsKeepEveryLineAndColumn) {
   auto s = extract_stages(js, "js");
   ASSERT_TRUE(s) << s.error().message;
   EXPECT_EQ(s->vertex.path, "app.js");
-  EXPECT_EQ(s->vertex.text.size(), js.text.size());
-  EXPECT_EQ(line_col(s->vertex.text, "#version"), line_col(js.text, "#version 300 es\nin"));
-  EXPECT_EQ(line_col(s->vertex.text, "gl_Position"), std::make_pair(4, 15));
+  // GLSL ES wants #version first: it moves to line 1, and says where it stands in the script.
+  EXPECT_EQ(line_col(s->vertex.text, "#version"), std::make_pair(1, 1));
+  EXPECT_EQ(find_version(s->vertex).where.str(), "app.js:2:13");
+  EXPECT_EQ(line_col(js.text, "#version 300 es\nin"), std::make_pair(2, 13));
+  EXPECT_EQ(line_col(s->vertex.text, "gl_Position"), std::make_pair(4, 15));  // every other line
+  EXPECT_EQ(std::count(s->vertex.text.begin(), s->vertex.text.end(), '\n'),
+            std::count(js.text.begin(), js.text.end(), '\n'));
   EXPECT_EQ(s->vertex.text.find("precision"), std::string::npos);
   EXPECT_EQ(line_col(s->fragment.text, "precision"), std::make_pair(6, 1));
   EXPECT_EQ(s->fragment.text.find("gl_Position"), std::string::npos);

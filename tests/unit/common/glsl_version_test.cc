@@ -13,6 +13,7 @@ TEST(GlslVersion, EachVersionLineMeansItsProfile) {
   EXPECT_EQ(profile_of(0, ""), GlslProfile::Compatibility);  // no #version: GLSL 1.10
   EXPECT_EQ(profile_of(100, ""), GlslProfile::ES);
   EXPECT_EQ(profile_of(300, "es"), GlslProfile::ES);
+  EXPECT_EQ(profile_of(300, ""), GlslProfile::ES);  // there is no desktop GLSL 3.00
   EXPECT_TRUE(is_es_version(310));
   EXPECT_FALSE(is_es_version(330));
   EXPECT_TRUE(is_desktop_version(120));

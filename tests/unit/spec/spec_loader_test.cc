@@ -203,6 +203,25 @@ TEST(SpecLoader, DefinesAreMacrosTheHostDefines) {
       << list;
 }
 
+TEST(SpecLoader, OneFileHoldsBothStages) {
+  auto spec =
+      parse_spec("specs/x.json",
+                 edited("\"files\": { \"vertex\": \"shader.vert\", \"fragment\": \"shader.frag\" }",
+                        "\"files\": {\"both\": \"main.js\", \"extract\": \"js\"}"));
+  ASSERT_TRUE(spec) << spec.error().message;
+  EXPECT_EQ(spec->vertex_file, "main.js");
+  EXPECT_EQ(spec->fragment_file, "main.js");
+  EXPECT_EQ(spec->extract, "js");
+  const std::string both =
+      error_of(edited("\"files\": { \"vertex\": \"shader.vert\", \"fragment\": \"shader.frag\" }",
+                      "\"files\": {\"both\": \"a.glsl\", \"vertex\": \"v.glsl\"}"));
+  EXPECT_NE(both.find("not both"), std::string::npos) << both;
+  const std::string alone =
+      error_of(edited("\"files\": { \"vertex\": \"shader.vert\", \"fragment\": \"shader.frag\" }",
+                      "\"files\": {\"extract\": \"html\"}"));
+  EXPECT_NE(alone.find("reads the one file"), std::string::npos) << alone;
+}
+
 TEST(SpecLoader, NotAnIdentifier) {
   EXPECT_EQ(error_of(edited("\"name\": \"dirLight\"", "\"name\": \"dir Light\"")),
             "specs/x.json:29:15: error: \"dir Light\" is not a GLSL identifier");

@@ -20,6 +20,11 @@ struct Plan {
   EvalSettings settings;
 };
 
+// precision.cc: for a GLSL ES fragment shader at mediump, a note per term saying whether the model
+// computed at 16 bits (model/half.h) stays within the tolerance on the term's point probes.
+void note_half_precision(const SourceFile& fragment, const Plan& plan,
+                         std::vector<TermResult>& terms);
+
 // source_variants.cc: notes on the passing terms for the accepted variants the output cannot tell
 // from the model (r built by hand, the cone test on cosines), read from the source.
 void note_source_variants(const SourceFile& vertex, const SourceFile& fragment,

@@ -7,6 +7,6 @@ varying vec3 eyeNormal;
 void main()
 {
     eyePos = vec3(gl_ModelViewMatrix * gl_Vertex);
-    eyeNormal = gl_Normal;  // no normal matrix
+    eyeNormal = mat3(gl_ModelViewMatrix) * gl_Normal;  // the modelview, not its normal matrix
     gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;
 }
