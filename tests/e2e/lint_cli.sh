@@ -42,7 +42,8 @@ expect 1 "hint: use '#version 100'" -- "$bin" lint --spec "$es/spec.json" "$ref/
 
 # Shaders inside a script or a page: every diagnostic at the script's own line and column.
 expect 0 "0 errors" -- "$bin" lint --spec "$es/spec.json" --extract js "$src/tests/combined/webgl2.js"
-expect 1 "webgl2_typo.ts:88:30: error: 'fragPoss': undeclared identifier" -- "$bin" lint --spec "$es/spec.json" --extract js "$src/tests/combined/webgl2_typo.ts"
+sed 's/normalize(eye - fragPos)/normalize(eye - fragPoss)/' "$src/tests/combined/webgl2.js" >"$tmp/webgl2_typo.ts"
+expect 1 "webgl2_typo.ts:88:30: error: 'fragPoss': undeclared identifier" -- "$bin" lint --spec "$es/spec.json" --extract js "$tmp/webgl2_typo.ts"
 expect 0 "0 errors" -- "$bin" lint --spec "$es/spec.json" --extract html "$src/tests/combined/webgl1.html"
 expect 1 "webgl2.js:7:30: error: #version 300 is not one the spec accepts" -- "$bin" lint --extract js "$src/tests/combined/webgl2.js"
 expect 0 "0 errors, 0 warnings" -- "$bin" lint "$src/tests/combined/ifdef_stages.glsl"

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "check/internal/cost.h"
+#include "common/glsl_version.h"
 
 namespace fiatlux::check {
 namespace {
@@ -38,6 +39,14 @@ int body_instructions(const std::vector<unsigned>& words) {
 void count_spirv(const SourceFile& vertex, const SourceFile& fragment, ShaderCost& cost) {
   static std::once_flag once;
   std::call_once(once, [] { glslang::InitializeProcess(); });
+  // SPIR-V has no fixed-function state: glslang's generator crashes on legacy built-ins such as
+  // ftransform() (measured: SIGSEGV in spv::Builder::accessChainLoad), so legacy GLSL gets no count.
+  for (const SourceFile* f : {&vertex, &fragment}) {
+    if (find_version(*f).glsl_profile() == GlslProfile::Compatibility) {
+      cost.spirv_error = "SPIR-V has no form of legacy GLSL's fixed-function built-ins";
+      return;
+    }
+  }
   const EShMessages messages = static_cast<EShMessages>(EShMsgDefault);
   std::unique_ptr<glslang::TShader> shaders[2];
   const SourceFile* files[2] = {&vertex, &fragment};
@@ -48,6 +57,8 @@ void count_spirv(const SourceFile& vertex, const SourceFile& fragment, ShaderCos
     const char* text = files[k]->text.c_str();
     const int length = static_cast<int>(files[k]->text.size());
     shaders[k]->setStringsWithLengths(&text, &length, 1);
+    const std::string preamble = define_lines(*files[k]);  // the host's defines, as compile() has
+    if (!preamble.empty()) shaders[k]->setPreamble(preamble.c_str());
     shaders[k]->setEnvInput(glslang::EShSourceGlsl, stages[k], glslang::EShClientNone, 0);
     shaders[k]->setEnvClient(glslang::EShClientNone, glslang::EShTargetClientVersion(0));
     shaders[k]->setEnvTarget(glslang::EShTargetNone, glslang::EShTargetLanguageVersion(0));
