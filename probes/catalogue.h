@@ -52,6 +52,8 @@ struct Available {
   ColourRule light_colours[3];  // by model::LightKind: directional, point, spot
   std::optional<double> shininess;
   LightConstants light_constants[3];
+  // The shaders declare the shininess, or the spot exponent, an int: the probes use whole numbers.
+  bool whole_shininess = false, whole_exponent = false;
   // Probes that switch a light off need `on` flags on every kind they use.
   bool on_flags() const {
     return (!directional || directional_on) && (!point || point_on) && (!spot || spot_on);

@@ -1,7 +1,9 @@
 // Scenes fitted to colours the spec's interface binds together or hard-codes, and to its
 // constants (catalogue.h, fit_interface): a correct shader sees exactly the scene the reference
 // computes, and each term keeps the products k·L its probe chose wherever the interface allows.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "probes/catalogue.h"
@@ -157,6 +159,9 @@ void isolate_by_geometry(const Available& a, Probe& p) {
 
 void fit_interface(const Available& a, model::Scene& s) {
   if (a.shininess) s.material.shininess = *a.shininess;
+  if (a.whole_shininess) s.material.shininess = std::max(1.0, std::round(s.material.shininess));
+  if (a.whole_exponent)
+    for (auto& l : s.spot_lights) l.exponent = std::max(0.0, std::round(l.exponent));
   constants(a.light_constants[1], s.point_lights);
   constants(a.light_constants[2], s.spot_lights);
   if (!interface_binds_colours(a)) return;

@@ -99,6 +99,10 @@ probes::Available available_lights(const spec::Spec& spec) {
   a.spot_on = has_on(spec::LightKind::Spot);
   const auto* spot = spec.light(spec::LightKind::Spot);
   a.spot_exponent = !spot || spot->uniform.member("exponent") != nullptr;
+  const auto* shininess = spec.material.member("shininess");
+  a.whole_shininess = shininess && !shininess->is_constant() && shininess->type == spec::GlslType::Int;
+  const auto* exponent = spot ? spot->uniform.member("exponent") : nullptr;
+  a.whole_exponent = exponent && !exponent->is_constant() && exponent->type == spec::GlslType::Int;
   return a;
 }
 

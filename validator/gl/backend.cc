@@ -44,6 +44,9 @@ const char* value_type_glsl(ValueType t) {
     case ValueType::Vec4: return "vec4";
     case ValueType::Mat3: return "mat3";
     case ValueType::Mat4: return "mat4";
+    case ValueType::Sampler2D: return "sampler2D";
+    case ValueType::SamplerCube: return "samplerCube";
+    case ValueType::Sampler2DShadow: return "sampler2DShadow";
   }
   return "?";
 }
@@ -58,8 +61,21 @@ int value_type_components(ValueType t) {
     case ValueType::Vec4: return 4;
     case ValueType::Mat3: return 9;
     case ValueType::Mat4: return 16;
+    case ValueType::Sampler2D:
+    case ValueType::SamplerCube: return 4;
+    case ValueType::Sampler2DShadow: return 1;
   }
   return 0;
+}
+
+bool sampler_value_type(unsigned gl_type, ValueType* out) {
+  constexpr unsigned kSampler2D = 0x8B5E, kSamplerCube = 0x8B60, kSampler2DShadow = 0x8B62;
+  switch (gl_type) {
+    case kSampler2D: *out = ValueType::Sampler2D; return true;
+    case kSamplerCube: *out = ValueType::SamplerCube; return true;
+    case kSampler2DShadow: *out = ValueType::Sampler2DShadow; return true;
+    default: return false;
+  }
 }
 
 Expected<std::vector<BatchResult>> RenderBackend::draw_batch(const std::vector<BatchDraw>& draws,

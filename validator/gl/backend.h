@@ -60,7 +60,25 @@ struct RendererInfo {
 };
 
 // The GLSL types fiatlux binds. Values are stored as floats or ints, column-major for matrices.
-enum class ValueType { Bool, Int, Float, Vec2, Vec3, Vec4, Mat3, Mat4 };
+// The sampler types take the one texel of a constant texture (RGBA for Sampler2D and SamplerCube,
+// every face alike; the depth for Sampler2DShadow, compared with GL_LEQUAL): set_uniform makes the
+// texture (RGBA32F or DEPTH_COMPONENT32F, nearest filtering, so a read returns the value exactly),
+// binds it to a texture unit of the program's own and points the sampler at that unit.
+enum class ValueType {
+  Bool,
+  Int,
+  Float,
+  Vec2,
+  Vec3,
+  Vec4,
+  Mat3,
+  Mat4,
+  Sampler2D,
+  SamplerCube,
+  Sampler2DShadow
+};
+// The sampler type a driver's GL type enum names (GL_SAMPLER_2D, ...), if it is one fiatlux feeds.
+bool sampler_value_type(unsigned gl_type, ValueType* out);
 const char* value_type_glsl(ValueType t);  // "bool", "vec3", ...
 int value_type_components(ValueType t);    // 1, 3, 16, ...
 

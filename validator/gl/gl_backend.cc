@@ -163,9 +163,11 @@ void GlBackend::shutdown_gl() {
     gl_->DeleteBuffers(1, &feedback_buffer_);
     gl_->DeleteQueries(1, &feedback_query_);
     gl_->DeleteVertexArrays(1, &vao_);
+    for (const auto& [key, tex] : textures_) gl_->DeleteTextures(1, &tex);
   }
   programs_.clear();
   targets_.clear();
+  textures_.clear();
   loaded_ = false;
   if (t_current == this) {
     release_current();
@@ -208,6 +210,9 @@ bool GlBackend::set_uniform(ProgramId id, const std::string& name, const Uniform
   }
   const int loc = uniform_location(it->second, name);
   if (loc < 0) return false;
+  if (value.type == ValueType::Sampler2D || value.type == ValueType::SamplerCube ||
+      value.type == ValueType::Sampler2DShadow)
+    return set_sampler(it->second, loc, value);
   use_program(it->second.name);
   const GLsizei n = value.count;
   const GLint* iv = value.i.data();
@@ -221,6 +226,9 @@ bool GlBackend::set_uniform(ProgramId id, const std::string& name, const Uniform
     case ValueType::Vec4: gl_->Uniform4fv(loc, n, fv); break;
     case ValueType::Mat3: gl_->UniformMatrix3fv(loc, n, GL_FALSE, fv); break;  // column-major
     case ValueType::Mat4: gl_->UniformMatrix4fv(loc, n, GL_FALSE, fv); break;
+    case ValueType::Sampler2D:
+    case ValueType::SamplerCube:
+    case ValueType::Sampler2DShadow: break;  // set_sampler above
   }
   if (gl_->GetError() == GL_NO_ERROR) return true;
   drain_errors();

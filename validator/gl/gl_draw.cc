@@ -243,6 +243,7 @@ Expected<Readback> GlBackend::draw_current(const DrawCall& call, const Program& 
   if (Status s = bind_and_clear(call.width, call.height, call); !s) return s.error();
 
   use_program(program.name);
+  bind_textures(program);
   if (Status s = bind_inputs(call); !s) return s.error();
 
   // Nothing to draw: the cleared image (and an empty capture) is the answer. GL would reject

@@ -78,7 +78,11 @@ DriverProgram Harness::build(const SourceFile& vertex, const SourceFile& fragmen
   for (const auto& u : out.build.uniforms) {
     active.insert(u.name);
     auto b = u.name.rfind("[0]");
-    if (b != std::string::npos && b + 3 == u.name.size()) active.insert(u.name.substr(0, b));
+    if (b != std::string::npos && b + 3 == u.name.size()) {
+      const std::string base = u.name.substr(0, b);
+      active.insert(base);
+      for (int i = 1; i < u.size; ++i) active.insert(base + "[" + std::to_string(i) + "]");
+    }
   }
   probes::Probe any;
   for (const auto& [name, value] : uniforms_for(spec_, any))
@@ -115,6 +119,25 @@ void Harness::locate_inputs(const DriverProgram& program, gl::VertexInput& pos,
   }
 }
 
+std::vector<gl::VertexInput> Harness::constant_inputs(const DriverProgram& program,
+                                                      size_t vertices) const {
+  std::vector<gl::VertexInput> out;
+  for (const auto& f : spec_.attributes) {
+    if (f.value.empty()) continue;  // position and normal: the probe's own
+    gl::VertexInput in;
+    in.location = f.location.value_or(-1);
+    for (const auto& a : program.build.attributes)
+      if (a.name == f.name) in.location = a.location;
+    if (in.location < 0) continue;  // the shaders do not read it
+    in.components = static_cast<int>(f.value.size());
+    in.data.reserve(vertices * f.value.size());
+    for (size_t v = 0; v < vertices; ++v)
+      for (double x : f.value) in.data.push_back(static_cast<float>(x));
+    out.push_back(std::move(in));
+  }
+  return out;
+}
+
 void Harness::set_mesh_uniforms(const DriverProgram& program, const probes::MeshProbe& probe) {
   probes::Probe as_points;
   as_points.scene = probe.scene;
@@ -147,6 +170,7 @@ gl::BatchDraw Harness::point_draw(const DriverProgram& program, const probes::Pr
   call.width = probe.camera.width;
   call.height = probe.camera.height;
   call.inputs = {pos, nrm};
+  for (auto& in : constant_inputs(program, probe.samples.size())) call.inputs.push_back(std::move(in));
   call.vertex_count = probe.samples.size();
   call.capture_feedback = !program.build.feedback_components.empty();
   call.depth_test = true;  // the meshes' state: one JIT compile serves both (DrawCall)

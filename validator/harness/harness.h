@@ -103,6 +103,10 @@ class Harness {
   // none (the stub backend, or a driver that reports nothing for an unused input).
   void locate_inputs(const DriverProgram& program, gl::VertexInput& pos,
                      gl::VertexInput& nrm) const;
+  // The spec's vertex inputs outside the model (texture coordinates, colours): `vertices` copies
+  // of each one's constant, at the location the driver gives its name (or the spec's).
+  std::vector<gl::VertexInput> constant_inputs(const DriverProgram& program,
+                                               size_t vertices) const;
   // A point probe's uniforms and draw; its readback turned into samples.
   gl::BatchDraw point_draw(const DriverProgram& program, const probes::Probe& probe) const;
   ProbeResult read_points(const DriverProgram& program, const probes::Probe& probe,

@@ -33,6 +33,8 @@ gl::DrawCall Harness::student_mesh_draw(const DriverProgram& program,
   call.vertex_count = mesh.positions.size();
   call.depth_test = true;
   call.inputs = {pos, nrm};
+  for (auto& in : constant_inputs(program, mesh.positions.size()))
+    call.inputs.push_back(std::move(in));
   return call;
 }
 

@@ -34,6 +34,39 @@ UniformValue mat3(const glm::dmat3& m) {
   return u;
 }
 
+// A model quantity in the type the spec says the shaders declare (spec::declarable_types): a
+// colour as a vec4 (alpha 1) or as the texel of a sampler2D, a position or direction as a vec4 (w
+// 1 or 0), a shininess or exponent as an int (the probes chose a whole number), an `on` flag as an
+// int.
+UniformValue declared(const spec::Field& f, UniformValue v, float w) {
+  if (v.type == ValueType::Vec3 && f.type == spec::GlslType::Vec4) {
+    v.type = ValueType::Vec4;
+    v.f.push_back(w);
+  } else if (v.type == ValueType::Vec3 && f.type == spec::GlslType::Sampler2D) {
+    v.type = ValueType::Sampler2D;
+    v.f.push_back(1.0f);
+  } else if (v.type == ValueType::Float && f.type == spec::GlslType::Int) {
+    return {ValueType::Int, {}, {static_cast<int>(std::lround(v.f[0]))}, 1};
+  } else if (v.type == ValueType::Bool && f.type == spec::GlslType::Int) {
+    v.type = ValueType::Int;
+  }
+  return v;
+}
+
+// A float quantity held in one component of a vec3 uniform (Field::component): the members
+// sharing the uniform fill one value.
+void component(const std::string& name, int c, double value,
+               std::vector<std::pair<std::string, UniformValue>>& out) {
+  for (auto& [k, v] : out)
+    if (k == name && v.type == ValueType::Vec3) {
+      v.f[static_cast<size_t>(c)] = static_cast<float>(value);
+      return;
+    }
+  UniformValue v = vec3(glm::dvec3(0.0));
+  v.f[static_cast<size_t>(c)] = static_cast<float>(value);
+  out.emplace_back(name, v);
+}
+
 // A transform the program takes, from the probe's model, view and projection matrices (in
 // double): one of them, a product, or a normal matrix, the inverse transpose of the model's (or
 // the modelview's) upper 3×3, as a mat3 or in the upper 3×3 of a mat4.
@@ -85,7 +118,7 @@ void colour(const spec::Field& m, const std::string& name, const glm::dvec3& qua
   };
   if (m.is_constant() || sent(name)) return;
   const double factor = m.scale * (m.times.empty() ? 1.0 : spec::kIntensity);
-  out.emplace_back(name, vec3(quantity / factor));
+  out.emplace_back(name, declared(m, vec3(quantity / factor), 1.0f));
   if (!m.times.empty() && !sent(m.times)) out.emplace_back(m.times, scalar(spec::kIntensity));
 }
 
@@ -101,9 +134,14 @@ void light_members(const spec::StructUniform& u, int index, const Light* given,
     if (m.is_constant()) continue;
     const std::string name = u.uniform_name(m, index);
     if (m.semantic == "on") {
-      out.emplace_back(name, boolean(light->on));
+      out.emplace_back(name, declared(m, boolean(light->on), 0.0f));
       continue;
     }
+    // A scalar quantity: in the type declared, or in its component of a vec3.
+    auto send = [&](double value) {
+      if (m.component >= 0) component(name, m.component, value, out);
+      else out.emplace_back(name, declared(m, scalar(value), 0.0f));
+    };
     if constexpr (requires { light->dir; }) {
       if (m.semantic == "direction") {
         glm::dvec3 d = light->dir;
@@ -112,22 +150,22 @@ void light_members(const spec::StructUniform& u, int index, const Light* given,
         } else {
           if (!spec.conventions.dir_light_dir_toward_scene) d = -d;
         }
-        out.emplace_back(name, vec3(in_light_space(spec, view, d, 0.0)));
+        out.emplace_back(name, declared(m, vec3(in_light_space(spec, view, d, 0.0)), 0.0f));
       }
     }
     if constexpr (requires { light->pos; }) {
       if (m.semantic == "position")
-        out.emplace_back(name, vec3(in_light_space(spec, view, light->pos, 1.0)));
-      if (m.semantic == "attenuation") out.emplace_back(name, scalar(light->attenuation));
-      if (m.semantic == "constant") out.emplace_back(name, scalar(light->constant));
-      if (m.semantic == "linear") out.emplace_back(name, scalar(light->linear));
-      if (m.semantic == "quadratic") out.emplace_back(name, scalar(light->quadratic));
+        out.emplace_back(name,
+                         declared(m, vec3(in_light_space(spec, view, light->pos, 1.0)), 1.0f));
+      if (m.semantic == "attenuation") send(light->attenuation);
+      if (m.semantic == "constant") send(light->constant);
+      if (m.semantic == "linear") send(light->linear);
+      if (m.semantic == "quadratic") send(light->quadratic);
     }
     if constexpr (requires { light->cutoff; }) {
-      if (m.semantic == "cutoff") out.emplace_back(name, scalar(cone_angle(spec, light->cutoff)));
-      if (m.semantic == "outer_cutoff")
-        out.emplace_back(name, scalar(cone_angle(spec, light->outer_cutoff)));
-      if (m.semantic == "exponent") out.emplace_back(name, scalar(light->exponent));
+      if (m.semantic == "cutoff") send(cone_angle(spec, light->cutoff));
+      if (m.semantic == "outer_cutoff") send(cone_angle(spec, light->outer_cutoff));
+      if (m.semantic == "exponent") send(light->exponent);
     }
     if (m.semantic == "ambient") colour(m, name, light->ambient, out);
     if (m.semantic == "diffuse") colour(m, name, light->diffuse, out);
@@ -168,7 +206,12 @@ void fixed_uniforms(const spec::Spec& spec, const std::vector<gl::ActiveUniform>
   for (const auto& f : spec.set) {
     UniformValue v;
     const unsigned type = active_type(active, f.name);
-    if (type == kGlInt && f.value.size() == 1) {
+    ValueType sampler = ValueType::Sampler2D;
+    if (gl::sampler_value_type(type, &sampler)) {  // a texture of that one texel
+      v = {sampler, {}, {}, 1};
+      for (double x : f.value) v.f.push_back(static_cast<float>(x));
+      while (v.f.size() < 4) v.f.push_back(v.f.size() == 3 ? 1.0f : v.f.back());
+    } else if (type == kGlInt && f.value.size() == 1) {
       v = integer(static_cast<int>(std::lround(f.value[0])));
     } else if (f.boolean || (type == kGlBool && f.value.size() == 1)) {
       v = boolean(f.value[0] != 0.0);
@@ -190,12 +233,14 @@ std::vector<std::pair<std::string, UniformValue>> uniforms_for(
   std::vector<std::pair<std::string, UniformValue>> out;
   for (const auto& t : spec.transforms) {
     if (t.semantic == "eye")
-      out.emplace_back(t.name,
-                       vec3(in_light_space(spec, probe.camera.view(), probe.scene.eye, 1.0)));
+      out.emplace_back(
+          t.name,
+          declared(t, vec3(in_light_space(spec, probe.camera.view(), probe.scene.eye, 1.0)), 1.0f));
     else out.emplace_back(t.name, transform(t, probe));
   }
   if (spec.global_ambient)
-    out.emplace_back(spec.global_ambient->name, vec3(probe.scene.global_ambient));
+    out.emplace_back(spec.global_ambient->name,
+                     declared(*spec.global_ambient, vec3(probe.scene.global_ambient), 1.0f));
   const glm::dmat4 view = probe.camera.view();
   const auto& mat = probe.scene.material;
   for (const auto& m : spec.material.members) {
@@ -204,7 +249,7 @@ std::vector<std::pair<std::string, UniformValue>> uniforms_for(
     if (m.semantic == "diffuse") colour(m, name, mat.diffuse, out);
     if (m.semantic == "specular") colour(m, name, mat.specular, out);
     if (m.semantic == "shininess" && !m.is_constant())
-      out.emplace_back(name, scalar(mat.shininess));
+      out.emplace_back(name, declared(m, scalar(mat.shininess), 0.0f));
   }
   fixed_uniforms(spec, active, out);
   for (const auto& light : spec.lights) {

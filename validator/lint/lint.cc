@@ -154,8 +154,15 @@ std::vector<ExpectedUniform> expected_uniforms(const spec::Spec& spec) {
     const auto& u = light.uniform;
     const std::string kind = spec::light_kind_name(light.kind);
     const int n = u.array_size.value_or(0);
-    for (int i = 0; i < std::max(n, 1); ++i)
-      add_struct(out, u, n > 0 ? i : -1, "the " + kind + " light's", kind);
+    if (u.flat() && n > 0) {  // one array uniform per member: `uniform vec3 lightPos[4]`
+      const size_t from = out.size();
+      add_struct(out, u, -1, "the " + kind + " lights'", kind);
+      for (size_t k = from; k < out.size(); ++k)
+        if (out[k].semantic != "count") out[k].array_size = n;
+    } else {
+      for (int i = 0; i < std::max(n, 1); ++i)
+        add_struct(out, u, n > 0 ? i : -1, "the " + kind + " light's", kind);
+    }
     if (u.count)
       add_expected(out, u.count->name, *u.count, u.count->type, "the number of " + kind + " lights",
                    "count", kind);

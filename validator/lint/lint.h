@@ -68,6 +68,7 @@ struct ExpectedUniform {
   std::string semantic;            // the spec's semantic: "direction", "eye", "count", ...
   bool required = false;           // the spec's "required": missing is an error, not a warning
   std::vector<std::string> terms;  // the check's term ids whose output this uniform feeds
+  int array_size = 0;  // > 0: a flat light array's member, `uniform vec3 lightPos[4]`
 };
 std::vector<ExpectedUniform> expected_uniforms(const spec::Spec& spec);
 

@@ -21,6 +21,9 @@ class AttributeRule : public Rule {
       if (!a && f.location)
         for (const auto& other : refl.attributes)
           if (other.location == *f.location) a = &other;
+      // An input outside the model (texture coordinates, a colour): the host feeds it a
+      // constant, and a pair that does not read it needs none.
+      if (!a && !f.value.empty()) continue;
       if (!a) {
         std::string hint = "declare 'layout (location = " + std::to_string(f.location.value_or(0)) +
                            ") in " + want + " " + f.name + ";' in the vertex shader";

@@ -110,7 +110,7 @@ double pairing_score(const ExpectedUniform& e, const DeclaredUniform& d, int e_i
     score = 2.0;
   }
   if (score == 0.0) return 0.0;
-  if (d.type.name == glsl_name(e.type) && d.type.array_size == 0) score += 1.0;
+  if (d.type.name == glsl_name(e.type) && d.type.array_size == e.array_size) score += 1.0;
   if (e_index >= 0 && e_index == d_index) score += 0.5;
   return score;
 }
@@ -264,12 +264,18 @@ class UniformRule : public Rule {
 
   static void check_declared(const ExpectedUniform& e, const DeclaredUniform& d,
                              DiagnosticSink& sink) {
-    const std::string want = glsl_name(e.type);
-    if (d.type.name != want || d.type.array_size != 0) {
+    const std::string want =
+        std::string(glsl_name(e.type)) +
+        (e.array_size > 0 ? "[" + std::to_string(e.array_size) + "]" : "");
+    if (d.type.name != glsl_name(e.type) || d.type.array_size != e.array_size) {
       sink.report(rules::kUniformType, d.where,
                   "'" + d.name + "' is declared " + d.type.str() + " but the spec (" + e.role +
                       ") makes it " + want,
-                  "declare it as '" + want + "'; the host sets it with the call for a " + want,
+                  e.array_size > 0
+                      ? "declare it as 'uniform " + std::string(glsl_name(e.type)) + " " + e.name +
+                            want.substr(want.find('[')) + ";': one element per light"
+                      : "declare it as '" + want + "'; the host sets it with the call for a " +
+                            want,
                   e.name);
       return;
     }
@@ -340,6 +346,7 @@ class UniformRule : public Rule {
     const auto& refl = in.compiled.reflection;
     for (const auto& light : in.spec.lights) {
       const auto& u = light.uniform;
+      if (u.flat()) continue;  // a flat array's members are arrays: check_declared sizes them
       Location at;
       const int extent = declared_array_extent(refl, u.name, &at);
       const int want = u.array_size.value_or(0);

@@ -12,13 +12,14 @@ const char* glsl_type_name(GlslType t) {
     case GlslType::Vec4: return "vec4";
     case GlslType::Mat3: return "mat3";
     case GlslType::Mat4: return "mat4";
+    case GlslType::Sampler2D: return "sampler2D";
   }
   return "float";
 }
 
 std::optional<GlslType> parse_glsl_type(const std::string& s) {
   for (auto t : {GlslType::Bool, GlslType::Int, GlslType::Float, GlslType::Vec2, GlslType::Vec3,
-                 GlslType::Vec4, GlslType::Mat3, GlslType::Mat4}) {
+                 GlslType::Vec4, GlslType::Mat3, GlslType::Mat4, GlslType::Sampler2D}) {
     if (s == glsl_type_name(t)) return t;
   }
   return std::nullopt;
@@ -76,7 +77,7 @@ const Field* StructUniform::member(const std::string& semantic) const {
 }
 
 std::string StructUniform::uniform_name(const Field& m, int index) const {
-  if (flat()) return m.name;
+  if (flat()) return index >= 0 ? m.name + "[" + std::to_string(index) + "]" : m.name;
   return (index >= 0 ? name + "[" + std::to_string(index) + "]" : name) + "." + m.name;
 }
 
@@ -96,6 +97,17 @@ const Light* Spec::light(LightKind kind) const {
   for (const auto& l : lights)
     if (l.kind == kind) return &l;
   return nullptr;
+}
+
+std::vector<GlslType> declarable_types(const std::string& semantic, GlslType model,
+                                       bool material) {
+  const bool colour = semantic == "ambient" || semantic == "diffuse" || semantic == "specular";
+  if (colour && material) return {GlslType::Vec3, GlslType::Vec4, GlslType::Sampler2D};
+  if (colour || semantic == "position" || semantic == "direction")
+    return {GlslType::Vec3, GlslType::Vec4};
+  if (semantic == "shininess" || semantic == "exponent") return {GlslType::Float, GlslType::Int};
+  if (semantic == "on") return {GlslType::Bool, GlslType::Int};
+  return {model};
 }
 
 const std::vector<RequiredMember>& required_material_members() {

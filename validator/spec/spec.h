@@ -16,7 +16,9 @@
 
 namespace fiatlux::spec {
 
-enum class GlslType { Bool, Int, Float, Vec2, Vec3, Vec4, Mat3, Mat4 };
+// Sampler2D: a material colour read from a texture (harness/uniforms.cc feeds it a 1×1 texture of
+// the probe's value).
+enum class GlslType { Bool, Int, Float, Vec2, Vec3, Vec4, Mat3, Mat4, Sampler2D };
 const char* glsl_type_name(GlslType t);
 std::optional<GlslType> parse_glsl_type(const std::string& s);
 
@@ -42,8 +44,20 @@ struct Field {
   // "times": a float uniform the shaders multiply this one by (lightIntensity * lightColor); the
   // host gives it kIntensity and the colour divided by it.
   std::string times;
+  // "component": 0, 1 or 2: the quantity is that component of a vec3 uniform (a light's
+  // `vec3 attenuation` holding k_c, k_l, k_q); the members sharing the uniform differ in it.
+  int component = -1;
+  // Attributes outside the model only ("value": [1, 1, 1]): the constant every vertex gets.
+  std::vector<double> value;
   bool is_constant() const { return constant.has_value(); }
 };
+
+// The types a course may declare for a quantity the model holds as `model`: a colour as a vec3,
+// a vec4 (alpha 1) or, in the material, a sampler2D; a position or direction as a vec3 or a vec4
+// (w = 1 or 0); shininess and the spot exponent as a float or an int (the probes then use whole
+// numbers); an `on` flag as a bool or an int.
+std::vector<GlslType> declarable_types(const std::string& semantic, GlslType model,
+                                       bool material);
 
 // The value the host gives every "times" uniform (a light's intensity).
 inline constexpr double kIntensity = 2.0;

@@ -47,6 +47,11 @@ const std::vector<std::string> kRequiredKeys = {"spec_version", "name",     "gls
 
 using nlohmann::json;
 
+// The attenuation's coefficients: floats that a course may keep in one vec3 ("component").
+bool coefficient_semantic(const std::string& s) {
+  return s == "attenuation" || s == "constant" || s == "linear" || s == "quadratic";
+}
+
 bool is_identifier(const std::string& s) {
   static const std::regex re("[A-Za-z_][A-Za-z0-9_]*");
   return std::regex_match(s, re);
@@ -77,10 +82,7 @@ class Loader {
       if (auto s = load_conventions(r_, root.at("conventions"), "/conventions", spec_); !s)
         return s;
     }
-    if (auto s = fields(root.at("attributes"), "/attributes", {"position", "normal"},
-                        spec_.attributes, /*attribute=*/true);
-        !s)
-      return s;
+    if (auto s = attributes(root.at("attributes"), "/attributes"); !s) return s;
     if (auto s = transforms(root.at("transforms"), "/transforms"); !s) return s;
     if (auto s = struct_uniform(root.at("material"), "/material", required_material_members(),
                                 spec_.material, /*allow_array=*/false);
@@ -145,13 +147,13 @@ class Loader {
                          "program takes (\"modelview\", \"mvp\", \"view_projection\")");
     for (const auto& f : spec_.transforms) {
       const bool normal = f.semantic == "normal_matrix" || f.semantic == "view_normal_matrix";
-      const bool ok = f.semantic == "eye" ? f.type == GlslType::Vec3
+      const bool ok = f.semantic == "eye" ? f.type == GlslType::Vec3 || f.type == GlslType::Vec4
                       : normal            ? f.type == GlslType::Mat3 || f.type == GlslType::Mat4
                                           : f.type == GlslType::Mat4;
       if (!ok)
         return r_.error_at(SpecReader::child(SpecReader::child(ptr, f.semantic), "type"),
                            "the model needs \"" + f.semantic + "\" to be a " +
-                               (f.semantic == "eye" ? "vec3"
+                               (f.semantic == "eye" ? "vec3 or a vec4"
                                 : normal            ? "mat3 or a mat4"
                                                     : "mat4") +
                                ", not a " + glsl_type_name(f.type));
@@ -176,8 +178,9 @@ class Loader {
     if (root.contains("global_ambient")) {
       auto f = field(root.at("global_ambient"), "/global_ambient", "global_ambient", false);
       if (!f) return f.error();
-      if (f->type != GlslType::Vec3)
-        return r_.error_at("/global_ambient/type", "the global ambient light must be a vec3");
+      if (f->type != GlslType::Vec3 && f->type != GlslType::Vec4)
+        return r_.error_at("/global_ambient/type",
+                           "the global ambient light must be a vec3 or a vec4");
       spec_.global_ambient = *f;
     }
     return ok_status();
@@ -313,6 +316,56 @@ class Loader {
     return ok_status();
   }
 
+  // The vertex inputs: "position" and "normal", which the probes feed; "texcoord", the
+  // coordinates the material's textures are read at (every vertex gets "value", by default
+  // [0.5, 0.5]: the textures are constant); and any other input the shaders read, named by a key of
+  // the course's choosing, with the "value" every vertex gets (a colour, a tangent).
+  Status attributes(const json& j, const std::string& ptr) {
+    if (!j.is_object()) return r_.error_at(ptr, "\"attributes\" must be an object");
+    std::vector<std::string> keys;
+    for (const auto& [k, v] : j.items()) keys.push_back(k);
+    if (auto s = r_.check_keys(j, ptr, keys, {"position", "normal"}); !s) return s;
+    json model = json::object();
+    for (const char* k : {"position", "normal"}) model[k] = j.at(k);
+    if (auto s = fields(model, ptr, {"position", "normal"}, spec_.attributes, true); !s) return s;
+    for (const auto& k : keys) {
+      if (k == "position" || k == "normal") continue;
+      const std::string p = SpecReader::child(ptr, k);
+      auto f = field(j.at(k), p, k, true, {"value"});
+      if (!f) return f.error();
+      const int n = f->type == GlslType::Float  ? 1
+                    : f->type == GlslType::Vec2 ? 2
+                    : f->type == GlslType::Vec3 ? 3
+                    : f->type == GlslType::Vec4 ? 4
+                                                : 0;
+      if (n == 0)
+        return r_.error_at(SpecReader::child(p, "type"),
+                           "a vertex input outside the model must be a float or a vector",
+                           "the host feeds it a constant: use float, vec2, vec3 or vec4");
+      const json* v = j.at(k).contains("value") ? &j.at(k).at("value") : nullptr;
+      if (v == nullptr && k != "texcoord")
+        return r_.error_at(p, "the vertex input \"" + k + "\" needs a \"value\"",
+                           "give the constant every vertex gets, for example [1, 1, 1] for a "
+                           "colour; the probes feed only \"position\" and \"normal\"");
+      if (v == nullptr) {
+        f->value.assign(static_cast<size_t>(n), 0.5);
+      } else {
+        const bool numbers = v->is_array() && v->size() == static_cast<size_t>(n) &&
+                             std::all_of(v->begin(), v->end(), [](const json& x) {
+                               return x.is_number() && std::isfinite(x.get<double>());
+                             });
+        if (!numbers && !(n == 1 && v->is_number()))
+          return r_.error_at(SpecReader::child(p, "value"),
+                             "\"value\" must hold " + std::to_string(n) + " finite number" +
+                                 (n == 1 ? "" : "s") + " for a " + glsl_type_name(f->type));
+        if (v->is_number()) f->value = {v->get<double>()};
+        else for (const auto& x : *v) f->value.push_back(x.get<double>());
+      }
+      spec_.attributes.push_back(*f);
+    }
+    return ok_status();
+  }
+
   Expected<Field> field(const json& j, const std::string& ptr, const std::string& semantic,
                         bool attribute, const std::vector<std::string>& extra = {}) {
     std::vector<std::string> keys = {"name", "type", "required"};
@@ -329,8 +382,9 @@ class Loader {
                          "\"" + *name + "\" is not a GLSL identifier");
     }
     f.name = *name;
-    auto type = r_.get_choice(j, ptr, "type",
-                              {"bool", "int", "float", "vec2", "vec3", "vec4", "mat3", "mat4"});
+    auto type = r_.get_choice(
+        j, ptr, "type",
+        {"bool", "int", "float", "vec2", "vec3", "vec4", "mat3", "mat4", "sampler2D"});
     if (!type) return type.error();
     f.type = *parse_glsl_type(*type);
     if (attribute && j.contains("location")) {
@@ -366,10 +420,21 @@ class Loader {
       if (auto s = r_.check_keys(j, ptr, keys, {"constant"}); !s) return s.error();
       return constant_field(j, ptr, m);
     }
-    auto f =
-        field(j, ptr, sem, false,
-              colour ? std::vector<std::string>{"scale", "times"} : std::vector<std::string>{});
+    const bool coefficient = coefficient_semantic(sem);
+    auto f = field(j, ptr, sem, false,
+                   colour        ? std::vector<std::string>{"scale", "times"}
+                   : coefficient ? std::vector<std::string>{"component"}
+                                 : std::vector<std::string>{});
     if (!f) return f;
+    if (j.contains("component")) {
+      auto c = r_.get_int(j, ptr, "component", 0, 2);
+      if (!c) return c.error();
+      if (f->type != GlslType::Vec3)
+        return r_.error_at(SpecReader::child(ptr, "type"),
+                           "a \"component\" is one of a vec3 uniform's three",
+                           "give the vec3 uniform's type, \"vec3\"");
+      f->component = *c;
+    }
     if (j.contains("scale")) {
       auto sc = r_.get_number(j, ptr, "scale", 0.0, 1e30);
       if (!sc) return sc.error();
@@ -441,11 +506,6 @@ class Loader {
       }
       out.name = *name;
     }
-    if (out.flat() && j.contains("array"))
-      return r_.error_at(SpecReader::child(ptr, "array"),
-                         "an array of lights needs the struct's instance name",
-                         "add \"name\": the array's name (\"pointLights\"); lights given as "
-                         "separate uniforms cannot be an array");
     const std::string mptr = SpecReader::child(ptr, "members");
     std::vector<std::string> semantics;
     for (const auto& m : required) semantics.push_back(m.semantic);
@@ -468,10 +528,23 @@ class Loader {
         out.members.push_back(*f);
         continue;
       }
-      if (f->type != m.type) {
+      const bool material = &out == &spec_.material;
+      const auto types = declarable_types(m.semantic, m.type, material);
+      if (f->component < 0 &&
+          std::find(types.begin(), types.end(), f->type) == types.end()) {
+        auto a = [](GlslType t) {
+          return std::string(t == GlslType::Int ? "an " : "a ") + glsl_type_name(t);
+        };
+        std::string names;
+        for (size_t i = 0; i < types.size(); ++i)
+          names += std::string(i == 0 ? "" : i + 1 == types.size() ? " or " : ", ") + a(types[i]);
+        if (coefficient_semantic(m.semantic)) names += ", or one \"component\" of a vec3";
         return r_.error_at(SpecReader::child(fp, "type"),
-                           "the model needs \"" + std::string(m.semantic) + "\" to be a " +
-                               glsl_type_name(m.type) + ", not a " + glsl_type_name(f->type));
+                           "the model needs \"" + std::string(m.semantic) + "\" to be " +
+                               names + ", not " + a(f->type),
+                           coefficient_semantic(m.semantic)
+                               ? "a float held in a vec3 names its \"component\" (0, 1 or 2)"
+                               : "");
       }
       out.members.push_back(*f);
     }

@@ -10,7 +10,8 @@ namespace {
 // Two semantics bound to one name: the host would set one uniform for both, and the check would
 // feed one quantity's value where the other is read. Each struct's members, the vertex inputs,
 // and every uniform name (transforms, structs, counts, the global ambient) must be distinct;
-// only a struct's colours (ambient, diffuse, specular) may share one uniform, with one "times".
+// only a struct's colours (ambient, diffuse, specular) may share one uniform, with one "times",
+// and floats may share a vec3 uniform, each its own component.
 bool colour(const Field& f) {
   return f.semantic == "ambient" || f.semantic == "diffuse" || f.semantic == "specular";
 }
@@ -20,6 +21,9 @@ Status unique_members(const std::vector<Field>& fields, const std::string& owner
       if (fields[i].is_constant() || fields[i].name != fields[k].name) continue;
       const bool shared = colour(fields[i]) && colour(fields[k]);
       if (shared && fields[i].times == fields[k].times) continue;
+      // The components of one vec3 (k_c, k_l, k_q in `vec3 attenuation`), each its own.
+      const int ci = fields[i].component, ck = fields[k].component;
+      if (ci >= 0 && ck >= 0 && ci != ck) continue;
       return make_error(ErrorKind::Input,
                         owner + " binds \"" + fields[k].semantic + "\" and \"" +
                             fields[i].semantic + "\" to the same name \"" + fields[i].name +

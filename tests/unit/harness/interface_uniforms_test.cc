@@ -101,5 +101,63 @@ TEST(InterfaceUniforms, TheTransformsProductsComeFromTheProbe) {
   EXPECT_FLOAT_EQ(u.find("uMVP")->second.f[5], static_cast<float>(mvp[1][1]));
 }
 
+TEST(InterfaceUniforms, DeclaredTypesBeyondTheModelsAreSentAsDeclared) {
+  auto p = probe_with_lights();
+  p.scene.material.shininess = 7.6;
+  model::SpotLight s;
+  s.pos = {0.0, 3.0, 0.0};
+  s.dir = {0.0, -1.0, 0.0};
+  s.exponent = 4.0;
+  p.scene.spot_lights = {s};
+  p.scene.point_lights[0].constant = 0.25;
+  p.scene.point_lights[0].linear = 0.5;
+  p.scene.point_lights[0].quadratic = 0.75;
+  auto u = sent(load("vec4_components"), p);
+  // A vec4 colour has alpha 1, a vec4 position w = 1, a vec4 direction w = 0.
+  const auto& kd = u.find("uMaterial.diffuse")->second;
+  ASSERT_EQ(kd.type, gl::ValueType::Vec4);
+  EXPECT_FLOAT_EQ(kd.f[3], 1.0f);
+  EXPECT_FLOAT_EQ(u.find("uLamp.position")->second.f[3], 1.0f);
+  EXPECT_FLOAT_EQ(u.find("uSpot.direction")->second.f[3], 0.0f);
+  EXPECT_FLOAT_EQ(u.find("uCameraPos")->second.f[3], 1.0f);
+  // An int shininess gets the whole number nearest the probe's (which fit_scene makes whole).
+  const auto& shininess = u.find("uMaterial.shininess")->second;
+  EXPECT_EQ(shininess.type, gl::ValueType::Int);
+  EXPECT_EQ(shininess.i, std::vector<int>{8});
+  EXPECT_EQ(u.find("uLamp.enabled")->second.type, gl::ValueType::Int);
+  // The three coefficients fill one vec3, sent once.
+  ASSERT_EQ(u.count("uLamp.attenuation"), 1u);
+  EXPECT_EQ(u.find("uLamp.attenuation")->second.f, (std::vector<float>{0.25f, 0.5f, 0.75f}));
+}
+
+TEST(InterfaceUniforms, MaterialMapsAndNeutralSamplersGetTexels) {
+  const auto spec = load("textures");
+  std::vector<gl::ActiveUniform> active = {{"shadowMap", 0x8B62}, {"decal", 0x8B5E}};
+  auto u = sent(spec, probe_with_lights(), &active);
+  // The diffuse map (ambient and diffuse) is sent once, a texel of the first colour bound to it
+  // (k_a; fit_scene makes k_a and k_d agree) with alpha 1.
+  ASSERT_EQ(u.count("material.diffuse"), 1u);
+  const auto& map = u.find("material.diffuse")->second;
+  EXPECT_EQ(map.type, gl::ValueType::Sampler2D);
+  ASSERT_EQ(map.f.size(), 4u);
+  EXPECT_FLOAT_EQ(map.f[1], static_cast<float>(probe_with_lights().scene.material.ambient.y));
+  EXPECT_FLOAT_EQ(map.f[3], 1.0f);
+  EXPECT_EQ(u.find("shadowMap")->second.type, gl::ValueType::Sampler2DShadow);
+  EXPECT_FLOAT_EQ(u.find("shadowMap")->second.f[0], 1.0f);
+  EXPECT_EQ(u.find("decal")->second.type, gl::ValueType::Sampler2D);
+  EXPECT_EQ(u.find("decal")->second.f, (std::vector<float>{1.0f, 1.0f, 1.0f, 1.0f}));
+}
+
+TEST(InterfaceUniforms, AFlatLightArrayIndexesEachMember) {
+  auto p = probe_with_lights();
+  p.scene.point_lights.push_back(p.scene.point_lights[0]);
+  p.scene.point_lights[1].pos = {4.0, 5.0, 6.0};
+  auto u = sent(load("flat_arrays"), p);
+  ASSERT_EQ(u.count("lightPositions[1]"), 1u);
+  EXPECT_FLOAT_EQ(u.find("lightPositions[1]")->second.f[0], 4.0f);
+  EXPECT_EQ(u.count("lightColors[3]"), 1u);  // an element left off is sent too (black)
+  EXPECT_EQ(u.find("numLights")->second.i, std::vector<int>{2});
+}
+
 }  // namespace
 }  // namespace fiatlux::harness

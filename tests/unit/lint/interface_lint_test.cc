@@ -1,4 +1,4 @@
-// The interfaces of tests/conventions/{flat,shared_color,constants,fixed_uniforms}: their correct
+// The interfaces of tests/conventions/ (flat, shared_color, textures, ...): their correct
 // pairs lint clean of uniform findings under their specs, a flat name misspelled is reported, and
 // a used uniform outside the model that "set" does not cover is reported with "set" suggested.
 #include <gtest/gtest.h>
@@ -29,7 +29,8 @@ LintResult lint_case(const spec::Spec& spec, const std::string& dir) {
 
 TEST(InterfaceLint, CorrectPairsAreCleanUnderTheirSpecs) {
   for (const char* c : {"flat", "shared_color", "constants", "constant_shininess", "fixed_uniforms",
-                        "transforms", "transforms_view"}) {
+                        "transforms", "transforms_view", "textures", "vec4_components",
+                        "flat_arrays"}) {
     const std::string dir = std::string("tests/conventions/") + c;
     auto spec = spec::load_spec(kSource + "/" + dir + "/spec.json");
     ASSERT_TRUE(spec.ok()) << spec.error().format();
@@ -38,6 +39,26 @@ TEST(InterfaceLint, CorrectPairsAreCleanUnderTheirSpecs) {
     for (const auto& d : r.diagnostics.items())
       if (d.severity != Severity::Note) ADD_FAILURE() << c << ": " << d.rule << ": " << d.message;
   }
+}
+
+// A flat light array's members are arrays of the array's size: a member declared with another
+// size, or as one value, is a uniform-type error naming the declaration the spec wants.
+TEST(InterfaceLint, AFlatLightArrayMemberMustBeAnArrayOfItsSize) {
+  auto spec = spec::load_spec(kSource + "/tests/conventions/flat_arrays/spec.json");
+  ASSERT_TRUE(spec.ok()) << spec.error().format();
+  std::string frag = text_of("tests/conventions/flat_arrays/correct/shader.frag");
+  const std::string from = "uniform vec3 lightColors[4];";
+  ASSERT_NE(frag.find(from), std::string::npos);
+  frag.replace(frag.find(from), from.size(), "uniform vec3 lightColors[3];");
+  auto r = run_lint(*spec, file("tests/conventions/flat_arrays/correct/shader.vert"),
+                    SourceFile{"f.frag", frag});
+  bool found = false;
+  for (const auto& d : r.diagnostics.items())
+    if (d.rule == "uniform-type" && d.message.find("lightColors") != std::string::npos) {
+      found = true;
+      EXPECT_NE(d.hint.find("uniform vec3 lightColors[4];"), std::string::npos) << d.hint;
+    }
+  EXPECT_TRUE(found) << "no uniform-type finding for a 3-element lightColors";
 }
 
 TEST(InterfaceLint, TheSharedAndTimesUniformsAreExpectedOnce) {

@@ -137,13 +137,38 @@ TEST(SpecInterface, ASceneNamingALightTheSpecLacksIsAnError) {
   EXPECT_NE(msg.find("(declare \"spot\" under \"lights\")"), std::string::npos) << msg;
 }
 
-TEST(SpecInterface, AFlatLightCannotBeAnArray) {
+TEST(SpecInterface, AFlatLightArrayMakesEachMemberAnArray) {
   auto text = flat();
   text.replace(text.find("\"point\": {"), 10, "\"point\": { \"array\": { \"size\": 2 },");
-  auto msg = error_of(text);
-  EXPECT_NE(msg.find("an array of lights needs the struct's instance name"), std::string::npos)
-      << msg;
-  EXPECT_NE(msg.find("specs/x.json:24:25:"), std::string::npos) << "at the array: " << msg;
+  auto spec = parse_spec("specs/x.json", text);
+  ASSERT_TRUE(spec.ok()) << spec.error().format();
+  const auto& u = spec->light(LightKind::Point)->uniform;
+  ASSERT_TRUE(u.flat());
+  EXPECT_EQ(u.uniform_name(*u.member("position"), 1), "lightPos[1]");
+  EXPECT_EQ(u.uniform_name(*u.member("position")), "lightPos");
+}
+
+TEST(SpecInterface, FloatsShareAVec3OnlyByComponent) {
+  const std::string members = R"(
+        "position": { "name": "lightPos", "type": "vec3" },
+        "ambient": { "name": "lightAmbient", "type": "vec3" },
+        "diffuse": { "name": "lightColor", "type": "vec3" },
+        "specular": { "name": "lightColor", "type": "vec3" },
+        "constant": { "name": "lightAtt", "type": "vec3", "component": 0 },
+        "linear": { "name": "lightAtt", "type": "vec3", "component": 1 },
+        "quadratic": { "name": "lightAtt", "type": "vec3", "component": %Q })";
+  auto with = [&](const std::string& q) {
+    std::string m = members;
+    m.replace(m.find("%Q"), 2, q);
+    return flat("", m, R"(,
+  "conventions": { "attenuation": "quadratic" })");
+  };
+  auto ok = parse_spec("specs/x.json", with("2"));
+  ASSERT_TRUE(ok.ok()) << ok.error().format();
+  EXPECT_EQ(ok->light(LightKind::Point)->uniform.member("quadratic")->component, 2);
+  const std::string twice = error_of(with("1"));
+  EXPECT_NE(twice.find("binds \"linear\" and \"quadratic\" to the same name"), std::string::npos)
+      << twice;
 }
 
 TEST(SpecInterface, OnlyColoursShareAUniform) {

@@ -149,13 +149,35 @@ TEST(SpecLoader, BadTypeNameListsTheChoices) {
   EXPECT_EQ(error_of(edited("{ \"name\": \"eye\",        \"type\": \"vec3\" }",
                             "{ \"name\": \"eye\",        \"type\": \"vec33\" }")),
             "specs/x.json:16:51: error: \"type\" is \"vec33\", not one of \"bool\", \"int\", "
-            "\"float\", \"vec2\", \"vec3\", \"vec4\", \"mat3\", \"mat4\"; did you mean \"vec3\"?");
+            "\"float\", \"vec2\", \"vec3\", \"vec4\", \"mat3\", \"mat4\", \"sampler2D\"; did you mean "
+            "\"vec3\"?");
 }
 
 TEST(SpecLoader, MemberTypeMustFitTheModel) {
   EXPECT_EQ(error_of(edited("\"shininess\": { \"name\": \"shininess\", \"type\": \"float\" }",
-                            "\"shininess\": { \"name\": \"shininess\", \"type\": \"int\" }")),
-            "specs/x.json:24:51: error: the model needs \"shininess\" to be a float, not a int");
+                            "\"shininess\": { \"name\": \"shininess\", \"type\": \"vec3\" }")),
+            "specs/x.json:24:51: error: the model needs \"shininess\" to be a float or an int, not "
+            "a vec3");
+  // A light's colour may be a vec4 but not a texture: only the material's colours are maps.
+  const std::string light_map = error_of(
+      edited("\"diffuse\":   { \"name\": \"diffuse\",  \"type\": \"vec3\" }",
+             "\"diffuse\":   { \"name\": \"diffuse\",  \"type\": \"sampler2D\" }"));
+  EXPECT_NE(light_map.find("to be a vec3 or a vec4, not a sampler2D"), std::string::npos)
+      << light_map;
+  // A float held in a vec3 says which component; a vec3 without one is refused with that hint.
+  const std::string no_component =
+      error_of(edited("\"attenuation\": { \"name\": \"attenuation\", \"type\": \"float\" }",
+                      "\"attenuation\": { \"name\": \"attenuation\", \"type\": \"vec3\" }"));
+  EXPECT_NE(no_component.find("component"), std::string::npos) << no_component;
+}
+
+TEST(SpecLoader, DeclaredTypesBeyondTheModels) {
+  // vec4 colours and positions, an int shininess, a texture for the material's diffuse colour.
+  std::string text = edited("\"shininess\": { \"name\": \"shininess\", \"type\": \"float\" }",
+                            "\"shininess\": { \"name\": \"shininess\", \"type\": \"int\" }");
+  auto spec = parse_spec("specs/x.json", text);
+  ASSERT_TRUE(spec.ok()) << spec.error().format();
+  EXPECT_EQ(spec->material.member("shininess")->type, GlslType::Int);
 }
 
 TEST(SpecLoader, DuplicateKeyIsRejected) {

@@ -9,6 +9,7 @@
 // library can skip the switch as "already current").
 #pragma once
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -54,6 +55,14 @@ class GlBackend : public RenderBackend {
     unsigned name = 0;        // the GL program object
     int feedback_floats = 0;  // per vertex; 0: linked without feedback varyings
     std::unordered_map<std::string, int> locations;
+    // The program's samplers by location: the texture unit each reads (units from 1 on: unit 0
+    // stays empty, for the samplers no one set) and the texture bound there for it.
+    struct Sampler {
+      int unit = 0;
+      unsigned target = 0;  // GL_TEXTURE_2D or GL_TEXTURE_CUBE_MAP
+      unsigned texture = 0;
+    };
+    std::map<int, Sampler> samplers;
   };
   // A framebuffer of one size; attachments and depth grow on demand and are reused.
   struct Target {
@@ -75,6 +84,12 @@ class GlBackend : public RenderBackend {
 
   int uniform_location(Program& program, const std::string& name);
   void use_program(unsigned name);
+
+  // gl_textures.cc: a sampler's value, a constant texture (RenderBackend's ValueType), bound to
+  // the program's own unit for it; and every sampler's texture bound again before a draw.
+  bool set_sampler(Program& program, int location, const UniformValue& value);
+  void bind_textures(const Program& program);
+  unsigned constant_texture(const UniformValue& value);
 
   // gl_draw.cc
   Status validate(const DrawCall& call, const Program& program) const;
@@ -128,6 +143,9 @@ class GlBackend : public RenderBackend {
   unsigned index_buffer_ = 0;
   unsigned feedback_buffer_ = 0;
   unsigned feedback_query_ = 0;  // GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN
+  // Constant textures by type and texel, made once: a batch of draws each reading its own value
+  // never rewrites a texture an earlier draw of the batch still reads.
+  std::map<std::pair<int, std::array<float, 4>>, unsigned> textures_;
 };
 
 }  // namespace fiatlux::gl
