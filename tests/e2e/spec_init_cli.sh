@@ -76,6 +76,25 @@ if [[ $gl -eq 1 ]]; then
   expect 1 "attenuation (mistake attenuation_linear)" -- "$bin" spec init --from "$src/tests/mutants/attenuation_linear/shader.vert" "$src/tests/mutants/attenuation_linear/shader.frag" --out "$tmp/m.json"
 fi
 
+# Every course's interface (tests/conventions): material maps and samplers outside the model,
+# vec4s, int flags and a vec3 of coefficients, the transforms' products, lighting in view space.
+# Each draft names what the corpus spec names and the solution passes under it; where the text
+# misleads a convention, the check settles it and says so.
+conv="$src/tests/conventions"
+for c in textures vec4_components transforms transforms_view; do
+  expect 0 "drafted $tmp/$c.json" -- "$bin" spec init --no-check --from "$conv/$c/correct/shader.vert" "$conv/$c/correct/shader.frag" --out "$tmp/$c.json"
+  names_ok "$tmp/$c.json" "$conv/$c/spec.json"
+  if [[ $gl -eq 1 ]]; then
+    expect 0 "check: pass" -- "$bin" spec init --from "$conv/$c/correct/shader.vert" "$conv/$c/correct/shader.frag" --out "$tmp/$c-checked.json"
+  fi
+done
+expect 0 "guess: attributes.texcoord is 'aTexCoords'" -- "$bin" spec init --no-check --from "$conv/textures/correct/shader.vert" "$conv/textures/correct/shader.frag" --out "$tmp/t.json"
+expect 0 "guess: set.shadowMap = 1" -- "$bin" spec init --no-check --from "$conv/textures/correct/shader.vert" "$conv/textures/correct/shader.frag" --out "$tmp/t.json"
+expect 0 "holds (constant, linear, quadratic) in x, y, z" -- "$bin" spec init --no-check --from "$conv/vec4_components/correct/shader.vert" "$conv/vec4_components/correct/shader.frag" --out "$tmp/v.json"
+if [[ $gl -eq 1 ]]; then
+  expect 0 "conventions.ambient_attenuated = false, not true: the solution fails under the text's reading and passes under this one (checked)" -- "$bin" spec init --from "$conv/vec4_components/correct/shader.vert" "$conv/vec4_components/correct/shader.frag" --out "$tmp/v2.json"
+fi
+
 # What cannot be mapped: exit 1, each missing entry named; the draft is still written.
 cat >"$tmp/mvp.vert" <<'G'
 #version 330 core
@@ -89,8 +108,9 @@ uniform vec3 tint;
 out vec4 c;
 void main() { c = vec4(tint, 1.0); }
 G
-expect 1 "missing: transforms.model" -- "$bin" spec init --from "$tmp/mvp.vert" "$tmp/mvp.frag" --out "$tmp/mvp.json"
-expect 1 "not mapped: uniform mvp (mat4)" -- "$bin" spec init --from "$tmp/mvp.vert" "$tmp/mvp.frag" --out "$tmp/mvp.json"
+expect 1 "missing: transforms.eye" -- "$bin" spec init --from "$tmp/mvp.vert" "$tmp/mvp.frag" --out "$tmp/mvp.json"
+/usr/bin/python3 -c 'import json,sys; t=json.load(open(sys.argv[1]))["transforms"]; assert t["mvp"]["name"] == "mvp" and "model" not in t, t' "$tmp/mvp.json" \
+  && passes=$((passes + 1)) || { echo "FAIL: the mvp product is not drafted"; fails=$((fails + 1)); }
 expect 1 "missing: lights:" -- "$bin" spec init --from "$tmp/mvp.vert" "$tmp/mvp.frag" --out "$tmp/mvp.json"
 [[ -s $tmp/mvp.json ]] && passes=$((passes + 1)) || { echo "FAIL: no partial draft written"; fails=$((fails + 1)); }
 expect 1 "missing: lights.point.attenuation" -- "$bin" spec init --from "$lo/shader.vert" "$lo/shader.frag" --like cse167 --out "$tmp/wrong.json"

@@ -85,16 +85,82 @@ draft::DraftOptions draft_options(const SpecCommandOptions& opts, const SourceFi
 
 bool to_stdout(const SpecCommandOptions& opts) { return opts.out.empty() || opts.out == "-"; }
 
+check::CheckOptions check_options(const SpecCommandOptions& opts, gl::BackendKind kind,
+                                  check::Quality quality) {
+  check::CheckOptions copt;
+  copt.backend = kind;
+  copt.quality = quality;
+  copt.cost = false;
+  return copt;
+}
+
+// The conventions a solution's text may not show (an attenuation inside a helper, an ambient
+// returned before the cone test), with every value each may take.
+const std::vector<std::pair<std::string, std::vector<nlohmann::ordered_json>>>& settleable() {
+  static const std::vector<std::pair<std::string, std::vector<nlohmann::ordered_json>>> k = {
+      {"ambient_attenuated", {false, true}},
+      {"ambient_cut_by_cone", {false, true}},
+      {"directional_dir", {"toward_scene", "toward_light"}},
+      {"cutoff_units", {"radians", "degrees", "cosine"}}};
+  return k;
+}
+
+// When the solution fails under the drafted conventions, the evidence decides: each other value of
+// one or two settleable conventions is tried (at quick quality), and the first the solution passes
+// under is kept, each change printed as a guess with its reason. False when none passes: the draft
+// stays as it was.
+bool settle_conventions(const SpecCommandOptions& opts, draft::DraftResult& result,
+                        const SourceFile& vs, const SourceFile& fs, gl::BackendKind kind) {
+  const auto& keys = settleable();
+  const auto original = result.spec["conventions"];
+  auto passes = [&](const nlohmann::ordered_json& conventions) {
+    auto trial = result.spec;
+    trial["conventions"] = conventions;
+    auto loaded = spec::parse_spec("<draft>", draft::format_spec(trial));
+    if (!loaded) return false;
+    return check::run_check(*loaded, vs, fs, check_options(opts, kind, check::Quality::Quick))
+               .verdict == check::Verdict::Pass;
+  };
+  // Every convention changed to another of its values, alone, then in pairs.
+  std::vector<nlohmann::ordered_json> trials;
+  auto others = [&](const nlohmann::ordered_json& c, size_t k) {
+    std::vector<nlohmann::ordered_json> out;
+    if (!c.contains(keys[k].first)) return out;
+    for (const auto& v : keys[k].second)
+      if (c[keys[k].first] != v) {
+        auto t = c;
+        t[keys[k].first] = v;
+        out.push_back(t);
+      }
+    return out;
+  };
+  for (size_t a = 0; a < keys.size(); ++a)
+    for (const auto& t : others(original, a)) trials.push_back(t);
+  for (size_t a = 0; a < keys.size(); ++a)
+    for (const auto& ta : others(original, a))
+      for (size_t b = a + 1; b < keys.size(); ++b)
+        for (const auto& t : others(ta, b)) trials.push_back(t);
+  for (const auto& t : trials) {
+    if (!passes(t)) continue;
+    for (const auto& [key, values] : keys)
+      if (t.contains(key) && t[key] != original[key])
+        result.guesses.push_back({"conventions." + key + " = " + t[key].dump() +
+                                      ", not " + original[key].dump() +
+                                      ": the solution fails under the text's reading and passes "
+                                      "under this one (checked)",
+                                  {}});
+    result.spec["conventions"] = t;
+    return true;
+  }
+  return false;
+}
+
 // The solution checked under the loaded draft, its verdict said on stderr: the exit code.
 int check_under_draft(const SpecCommandOptions& opts, const spec::Spec& loaded,
                       const SourceFile& vs, const SourceFile& fs) {
   auto kind = gl::parse_backend_kind(opts.backend);
   if (!kind) return report_error(kind.error());
-  check::CheckOptions copt;
-  copt.backend = *kind;
-  copt.quality = *check::parse_quality(opts.quality);
-  copt.cost = false;
-  set_driver_environment(check::driver_policy(copt.quality));
+  const auto copt = check_options(opts, *kind, *check::parse_quality(opts.quality));
   const auto checked = check::run_check(loaded, vs, fs, copt);
   if (checked.verdict == check::Verdict::Error) {
     std::cerr << "check: skipped: no GL driver (" << checked.error
@@ -148,7 +214,18 @@ int run_spec_command(const SpecCommandOptions& opts) {
     return kExitUsage;
   }
 
-  const auto result = draft::draft_spec(compiled.reflection, draft_options(opts, *fs));
+  auto result = draft::draft_spec(compiled.reflection, draft_options(opts, *fs));
+  if (result.complete() && !opts.no_check) {
+    // A draft the solution fails has a convention the text misread: let the check settle it.
+    set_driver_environment(check::driver_policy(*check::parse_quality(opts.quality)));
+    auto kind = gl::parse_backend_kind(opts.backend);
+    if (!kind) return report_error(kind.error());
+    auto first = spec::parse_spec("<draft>", draft::format_spec(result.spec));
+    if (first && check::run_check(*first, *vs, *fs,
+                                  check_options(opts, *kind, check::Quality::Quick))
+                         .verdict == check::Verdict::Fail)
+      settle_conventions(opts, result, *vs, *fs, *kind);
+  }
   const std::string text = draft::format_spec(result.spec);
 
   print_notes("guess", result.guesses);

@@ -171,7 +171,7 @@ void map_structs(DraftState& d) {
   for (auto& g : d.groups) {
     if (!g.is_struct) continue;
     MemberMap lm = map_members(g, light_member_synonyms(), all_light_types());
-    MemberMap mm = map_members(g, material_member_synonyms(), material_types());
+    MemberMap mm = map_members(g, material_member_synonyms(), material_types(), true);
     const bool cut = lm.by_semantic.count("cutoff") || lm.by_semantic.count("outer_cutoff");
     const bool pos = lm.by_semantic.count("position") > 0;
     const bool dir = lm.by_semantic.count("direction") > 0;
@@ -244,7 +244,8 @@ MemberEvidence member_evidence(const DraftState& d) {
     if (kind == LightKind::Directional) continue;
     const bool q = l->members.by_semantic.count("constant") ||
                    l->members.by_semantic.count("linear") ||
-                   l->members.by_semantic.count("quadratic");
+                   l->members.by_semantic.count("quadratic") ||
+                   l->members.by_semantic.count("attenuation_vec3");
     e.any_quadratic = e.any_quadratic || q;
     e.any_single = e.any_single || l->members.by_semantic.count("attenuation");
   }

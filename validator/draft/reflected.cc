@@ -1,6 +1,7 @@
 // The reflected uniforms regrouped and matched to the model's semantics (reflected.h).
 #include "draft/internal/reflected.h"
 
+#include <algorithm>
 #include <cctype>
 
 #include "draft/draft.h"
@@ -98,6 +99,16 @@ const std::map<std::string, Synonyms>& transform_synonyms() {
         {"m", "world", "object"}}},
       {"view", {{"view", "lookat", "worldtoview", "worldtocamera", "camera"}, {"v", "cam"}}},
       {"projection", {{"projection", "proj", "perspective", "persp", "projmatrix"}, {"p", "clip"}}},
+      {"modelview", {{"modelview", "mv", "modelviewmatrix", "mvmatrix", "worldview"}, {}}},
+      {"mvp",
+       {{"mvp", "modelviewprojection", "pvm", "wvp", "worldviewprojection", "mvpmatrix"},
+        {"transform", "matrix"}}},
+      {"view_projection",
+       {{"viewprojection", "viewproj", "vp", "projview", "projectionview", "pv", "camerapv"}, {}}},
+      {"normal_matrix",
+       {{"normal", "normalmatrix", "nm", "normaltransform", "modelnormal", "normalmodel",
+         "normalworld", "normalmodelview", "normalmv", "mvnormal", "modelviewnormal", "n"},
+        {"it", "invtranspose", "inversetranspose"}}},
       {"eye",
        {{"eye", "viewpos", "camerapos", "campos", "eyepos", "cameraposition", "viewposition",
          "eyeposition", "viewerpos", "viewer", "cameraeye", "eyepoint", "wseye", "eyeworld"},
@@ -171,7 +182,7 @@ std::string type_str(const frontend::TypeInfo& t) {
 // Which member of a struct stands for which semantic, among `semantics` (with their types).
 
 MemberMap map_members(const Group& g, const std::map<std::string, Synonyms>& table,
-                      const std::map<std::string, GlslType>& types) {
+                      const std::map<std::string, GlslType>& types, bool material) {
   MemberMap out;
   for (const auto& m : g.members) {
     if (m.nested) continue;
@@ -185,7 +196,13 @@ MemberMap map_members(const Group& g, const std::map<std::string, Synonyms>& tab
     if (best_score == 0) continue;
     bool ok = false;
     const GlslType t = to_model_type(m.type, &ok);
-    if (!ok || t != types.at(best)) {
+    if (best == "attenuation" && ok && t == GlslType::Vec3) {  // (k_c, k_l, k_q) in one vec3
+      out.by_semantic["attenuation_vec3"] = &m;
+      out.score["attenuation_vec3"] = best_score;
+      continue;
+    }
+    const auto declarable = spec::declarable_types(best, types.at(best), material);
+    if (!ok || std::find(declarable.begin(), declarable.end(), t) == declarable.end()) {
       out.mismatch[m.name] = "named like the " + best + " member, but the model needs a " +
                              spec::glsl_type_name(types.at(best)) + ", not " + type_str(m.type);
       continue;

@@ -73,6 +73,44 @@ const frontend::InterfaceVar* pick_attribute(DraftState& d, const char* semantic
   return best;
 }
 
+const Synonyms kTexcoordAttr{{"texcoord", "texcoords", "uv", "texcoord0", "texturecoord",
+                              "texturecoords", "texturecoordinate", "texturecoordinates", "st",
+                              "vertextexcoord", "vtexcoord", "tex"},
+                             {"coord", "coords", "t"}};
+
+// The vertex inputs beyond position and normal: a vec2 named like texture coordinates is
+// "texcoord" (every vertex gets [0.5, 0.5], as the constant material maps need); any other float
+// or vector input is kept under its own name with a constant "value" of ones, a guess the
+// instructor corrects to what the host feeds.
+void write_extra_attributes(DraftState& d, std::set<const frontend::InterfaceVar*>& taken) {
+  ordered_json& s = d.out.spec;
+  for (const auto& a : d.reflection.attributes) {
+    if (taken.count(&a)) continue;
+    const std::string t = a.type.name;
+    const int n = t == "float" ? 1 : t == "vec2" ? 2 : t == "vec3" ? 3 : t == "vec4" ? 4 : 0;
+    if (n == 0 || a.type.array_size != 0 || a.name.rfind("gl_", 0) == 0) {
+      d.unmapped("vertex input " + a.name + " (" + a.type.str() +
+                     ") — the host feeds only float and vector inputs a constant",
+                 a.where);
+      continue;
+    }
+    ordered_json f = field_json(a.name, t);
+    if (a.location >= 0) f["location"] = a.location;
+    if (n == 2 && !s["attributes"].contains("texcoord") && match_score(a.name, kTexcoordAttr) > 0) {
+      s["attributes"]["texcoord"] = f;
+      d.guess("attributes.texcoord is '" + a.name +
+                  "': every vertex gets (0.5, 0.5), where the constant material maps are read",
+              a.where);
+      continue;
+    }
+    f["value"] = ordered_json(std::vector<double>(static_cast<size_t>(n), 1.0));
+    s["attributes"][a.name] = f;
+    d.guess("attributes." + a.name + " is a vertex input outside the model: every vertex gets " +
+                "the constant 1" + (n > 1 ? "s" : "") + " (give the value the host feeds)",
+            a.where);
+  }
+}
+
 // Attributes: vec3 vertex inputs.
 void write_attributes(DraftState& d) {
   ordered_json& s = d.out.spec;
@@ -93,11 +131,73 @@ void write_attributes(DraftState& d) {
     if (best->location >= 0) f["location"] = best->location;
     s["attributes"][semantic] = f;
   }
-  for (const auto& a : d.reflection.attributes)
-    if (!taken.count(&a))
-      d.unmapped("vertex input " + a.name + " (" + a.type.str() +
-                     ") — the model has only a position and a normal",
-                 a.where);
+  write_extra_attributes(d, taken);
+}
+
+// The uniform standing for transform `semantic` (of type `want`, or `alt`), the best named.
+Group* pick_transform(DraftState& d, const char* semantic, const std::string& want,
+                      const std::string& alt, int* score, std::vector<std::string>& also) {
+  Group* best = nullptr;
+  int best_score = 0;
+  for (auto& g : d.groups) {
+    if (g.is_struct || g.used) continue;
+    const int sc = match_score(g.name, transform_synonyms().at(semantic));
+    if (sc == 0) continue;
+    if ((g.type.name != want && g.type.name != alt) || g.type.array_size != 0)
+      continue;  // reported as unmapped
+    if (sc > best_score) {
+      if (best) also.push_back(best->name);
+      best = &g, best_score = sc;
+    } else {
+      also.push_back(g.name);
+    }
+  }
+  *score = best_score;
+  return best;
+}
+
+// The products a course passes instead of (or beside) model, view and projection: modelview,
+// mvp, view_projection and a normal matrix (of the modelview when the program has no model
+// matrix, which then lights in view space: a guess, printed).
+void write_transform_products(DraftState& d) {
+  std::vector<std::string> unused;
+  int unused_score = 0;
+  const bool has_model = pick_transform(d, "model", "mat4", "mat4", &unused_score, unused);
+  d.out.spec["transforms"] = ordered_json::object();
+  for (const char* semantic : {"modelview", "mvp", "view_projection", "normal_matrix"}) {
+    const bool normal = std::string(semantic) == "normal_matrix";
+    std::vector<std::string> also;
+    int score = 0;
+    Group* g = pick_transform(d, semantic, normal ? "mat3" : "mat4", "mat4", &score, also);
+    if (!g) continue;
+    g->used = true;
+    std::string key = semantic;
+    if (normal && !has_model) key = "view_normal_matrix";
+    d.out.spec["transforms"][key] = field_json(g->name, g->type.name);
+    if (score == 1 || normal)
+      d.guess("transforms." + key + " is '" + g->name + "'" +
+                  (normal ? " (the inverse transpose of the " +
+                                std::string(key == "normal_matrix" ? "model" : "modelview") +
+                                " matrix's upper 3x3)"
+                          : " (a loose synonym)"),
+              g->where);
+  }
+  auto& t = d.out.spec["transforms"];
+  if (!has_model && t.contains("modelview") && d.conv.value("light_space", "") != "view") {
+    d.conv["light_space"] = "view";
+    d.conventions.lights_in_view_space = true;
+    d.guess("conventions.light_space = view: the program takes a modelview and no model matrix, so "
+            "it lights in view space (lights given in view space)");
+  }
+}
+
+// Whether the program's products (written already) stand in for the missing `semantic` (model,
+// view, projection): an mvp, or a modelview with a projection, reaches clip space without it.
+bool products_cover(const DraftState& d, const std::string& semantic) {
+  const auto& t = d.out.spec["transforms"];
+  if (t.contains("mvp")) return true;
+  if (t.contains("modelview") && semantic != "projection") return true;
+  return t.contains("view_projection") && semantic != "model";
 }
 
 // Transforms and the eye: top-level uniforms.
@@ -112,7 +212,8 @@ void write_transforms(DraftState& d) {
       if (g.is_struct || g.used) continue;
       const int sc = match_score(g.name, transform_synonyms().at(semantic));
       if (sc == 0) continue;
-      if (g.type.name != want || g.type.array_size != 0) continue;  // reported below as unmapped
+      if ((g.type.name != want && !(eye && g.type.name == "vec4")) || g.type.array_size != 0)
+        continue;  // reported below as unmapped
       if (sc > best_score) {
         if (best) also.push_back(best->name);
         best = &g, best_score = sc;
@@ -122,6 +223,7 @@ void write_transforms(DraftState& d) {
     }
     if (!best) {
       if (eye && d.conventions.lights_in_view_space) continue;
+      if (!eye && products_cover(d, semantic)) continue;
       d.missing(std::string("transforms.") + semantic + ": no " + want +
                 " uniform named like the " +
                 (eye ? "camera position (eye, viewPos, cameraPos, camPos, eyePos, ...)"
@@ -139,7 +241,7 @@ void write_transforms(DraftState& d) {
       d.guess(std::string("transforms.") + semantic + " is '" + best->name + "', not '" + a +
                   "' (both are named like it)",
               best->where);
-    d.out.spec["transforms"][semantic] = field_json(best->name, want);
+    d.out.spec["transforms"][semantic] = field_json(best->name, best->type.name);
   }
 }
 
@@ -155,17 +257,25 @@ void write_material(DraftState& d) {
   m["name"] = material->name;
   for (const auto& r : spec::required_material_members()) {
     auto it = material_map.by_semantic.find(r.semantic);
+    if (it == material_map.by_semantic.end() && std::string(r.semantic) == "ambient" &&
+        material_map.by_semantic.count("diffuse")) {
+      // LearnOpenGL's lighting maps: the ambient reads the diffuse colour (or map) too.
+      it = material_map.by_semantic.find("diffuse");
+      d.guess("material.ambient is '" + it->second->name +
+                  "', the diffuse colour: the material has no ambient member",
+              it->second->where);
+    }
     if (it == material_map.by_semantic.end()) {
       d.missing("material." + std::string(r.semantic) + ": '" + material->name + "' has no " +
                     spec::glsl_type_name(r.type) + " member named like it",
                 material->where);
       continue;
     }
-    if (material_map.score.at(r.semantic) == 1)
+    if (material_map.score.at(it->first) == 1 && it->first == r.semantic)
       d.guess("material." + std::string(r.semantic) + " is '" + it->second->name +
                   "' (a loose synonym)",
               it->second->where);
-    m["members"][r.semantic] = field_json(it->second->name, spec::glsl_type_name(r.type));
+    m["members"][r.semantic] = field_json(it->second->name, it->second->type.name);
   }
   d.out.spec["material"] = m;
   for (const auto& mem : material->members) {
@@ -219,6 +329,23 @@ ordered_json light_members(DraftState& d, LightCandidate& l, LightKind kind,
   ordered_json members = ordered_json::object();
   for (const auto& r : spec::required_members(kind, conventions)) {
     auto m = l.members.by_semantic.find(r.semantic);
+    const std::string coefficients[] = {"constant", "linear", "quadratic"};
+    const auto* vec3 = l.members.by_semantic.count("attenuation_vec3")
+                           ? l.members.by_semantic.at("attenuation_vec3")
+                           : nullptr;
+    if (m == l.members.by_semantic.end() && vec3 != nullptr) {
+      const auto at = std::find(std::begin(coefficients), std::end(coefficients), r.semantic);
+      if (at != std::end(coefficients)) {
+        const int c = static_cast<int>(at - std::begin(coefficients));
+        members[r.semantic] = field_json(vec3->name, "vec3");
+        members[r.semantic]["component"] = c;
+        used.insert(vec3);
+        if (c == 0)
+          d.guess(path + ": '" + vec3->name + "' holds (constant, linear, quadratic) in x, y, z",
+                  vec3->where);
+        continue;
+      }
+    }
     if (m == l.members.by_semantic.end()) {
       if (r.optional) continue;
       std::string why = "'" + l.group->name + "' has no " + spec::glsl_type_name(r.type) +
@@ -237,7 +364,7 @@ ordered_json light_members(DraftState& d, LightCandidate& l, LightKind kind,
     if (l.members.score[r.semantic] == 1)
       d.guess(path + "." + r.semantic + " is '" + m->second->name + "' (a loose synonym)",
               m->second->where);
-    members[r.semantic] = field_json(m->second->name, spec::glsl_type_name(r.type));
+    members[r.semantic] = field_json(m->second->name, m->second->type.name);
   }
   return members;
 }
@@ -325,10 +452,25 @@ std::string leftover_reason(const DraftState& d, const Group& g) {
   return why;
 }
 
+// A sampler the model has no place for (a shadow map, a decal, an environment map): "set" gives
+// it a texture of 1s, which leaves the lighting as it is where the shaders multiply by it or
+// compare a depth with it; a guess, printed.
+bool set_neutral_sampler(DraftState& d, Group& g) {
+  const std::string t = g.type.name;
+  if (g.is_struct || t.rfind("sampler", 0) != 0 || g.type.array_size != 0) return false;
+  d.out.spec["set"][g.name] = 1;
+  d.guess("set." + g.name + " = 1: the " + t +
+              " outside the model reads a texture of 1s (white, or a depth of 1); give the "
+              "texel that leaves the lighting unchanged if it is another",
+          g.where);
+  g.used = true;
+  return true;
+}
+
 // Whatever is left.
 void note_leftovers(DraftState& d) {
   for (auto& g : d.groups) {
-    if (g.used) continue;
+    if (g.used || set_neutral_sampler(d, g)) continue;
     const std::string why = leftover_reason(d, g);
     std::string type =
         g.is_struct
@@ -343,6 +485,7 @@ void note_leftovers(DraftState& d) {
 void write_spec(DraftState& d) {
   write_header(d);
   write_attributes(d);
+  write_transform_products(d);
   write_transforms(d);
   write_material(d);
   write_lights(d);

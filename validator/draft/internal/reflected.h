@@ -62,8 +62,10 @@ struct MemberMap {
   std::map<std::string, std::string> mismatch;  // member name → why its type does not fit
 };
 // Each member of g to its best-matching semantic of `table` whose type fits.
+// A member may have any type spec::declarable_types allows (a vec4 colour, an int shininess,
+// in the material a sampler2D colour).
 MemberMap map_members(const Group& g, const std::map<std::string, Synonyms>& table,
-                      const std::map<std::string, spec::GlslType>& types);
+                      const std::map<std::string, spec::GlslType>& types, bool material = false);
 
 // Every member semantic a light of any kind may have, with the model's type; the material's.
 const std::map<std::string, spec::GlslType>& all_light_types();
