@@ -18,11 +18,11 @@ def names(s):
     for sec in ("attributes", "transforms"):
         for k, v in s[sec].items():
             out[f"{sec}.{k}"] = (v["name"], v["type"], v.get("location"))
-    out["material"] = s["material"]["name"]
+    out["material"] = s["material"].get("name")
     for k, v in s["material"]["members"].items():
         out[f"material.{k}"] = (v["name"], v["type"])
     for kind, l in s["lights"].items():
-        out[f"lights.{kind}"] = (l["name"], json.dumps(l.get("array")))
+        out[f"lights.{kind}"] = (l.get("name"), json.dumps(l.get("array")))
         for k, v in l["members"].items():
             out[f"lights.{kind}.{k}"] = (v["name"], v["type"])
     return out
@@ -81,7 +81,7 @@ fi
 # Each draft names what the corpus spec names and the solution passes under it; where the text
 # misleads a convention, the check settles it and says so.
 conv="$src/tests/conventions"
-for c in textures vec4_components transforms transforms_view; do
+for c in textures vec4_components transforms transforms_view flat flat_arrays shared_color fixed_uniforms; do
   expect 0 "drafted $tmp/$c.json" -- "$bin" spec init --no-check --from "$conv/$c/correct/shader.vert" "$conv/$c/correct/shader.frag" --out "$tmp/$c.json"
   names_ok "$tmp/$c.json" "$conv/$c/spec.json"
   if [[ $gl -eq 1 ]]; then
@@ -91,7 +91,10 @@ done
 expect 0 "guess: attributes.texcoord is 'aTexCoords'" -- "$bin" spec init --no-check --from "$conv/textures/correct/shader.vert" "$conv/textures/correct/shader.frag" --out "$tmp/t.json"
 expect 0 "guess: set.shadowMap = 1" -- "$bin" spec init --no-check --from "$conv/textures/correct/shader.vert" "$conv/textures/correct/shader.frag" --out "$tmp/t.json"
 expect 0 "holds (constant, linear, quadratic) in x, y, z" -- "$bin" spec init --no-check --from "$conv/vec4_components/correct/shader.vert" "$conv/vec4_components/correct/shader.frag" --out "$tmp/v.json"
+expect 0 "guess: material: flat, as plain uniforms" -- "$bin" spec init --no-check --from "$conv/flat_arrays/correct/shader.vert" "$conv/flat_arrays/correct/shader.frag" --out "$tmp/f.json"
 if [[ $gl -eq 1 ]]; then
+  # A mode switch and a toggle outside the model: the check finds the values the lighting needs.
+  expect 0 "guess: set.mode = 3" -- "$bin" spec init --from "$conv/fixed_uniforms/correct/shader.vert" "$conv/fixed_uniforms/correct/shader.frag" --out "$tmp/fx.json"
   expect 0 "conventions.ambient_attenuated = false, not true: the solution fails under the text's reading and passes under this one (checked)" -- "$bin" spec init --from "$conv/vec4_components/correct/shader.vert" "$conv/vec4_components/correct/shader.frag" --out "$tmp/v2.json"
 fi
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 
+#include "draft/internal/flat.h"
 #include "draft/internal/reflected.h"
 #include "draft/internal/spec_writer.h"
 #include "draft/internal/source_hints.h"
@@ -278,7 +279,8 @@ HintNames hint_names(DraftState& d) {
       if (auto n = member_name(kind, s); !n.empty()) hn.ambient.push_back(n);
     for (const char* s : {"attenuation", "constant", "linear", "quadratic"})
       if (auto n = member_name(kind, s); !n.empty()) hn.attenuation.push_back(n);
-    if (kind != LightKind::Directional) hn.other_lights.push_back(l->group->name);
+    if (kind != LightKind::Directional && !l->group->name.empty())
+      hn.other_lights.push_back(l->group->name);
   }
   if (d.global_ambient) hn.ambient.push_back(d.global_ambient->name);
   for (const char* s : {"cutoff", "outer_cutoff", "exponent"})
@@ -411,6 +413,8 @@ DraftResult draft_spec(const frontend::Reflection& reflection, const DraftOption
 
   // --- lights and the material: the struct uniforms ---
   map_structs(d);
+  map_flat_material(d);
+  map_flat_lights(d);
   choose_lights(d);
 
   // --- conventions ---

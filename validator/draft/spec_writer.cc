@@ -73,10 +73,10 @@ const frontend::InterfaceVar* pick_attribute(DraftState& d, const char* semantic
   return best;
 }
 
-const Synonyms kTexcoordAttr{{"texcoord", "texcoords", "uv", "texcoord0", "texturecoord",
-                              "texturecoords", "texturecoordinate", "texturecoordinates", "st",
-                              "vertextexcoord", "vtexcoord", "tex"},
-                             {"coord", "coords", "t"}};
+const Synonyms kTexcoordAttr{
+    {"texcoord", "texcoords", "uv", "texcoord0", "texturecoord", "texturecoords",
+     "texturecoordinate", "texturecoordinates", "st", "vertextexcoord", "vtexcoord", "tex"},
+    {"coord", "coords", "t"}};
 
 // The vertex inputs beyond position and normal: a vec2 named like texture coordinates is
 // "texcoord" (every vertex gets [0.5, 0.5], as the constant material maps need); any other float
@@ -186,8 +186,9 @@ void write_transform_products(DraftState& d) {
   if (!has_model && t.contains("modelview") && d.conv.value("light_space", "") != "view") {
     d.conv["light_space"] = "view";
     d.conventions.lights_in_view_space = true;
-    d.guess("conventions.light_space = view: the program takes a modelview and no model matrix, so "
-            "it lights in view space (lights given in view space)");
+    d.guess(
+        "conventions.light_space = view: the program takes a modelview and no model matrix, so "
+        "it lights in view space (lights given in view space)");
   }
 }
 
@@ -254,7 +255,7 @@ void write_material(DraftState& d) {
     return;
   }
   ordered_json m;
-  m["name"] = material->name;
+  if (!material->name.empty()) m["name"] = material->name;  // flat: no instance name
   for (const auto& r : spec::required_material_members()) {
     auto it = material_map.by_semantic.find(r.semantic);
     if (it == material_map.by_semantic.end() && std::string(r.semantic) == "ambient" &&
@@ -283,7 +284,8 @@ void write_material(DraftState& d) {
     for (const auto& [k, v] : material_map.by_semantic) used = used || v == &mem;
     if (used) continue;
     auto mm = material_map.mismatch.find(mem.name);
-    d.unmapped("uniform " + material->name + "." + mem.name + " (" + mem.type.str() + ") — " +
+    d.unmapped("uniform " + (material->name.empty() ? "" : material->name + ".") + mem.name + " (" +
+                   mem.type.str() + ") — " +
                    (mm != material_map.mismatch.end()
                         ? mm->second
                         : std::string("no material semantic is named like it")),
@@ -321,6 +323,33 @@ void write_light_count(DraftState& d, LightKind kind, const std::string& path, o
   }
 }
 
+// A flat light's float named like an intensity (`sunIntensity`, `lightStrength`, `lightPower`):
+// the shaders multiply its diffuse and specular colours by it, the spec's "times" (a guess). A
+// struct's member cannot be a "times" uniform, which is a top-level float.
+void light_intensity(DraftState& d, const LightCandidate& l, const std::string& path,
+                     ordered_json& members, std::set<const Member*>& used) {
+  if (!l.group->name.empty()) return;
+  for (const auto& mem : l.group->members) {
+    if (used.count(&mem) || mem.type.name != "float" || mem.type.array_size != 0) continue;
+    const std::string n = normalize_name(mem.name);
+    if (!contains(n, "intensity") && !contains(n, "strength") && !contains(n, "power") &&
+        !contains(n, "brightness"))
+      continue;
+    bool any = false;
+    for (const char* colour : {"diffuse", "specular"})
+      if (members.contains(colour) && !members[colour].contains("constant")) {
+        members[colour]["times"] = mem.name;
+        any = true;
+      }
+    if (!any) continue;
+    used.insert(&mem);
+    d.guess(path + ": the diffuse and specular colours are multiplied by '" + mem.name +
+                "' (named like an intensity)",
+            mem.where);
+    return;
+  }
+}
+
 // The light's members the conventions require; those it lacks are missing, with a hint when a
 // member of the other attenuation law or a global ambient would have served.
 ordered_json light_members(DraftState& d, LightCandidate& l, LightKind kind,
@@ -329,6 +358,14 @@ ordered_json light_members(DraftState& d, LightCandidate& l, LightKind kind,
   ordered_json members = ordered_json::object();
   for (const auto& r : spec::required_members(kind, conventions)) {
     auto m = l.members.by_semantic.find(r.semantic);
+    if (m == l.members.by_semantic.end() && std::string(r.semantic) == "specular" &&
+        l.members.by_semantic.count("diffuse")) {
+      // One colour per light (`light.color`, `lightColor`): the specular reads it too.
+      m = l.members.by_semantic.find("diffuse");
+      d.guess(path + ".specular is '" + m->second->name +
+                  "', the diffuse colour: the light has no specular colour of its own",
+              m->second->where);
+    }
     const std::string coefficients[] = {"constant", "linear", "quadratic"};
     const auto* vec3 = l.members.by_semantic.count("attenuation_vec3")
                            ? l.members.by_semantic.at("attenuation_vec3")
@@ -366,6 +403,7 @@ ordered_json light_members(DraftState& d, LightCandidate& l, LightKind kind,
               m->second->where);
     members[r.semantic] = field_json(m->second->name, m->second->type.name);
   }
+  light_intensity(d, l, path, members, used);
   return members;
 }
 
@@ -382,7 +420,7 @@ ordered_json light_entry(DraftState& d, LightCandidate& l, LightKind kind) {
   lj["members"] = light_members(d, l, kind, path, used);
   // Keep the bundled specs' order: name, array, members.
   ordered_json ordered;
-  ordered["name"] = lj["name"];
+  if (!l.group->name.empty()) ordered["name"] = lj["name"];  // flat: plain uniforms
   if (lj.contains("array")) ordered["array"] = lj["array"];
   ordered["members"] = lj["members"];
   for (const auto& mem : l.group->members) {
@@ -393,9 +431,10 @@ ordered_json light_entry(DraftState& d, LightCandidate& l, LightKind kind) {
                           ? mm->second
                           : "no semantic of a " + std::string(spec::light_kind_name(kind)) +
                                 " light under these conventions is named like it";
-    d.unmapped("uniform " + l.group->name + (l.group->array_size ? "[i]." : ".") + mem.name + " (" +
-                   mem.type.str() + ") — " + why,
-               mem.where);
+    const std::string whole = l.group->name.empty()
+                                  ? mem.name
+                                  : l.group->name + (l.group->array_size ? "[i]." : ".") + mem.name;
+    d.unmapped("uniform " + whole + " (" + mem.type.str() + ") — " + why, mem.where);
   }
   return ordered;
 }

@@ -20,7 +20,8 @@ unsigned texture_target(ValueType t) {
 
 unsigned GlBackend::constant_texture(const UniformValue& value) {
   std::array<float, 4> texel = {0.0f, 0.0f, 0.0f, 1.0f};
-  const size_t n = std::min<size_t>(value.f.size(), value.type == ValueType::Sampler2DShadow ? 1 : 4);
+  const size_t n =
+      std::min<size_t>(value.f.size(), value.type == ValueType::Sampler2DShadow ? 1 : 4);
   std::copy_n(value.f.begin(), n, texel.begin());
   const auto key = std::make_pair(static_cast<int>(value.type), texel);
   if (auto it = textures_.find(key); it != textures_.end()) return it->second;

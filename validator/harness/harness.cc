@@ -170,7 +170,8 @@ gl::BatchDraw Harness::point_draw(const DriverProgram& program, const probes::Pr
   call.width = probe.camera.width;
   call.height = probe.camera.height;
   call.inputs = {pos, nrm};
-  for (auto& in : constant_inputs(program, probe.samples.size())) call.inputs.push_back(std::move(in));
+  for (auto& in : constant_inputs(program, probe.samples.size()))
+    call.inputs.push_back(std::move(in));
   call.vertex_count = probe.samples.size();
   call.capture_feedback = !program.build.feedback_components.empty();
   call.depth_test = true;  // the meshes' state: one JIT compile serves both (DrawCall)

@@ -264,19 +264,18 @@ class UniformRule : public Rule {
 
   static void check_declared(const ExpectedUniform& e, const DeclaredUniform& d,
                              DiagnosticSink& sink) {
-    const std::string want =
-        std::string(glsl_name(e.type)) +
-        (e.array_size > 0 ? "[" + std::to_string(e.array_size) + "]" : "");
+    const std::string want = std::string(glsl_name(e.type)) +
+                             (e.array_size > 0 ? "[" + std::to_string(e.array_size) + "]" : "");
     if (d.type.name != glsl_name(e.type) || d.type.array_size != e.array_size) {
-      sink.report(rules::kUniformType, d.where,
-                  "'" + d.name + "' is declared " + d.type.str() + " but the spec (" + e.role +
-                      ") makes it " + want,
-                  e.array_size > 0
-                      ? "declare it as 'uniform " + std::string(glsl_name(e.type)) + " " + e.name +
-                            want.substr(want.find('[')) + ";': one element per light"
-                      : "declare it as '" + want + "'; the host sets it with the call for a " +
-                            want,
-                  e.name);
+      sink.report(
+          rules::kUniformType, d.where,
+          "'" + d.name + "' is declared " + d.type.str() + " but the spec (" + e.role +
+              ") makes it " + want,
+          e.array_size > 0
+              ? "declare it as 'uniform " + std::string(glsl_name(e.type)) + " " + e.name +
+                    want.substr(want.find('[')) + ";': one element per light"
+              : "declare it as '" + want + "'; the host sets it with the call for a " + want,
+          e.name);
       return;
     }
     if (!d.live) {

@@ -99,8 +99,7 @@ const Light* Spec::light(LightKind kind) const {
   return nullptr;
 }
 
-std::vector<GlslType> declarable_types(const std::string& semantic, GlslType model,
-                                       bool material) {
+std::vector<GlslType> declarable_types(const std::string& semantic, GlslType model, bool material) {
   const bool colour = semantic == "ambient" || semantic == "diffuse" || semantic == "specular";
   if (colour && material) return {GlslType::Vec3, GlslType::Vec4, GlslType::Sampler2D};
   if (colour || semantic == "position" || semantic == "direction")

@@ -359,7 +359,8 @@ class Loader {
                              "\"value\" must hold " + std::to_string(n) + " finite number" +
                                  (n == 1 ? "" : "s") + " for a " + glsl_type_name(f->type));
         if (v->is_number()) f->value = {v->get<double>()};
-        else for (const auto& x : *v) f->value.push_back(x.get<double>());
+        else
+          for (const auto& x : *v) f->value.push_back(x.get<double>());
       }
       spec_.attributes.push_back(*f);
     }
@@ -530,8 +531,7 @@ class Loader {
       }
       const bool material = &out == &spec_.material;
       const auto types = declarable_types(m.semantic, m.type, material);
-      if (f->component < 0 &&
-          std::find(types.begin(), types.end(), f->type) == types.end()) {
+      if (f->component < 0 && std::find(types.begin(), types.end(), f->type) == types.end()) {
         auto a = [](GlslType t) {
           return std::string(t == GlslType::Int ? "an " : "a ") + glsl_type_name(t);
         };
@@ -540,8 +540,8 @@ class Loader {
           names += std::string(i == 0 ? "" : i + 1 == types.size() ? " or " : ", ") + a(types[i]);
         if (coefficient_semantic(m.semantic)) names += ", or one \"component\" of a vec3";
         return r_.error_at(SpecReader::child(fp, "type"),
-                           "the model needs \"" + std::string(m.semantic) + "\" to be " +
-                               names + ", not " + a(f->type),
+                           "the model needs \"" + std::string(m.semantic) + "\" to be " + names +
+                               ", not " + a(f->type),
                            coefficient_semantic(m.semantic)
                                ? "a float held in a vec3 names its \"component\" (0, 1 or 2)"
                                : "");

@@ -199,7 +199,7 @@ TEST(Draft, TypeMismatchesAreNotMappedAndSaySo) {
                     {"%GLPOS%", "projection * mat4(view) * model * vec4(position, 1.0)"}});
   const std::string frag = frag_with(
       std::string("uniform vec3 eye;\n") +
-      "uniform struct { vec3 ambient; vec3 diffuse; vec3 specular; int shininess; } material;\n" +
+      "uniform struct { vec3 ambient; vec3 diffuse; vec3 specular; vec2 shininess; } material;\n" +
       kDir);
   auto d = draft_spec(reflect(vert, frag), {});
   EXPECT_FALSE(d.complete());
@@ -211,7 +211,7 @@ TEST(Draft, TypeMismatchesAreNotMappedAndSaySo) {
       << all(d.unmapped);
   EXPECT_TRUE(any_note(
       d.unmapped,
-      "material.shininess (int) — named like the shininess member, but the model needs a float"))
+      "material.shininess (vec2) — named like the shininess member, but the model needs a float"))
       << all(d.unmapped);
 }
 
@@ -281,13 +281,44 @@ TEST(Draft, AnUnmappableSolutionSaysWhatIsMissing) {
   const std::string frag = frag_with("uniform vec3 tint;", "r *= tint;");
   auto d = draft_spec(reflect(vert, frag), {});
   EXPECT_FALSE(d.complete());
-  for (const char* what : {"transforms.model", "transforms.view", "transforms.projection",
-                           "transforms.eye", "material:", "lights:"})
+  for (const char* what : {"transforms.eye", "material:", "lights:"})
     EXPECT_TRUE(any_note(d.missing, what)) << what << "\n" << all(d.missing);
+  // The MVP product reaches clip space: model, view and projection are not needed.
+  for (const char* what : {"transforms.model", "transforms.view", "transforms.projection"})
+    EXPECT_FALSE(any_note(d.missing, what)) << what << "\n" << all(d.missing);
+  EXPECT_EQ(d.spec["transforms"]["mvp"]["name"], "mvp");
   // The two vec3 inputs at locations 0 and 1 are taken as position and normal, as guesses.
   EXPECT_TRUE(any_note(d.guesses, "attributes.position is 'vin'")) << all(d.guesses);
-  EXPECT_TRUE(any_note(d.unmapped, "uniform mvp (mat4)")) << all(d.unmapped);
+  EXPECT_TRUE(any_note(d.unmapped, "uniform tint (vec3)")) << all(d.unmapped);
   EXPECT_FALSE(spec::parse_spec("draft.json", d.spec.dump(2)));
+}
+
+// Plain uniforms: a flat material (ka, kd, ks, shininess) and a flat point light array with one
+// colour per light and a count; the draft names each uniform and loads.
+TEST(Draft, FlatUniformsAndFlatLightArrays) {
+  const std::string frag = frag_with(
+      "uniform vec3 eye;\nuniform vec3 ka; uniform vec3 kd; uniform vec3 ks; uniform float "
+      "shininess;\nuniform vec3 lightPositions[3]; uniform vec3 lightColors[3]; uniform vec3 "
+      "lightAmbient[3]; uniform float lightAttenuation[3]; uniform int numLights;",
+      "for (int i = 0; i < numLights; ++i) r += ka * lightAmbient[i] + kd * lightColors[i] * "
+      "dot(lightPositions[i], vec3(lightAttenuation[i])) + ks * shininess;");
+  auto d = draft_spec(reflect(plain_vert(), frag), {});
+  EXPECT_TRUE(d.complete()) << all(d.missing);
+  const auto& m = d.spec["material"];
+  EXPECT_FALSE(m.contains("name"));
+  EXPECT_EQ(m["members"]["diffuse"]["name"], "kd");
+  EXPECT_EQ(m["members"]["shininess"]["name"], "shininess");
+  const auto& p = d.spec["lights"]["point"];
+  EXPECT_FALSE(p.contains("name"));
+  EXPECT_EQ(p["array"]["size"], 3);
+  EXPECT_EQ(p["array"]["count"]["name"], "numLights");
+  EXPECT_EQ(p["members"]["position"]["name"], "lightPositions");
+  EXPECT_EQ(p["members"]["diffuse"]["name"], "lightColors");
+  EXPECT_EQ(p["members"]["specular"]["name"], "lightColors");  // one colour per light
+  EXPECT_TRUE(any_note(d.guesses, "the diffuse colour: the light has no specular colour"))
+      << all(d.guesses);
+  auto loaded = spec::parse_spec("draft.json", d.spec.dump(2));
+  EXPECT_TRUE(loaded.ok()) << loaded.error().format();
 }
 
 TEST(Draft, GlobalAmbientWhenTheLightsHaveNone) {

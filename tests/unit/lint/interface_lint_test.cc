@@ -28,9 +28,9 @@ LintResult lint_case(const spec::Spec& spec, const std::string& dir) {
 }
 
 TEST(InterfaceLint, CorrectPairsAreCleanUnderTheirSpecs) {
-  for (const char* c : {"flat", "shared_color", "constants", "constant_shininess", "fixed_uniforms",
-                        "transforms", "transforms_view", "textures", "vec4_components",
-                        "flat_arrays"}) {
+  for (const char* c :
+       {"flat", "shared_color", "constants", "constant_shininess", "fixed_uniforms", "transforms",
+        "transforms_view", "textures", "vec4_components", "flat_arrays"}) {
     const std::string dir = std::string("tests/conventions/") + c;
     auto spec = spec::load_spec(kSource + "/" + dir + "/spec.json");
     ASSERT_TRUE(spec.ok()) << spec.error().format();

@@ -146,11 +146,12 @@ TEST(SpecLoader, OnFlagsAreOptionalOtherMembersFollowTheConventions) {
 }
 
 TEST(SpecLoader, BadTypeNameListsTheChoices) {
-  EXPECT_EQ(error_of(edited("{ \"name\": \"eye\",        \"type\": \"vec3\" }",
-                            "{ \"name\": \"eye\",        \"type\": \"vec33\" }")),
-            "specs/x.json:16:51: error: \"type\" is \"vec33\", not one of \"bool\", \"int\", "
-            "\"float\", \"vec2\", \"vec3\", \"vec4\", \"mat3\", \"mat4\", \"sampler2D\"; did you mean "
-            "\"vec3\"?");
+  EXPECT_EQ(
+      error_of(edited("{ \"name\": \"eye\",        \"type\": \"vec3\" }",
+                      "{ \"name\": \"eye\",        \"type\": \"vec33\" }")),
+      "specs/x.json:16:51: error: \"type\" is \"vec33\", not one of \"bool\", \"int\", "
+      "\"float\", \"vec2\", \"vec3\", \"vec4\", \"mat3\", \"mat4\", \"sampler2D\"; did you mean "
+      "\"vec3\"?");
 }
 
 TEST(SpecLoader, MemberTypeMustFitTheModel) {
@@ -159,9 +160,9 @@ TEST(SpecLoader, MemberTypeMustFitTheModel) {
             "specs/x.json:24:51: error: the model needs \"shininess\" to be a float or an int, not "
             "a vec3");
   // A light's colour may be a vec4 but not a texture: only the material's colours are maps.
-  const std::string light_map = error_of(
-      edited("\"diffuse\":   { \"name\": \"diffuse\",  \"type\": \"vec3\" }",
-             "\"diffuse\":   { \"name\": \"diffuse\",  \"type\": \"sampler2D\" }"));
+  const std::string light_map =
+      error_of(edited("\"diffuse\":   { \"name\": \"diffuse\",  \"type\": \"vec3\" }",
+                      "\"diffuse\":   { \"name\": \"diffuse\",  \"type\": \"sampler2D\" }"));
   EXPECT_NE(light_map.find("to be a vec3 or a vec4, not a sampler2D"), std::string::npos)
       << light_map;
   // A float held in a vec3 says which component; a vec3 without one is refused with that hint.

@@ -4,6 +4,7 @@
 // it in the bundled specs' order. Missing, unmapped and guessed items go to the result's lists.
 #pragma once
 
+#include <list>
 #include <map>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@ struct DraftState {
   DraftResult& out;
 
   std::vector<Group> groups;                          // `used` is set on what the spec takes
+  std::list<Group> flat_groups;  // flat.h: plain uniforms gathered as a material or a light
   std::vector<LightCandidate> lights;                 // every struct taken for a light
   std::map<spec::LightKind, LightCandidate*> chosen;  // one per kind, into `lights`
   Group* material = nullptr;
