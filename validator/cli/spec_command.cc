@@ -320,6 +320,7 @@ int run_spec_command(const SpecCommandOptions& opts) {
       }
     }
   }
+  draft::mark_guesses(result);
   const std::string text = draft::format_spec(result.spec);
 
   print_notes("guess", result.guesses);

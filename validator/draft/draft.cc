@@ -436,6 +436,7 @@ DraftResult draft_spec(const frontend::Reflection& reflection, const DraftOption
   write_spec(d);
 
   if (like) note_like_contradictions(d, hints);
+  mark_guesses(out);
   return out;
 }
 

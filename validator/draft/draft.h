@@ -43,6 +43,12 @@ struct DraftResult {
 // in `unmapped`, what a spec cannot do without is in `missing` (the draft then does not load).
 DraftResult draft_spec(const frontend::Reflection& reflection, const DraftOptions& options);
 
+// Marks every guessed entry of result.spec with a "$guess" key holding the guess's sentence
+// (several, joined by "; "): the entry a guess concerns is the path its message opens with
+// ("lights.point.diffuse is ...", "conventions.cutoff_units = ...", "set.mode = 3: ..."). Marks
+// made before are replaced, so it may run again after more guesses. The loader ignores "$guess".
+void mark_guesses(DraftResult& result);
+
 // The spec as text in the bundled specs' style: an object of plain values (a member's name and
 // type) and an array of plain values on one line, the rest indented by two.
 std::string format_spec(const nlohmann::ordered_json& spec);

@@ -11,6 +11,7 @@ Status load_scenes(const SpecReader& r, const nlohmann::json& scenes, Spec& spec
   const std::string ptr = "/scenes";
   if (auto s = r.expect_object(scenes, ptr); !s) return s;
   for (auto it = scenes.begin(); it != scenes.end(); ++it) {
+    if (SpecReader::is_note_key(it.key())) continue;
     const std::string sp = SpecReader::child(ptr, it.key());
     const auto& j = it.value();
     if (auto s = r.check_keys(j, sp, {"description", "lights", "terms", "set"}, {"lights"}); !s)

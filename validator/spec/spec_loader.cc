@@ -235,6 +235,7 @@ class Loader {
                          "for example {\"NUM_POINT_LIGHTS\": 4}");
     }
     for (const auto& [name, value] : j.items()) {
+      if (SpecReader::is_note_key(name)) continue;
       const std::string at = SpecReader::child(ptr, name);
       if (!is_macro_name(name)) {
         return r_.error_at(at, "not a macro name: \"" + name + "\"",
@@ -323,7 +324,8 @@ class Loader {
   Status attributes(const json& j, const std::string& ptr) {
     if (!j.is_object()) return r_.error_at(ptr, "\"attributes\" must be an object");
     std::vector<std::string> keys;
-    for (const auto& [k, v] : j.items()) keys.push_back(k);
+    for (const auto& [k, v] : j.items())
+      if (!SpecReader::is_note_key(k)) keys.push_back(k);
     if (auto s = r_.check_keys(j, ptr, keys, {"position", "normal"}); !s) return s;
     json model = json::object();
     for (const char* k : {"position", "normal"}) model[k] = j.at(k);

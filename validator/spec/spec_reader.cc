@@ -59,6 +59,7 @@ Status SpecReader::check_keys(const nlohmann::json& obj, const std::string& ptr,
   if (auto s = expect_object(obj, ptr); !s) return s;
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     if (std::find(allowed.begin(), allowed.end(), it.key()) != allowed.end()) continue;
+    if (is_note_key(it.key())) continue;
     std::string hint = "allowed keys here: ";
     for (size_t i = 0; i < allowed.size(); ++i) hint += (i ? ", " : "") + allowed[i];
     auto near = closest_names(it.key(), allowed, 1);

@@ -207,6 +207,7 @@ Status load_set(const SpecReader& r, const nlohmann::json& j, const std::string&
   static const std::regex identifier(
       "[A-Za-z_][A-Za-z0-9_]*(\\[[0-9]+\\])?(\\.[A-Za-z_][A-Za-z0-9_]*)*");
   for (auto it = j.begin(); it != j.end(); ++it) {
+    if (SpecReader::is_note_key(it.key())) continue;
     const std::string vp = SpecReader::child(ptr, it.key());
     FixedUniform f;
     f.name = it.key();

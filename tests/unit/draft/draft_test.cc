@@ -319,6 +319,12 @@ TEST(Draft, FlatUniformsAndFlatLightArrays) {
       << all(d.guesses);
   auto loaded = spec::parse_spec("draft.json", d.spec.dump(2));
   EXPECT_TRUE(loaded.ok()) << loaded.error().format();
+  // Each guessed entry carries its guess, which the loader ignores.
+  ASSERT_TRUE(p["members"]["specular"].contains("$guess"));
+  EXPECT_NE(p["members"]["specular"]["$guess"].get<std::string>().find("no specular colour"),
+            std::string::npos);
+  EXPECT_TRUE(m.contains("$guess"));
+  EXPECT_FALSE(p["members"]["position"].contains("$guess"));  // lightPositions: a sure name
 }
 
 TEST(Draft, GlobalAmbientWhenTheLightsHaveNone) {

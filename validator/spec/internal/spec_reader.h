@@ -26,6 +26,9 @@ class SpecReader {
 
   // Rejects any key not in `allowed` ("unknown key", with "did you mean"), and any key of
   // `required` that is absent (pointing at the object).
+  // "$guess" and "$comment": notes for the reader (`spec init` marks each guessed entry with a
+  // "$guess"), allowed in every object and ignored.
+  static bool is_note_key(const std::string& key) { return key == "$guess" || key == "$comment"; }
   Status check_keys(const nlohmann::json& obj, const std::string& ptr,
                     const std::vector<std::string>& allowed,
                     const std::vector<std::string>& required) const;
