@@ -7,7 +7,9 @@
 namespace fiatlux::probes {
 
 std::vector<Probe> attenuation_probes(const CatalogueOptions& o) {
-  if (!o.lights.point) return {};
+  // A point light without attenuation has nothing to sweep (the spot probes sweep a spot's).
+  if (!o.lights.point || o.lights.conventions.point.attenuation == model::AttenuationLaw::kNone)
+    return {};
   std::vector<Probe> out;
   for (double c : {1.0, 0.25}) {
     Probe p;

@@ -25,7 +25,7 @@ bool light_from(const Available& a, const model::DirLight& d, model::Scene& scen
   p.ambient = d.ambient;
   p.diffuse = d.diffuse;
   p.specular = d.specular;
-  p.attenuation = a.conventions.attenuation == model::AttenuationLaw::kInverseCD
+  p.attenuation = a.conventions.point.attenuation == model::AttenuationLaw::kInverseCD
                       ? 1.0 / kFar
                       : 1.0 / (kFar * kFar);
   scene.point_lights = {p};

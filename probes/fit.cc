@@ -108,10 +108,9 @@ void fit_probe(const Available& a, MeshProbe& p, std::size_t index) {
 void fit_scene(const Available& a, model::Scene& scene) {
   scene.conventions = a.conventions;
   const auto& c = a.conventions;
-  if (c.attenuation == model::AttenuationLaw::kQuadratic) {
+  if (c.point.attenuation == model::AttenuationLaw::kQuadratic)
     quadratic_from_c(scene.point_lights);
-    quadratic_from_c(scene.spot_lights);
-  }
+  if (c.spot.attenuation == model::AttenuationLaw::kQuadratic) quadratic_from_c(scene.spot_lights);
   for (auto& s : scene.spot_lights) {
     if (c.smooth_cone) {
       const double half_pi = std::numbers::pi / 2.0;

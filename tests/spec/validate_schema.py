@@ -90,6 +90,38 @@ good = [
     ("partial credit rounded", lambda s: s.update({"partial": "samples", "partial_round_to": 0.5,
                                                    "partial_rounding": "nearest"})),
 ]
+# A light's own conventions (specs/README.md, "Laws per light"); the loader's side is
+# tests/unit/spec/spec_loader_test.cc, LightConventionsAgreeWithTheSchema.
+def own(kind, conventions):
+    return lambda s: s["lights"][kind].update({"conventions": conventions})
+
+
+def spot_without_attenuation(s):
+    s["lights"]["spot"]["members"].pop("attenuation")
+    s["lights"]["spot"]["members"]["outer_cutoff"] = {"name": "outer", "type": "float"}
+    s["lights"]["spot"]["conventions"] = {"attenuation": "none", "cone": "smooth", "cutoff_units": "cosine"}
+
+
+def point_quadratic(s):
+    s["lights"]["point"]["members"].pop("attenuation")
+    for k in ("constant", "linear", "quadratic"):
+        s["lights"]["point"]["members"][k] = {"name": k, "type": "float"}
+    s["lights"]["point"]["conventions"] = {"attenuation": "quadratic", "ambient_attenuated": True}
+
+
+bad += [
+    ("spec-wide key in a light's own conventions", own("point", {"specular": "blinn_phong"})),
+    ("cone key in a point light's own conventions", own("point", {"cone": "smooth"})),
+    ("directional light's own conventions", own("directional", {"attenuation": "none"})),
+    ("light whose own law is none keeping its attenuation member", own("point", {"attenuation": "none"})),
+    ("light whose own quadratic law lacks its coefficients", own("point", {"attenuation": "quadratic"})),
+    ("spot whose own smooth cone lacks outer_cutoff", own("spot", {"cone": "smooth"})),
+    ("spec-wide none law with attenuation members", lambda s: s["conventions"].update({"attenuation": "none"})),
+]
+good += [
+    ("a spot without attenuation and its own smooth cone", spot_without_attenuation),
+    ("a point light with its own quadratic law", point_quadratic),
+]
 for what, edit in good:
     spec = json.loads(json.dumps(base))
     edit(spec)

@@ -89,7 +89,7 @@ probes::Available available_lights(const spec::Spec& spec) {
   a.directional_count = count(spec::LightKind::Directional);
   a.point_count = count(spec::LightKind::Point);
   a.spot_count = count(spec::LightKind::Spot);
-  a.conventions = model_conventions(spec.conventions);
+  a.conventions = model_conventions(spec);
   auto has_on = [&](spec::LightKind k) {
     const auto* l = spec.light(k);
     return !l || l->uniform.member("on") != nullptr;
@@ -104,14 +104,28 @@ probes::Available available_lights(const spec::Spec& spec) {
 
 model::Conventions model_conventions(const spec::Conventions& c) {
   model::Conventions m;
-  m.attenuation = c.attenuation_law;  // read once by the loader; an unknown name is its error
+  // The law is read once by the loader; an unknown name is its error.
+  m.set_attenuation(c.attenuation_law);
+  m.set_ambient_attenuated(c.ambient_attenuated);
   m.specular = c.blinn_phong ? model::SpecularModel::kBlinnPhong : model::SpecularModel::kPhong;
   m.cutoff_units = c.cutoff_units;
   m.smooth_cone = c.smooth_cone;
-  m.ambient_attenuated = c.ambient_attenuated;
   m.ambient_in_cone = c.ambient_cut_by_cone;
   m.global_ambient = c.global_ambient;
   m.view_space = c.lights_in_view_space;
+  return m;
+}
+
+model::Conventions model_conventions(const spec::Spec& spec) {
+  model::Conventions m = model_conventions(spec.conventions);
+  auto law = [&](spec::LightKind k) {
+    const spec::Conventions& c = spec.conventions_for(k);
+    return model::LightLaw{c.attenuation_law, c.ambient_attenuated};
+  };
+  const bool point = spec.light(spec::LightKind::Point) != nullptr;
+  const bool spot = spec.light(spec::LightKind::Spot) != nullptr;
+  m.point = law(point || !spot ? spec::LightKind::Point : spec::LightKind::Spot);
+  m.spot = law(spot || !point ? spec::LightKind::Spot : spec::LightKind::Point);
   return m;
 }
 
@@ -138,7 +152,12 @@ const std::vector<probes::Term>& all_terms() {
 std::string skip_reason(probes::Term t, const spec::Spec& spec) {
   const std::string who = spec.scene.empty() ? "the spec" : "scene '" + spec.scene + "'";
   switch (t) {
-    case probes::Term::Attenuation: return who + " has no point light";
+    case probes::Term::Attenuation:
+      if (spec.light(spec::LightKind::Point) &&
+          spec.conventions_for(spec::LightKind::Point).attenuation_law ==
+              model::AttenuationLaw::kNone)
+        return who + "'s point light has no attenuation (\"attenuation\": \"none\")";
+      return who + " has no point light";
     case probes::Term::Spot: return who + " has no spot light";
     case probes::Term::Elements: return who + " has no array of lights";
     case probes::Term::OnFlags:

@@ -99,13 +99,29 @@ std::string quantity_code(const spec::Spec& spec, const std::string& kind,
 }
 
 bool has(const spec::Spec& s, LightKind k) { return s.light(k) != nullptr; }
-bool attenuated(const spec::Spec& s) { return has(s, LightKind::Point) || has(s, LightKind::Spot); }
+// Whether the spec has a light of the kind that its law attenuates.
+bool attenuates(const spec::Spec& s, LightKind k) {
+  return has(s, k) && s.conventions_for(k).attenuation_law != AttenuationLaw::kNone;
+}
+bool attenuated(const spec::Spec& s) {
+  return attenuates(s, LightKind::Point) || attenuates(s, LightKind::Spot);
+}
+// The light an attenuation sentence is about: the point light (the attenuation probes'), else the
+// spot, whichever has a law with a falloff.
+LightKind attenuated_kind(const spec::Spec& s) {
+  return attenuates(s, LightKind::Point) || !attenuates(s, LightKind::Spot) ? LightKind::Point
+                                                                            : LightKind::Spot;
+}
+AttenuationLaw law_of(const spec::Spec& s) {
+  return s.conventions_for(attenuated_kind(s)).attenuation_law;
+}
 
 // The GLSL of the model's attenuation divisor, "(pointLight.attenuation * d * d)".
 std::string atten_code(const spec::Spec& s, bool linear_mistake = false) {
-  const std::string who = has(s, LightKind::Point) ? "point" : "spot";
+  const std::string who = attenuated_kind(s) == LightKind::Point ? "point" : "spot";
   const auto q = [&](const char* sem) { return quantity_code(s, who, sem); };
-  switch (s.conventions.attenuation_law) {
+  switch (law_of(s)) {
+    case AttenuationLaw::kNone: return "1.0";
     case AttenuationLaw::kInverseCD2:
       return "(" + q("attenuation") + (linear_mistake ? " * d)" : " * d * d)");
     case AttenuationLaw::kInverseCD: return "(" + q("attenuation") + " * d)";
@@ -165,13 +181,24 @@ std::string ambient_code(const spec::Spec& s) {
   return ka + " * " + quantity_code(s, "light", "ambient");
 }
 
+// Whether the spec's light of the kind attenuates its ambient term (its law has a falloff).
+bool ambient_attenuated(const spec::Spec& s, LightKind k) {
+  return attenuates(s, k) && s.conventions_for(k).ambient_attenuated;
+}
+
 // "add material.ambient * light.ambient for every light that is on", in the spec's handling.
 std::string ambient_add(const spec::Spec& s) {
   std::string a = "add " + ambient_code(s);
   if (s.conventions.global_ambient) return a + " once for the scene";
   a += " for every light that is on";
-  const bool att = s.conventions.ambient_attenuated && attenuated(s);
+  const bool point = ambient_attenuated(s, LightKind::Point);
+  const bool spot = ambient_attenuated(s, LightKind::Spot);
+  const bool att = point || spot;
   const bool cone = s.conventions.ambient_cut_by_cone && has(s, LightKind::Spot);
+  // Said of one kind when the other attenuated light keeps its ambient whole.
+  const bool only = (point && attenuates(s, LightKind::Spot) && !spot) ||
+                    (spot && attenuates(s, LightKind::Point) && !point);
+  if (att && only) a += std::string(", the ") + (point ? "point" : "spot") + " light's";
   if (att) a += ", attenuated like its diffuse and specular";
   if (cone) a += std::string(att ? " and" : ",") + " cut by the spot cone";
   return a;
@@ -213,10 +240,10 @@ std::string normal_code(const spec::Spec& s) {
 using Phrase = std::function<std::string(const spec::Spec&)>;
 const std::map<std::string, Phrase>& phrases() {
   static const std::map<std::string, Phrase> p = {
-      {"law", [](const spec::Spec& s) { return law_formula(s.conventions.attenuation_law); }},
+      {"law", [](const spec::Spec& s) { return law_formula(law_of(s)); }},
       {"law_linear",
        [](const spec::Spec& s) {
-         return s.conventions.attenuation_law == AttenuationLaw::kQuadratic
+         return law_of(s) == AttenuationLaw::kQuadratic
                     ? std::string("1/(k_c + k_l d + k_q d)")
                     : std::string("1/(c d)");
        }},
@@ -258,17 +285,17 @@ std::string placeholder(const std::string& key, const spec::Spec& spec) {
 
 // The law as the term descriptions write it, with the spec's constants said as constants.
 std::string law_description(const spec::Spec& s) {
-  const spec::Light* l = s.light(LightKind::Point);
+  const spec::Light* l = s.light(attenuated_kind(s));
   const auto constant = [&](const char* sem) -> std::optional<double> {
     const spec::Field* f = l ? l->uniform.member(sem) : nullptr;
     if (!f || !f->is_constant()) return std::nullopt;
     return (*f->constant)[0];
   };
-  switch (s.conventions.attenuation_law) {
+  switch (law_of(s)) {
+    case AttenuationLaw::kNone: return "no attenuation";
     case AttenuationLaw::kInverseCD2:
     case AttenuationLaw::kInverseCD: {
-      std::string law =
-          s.conventions.attenuation_law == AttenuationLaw::kInverseCD2 ? "1/(c·d²)" : "1/(c·d)";
+      std::string law = law_of(s) == AttenuationLaw::kInverseCD2 ? "1/(c·d²)" : "1/(c·d)";
       if (auto c = constant("attenuation")) law += " with c = " + num(*c) + " (a constant)";
       return law;
     }
@@ -287,9 +314,18 @@ std::string law_description(const spec::Spec& s) {
 std::string ambient_description(const spec::Spec& s) {
   if (s.conventions.global_ambient) return "k_a·L_a once, from the scene's one ambient light";
   std::vector<std::string> parts;
-  if (attenuated(s))
-    parts.push_back(s.conventions.ambient_attenuated ? "attenuated like the diffuse and specular"
-                                                     : "not attenuated");
+  const bool point = attenuates(s, LightKind::Point), spot = attenuates(s, LightKind::Spot);
+  if (point && spot && ambient_attenuated(s, LightKind::Point) !=
+                           ambient_attenuated(s, LightKind::Spot))
+    parts.push_back(std::string("the ") +
+                    (ambient_attenuated(s, LightKind::Point) ? "point" : "spot") +
+                    " light's attenuated like its diffuse and specular, the " +
+                    (ambient_attenuated(s, LightKind::Point) ? "spot" : "point") +
+                    " light's not");
+  else if (point || spot)
+    parts.push_back(ambient_attenuated(s, point ? LightKind::Point : LightKind::Spot)
+                        ? "attenuated like the diffuse and specular"
+                        : "not attenuated");
   if (has(s, LightKind::Spot))
     parts.push_back(s.conventions.ambient_cut_by_cone ? "cut by the spot cone"
                                                       : "not cut by the spot cone");
@@ -328,9 +364,12 @@ std::string spot_description(const spec::Spec& s) {
 }
 
 std::string attenuation_description(const spec::Spec& s) {
+  if (has(s, LightKind::Point) && !attenuates(s, LightKind::Point))
+    return "the point light has no attenuation (its law is \"none\"): nothing falls off";
   return law_description(s) + " on a point light's diffuse and specular" +
-         (s.conventions.ambient_attenuated && !s.conventions.global_ambient ? " and its ambient"
-                                                                            : "") +
+         (ambient_attenuated(s, LightKind::Point) && !s.conventions.global_ambient
+              ? " and its ambient"
+              : "") +
          ", d from 0.1 to 100";
 }
 
@@ -375,6 +414,7 @@ std::string law_formula(AttenuationLaw law) {
     case AttenuationLaw::kInverseCD2: return "1/(c d^2)";
     case AttenuationLaw::kInverseCD: return "1/(c d)";
     case AttenuationLaw::kQuadratic: return "1/(k_c + k_l d + k_q d^2)";
+    case AttenuationLaw::kNone: return "1 (no attenuation)";
   }
   return "";
 }
@@ -383,7 +423,8 @@ int law_exponent(AttenuationLaw law) {
   switch (law) {
     case AttenuationLaw::kInverseCD2: return -2;
     case AttenuationLaw::kInverseCD: return -1;
-    case AttenuationLaw::kQuadratic: return 0;
+    case AttenuationLaw::kQuadratic:
+    case AttenuationLaw::kNone: return 0;
   }
   return 0;
 }
@@ -418,8 +459,12 @@ std::string mistake_hint(const MistakeEntry& e, const spec::Spec& spec) {
 std::string falloff_sentence(double fitted_k, double model_k, const spec::Spec& spec) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", fitted_k + 0.0);
-  const auto law = spec.conventions.attenuation_law;
+  // The fit is of the point light when the spec has one (fitted.cc), else of the spot.
+  const auto law =
+      spec.conventions_for(has(spec, LightKind::Point) ? LightKind::Point : LightKind::Spot)
+          .attenuation_law;
   std::string s = "; your light falls off as d^" + std::string(buf);
+  if (law == AttenuationLaw::kNone) return s + ", the model's does not fall off";
   if (law_exponent(law) != 0) return s + ", the model says d^" + std::to_string(law_exponent(law));
   std::snprintf(buf, sizeof buf, "%.2f", model_k + 0.0);
   return s + ", the model's " + law_formula(law) + " as d^" + buf + " over the same samples";

@@ -235,6 +235,9 @@ struct MemberEvidence {
   bool any_quadratic = false;  // some light has constant/linear/quadratic
   bool any_single = false;     // some light has a single attenuation member
   bool smooth = false;         // the spot has an outer cutoff
+  // Each positional light's law by its members: "quadratic" for constant/linear/quadratic,
+  // "inverse_c_d2" for one attenuation member, "none" for no attenuation member at all.
+  std::map<LightKind, std::string> law;
 };
 
 MemberEvidence member_evidence(const DraftState& d) {
@@ -245,8 +248,10 @@ MemberEvidence member_evidence(const DraftState& d) {
     const bool q = l->members.by_semantic.count("constant") ||
                    l->members.by_semantic.count("linear") ||
                    l->members.by_semantic.count("quadratic");
+    const bool single = l->members.by_semantic.count("attenuation") > 0;
     e.any_quadratic = e.any_quadratic || q;
-    e.any_single = e.any_single || l->members.by_semantic.count("attenuation");
+    e.any_single = e.any_single || single;
+    e.law[kind] = q ? "quadratic" : single ? "inverse_c_d2" : "none";
   }
   auto spot = d.chosen.find(LightKind::Spot);
   e.smooth = spot != d.chosen.end() && spot->second->members.by_semantic.count("outer_cutoff") > 0;
@@ -336,14 +341,31 @@ class ConventionGuesser {
               : std::string("radians, degrees or a cosine cannot be read from a name; ") +
                     (smooth ? "an outer cutoff usually comes as cosines" : "the slides' radians"));
     conv["cone"] = smooth ? "smooth" : "hard";
-    std::string law = e_.any_quadratic ? "quadratic" : "inverse_c_d2";
-    conv["attenuation"] = law;
-    if (e_.any_quadratic && e_.any_single)
-      d_.guess(
-          "conventions.attenuation = quadratic: some light has constant/linear/quadratic, "
-          "another a single attenuation member");
-    else if (e_.any_single)
-      say("attenuation", law, "one attenuation member: 1/(c d^2) as in the slides, not 1/(c d)");
+    laws();
+  }
+
+  // The spec-wide law is the point light's (else the spot's); a positional light whose members
+  // call for another law gets it in its own "conventions".
+  void laws() {
+    const auto& law = e_.law;
+    std::string wide = law.count(LightKind::Point) ? law.at(LightKind::Point)
+                       : law.count(LightKind::Spot) ? law.at(LightKind::Spot)
+                                                    : "inverse_c_d2";
+    // No positional light with attenuation members at all: the slides' law, its member missing.
+    if (wide == "none" && !e_.any_quadratic && !e_.any_single) wide = "inverse_c_d2";
+    d_.conv["attenuation"] = wide;
+    if (e_.any_single && !e_.any_quadratic)
+      say("attenuation", wide, "one attenuation member: 1/(c d^2) as in the slides, not 1/(c d)");
+    for (auto [kind, own] : law) {
+      if (own == wide || (own == "none" && !e_.any_quadratic && !e_.any_single)) continue;
+      d_.light_conv[kind]["attenuation"] = own;
+      const std::string who = std::string("lights.") + spec::light_kind_name(kind);
+      d_.guess(who + ".conventions.attenuation = " + own + ": " +
+               (own == "none" ? "it has no attenuation member, the other light has"
+                : own == "quadratic"
+                    ? "it has constant/linear/quadratic, the other light one attenuation member"
+                    : "it has one attenuation member, the other light constant/linear/quadratic"));
+    }
   }
 
   // ambient_attenuated, ambient_cut_by_cone, specular, light_space, ambient, final_clamp.
@@ -424,6 +446,11 @@ DraftResult draft_spec(const frontend::Reflection& reflection, const DraftOption
   if (like) d.conv = conventions_like(options.like);
   else ConventionGuesser(d, evidence, hints).run();
   d.conventions = to_conventions(d.conv);
+  for (const auto& [kind, own] : d.light_conv) {
+    ordered_json merged = d.conv;
+    for (auto it = own.begin(); it != own.end(); ++it) merged[it.key()] = it.value();
+    d.light_conventions[kind] = to_conventions(merged);
+  }
   if (!d.conventions.global_ambient) d.global_ambient = nullptr;
   if (d.global_ambient) d.global_ambient->used = true;
 

@@ -215,7 +215,7 @@ void write_light_count(DraftState& d, LightKind kind, const std::string& path, o
 // member of the other attenuation law or a global ambient would have served.
 ordered_json light_members(DraftState& d, LightCandidate& l, LightKind kind,
                            const std::string& path, std::set<const Member*>& used) {
-  const spec::Conventions& conventions = d.conventions;
+  const spec::Conventions& conventions = d.conventions_for(kind);
   ordered_json members = ordered_json::object();
   for (const auto& r : spec::required_members(kind, conventions)) {
     auto m = l.members.by_semantic.find(r.semantic);
@@ -258,6 +258,7 @@ ordered_json light_entry(DraftState& d, LightCandidate& l, LightKind kind) {
   ordered["name"] = lj["name"];
   if (lj.contains("array")) ordered["array"] = lj["array"];
   ordered["members"] = lj["members"];
+  if (auto c = d.light_conv.find(kind); c != d.light_conv.end()) ordered["conventions"] = c->second;
   for (const auto& mem : l.group->members) {
     if (used.count(&mem)) continue;
     auto mm = l.members.mismatch.find(mem.name);

@@ -39,12 +39,13 @@ glm::dvec3 diffuse_specular(const Scene& s, const glm::dvec3& n, const glm::dvec
   return add(scale(mul(h(m.diffuse), h(ld)), ndotl), scale(mul(h(m.specular), h(ls)), spec));
 }
 
-double attenuation(const Conventions& c, double coefficient, double k_c, double k_l, double k_q,
+double attenuation(const LightLaw& law, double coefficient, double k_c, double k_l, double k_q,
                    double d) {
-  switch (c.attenuation) {
+  switch (law.attenuation) {
     case AttenuationLaw::kInverseCD: return h(1.0 / h(h(coefficient) * d));
     case AttenuationLaw::kQuadratic:
       return h(1.0 / h(h(h(k_c) + h(h(k_l) * d)) + h(h(k_q) * h(d * d))));
+    case AttenuationLaw::kNone: return 1.0;
     case AttenuationLaw::kInverseCD2: break;
   }
   return h(1.0 / h(h(h(coefficient) * d) * d));
@@ -52,12 +53,12 @@ double attenuation(const Conventions& c, double coefficient, double k_c, double 
 
 // l = (pos − p)/d and the attenuation at d = length(pos − p), for a point or a spot light.
 template <typename Light>
-std::pair<glm::dvec3, double> toward(const Conventions& c, const Light& light,
+std::pair<glm::dvec3, double> toward(const LightLaw& law, const Light& light,
                                      const glm::dvec3& p) {
   const glm::dvec3 to = sub(h(light.pos), p);
   const double d = length(to);
   return {scale(to, h(1.0 / d)),
-          attenuation(c, light.attenuation, light.constant, light.linear, light.quadratic, d)};
+          attenuation(law, light.attenuation, light.constant, light.linear, light.quadratic, d)};
 }
 
 }  // namespace
@@ -90,14 +91,15 @@ glm::dvec3 shade_half(const Scene& scene, const Surface& surface) {
   }
   for (const PointLight& pl : scene.point_lights) {
     if (!pl.on) continue;
-    const auto [l, att] = toward(c, pl, p);
+    const auto [l, att] = toward(c.point, pl, p);
     const glm::dvec3 ambient = mul(ka, h(pl.ambient));
-    if (!c.global_ambient) total = add(total, c.ambient_attenuated ? scale(ambient, att) : ambient);
+    if (!c.global_ambient)
+      total = add(total, c.point.ambient_attenuated ? scale(ambient, att) : ambient);
     total = add(total, scale(diffuse_specular(scene, n, l, v, pl.diffuse, pl.specular), att));
   }
   for (const SpotLight& sl : scene.spot_lights) {
     if (!sl.on) continue;
-    const auto [l, att] = toward(c, sl, p);
+    const auto [l, att] = toward(c.spot, sl, p);
     const double cosine = dot(normalize(h(sl.dir)), -l);
     // In or out by the exact cosine: the note is about the arithmetic, not the cone's edge.
     const double exact_cos = glm::dot(glm::normalize(sl.dir), -glm::normalize(sl.pos - surface.p));
@@ -109,7 +111,7 @@ glm::dvec3 shade_half(const Scene& scene, const Surface& surface) {
       factor = sl.has_exponent ? hpow(std::max(cosine, 0.0), h(sl.exponent)) : 1.0;
     }
     glm::dvec3 ambient = mul(ka, h(sl.ambient));
-    if (c.ambient_attenuated) ambient = scale(ambient, att);
+    if (c.spot.ambient_attenuated) ambient = scale(ambient, att);
     if (c.ambient_in_cone) ambient = scale(ambient, factor);
     if (!c.global_ambient) total = add(total, ambient);
     total = add(total,

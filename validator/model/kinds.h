@@ -14,6 +14,7 @@ enum class AttenuationLaw {
   kInverseCD2,  // 1/(c·d²) (the slides)
   kInverseCD,   // 1/(c·d)
   kQuadratic,   // 1/(k_c + k_l·d + k_q·d²) (OpenGL's fixed function, most tutorials)
+  kNone,        // no attenuation: the factor is 1 (a light whose shader never divides by d)
 };
 
 // How the host gives the spot cone's angles (specs' "cutoff_units"), which decides what a shader

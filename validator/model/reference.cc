@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 namespace fiatlux::model {
 namespace {
@@ -97,17 +98,39 @@ bool uses_half_vector(const Conventions& conv, const Variant& variant) {
                                                      : variant.has(D::kBlinnPhong);
 }
 
+namespace {
+
+// The deviations of the attenuation under one light's law; nullopt for every other deviation.
+std::optional<bool> law_deviation_applies(Deviation d, const LightLaw& law) {
+  const bool attenuated = law.attenuation != AttenuationLaw::kNone;
+  switch (d) {
+    case D::kAttenuationMissing: return attenuated;
+    case D::kAttenuationLinear:
+      return attenuated && law.attenuation != AttenuationLaw::kInverseCD;
+    case D::kAttenuationSquared: return law.attenuation == AttenuationLaw::kInverseCD;
+    case D::kAttenuationTermsSwapped: return law.attenuation == AttenuationLaw::kQuadratic;
+    case D::kAttenuationOnAmbient: return attenuated && !law.ambient_attenuated;
+    case D::kAmbientNotAttenuated: return attenuated && law.ambient_attenuated;
+    default: return std::nullopt;
+  }
+}
+
+}  // namespace
+
+bool deviation_applies(Deviation d, const Conventions& conv, LightKind kind) {
+  if (auto a = law_deviation_applies(d, conv.law(kind)))
+    return kind != LightKind::Directional && *a;
+  return deviation_applies(d, conv);
+}
+
 bool deviation_applies(Deviation d, const Conventions& conv) {
+  if (law_deviation_applies(d, conv.point))
+    return *law_deviation_applies(d, conv.point) || *law_deviation_applies(d, conv.spot);
   const bool hard = !conv.smooth_cone;
   switch (d) {
     case D::kBlinnPhong: return conv.specular == SpecularModel::kPhong;
     case D::kPhongInsteadOfBlinn: return conv.specular == SpecularModel::kBlinnPhong;
     case D::kReflectWrongSign: return conv.specular == SpecularModel::kPhong;
-    case D::kAttenuationLinear: return conv.attenuation != AttenuationLaw::kInverseCD;
-    case D::kAttenuationSquared: return conv.attenuation == AttenuationLaw::kInverseCD;
-    case D::kAttenuationTermsSwapped: return conv.attenuation == AttenuationLaw::kQuadratic;
-    case D::kAttenuationOnAmbient: return !conv.ambient_attenuated;
-    case D::kAmbientNotAttenuated: return conv.ambient_attenuated;
     case D::kCutoffCosine:
     case D::kCutoffDegrees:
     case D::kConeInverted:
@@ -161,9 +184,9 @@ double ambient_attenuation_factor(double c, double d, const Variant& variant) {
   return variant.has(D::kAttenuationOnAmbient) ? attenuation_law(c, d, variant) : 1.0;
 }
 
-double attenuation_law(const Conventions& conv, const Attenuation& k, double d,
+double attenuation_law(const LightLaw& law, const Attenuation& k, double d,
                        const Variant& variant) {
-  switch (conv.attenuation) {
+  switch (law.attenuation) {
     case AttenuationLaw::kInverseCD2:
       return variant.has(D::kAttenuationLinear) ? 1.0 / (k.c * d) : 1.0 / (k.c * d * d);
     case AttenuationLaw::kInverseCD:
@@ -174,20 +197,21 @@ double attenuation_law(const Conventions& conv, const Attenuation& k, double d,
       const double d2 = variant.has(D::kAttenuationLinear) ? d : d * d;
       return 1.0 / (k.k_c + lin * d + quad * d2);
     }
+    case AttenuationLaw::kNone: return 1.0;
   }
   return 1.0;
 }
 
-double attenuation_factor(const Conventions& conv, const Attenuation& k, double d,
+double attenuation_factor(const LightLaw& law, const Attenuation& k, double d,
                           const Variant& variant) {
-  return variant.has(D::kAttenuationMissing) ? 1.0 : attenuation_law(conv, k, d, variant);
+  return variant.has(D::kAttenuationMissing) ? 1.0 : attenuation_law(law, k, d, variant);
 }
 
-double ambient_attenuation_factor(const Conventions& conv, const Attenuation& k, double d,
+double ambient_attenuation_factor(const LightLaw& law, const Attenuation& k, double d,
                                   const Variant& variant) {
-  const bool attenuated = conv.ambient_attenuated ? !variant.has(D::kAmbientNotAttenuated)
-                                                  : variant.has(D::kAttenuationOnAmbient);
-  return attenuated ? attenuation_law(conv, k, d, variant) : 1.0;
+  const bool attenuated = law.ambient_attenuated ? !variant.has(D::kAmbientNotAttenuated)
+                                                 : variant.has(D::kAttenuationOnAmbient);
+  return attenuated ? attenuation_law(law, k, d, variant) : 1.0;
 }
 
 SpotCone spot_cone(const Conventions& conv, const SpotLight& light, const glm::dvec3& l,
@@ -280,8 +304,8 @@ Shading shade(const Scene& scene, const Surface& surface, const Variant& variant
     t.l = point_light_vector(light.pos, surface.p);
     t.distance = light_distance(light.pos, surface.p);
     const Attenuation k{light.attenuation, light.constant, light.linear, light.quadratic};
-    t.attenuation = attenuation_factor(conv, k, t.distance, variant);
-    t.ambient_attenuation = ambient_attenuation_factor(conv, k, t.distance, variant);
+    t.attenuation = attenuation_factor(conv.point, k, t.distance, variant);
+    t.ambient_attenuation = ambient_attenuation_factor(conv.point, k, t.distance, variant);
     shade_common(conv, m, out.n, out.v, light.ambient, light.diffuse, light.specular, variant, t);
     out.lights.push_back(t);
   }
@@ -294,8 +318,8 @@ Shading shade(const Scene& scene, const Surface& surface, const Variant& variant
     t.l = point_light_vector(light.pos, surface.p);
     t.distance = light_distance(light.pos, surface.p);
     const Attenuation k{light.attenuation, light.constant, light.linear, light.quadratic};
-    t.attenuation = attenuation_factor(conv, k, t.distance, variant);
-    t.ambient_attenuation = ambient_attenuation_factor(conv, k, t.distance, variant);
+    t.attenuation = attenuation_factor(conv.spot, k, t.distance, variant);
+    t.ambient_attenuation = ambient_attenuation_factor(conv.spot, k, t.distance, variant);
     t.cone = spot_cone(conv, light, t.l, variant);
     shade_common(conv, m, out.n, out.v, light.ambient, light.diffuse, light.specular, variant, t);
     out.lights.push_back(t);

@@ -103,18 +103,19 @@ struct Attenuation {
   double c = 1.0;
   double k_c = 1.0, k_l = 0.0, k_q = 0.0;
 };
-// The law under the spec's conventions (scene.h):
+// The law of one light (scene.h's LightLaw, from the spec's conventions or the light's own):
 //   kInverseCD2  1/(c·d²); 1/(c·d) under kAttenuationLinear
 //   kInverseCD   1/(c·d);  1/(c·d²) under kAttenuationSquared
 //   kQuadratic   1/(k_c + k_l·d + k_q·d²); k_q·d under kAttenuationLinear; k_l, k_q swapped
 //                under kAttenuationTermsSwapped
-double attenuation_law(const Conventions& conv, const Attenuation& k, double d,
+//   kNone        1, whatever the variant: the light has no attenuation to get wrong
+double attenuation_law(const LightLaw& law, const Attenuation& k, double d,
                        const Variant& variant = {});
-double attenuation_factor(const Conventions& conv, const Attenuation& k, double d,
+double attenuation_factor(const LightLaw& law, const Attenuation& k, double d,
                           const Variant& variant = {});
-// On the ambient term: the law when the spec attenuates the ambient (Conventions::
+// On the ambient term: the law when the light attenuates its ambient (LightLaw::
 // ambient_attenuated) unless kAmbientNotAttenuated; otherwise 1 unless kAttenuationOnAmbient.
-double ambient_attenuation_factor(const Conventions& conv, const Attenuation& k, double d,
+double ambient_attenuation_factor(const LightLaw& law, const Attenuation& k, double d,
                                   const Variant& variant = {});
 
 // Whether the specular cosine is n·h: the spec's model (Conventions::specular), swapped by
@@ -122,8 +123,11 @@ double ambient_attenuation_factor(const Conventions& conv, const Attenuation& k,
 bool uses_half_vector(const Conventions& conv, const Variant& variant);
 
 // Whether a deviation can occur under these conventions (e.g. kAttenuationTermsSwapped needs the
-// quadratic law); the catalogue of mistakes offers only those that can.
+// quadratic law); the catalogue of mistakes offers only those that can. A deviation of the
+// attenuation can occur when some positional light's law has it (the point's or the spot's); the
+// second form asks of one kind of light only (none of them for a directional light).
 bool deviation_applies(Deviation d, const Conventions& conv);
+bool deviation_applies(Deviation d, const Conventions& conv, LightKind kind);
 
 // The spot cone for light vector l. Exact model: cos_angle = ŝ·(−l) with ŝ = normalize(axis),
 // angle = acos(cos_angle) (cos_angle clamped to [−1, 1] first, to absorb double rounding), in the

@@ -23,20 +23,37 @@ enum class SpecularModel {
   kPhong,       // max(0, r·v)^α, r = reflect(−l, n)
   kBlinnPhong,  // max(0, n·h)^α, h = normalize(l + v)
 };
-struct Conventions {
+// What a positional light's falloff follows (a spec's per-light "conventions" may give the point
+// and the spot light different ones).
+struct LightLaw {
   AttenuationLaw attenuation = AttenuationLaw::kInverseCD2;
+  bool ambient_attenuated = false;  // the attenuation multiplies the ambient term too
+
+  friend bool operator==(const LightLaw&, const LightLaw&) = default;
+};
+struct Conventions {
+  // Each positional kind's law; a directional light has none.
+  LightLaw point, spot;
   SpecularModel specular = SpecularModel::kPhong;
   CutoffUnits cutoff_units = CutoffUnits::kRadians;
   // Hard cone: in when acos(ŝ·(−l)) ≤ cutoff. Smooth: the factor ramps from 1 at the inner cutoff
   // to 0 at the outer one, clamp((ŝ·(−l) − cos outer)/(cos inner − cos outer), 0, 1).
   bool smooth_cone = false;
-  bool ambient_attenuated = false;  // the attenuation multiplies the ambient term too
   bool ambient_in_cone = false;     // the spot factor multiplies the ambient term too
   // One ambient light for the scene (Scene::global_ambient), none per light.
   bool global_ambient = false;
   // The shader lights in view space: the formula is the same (the view matrix is rigid), but
   // positions are relative to the eye, which the tolerance must know.
   bool view_space = false;
+
+  // The law of a kind of light (the point's for a directional light, which never reads it).
+  const LightLaw& law(LightKind kind) const { return kind == LightKind::Spot ? spot : point; }
+  // Whether some positional light follows `law` (or, for ambient_attenuated, attenuates its
+  // ambient): what a mistake of the law needs to be possible at all.
+  bool some_law(AttenuationLaw a) const { return point.attenuation == a || spot.attenuation == a; }
+  // One law for every light, as a spec without per-light conventions has.
+  void set_attenuation(AttenuationLaw a) { point.attenuation = spot.attenuation = a; }
+  void set_ambient_attenuated(bool b) { point.ambient_attenuated = spot.ambient_attenuated = b; }
 
   friend bool operator==(const Conventions&, const Conventions&) = default;
 };

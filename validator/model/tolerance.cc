@@ -56,10 +56,11 @@ double uniform_direction_error(const ToleranceConfig& cfg) {
 // plus (7 + p)u for the roundings (header). 1/(k_c + a·d + b·d^q): the denominator moves by
 // (|a| + q·|b|·d^(q−1))·E, plus 3u of its magnitude for the products and sums, then 3u for the
 // coefficients' rounding and the division.
-double law_relative_error(const Conventions& conv, const Attenuation& k, double e, double d,
+double law_relative_error(const LightLaw& law, const Attenuation& k, double e, double d,
                           const Variant& variant) {
+  if (law.attenuation == AttenuationLaw::kNone) return 0.0;  // the factor is exactly 1
   if (!(d > 0.0)) return kInf;
-  if (conv.attenuation == AttenuationLaw::kQuadratic) {
+  if (law.attenuation == AttenuationLaw::kQuadratic) {
     double a = k.k_l, b = k.k_q;
     if (variant.has(D::kAttenuationTermsSwapped)) std::swap(a, b);
     const double q = variant.has(D::kAttenuationLinear) ? 1.0 : 2.0;
@@ -70,7 +71,7 @@ double law_relative_error(const Conventions& conv, const Attenuation& k, double 
                std::abs(den) +
            6.0 * kU;
   }
-  const bool squared = conv.attenuation == AttenuationLaw::kInverseCD2
+  const bool squared = law.attenuation == AttenuationLaw::kInverseCD2
                            ? !variant.has(D::kAttenuationLinear)
                            : variant.has(D::kAttenuationSquared);
   return squared ? 2.0 * e / d + 9.0 * kU : e / d + 8.0 * kU;
@@ -206,10 +207,12 @@ LightErrors light_inputs(const Frame& f, const LightTerms& t) {
   const Conventions& conv = f.conv;
   LightErrors e;
   e.dl = uniform_direction_error(cfg);
+  const LightLaw& law = conv.law(t.kind);
   auto from_position = [&](const glm::dvec3& pos, const Attenuation& k) {
     e.dl = direction_error(pos - f.origin, f.p_shader, cfg);
-    const bool defined = conv.attenuation == AttenuationLaw::kQuadratic || k.c > 0.0;
-    e.rel_law = law_relative_error(conv, k, difference_error(pos - f.origin, f.p_shader, cfg),
+    const bool defined = law.attenuation == AttenuationLaw::kQuadratic ||
+                         law.attenuation == AttenuationLaw::kNone || k.c > 0.0;
+    e.rel_law = law_relative_error(law, k, difference_error(pos - f.origin, f.p_shader, cfg),
                                    t.distance, f.variant) +
                 (defined ? 0.0 : kInf);
   };
@@ -255,8 +258,9 @@ void attenuation_errors(const Frame& f, const LightTerms& t, LightErrors& e) {
                ? 0.0
                : e.att * e.rel_law;
   e.aatt = t.ambient_attenuation;
-  const bool ambient_attenuated = f.conv.ambient_attenuated ? !variant.has(D::kAmbientNotAttenuated)
-                                                            : variant.has(D::kAttenuationOnAmbient);
+  const bool ambient_attenuated = f.conv.law(t.kind).ambient_attenuated
+                                      ? !variant.has(D::kAmbientNotAttenuated)
+                                      : variant.has(D::kAttenuationOnAmbient);
   e.daatt = (t.kind != LightKind::Directional && ambient_attenuated) ? e.aatt * e.rel_law : 0.0;
 }
 

@@ -53,19 +53,21 @@ const char* attenuation_law_name(model::AttenuationLaw law) {
     case model::AttenuationLaw::kInverseCD2: return "inverse_c_d2";
     case model::AttenuationLaw::kInverseCD: return "inverse_c_d";
     case model::AttenuationLaw::kQuadratic: return "quadratic";
+    case model::AttenuationLaw::kNone: return "none";
   }
   return "inverse_c_d2";
 }
 
 std::optional<model::AttenuationLaw> parse_attenuation_law(const std::string& name) {
   for (auto law : {model::AttenuationLaw::kInverseCD2, model::AttenuationLaw::kInverseCD,
-                   model::AttenuationLaw::kQuadratic})
+                   model::AttenuationLaw::kQuadratic, model::AttenuationLaw::kNone})
     if (name == attenuation_law_name(law)) return law;
   return std::nullopt;
 }
 
 const std::vector<std::string>& attenuation_law_names() {
-  static const std::vector<std::string> names = {"inverse_c_d2", "inverse_c_d", "quadratic"};
+  static const std::vector<std::string> names = {"inverse_c_d2", "inverse_c_d", "quadratic",
+                                                 "none"};
   return names;
 }
 
@@ -98,6 +100,11 @@ const Light* Spec::light(LightKind kind) const {
   return nullptr;
 }
 
+const Conventions& Spec::conventions_for(LightKind kind) const {
+  const Light* l = light(kind);
+  return l && l->conventions ? *l->conventions : conventions;
+}
+
 const std::vector<RequiredMember>& required_material_members() {
   static const std::vector<RequiredMember> m = {{"ambient", GlslType::Vec3},
                                                 {"diffuse", GlslType::Vec3},
@@ -119,7 +126,7 @@ std::vector<RequiredMember> required_members(LightKind kind, const Conventions& 
   if (!c.global_ambient) m.push_back({"ambient", GlslType::Vec3});
   m.push_back({"diffuse", GlslType::Vec3});
   m.push_back({"specular", GlslType::Vec3});
-  if (kind != LightKind::Directional) {
+  if (kind != LightKind::Directional && c.attenuation_law != model::AttenuationLaw::kNone) {
     if (c.attenuation_law == model::AttenuationLaw::kQuadratic) {
       for (const char* k : {"constant", "linear", "quadratic"}) m.push_back({k, GlslType::Float});
     } else {

@@ -71,10 +71,6 @@ struct StructUniform {
 using LightKind = model::LightKind;
 const char* light_kind_name(LightKind k);  // "directional", "point", "spot"
 
-struct Light {
-  LightKind kind = LightKind::Directional;
-  StructUniform uniform;
-};
 
 // The model's conventions (docs/MODEL.md "Conventions"; docs/CONVENTIONS.md lists every option and
 // what it changes); the defaults are the CSE 167 slides'.
@@ -82,7 +78,7 @@ struct Light {
 using CutoffUnits = model::CutoffUnits;
 const char* cutoff_units_name(CutoffUnits u);  // "radians", "degrees", "cosine"
 std::optional<CutoffUnits> parse_cutoff_units(const std::string& name);  // nullopt: unknown
-// The attenuation laws by their spec names ("inverse_c_d2", "inverse_c_d", "quadratic"), the law
+// The attenuation laws by their spec names ("inverse_c_d2", "inverse_c_d", "quadratic", "none"), the law
 // itself the model's (model/kinds.h).
 const char* attenuation_law_name(model::AttenuationLaw law);
 std::optional<model::AttenuationLaw> parse_attenuation_law(
@@ -95,7 +91,8 @@ struct Conventions {
   bool cutoff_is_half_angle = true;
   bool smooth_cone = false;  // "cone": "smooth": inner cutoff + outer_cutoff, clamped ramp
   // The attenuation law, read once by the loader; `attenuation` is the same law by its spec name
-  // ("inverse_c_d2": 1/(c·d²); "inverse_c_d"; "quadratic"), for code that compares names.
+  // ("inverse_c_d2": 1/(c·d²); "inverse_c_d"; "quadratic"; "none": no attenuation), for code that
+  // compares names.
   // set_attenuation sets the two together.
   model::AttenuationLaw attenuation_law = model::AttenuationLaw::kInverseCD2;
   std::string attenuation = "inverse_c_d2";
@@ -109,6 +106,18 @@ struct Conventions {
   bool lights_in_view_space = false;  // "light_space": "view": positions and directions × view
   bool blinn_phong = false;           // "specular": "blinn_phong": n·h, not r·v
   bool global_ambient = false;        // "ambient": "global": one L_a (Spec::global_ambient)
+};
+
+// A point or spot light in the spec (at most one per kind). Its own "conventions" object
+// overrides the spec-wide keys that concern it ("attenuation", "ambient_attenuated"; a spot's
+// "cone", "cutoff_units", "ambient_cut_by_cone" too): `conventions` then holds the spec's
+// conventions with those overrides, and Spec::conventions_for gives it. The cone keys concern the
+// spot only, so the loader also writes a spot's own into the spec-wide conventions.
+struct Light {
+  LightKind kind = LightKind::Directional;
+  StructUniform uniform;
+  std::optional<Conventions> conventions;  // set when the light has its own
+  std::vector<std::string> own_conventions;  // the keys it overrides, in the spec's spelling
 };
 
 // Feeds the per-sample error bound (validator/model/tolerance.h documents the rule).
@@ -206,6 +215,8 @@ struct Spec {
   const Field* attribute(const std::string& semantic) const;
   const Field* transform(const std::string& semantic) const;
   const Light* light(LightKind kind) const;
+  // The conventions a light of the kind follows: its own, else the spec-wide ones.
+  const Conventions& conventions_for(LightKind kind) const;
 };
 
 // The member semantics each struct must define (and the GLSL type the model needs for each), under

@@ -425,11 +425,13 @@ class Loader {
     return f;
   }
 
+  // `allow_array`: a light, which may also carry its own "conventions" (read by lights()) and
+  // whose members follow `conventions`.
   Status struct_uniform(const json& j, const std::string& ptr,
                         const std::vector<RequiredMember>& required, StructUniform& out,
-                        bool allow_array) {
+                        bool allow_array, const Conventions* conventions = nullptr) {
     std::vector<std::string> keys = {"name", "members"};
-    if (allow_array) keys.push_back("array");
+    if (allow_array) keys.insert(keys.end(), {"array", "conventions"});
     if (auto s = r_.check_keys(j, ptr, keys, {"members"}); !s) return s;
     out.where = r_.value_location(ptr);
     if (j.contains("name")) {  // without one, flat: each member a top-level uniform of its name
@@ -455,7 +457,9 @@ class Loader {
       if (!m.optional) needed.push_back(m.semantic);
     if (auto s = r_.check_keys(members, mptr, semantics, needed); !s) {
       Error e = s.error();
-      if (std::string why = convention_reason(spec_.conventions, e.message); !why.empty())
+      if (std::string why =
+              convention_reason(conventions ? *conventions : spec_.conventions, e.message);
+          !why.empty())
         e.hint = why + (e.hint.empty() ? "" : "; " + e.hint);
       return e;
     }
@@ -506,14 +510,38 @@ class Loader {
       if (!j.contains(key)) continue;
       Light light;
       light.kind = kind;
-      if (auto s = struct_uniform(j.at(key), SpecReader::child(ptr, key),
-                                  required_members(kind, spec_.conventions), light.uniform,
-                                  /*allow_array=*/true);
+      const std::string lp = SpecReader::child(ptr, key);
+      if (j.at(key).is_object() && j.at(key).contains("conventions")) {
+        if (auto s = load_light_conventions(r_, j.at(key).at("conventions"),
+                                            SpecReader::child(lp, "conventions"), spec_, light);
+            !s)
+          return s;
+      }
+      const Conventions& c = light.conventions ? *light.conventions : spec_.conventions;
+      if (auto s = struct_uniform(j.at(key), lp, required_members(kind, c), light.uniform,
+                                  /*allow_array=*/true, &c);
           !s)
         return s;
       spec_.lights.push_back(std::move(light));
     }
+    lift_spot_cone();
     return ok_status();
+  }
+
+  // The cone keys concern the spot alone: a spot's own are the spec's, so that every reader of
+  // the spec-wide cone (the harness's cutoff encoding, the model) sees the spot's.
+  void lift_spot_cone() {
+    const Light* spot = spec_.light(LightKind::Spot);
+    if (!spot || !spot->conventions) return;
+    const Conventions& own = *spot->conventions;
+    auto lift = [&](Conventions& c) {
+      c.smooth_cone = own.smooth_cone;
+      c.cutoff_units = own.cutoff_units;
+      c.ambient_cut_by_cone = own.ambient_cut_by_cone;
+    };
+    lift(spec_.conventions);
+    for (auto& l : spec_.lights)
+      if (l.conventions) lift(*l.conventions);
   }
 
   const SpecReader& r_;

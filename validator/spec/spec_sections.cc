@@ -31,6 +31,10 @@ std::string convention_reason(const Conventions& c, const std::string& message) 
     return message.find(std::string("key \"") + key + "\"") != std::string::npos;
   };
   const bool quadratic = c.attenuation_law == model::AttenuationLaw::kQuadratic;
+  const bool none = c.attenuation_law == model::AttenuationLaw::kNone;
+  if (none && (about("attenuation") || about("constant") || about("linear") ||
+               about("quadratic")))
+    return "the light's \"attenuation\": \"none\" law has no attenuation members";
   if (about("ambient") && c.global_ambient)
     return "with \"ambient\": \"global\" in the conventions the lights have no ambient "
            "member: the top-level \"global_ambient\" uniform holds it";
@@ -46,15 +50,19 @@ std::string convention_reason(const Conventions& c, const std::string& message) 
   return "";
 }
 
-Status load_conventions(const SpecReader& r, const json& j, const std::string& ptr, Spec& spec) {
-  if (auto s = r.check_keys(j, ptr,
-                            {"directional_dir", "spot_dir", "cutoff_units", "cutoff", "cone",
-                             "attenuation", "ambient_attenuated", "ambient_cut_by_cone",
-                             "final_clamp", "light_space", "specular", "ambient"},
-                            {});
-      !s)
-    return s;
-  auto& c = spec.conventions;
+namespace {
+
+const std::vector<std::string>& convention_keys() {
+  static const std::vector<std::string> k = {
+      "directional_dir",    "spot_dir",    "cutoff_units", "cutoff",   "cone",    "attenuation",
+      "ambient_attenuated", "ambient_cut_by_cone", "final_clamp", "light_space", "specular",
+      "ambient"};
+  return k;
+}
+
+// Reads the keys of a conventions object that are present into `c` (the keys checked already).
+Status read_conventions(const SpecReader& r, const json& j, const std::string& ptr,
+                        Conventions& c) {
   auto choice = [&](const char* key, std::vector<std::string> choices, auto&& apply) -> Status {
     if (!j.contains(key)) return ok_status();
     auto v = r.get_choice(j, ptr, key, choices);
@@ -104,6 +112,50 @@ Status load_conventions(const SpecReader& r, const json& j, const std::string& p
     if (!b) return b.error();
     *dest = *b;
   }
+  return ok_status();
+}
+
+}  // namespace
+
+Status load_conventions(const SpecReader& r, const json& j, const std::string& ptr, Spec& spec) {
+  if (auto s = r.check_keys(j, ptr, convention_keys(), {}); !s) return s;
+  return read_conventions(r, j, ptr, spec.conventions);
+}
+
+const std::vector<std::string>& light_convention_keys(LightKind kind) {
+  static const std::vector<std::string> none, point = {"attenuation", "ambient_attenuated"},
+                                              spot = {"attenuation", "ambient_attenuated", "cone",
+                                                      "cutoff_units", "ambient_cut_by_cone"};
+  return kind == LightKind::Spot ? spot : kind == LightKind::Point ? point : none;
+}
+
+Status load_light_conventions(const SpecReader& r, const json& j, const std::string& ptr,
+                              const Spec& spec, Light& light) {
+  const auto& allowed = light_convention_keys(light.kind);
+  if (allowed.empty())
+    return r.error_at(ptr, "a directional light has no conventions of its own",
+                      "a directional light is neither attenuated nor cut by a cone: set the "
+                      "spec-wide \"conventions\" instead");
+  if (auto s = r.expect_object(j, ptr); !s) return s;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const auto& all = convention_keys();
+    const bool spec_wide = std::find(all.begin(), all.end(), it.key()) != all.end();
+    if (!spec_wide || std::find(allowed.begin(), allowed.end(), it.key()) != allowed.end())
+      continue;
+    std::string list;
+    for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
+    return make_error(ErrorKind::Input,
+                      "\"" + it.key() + "\" is one convention for every light, not a " +
+                          light_kind_name(light.kind) + " light's own",
+                      r.key_location(SpecReader::child(ptr, it.key())),
+                      "set it in the spec-wide \"conventions\"; a " +
+                          std::string(light_kind_name(light.kind)) + " light's own may set " + list);
+  }
+  if (auto s = r.check_keys(j, ptr, allowed, {}); !s) return s;
+  Conventions c = spec.conventions;
+  if (auto s = read_conventions(r, j, ptr, c); !s) return s;
+  for (auto it = j.begin(); it != j.end(); ++it) light.own_conventions.push_back(it.key());
+  light.conventions = c;
   return ok_status();
 }
 

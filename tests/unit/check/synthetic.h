@@ -36,11 +36,11 @@ inline std::vector<std::pair<std::string, model::Conventions>> convention_sets()
   c.specular = model::SpecularModel::kBlinnPhong;
   out.emplace_back("blinn_phong", c);
   c = {};
-  c.attenuation = model::AttenuationLaw::kQuadratic;
-  c.ambient_attenuated = true;
+  c.set_attenuation(model::AttenuationLaw::kQuadratic);
+  c.set_ambient_attenuated(true);
   out.emplace_back("quadratic+ambient_attenuated", c);
   c = {};
-  c.attenuation = model::AttenuationLaw::kInverseCD;
+  c.set_attenuation(model::AttenuationLaw::kInverseCD);
   out.emplace_back("inverse_c_d", c);
   c = {};
   c.cutoff_units = model::CutoffUnits::kDegrees;
@@ -54,6 +54,17 @@ inline std::vector<std::pair<std::string, model::Conventions>> convention_sets()
   c.ambient_in_cone = true;
   c.global_ambient = true;
   out.emplace_back("smooth+global_ambient", c);
+  // Laws per light: the point light's quadratic with its ambient attenuated, the spot's none
+  // under a smooth cone in cosines.
+  c = {};
+  c.point = {model::AttenuationLaw::kQuadratic, true};
+  c.spot = {model::AttenuationLaw::kNone, false};
+  c.smooth_cone = true;
+  c.cutoff_units = model::CutoffUnits::kCosine;
+  out.emplace_back("point_quadratic+spot_none", c);
+  c = {};
+  c.set_attenuation(model::AttenuationLaw::kNone);
+  out.emplace_back("none", c);
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -121,9 +122,22 @@ void check_names(const std::string& s, const std::set<std::string>& mine,
   }
 }
 
+// Whether the spec's light of the kind falls off (its own law, else the spec's, is not "none").
+bool attenuates(const spec::Spec& spec, LightKind k) {
+  return spec.light(k) && spec.conventions_for(k).attenuation_law != AttenuationLaw::kNone;
+}
+
+// The law the sentences about attenuation state: the point light's (the attenuation probes'),
+// the spot's when the point light has none.
+AttenuationLaw stated_law(const spec::Spec& spec) {
+  if (!attenuates(spec, LightKind::Point) && attenuates(spec, LightKind::Spot))
+    return spec.conventions_for(LightKind::Spot).attenuation_law;
+  return spec.conventions_for(LightKind::Point).attenuation_law;
+}
+
 void check_law(const std::string& s, const spec::Spec& spec, Kind kind,
                std::vector<std::string>& out) {
-  const auto law = spec.conventions.attenuation_law;
+  const auto law = stated_law(spec);
   const std::string mine = law_formula(law);
   for (const std::string f :
        {"1/(c d^2)", "1/(c d)", "1/(k_c + k_l d + k_q d^2)", "1/(k_c + k_l d + k_q d)"})
@@ -170,10 +184,21 @@ void check_cone(const std::string& s, const spec::Spec& spec, Kind kind,
 
 void check_ambient(const std::string& s, const spec::Spec& spec, std::vector<std::string>& out) {
   const auto& c = spec.conventions;
-  if (c.ambient_attenuated && (contains(s, "not attenuated") || contains(s, "unattenuated")))
+  // Each light that falls off attenuates its ambient by its own conventions.
+  int falling = 0, attenuated = 0;
+  for (auto k : {LightKind::Point, LightKind::Spot}) {
+    if (!attenuates(spec, k)) continue;
+    ++falling;
+    attenuated += spec.conventions_for(k).ambient_attenuated;
+  }
+  const bool all = falling > 0 && attenuated == falling, none = attenuated == 0;
+  if (all && (contains(s, "not attenuated") || contains(s, "unattenuated")))
     out.push_back("says the ambient is not attenuated; the spec attenuates it");
-  if (!c.ambient_attenuated && contains(s, "ambient") && contains(s, "attenuated like"))
+  if (none && contains(s, "ambient") && contains(s, "attenuated like"))
     out.push_back("says the ambient is attenuated; the spec does not attenuate it");
+  if (!all && !none && contains(s, "attenuated like") && !contains(s, "point light's") &&
+      !contains(s, "spot light's"))
+    out.push_back("says every ambient is attenuated; only one light's is");
   if (c.ambient_cut_by_cone && contains(s, "not cut by the spot cone"))
     out.push_back("says the ambient is not cut by the cone; the spec cuts it");
   for (size_t at = s.find("cut by the spot cone"); at != std::string::npos;
@@ -193,6 +218,9 @@ void check_options(const std::string& s, const spec::Spec& spec, const std::stri
     out.push_back("speaks of a spot light; the spec has none");
   if (!spot && !point && term != "attenuation" && contains(s, "attenuat"))
     out.push_back("speaks of attenuation; the spec has no point or spot light");
+  else if (!attenuates(spec, LightKind::Point) && !attenuates(spec, LightKind::Spot) &&
+           term != "attenuation" && contains(s, "attenuated"))
+    out.push_back("speaks of attenuation; no light of the spec falls off");
   if (kind == Kind::Description && !spec.light(LightKind::Directional) &&
       contains(s, "directional light"))
     out.push_back("speaks of a directional light; the spec has none");
@@ -232,8 +260,8 @@ std::vector<std::string> contradictions(const std::string& raw, const spec::Spec
 // Every convention the model knows, over one spec's interface.
 std::vector<spec::Conventions> every_convention(const spec::Conventions& base) {
   std::vector<spec::Conventions> out;
-  for (auto law :
-       {AttenuationLaw::kInverseCD2, AttenuationLaw::kInverseCD, AttenuationLaw::kQuadratic})
+  for (auto law : {AttenuationLaw::kInverseCD2, AttenuationLaw::kInverseCD,
+                   AttenuationLaw::kQuadratic, AttenuationLaw::kNone})
     for (bool blinn : {false, true})
       for (bool smooth : {false, true})
         for (auto units : {CutoffUnits::kRadians, CutoffUnits::kDegrees, CutoffUnits::kCosine})
@@ -253,6 +281,65 @@ std::vector<spec::Conventions> every_convention(const spec::Conventions& base) {
   return out;
 }
 
+// Per-light laws laid over a spec's conventions: each light's own law and ambient handling
+// (unset: the light keeps what the spec gives it).
+struct LightLaws {
+  std::optional<std::pair<AttenuationLaw, bool>> point, spot;
+  std::string words() const {
+    std::string w;
+    for (auto [name, l] : {std::pair{"point", point}, std::pair{"spot", spot}})
+      if (l)
+        w += std::string(", ") + name + " " + spec::attenuation_law_name(l->first) +
+             (l->second ? " with ambient" : "");
+    return w;
+  }
+};
+
+// The spec under spec-wide `c`: a light with its own conventions keeps the keys it overrides
+// (as the loader merges them), then `laws` sets a light's own law.
+spec::Spec under(const spec::Spec& loaded, const spec::Conventions& c, const LightLaws& laws) {
+  spec::Spec s = loaded;
+  s.conventions = c;
+  for (auto& l : s.lights) {
+    const auto& own = l.kind == LightKind::Point ? laws.point : laws.spot;
+    if (!l.conventions && !own) continue;
+    spec::Conventions merged = c;
+    if (l.conventions) {
+      for (const auto& key : l.own_conventions) {
+        if (key == "attenuation") merged.set_attenuation(l.conventions->attenuation_law);
+        if (key == "ambient_attenuated") merged.ambient_attenuated = l.conventions->ambient_attenuated;
+      }
+    }
+    if (own) {
+      merged.set_attenuation(own->first);
+      merged.ambient_attenuated = own->second;
+    }
+    l.conventions = merged;
+  }
+  return s;
+}
+
+// Every convention, then, for a spec with a point and a spot light, every pair of different laws
+// for the two (their ambient attenuated or not, each), under each cone.
+std::vector<std::pair<spec::Conventions, LightLaws>> with_laws_per_light(const spec::Spec& s) {
+  std::vector<std::pair<spec::Conventions, LightLaws>> out;
+  for (const auto& c : every_convention(s.conventions)) out.push_back({c, {}});
+  if (!s.light(LightKind::Point) || !s.light(LightKind::Spot)) return out;
+  const AttenuationLaw laws[] = {AttenuationLaw::kInverseCD2, AttenuationLaw::kInverseCD,
+                                 AttenuationLaw::kQuadratic, AttenuationLaw::kNone};
+  for (auto p : laws)
+    for (auto q : laws)
+      for (int ambient = 0; ambient < 4; ++ambient)
+        for (bool smooth : {false, true}) {
+          if (p == q && ambient != 1 && ambient != 2) continue;  // the same law: only mixed ambients
+          spec::Conventions c = s.conventions;
+          c.smooth_cone = smooth;
+          c.global_ambient = false;
+          out.push_back({c, LightLaws{{{p, (ambient & 1) != 0}}, {{q, (ambient & 2) != 0}}}});
+        }
+  return out;
+}
+
 bool rule_applies(const SubstitutionRule& r, const model::Conventions& c) {
   for (auto d : r.variant.deviations())
     if (!model::deviation_applies(d, c)) return false;
@@ -264,7 +351,7 @@ std::vector<std::tuple<std::string, std::string, Kind>> sentences(const spec::Sp
   std::vector<std::tuple<std::string, std::string, Kind>> out;
   for (const auto& id : spec::scored_term_ids())
     out.emplace_back(term_description(id, spec), id, Kind::Description);
-  const auto conv = model_conventions(spec.conventions);
+  const auto conv = model_conventions(spec);
   for (const auto& e : mistake_catalogue()) {
     if (!mistake_applies(e, conv)) continue;
     out.emplace_back(mistake_explanation(e, spec), e.term, Kind::Mistake);
@@ -294,9 +381,8 @@ TEST(Wording, EverySentenceIsTrueUnderEverySpecAndConvention) {
   for (const auto& file : files) {
     auto loaded = spec::load_spec(file);
     ASSERT_TRUE(loaded) << file << ": " << loaded.error().message;
-    for (const auto& conventions : every_convention(loaded->conventions)) {
-      spec::Spec s = *loaded;
-      s.conventions = conventions;
+    for (const auto& [conventions, laws] : with_laws_per_light(*loaded)) {
+      const spec::Spec s = under(*loaded, conventions, laws);
       const auto names = names_of(s);
       for (const auto& [text, term, kind] : sentences(s)) {
         ++checked;
@@ -308,7 +394,8 @@ TEST(Wording, EverySentenceIsTrueUnderEverySpecAndConvention) {
                           << spec::cutoff_units_name(conventions.cutoff_units)
                           << (conventions.ambient_attenuated ? ", ambient attenuated" : "")
                           << (conventions.ambient_cut_by_cone ? ", ambient in cone" : "")
-                          << (conventions.global_ambient ? ", global ambient" : "") << "): \""
+                          << (conventions.global_ambient ? ", global ambient" : "")
+                          << laws.words() << "): \""
                           << text << "\" " << why;
       }
     }

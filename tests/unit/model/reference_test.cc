@@ -232,6 +232,57 @@ TEST(Shade, SumOverLightsWithBreakdown) {
   EXPECT_EQ(s.cone.factor, 1.0);
 }
 
+// Each positional light follows its own law: the point light's quadratic 1/(k_c + k_l d + k_q d²)
+// with its ambient attenuated, the spot's none (the factor 1, whatever its coefficients).
+TEST(Shade, EachLightFollowsItsOwnLaw) {
+  Scene s = channel_scene();
+  s.conventions.point = {AttenuationLaw::kQuadratic, true};
+  s.conventions.spot = {AttenuationLaw::kNone, false};
+  s.point_lights[0].constant = 1.0;  // d = 2: 1/(1 + 0.5·2 + 0.5·4) = 1/4
+  s.point_lights[0].linear = 0.5;
+  s.point_lights[0].quadratic = 0.5;
+  s.spot_lights[0].attenuation = 0.125;  // unused under "none"
+  const Shading sh = shade(s, Surface{dvec3(0), dvec3(0, 0, 1)});
+  ASSERT_EQ(sh.lights.size(), 3u);
+  const LightTerms& p = sh.lights[1];
+  EXPECT_EQ(p.attenuation, 0.25);
+  EXPECT_EQ(p.ambient_attenuation, 0.25);
+  expect_vec_eq(dvec3(0, 0.25 * (0.125 + 0.5 + 0.25), 0), p.total());
+  const LightTerms& spot = sh.lights[2];
+  EXPECT_EQ(spot.attenuation, 1.0);
+  EXPECT_EQ(spot.ambient_attenuation, 1.0);
+  expect_vec_eq(dvec3(0, 0, 0.25 + 1 + 1), spot.total());
+  // The attenuation deviations change the point light only: the spot has nothing to get wrong.
+  for (auto d : {Deviation::kAttenuationMissing, Deviation::kAttenuationLinear,
+                 Deviation::kAttenuationTermsSwapped, Deviation::kAttenuationOnAmbient}) {
+    const Shading v = shade(s, Surface{dvec3(0), dvec3(0, 0, 1)}, Variant::of(d));
+    EXPECT_EQ(v.lights[2].attenuation, 1.0) << deviation_id(d);
+    EXPECT_EQ(v.lights[2].ambient_attenuation, 1.0) << deviation_id(d);
+  }
+  EXPECT_EQ(shade(s, Surface{dvec3(0), dvec3(0, 0, 1)},
+                  Variant::of(Deviation::kAttenuationMissing))
+                .lights[1]
+                .attenuation,
+            1.0);
+  // Which mistakes each light can have: none of the law's for the spot, the quadratic law's for
+  // the point; the conventions as a whole have those some light can have.
+  const Conventions& c = s.conventions;
+  EXPECT_FALSE(deviation_applies(Deviation::kAttenuationMissing, c, LightKind::Spot));
+  EXPECT_FALSE(deviation_applies(Deviation::kAttenuationOnAmbient, c, LightKind::Spot));
+  EXPECT_TRUE(deviation_applies(Deviation::kAttenuationTermsSwapped, c, LightKind::Point));
+  EXPECT_FALSE(deviation_applies(Deviation::kAttenuationOnAmbient, c, LightKind::Point));
+  EXPECT_TRUE(deviation_applies(Deviation::kAmbientNotAttenuated, c, LightKind::Point));
+  EXPECT_FALSE(deviation_applies(Deviation::kAttenuationMissing, c, LightKind::Directional));
+  EXPECT_TRUE(deviation_applies(Deviation::kAttenuationTermsSwapped, c));
+  EXPECT_FALSE(deviation_applies(Deviation::kAttenuationSquared, c));
+  Conventions none;
+  none.set_attenuation(AttenuationLaw::kNone);
+  for (auto d : {Deviation::kAttenuationMissing, Deviation::kAttenuationLinear,
+                 Deviation::kAttenuationSquared, Deviation::kAttenuationTermsSwapped,
+                 Deviation::kAttenuationOnAmbient, Deviation::kAmbientNotAttenuated})
+    EXPECT_FALSE(deviation_applies(d, none)) << deviation_id(d);
+}
+
 TEST(Shade, OutsideTheConeOnlyAmbientRemains) {
   Scene s = channel_scene();
   s.spot_lights[0].dir = dvec3(1, 0, 0);  // pointing sideways: the sample is 90° off axis

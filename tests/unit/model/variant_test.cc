@@ -230,16 +230,16 @@ std::vector<FlagCase> flag_cases() {
   auto blinn = [](Conventions& c) { c.specular = SpecularModel::kBlinnPhong; };
   cases.push_back({D::kPhongInsteadOfBlinn, conv(with_dir(dvec3(-0.6, 0, -0.8)), blinn),
                    conv(with_dir(dvec3(0, 0, -1)), blinn)});
-  auto amb_att = [](Conventions& c) { c.ambient_attenuated = true; };
+  auto amb_att = [](Conventions& c) { c.set_ambient_attenuated(true); };
   cases.push_back({D::kAmbientNotAttenuated, conv(with_point(dvec3(0, 0, 2), 0.5), amb_att),
                    conv(with_point(dvec3(0, 0, 2), 0.25), amb_att)});
-  auto inv_cd = [](Conventions& c) { c.attenuation = AttenuationLaw::kInverseCD; };
+  auto inv_cd = [](Conventions& c) { c.set_attenuation(AttenuationLaw::kInverseCD); };
   cases.push_back({D::kAttenuationSquared, conv(with_point(dvec3(0, 0, 2), 0.5), inv_cd),
                    conv(with_point(dvec3(0, 0, 1), 0.5), inv_cd)});
   {
     // d = 2: k_l·d + k_q·d² changes when swapped; d = 1: it is symmetric.
     auto quad = [](Sample s) {
-      s.scene.conventions.attenuation = AttenuationLaw::kQuadratic;
+      s.scene.conventions.set_attenuation(AttenuationLaw::kQuadratic);
       s.scene.point_lights[0].constant = 0.5;
       s.scene.point_lights[0].linear = 0.2;
       s.scene.point_lights[0].quadratic = 0.4;

@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
 
 #include "spec/spec.h"
 
@@ -143,6 +145,140 @@ TEST(SpecLoader, OnFlagsAreOptionalOtherMembersFollowTheConventions) {
     EXPECT_NE(r.error().hint.find("\"global_ambient\" uniform holds it"), std::string::npos)
         << r.error().hint;
   }
+}
+
+// A light's own "conventions" overrides the spec-wide keys that concern it; the others keep
+// the spec's.
+TEST(SpecLoader, ALightsOwnConventionsOverrideTheSpecs) {
+  const std::string spot_members =
+      "\"attenuation\": { \"name\": \"attenuation\", \"type\": \"float\" }\n      }\n    }\n  },";
+  auto spec = parse_spec(
+      "specs/x.json",
+      [&] {
+        std::string t = default_text();
+        // The spot: no attenuation, its member gone, a smooth cone given as cosines.
+        const auto at = t.find(spot_members);
+        EXPECT_NE(at, std::string::npos);
+        t.replace(at, spot_members.size(),
+                  "\"outer_cutoff\": { \"name\": \"outer\", \"type\": \"float\" }\n      },\n"
+                  "      \"conventions\": { \"attenuation\": \"none\", \"cone\": \"smooth\", "
+                  "\"cutoff_units\": \"cosine\" }\n    }\n  },");
+        const std::string point = "\"attenuation\": { \"name\": \"attenuation\", \"type\": "
+                                  "\"float\" }\n      }\n    },";
+        const auto p = t.find(point);
+        EXPECT_NE(p, std::string::npos);
+        t.replace(p, point.size(),
+                  "\"constant\": { \"name\": \"kc\", \"type\": \"float\" }, \"linear\": { "
+                  "\"name\": \"kl\", \"type\": \"float\" }, \"quadratic\": { \"name\": \"kq\", "
+                  "\"type\": \"float\" }\n      },\n      \"conventions\": { \"attenuation\": "
+                  "\"quadratic\", \"ambient_attenuated\": true }\n    },");
+        const std::string spot_att = ",\n        \"attenuation\": { \"name\": \"attenuation\", "
+                                     "\"type\": \"float\" },\n        \"outer_cutoff\"";
+        if (auto a = t.find(spot_att); a != std::string::npos)
+          t.replace(a, spot_att.size(), ",\n        \"outer_cutoff\"");
+        return t;
+      }());
+  ASSERT_TRUE(spec.ok()) << spec.error().format();
+  const auto& point = spec->conventions_for(LightKind::Point);
+  const auto& spot = spec->conventions_for(LightKind::Spot);
+  EXPECT_EQ(point.attenuation_law, model::AttenuationLaw::kQuadratic);
+  EXPECT_TRUE(point.ambient_attenuated);
+  EXPECT_EQ(spot.attenuation_law, model::AttenuationLaw::kNone);
+  EXPECT_FALSE(spot.ambient_attenuated);  // the spec's
+  EXPECT_TRUE(spot.smooth_cone);
+  EXPECT_EQ(spot.cutoff_units, CutoffUnits::kCosine);
+  // The spec-wide law stays the default; the spot's cone keys are the spec's.
+  EXPECT_EQ(spec->conventions.attenuation_law, model::AttenuationLaw::kInverseCD2);
+  EXPECT_EQ(&spec->conventions_for(LightKind::Directional), &spec->conventions);
+  EXPECT_TRUE(spec->conventions.smooth_cone);
+  EXPECT_EQ(spec->conventions.cutoff_units, CutoffUnits::kCosine);
+  EXPECT_EQ(spec->light(LightKind::Spot)->own_conventions,
+            (std::vector<std::string>{"attenuation", "cone", "cutoff_units"}));
+  // Each light's members follow its own law: the spot has no attenuation member.
+  EXPECT_EQ(spec->light(LightKind::Spot)->uniform.member("attenuation"), nullptr);
+  EXPECT_EQ(spec->light(LightKind::Point)->uniform.member("constant")->name, "kc");
+  const auto members = required_members(LightKind::Spot, spot);
+  for (const auto& m : members) EXPECT_STRNE(m.semantic, "attenuation");
+}
+
+TEST(SpecLoader, ALightsOwnConventionsTakeOnlyItsKeys) {
+  const std::string point_end = "\"attenuation\": { \"name\": \"attenuation\", \"type\": "
+                                "\"float\" }\n      }\n    },";
+  auto with_point = [&](const std::string& conventions) {
+    return edited(point_end, "\"attenuation\": { \"name\": \"attenuation\", \"type\": \"float\" "
+                             "}\n      },\n      \"conventions\": " +
+                                 conventions + "\n    },");
+  };
+  // A spec-wide key in a light's own: at the key, naming where it belongs.
+  auto r = parse_spec("specs/x.json", with_point("{ \"specular\": \"blinn_phong\" }"));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().where.str() + ": " + r.error().message,
+            "specs/x.json:48:24: \"specular\" is one convention for every light, not a point "
+            "light's own");
+  EXPECT_NE(r.error().hint.find("may set attenuation, ambient_attenuated"), std::string::npos)
+      << r.error().hint;
+  // A cone key on a point light, which has no cone.
+  EXPECT_EQ(error_of(with_point("{ \"cone\": \"smooth\" }")),
+            "specs/x.json:48:24: error: \"cone\" is one convention for every light, not a point "
+            "light's own");
+  // An unknown key and a bad value, at their positions.
+  EXPECT_EQ(error_of(with_point("{ \"attenuaton\": \"none\" }")),
+            "specs/x.json:48:24: error: unknown key \"attenuaton\"; did you mean \"attenuation\"?");
+  EXPECT_EQ(error_of(with_point("{ \"attenuation\": \"inverse_d\" }")).rfind(
+                "specs/x.json:48:39: error: \"attenuation\" is \"inverse_d\"", 0),
+            0u);
+  // The light's law decides its members: "none" has no attenuation member.
+  const std::string none = error_of(with_point("{ \"attenuation\": \"none\" }"));
+  EXPECT_EQ(none.rfind("specs/x.json:46:9: error: unknown key \"attenuation\"", 0), 0u) << none;
+  // A directional light has no conventions of its own.
+  EXPECT_EQ(error_of(edited("\"specular\":  { \"name\": \"specular\", \"type\": \"vec3\" }\n      }",
+                            "\"specular\":  { \"name\": \"specular\", \"type\": \"vec3\" }\n      },\n"
+                            "      \"conventions\": { \"attenuation\": \"none\" }")),
+            "specs/x.json:37:22: error: a directional light has no conventions of its own");
+}
+
+// The loader's side of tests/spec/validate_schema.py's edits of a light's own conventions: it
+// rejects what the schema rejects, at a position, and accepts what it accepts.
+TEST(SpecLoader, LightConventionsAgreeWithTheSchema) {
+  using nlohmann::json;
+  const json base = json::parse(default_text());
+  auto own = [](const char* kind, json conventions) {
+    return [=](json& s) { s["lights"][kind]["conventions"] = conventions; };
+  };
+  const std::vector<std::pair<const char*, std::function<void(json&)>>> bad = {
+      {"a spec-wide key", own("point", {{"specular", "blinn_phong"}})},
+      {"a cone key on a point light", own("point", {{"cone", "smooth"}})},
+      {"a directional light's own", own("directional", {{"attenuation", "none"}})},
+      {"none keeping its attenuation member", own("point", {{"attenuation", "none"}})},
+      {"quadratic without its coefficients", own("point", {{"attenuation", "quadratic"}})},
+      {"a smooth cone without outer_cutoff", own("spot", {{"cone", "smooth"}})},
+      {"a spec-wide none with attenuation members",
+       [](json& s) { s["conventions"]["attenuation"] = "none"; }},
+  };
+  for (const auto& [what, edit] : bad) {
+    json s = base;
+    edit(s);
+    auto r = parse_spec("specs/x.json", s.dump(2));
+    EXPECT_FALSE(r.ok()) << "the loader accepts " << what;
+    if (!r.ok()) {
+      EXPECT_GT(r.error().where.line, 0) << what << ": " << r.error().format();
+    }
+  }
+  json spot = base;
+  spot["lights"]["spot"]["members"].erase("attenuation");
+  spot["lights"]["spot"]["members"]["outer_cutoff"] = {{"name", "outer"}, {"type", "float"}};
+  spot["lights"]["spot"]["conventions"] = {
+      {"attenuation", "none"}, {"cone", "smooth"}, {"cutoff_units", "cosine"}};
+  auto r = parse_spec("specs/x.json", spot.dump(2));
+  EXPECT_TRUE(r.ok()) << r.error().format();
+  json point = base;
+  point["lights"]["point"]["members"].erase("attenuation");
+  for (const char* k : {"constant", "linear", "quadratic"})
+    point["lights"]["point"]["members"][k] = {{"name", k}, {"type", "float"}};
+  point["lights"]["point"]["conventions"] = {{"attenuation", "quadratic"},
+                                             {"ambient_attenuated", true}};
+  r = parse_spec("specs/x.json", point.dump(2));
+  EXPECT_TRUE(r.ok()) << r.error().format();
 }
 
 TEST(SpecLoader, BadTypeNameListsTheChoices) {

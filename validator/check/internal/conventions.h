@@ -8,6 +8,10 @@
 
 namespace fiatlux::check {
 
+// One set of conventions for every light.
 model::Conventions model_conventions(const spec::Conventions& conventions);
+// The spec's, each positional light's law from its own conventions (Spec::conventions_for); a
+// kind the spec lacks takes the other's law, so that "some light's law" means a light it has.
+model::Conventions model_conventions(const spec::Spec& spec);
 
 }  // namespace fiatlux::check

@@ -32,6 +32,14 @@ struct DraftState {
   Group* global_ambient = nullptr;  // a top-level vec3 taken for "ambient": "global"
   nlohmann::ordered_json conv;      // the "conventions" block, in the bundled specs' key order
   spec::Conventions conventions;    // the same, as the spec loader would read it
+  // A light whose drafted law differs from the spec-wide one: its own "conventions" object, and
+  // the conventions it then follows (the spec loader's Light::conventions).
+  std::map<spec::LightKind, nlohmann::ordered_json> light_conv;
+  std::map<spec::LightKind, spec::Conventions> light_conventions;
+  const spec::Conventions& conventions_for(spec::LightKind k) const {
+    auto it = light_conventions.find(k);
+    return it == light_conventions.end() ? conventions : it->second;
+  }
 
   void guess(std::string message, Location where = {}) {
     out.guesses.push_back({std::move(message), where});

@@ -16,6 +16,11 @@ std::string convention_reason(const Conventions& conventions, const std::string&
 
 Status load_conventions(const SpecReader& r, const nlohmann::json& j, const std::string& ptr,
                         Spec& spec);
+// The keys a light's own "conventions" may set (none for a directional light), and the reader of
+// that object: `light.conventions` becomes the spec's conventions with the light's overrides.
+const std::vector<std::string>& light_convention_keys(LightKind kind);
+Status load_light_conventions(const SpecReader& r, const nlohmann::json& j, const std::string& ptr,
+                              const Spec& spec, Light& light);
 Status load_tolerance(const SpecReader& r, const nlohmann::json& j, const std::string& ptr,
                       Spec& spec);
 Status load_variants(const SpecReader& r, const nlohmann::json& j, const std::string& ptr,
