@@ -98,7 +98,7 @@ const std::vector<SubstitutionRule>& substitution_rules() {
            "{material.shininess})"),
       rule("lit_missing", "spot", Variant::of({D::kDiffuseMissing, D::kSpecularMissing}),
            "the light adds only its ambient term: its diffuse and specular never reach the output",
-           "add the light's diffuse + specular, attenuated, to the result"),
+           "add the light's diffuse + specular{spot_attenuated} to the result"),
       rule("cone_inverted", "spot", Variant::of(D::kConeInverted),
            "your spot cone is inverted: lit outside the cutoff and dark inside it",
            "a point is in the cone when {cone_code}"),

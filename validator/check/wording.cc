@@ -248,6 +248,11 @@ const std::map<std::string, Phrase>& phrases() {
                     : std::string("1/(c d)");
        }},
       {"atten_code", [](const spec::Spec& s) { return atten_code(s); }},
+      // ", attenuated," where the spot light's law has a falloff (its own, else the spec's).
+      {"spot_attenuated",
+       [](const spec::Spec& s) {
+         return std::string(attenuates(s, LightKind::Spot) ? ", attenuated," : "");
+       }},
       {"atten_linear_code", [](const spec::Spec& s) { return atten_code(s, true); }},
       {"l_model", l_model},
       {"l_wrong",

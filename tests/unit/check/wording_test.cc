@@ -221,6 +221,8 @@ void check_options(const std::string& s, const spec::Spec& spec, const std::stri
   else if (!attenuates(spec, LightKind::Point) && !attenuates(spec, LightKind::Spot) &&
            term != "attenuation" && contains(s, "attenuated"))
     out.push_back("speaks of attenuation; no light of the spec falls off");
+  if (term == "spot" && spot && !attenuates(spec, LightKind::Spot) && contains(s, "attenuated"))
+    out.push_back("says the spot light is attenuated; its law is none");
   if (kind == Kind::Description && !spec.light(LightKind::Directional) &&
       contains(s, "directional light"))
     out.push_back("speaks of a directional light; the spec has none");

@@ -1,6 +1,7 @@
 #version 330 core
-// fiatlux-mutant: term=spot mistake=unexplained
-// The spot light divided by the point light's falloff, which the spec's spot does not have.
+// fiatlux-lint: uniform-unknown for spotLight.constant, .linear, .quadratic
+// LearnOpenGL's spot light, attenuated: the spec's spot has no attenuation, so the host never
+// sets constant, linear and quadratic.
 out vec4 FragColor;
 
 struct Material {
@@ -34,6 +35,9 @@ struct SpotLight {
   vec3 direction;
   float cutOff;
   float outerCutOff;
+  float constant;
+  float linear;
+  float quadratic;
   vec3 ambient;
   vec3 diffuse;
   vec3 specular;
@@ -76,7 +80,8 @@ vec3 spot(SpotLight light, vec3 N, vec3 V) {
   float theta = dot(L, normalize(-light.direction));
   float intensity = clamp((theta - light.outerCutOff) / (light.cutOff - light.outerCutOff), 0.0, 1.0);
   vec3 ambient = light.ambient * material.ambient;
-  float att = falloff(pointLight, length(light.position - FragPos));
+  float d = length(light.position - FragPos);
+  float att = 1.0 / (light.constant + light.linear * d + light.quadratic * (d * d));
   return ambient + diffuseSpecular(L, N, V, light.diffuse, light.specular) * intensity * att;
 }
 
