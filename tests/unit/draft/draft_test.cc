@@ -104,6 +104,27 @@ TEST(Draft, LearnOpenGLWithoutLikeReadsTheConventions) {
   EXPECT_TRUE(spec::parse_spec("draft.json", d.spec.dump(2)));
 }
 
+// Lights whose members call for different laws get them per light: the point light's quadratic
+// is the spec's, the spot light without attenuation members gets its own "none".
+TEST(Draft, EachLightsLawFromItsMembers) {
+  auto d = draft_files("tests/conventions/laws_per_light/correct", "");
+  ASSERT_TRUE(d.complete()) << all(d.missing);
+  const json course = json::parse(read("tests/conventions/laws_per_light/spec.json"));
+  const json drafted = json::parse(d.spec.dump());
+  EXPECT_EQ(names(drafted), names(course));
+  EXPECT_EQ(drafted.at("conventions").at("attenuation"), "quadratic");
+  EXPECT_EQ(drafted.at("conventions").at("cone"), "smooth");
+  EXPECT_EQ(drafted.at("lights").at("spot").at("conventions"), (json{{"attenuation", "none"}}));
+  EXPECT_FALSE(drafted.at("lights").at("point").contains("conventions"));
+  EXPECT_TRUE(any_note(d.guesses, "lights.spot.conventions.attenuation = none")) << all(d.guesses);
+  auto loaded = spec::parse_spec("draft.json", d.spec.dump(2));
+  ASSERT_TRUE(loaded) << loaded.error().format();
+  EXPECT_EQ(loaded->conventions_for(spec::LightKind::Spot).attenuation_law,
+            model::AttenuationLaw::kNone);
+  EXPECT_EQ(loaded->conventions_for(spec::LightKind::Point).attenuation_law,
+            model::AttenuationLaw::kQuadratic);
+}
+
 TEST(Draft, LikeLearnOpenGLTakesItsConventionsBlock) {
   auto d = draft_files("shaders/learnopengl", "learnopengl");
   ASSERT_TRUE(d.complete()) << all(d.missing);
