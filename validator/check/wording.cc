@@ -243,9 +243,8 @@ const std::map<std::string, Phrase>& phrases() {
       {"law", [](const spec::Spec& s) { return law_formula(law_of(s)); }},
       {"law_linear",
        [](const spec::Spec& s) {
-         return law_of(s) == AttenuationLaw::kQuadratic
-                    ? std::string("1/(k_c + k_l d + k_q d)")
-                    : std::string("1/(c d)");
+         return law_of(s) == AttenuationLaw::kQuadratic ? std::string("1/(k_c + k_l d + k_q d)")
+                                                        : std::string("1/(c d)");
        }},
       {"atten_code", [](const spec::Spec& s) { return atten_code(s); }},
       // ", attenuated," where the spot light's law has a falloff (its own, else the spec's).
@@ -320,13 +319,12 @@ std::string ambient_description(const spec::Spec& s) {
   if (s.conventions.global_ambient) return "k_a·L_a once, from the scene's one ambient light";
   std::vector<std::string> parts;
   const bool point = attenuates(s, LightKind::Point), spot = attenuates(s, LightKind::Spot);
-  if (point && spot && ambient_attenuated(s, LightKind::Point) !=
-                           ambient_attenuated(s, LightKind::Spot))
+  if (point && spot &&
+      ambient_attenuated(s, LightKind::Point) != ambient_attenuated(s, LightKind::Spot))
     parts.push_back(std::string("the ") +
                     (ambient_attenuated(s, LightKind::Point) ? "point" : "spot") +
                     " light's attenuated like its diffuse and specular, the " +
-                    (ambient_attenuated(s, LightKind::Point) ? "spot" : "point") +
-                    " light's not");
+                    (ambient_attenuated(s, LightKind::Point) ? "spot" : "point") + " light's not");
   else if (point || spot)
     parts.push_back(ambient_attenuated(s, point ? LightKind::Point : LightKind::Spot)
                         ? "attenuated like the diffuse and specular"

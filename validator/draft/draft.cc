@@ -348,7 +348,7 @@ class ConventionGuesser {
   // call for another law gets it in its own "conventions".
   void laws() {
     const auto& law = e_.law;
-    std::string wide = law.count(LightKind::Point) ? law.at(LightKind::Point)
+    std::string wide = law.count(LightKind::Point)  ? law.at(LightKind::Point)
                        : law.count(LightKind::Spot) ? law.at(LightKind::Spot)
                                                     : "inverse_c_d2";
     // No positional light with attenuation members at all: the slides' law, its member missing.

@@ -53,8 +53,7 @@ double attenuation(const LightLaw& law, double coefficient, double k_c, double k
 
 // l = (pos − p)/d and the attenuation at d = length(pos − p), for a point or a spot light.
 template <typename Light>
-std::pair<glm::dvec3, double> toward(const LightLaw& law, const Light& light,
-                                     const glm::dvec3& p) {
+std::pair<glm::dvec3, double> toward(const LightLaw& law, const Light& light, const glm::dvec3& p) {
   const glm::dvec3 to = sub(h(light.pos), p);
   const double d = length(to);
   return {scale(to, h(1.0 / d)),

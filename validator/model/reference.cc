@@ -105,8 +105,7 @@ std::optional<bool> law_deviation_applies(Deviation d, const LightLaw& law) {
   const bool attenuated = law.attenuation != AttenuationLaw::kNone;
   switch (d) {
     case D::kAttenuationMissing: return attenuated;
-    case D::kAttenuationLinear:
-      return attenuated && law.attenuation != AttenuationLaw::kInverseCD;
+    case D::kAttenuationLinear: return attenuated && law.attenuation != AttenuationLaw::kInverseCD;
     case D::kAttenuationSquared: return law.attenuation == AttenuationLaw::kInverseCD;
     case D::kAttenuationTermsSwapped: return law.attenuation == AttenuationLaw::kQuadratic;
     case D::kAttenuationOnAmbient: return attenuated && !law.ambient_attenuated;

@@ -39,7 +39,7 @@ struct Conventions {
   // Hard cone: in when acos(ŝ·(−l)) ≤ cutoff. Smooth: the factor ramps from 1 at the inner cutoff
   // to 0 at the outer one, clamp((ŝ·(−l) − cos outer)/(cos inner − cos outer), 0, 1).
   bool smooth_cone = false;
-  bool ambient_in_cone = false;     // the spot factor multiplies the ambient term too
+  bool ambient_in_cone = false;  // the spot factor multiplies the ambient term too
   // One ambient light for the scene (Scene::global_ambient), none per light.
   bool global_ambient = false;
   // The shader lights in view space: the formula is the same (the view matrix is rigid), but

@@ -71,7 +71,6 @@ struct StructUniform {
 using LightKind = model::LightKind;
 const char* light_kind_name(LightKind k);  // "directional", "point", "spot"
 
-
 // The model's conventions (docs/MODEL.md "Conventions"; docs/CONVENTIONS.md lists every option and
 // what it changes); the defaults are the CSE 167 slides'.
 // How the host gives the cone's angles: the model's (model/kinds.h).
@@ -116,7 +115,7 @@ struct Conventions {
 struct Light {
   LightKind kind = LightKind::Directional;
   StructUniform uniform;
-  std::optional<Conventions> conventions;  // set when the light has its own
+  std::optional<Conventions> conventions;    // set when the light has its own
   std::vector<std::string> own_conventions;  // the keys it overrides, in the spec's spelling
 };
 

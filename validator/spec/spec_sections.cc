@@ -32,8 +32,7 @@ std::string convention_reason(const Conventions& c, const std::string& message) 
   };
   const bool quadratic = c.attenuation_law == model::AttenuationLaw::kQuadratic;
   const bool none = c.attenuation_law == model::AttenuationLaw::kNone;
-  if (none && (about("attenuation") || about("constant") || about("linear") ||
-               about("quadratic")))
+  if (none && (about("attenuation") || about("constant") || about("linear") || about("quadratic")))
     return "the light's \"attenuation\": \"none\" law has no attenuation members";
   if (about("ambient") && c.global_ambient)
     return "with \"ambient\": \"global\" in the conventions the lights have no ambient "
@@ -53,10 +52,18 @@ std::string convention_reason(const Conventions& c, const std::string& message) 
 namespace {
 
 const std::vector<std::string>& convention_keys() {
-  static const std::vector<std::string> k = {
-      "directional_dir",    "spot_dir",    "cutoff_units", "cutoff",   "cone",    "attenuation",
-      "ambient_attenuated", "ambient_cut_by_cone", "final_clamp", "light_space", "specular",
-      "ambient"};
+  static const std::vector<std::string> k = {"directional_dir",
+                                             "spot_dir",
+                                             "cutoff_units",
+                                             "cutoff",
+                                             "cone",
+                                             "attenuation",
+                                             "ambient_attenuated",
+                                             "ambient_cut_by_cone",
+                                             "final_clamp",
+                                             "light_space",
+                                             "specular",
+                                             "ambient"};
   return k;
 }
 
@@ -123,9 +130,9 @@ Status load_conventions(const SpecReader& r, const json& j, const std::string& p
 }
 
 const std::vector<std::string>& light_convention_keys(LightKind kind) {
-  static const std::vector<std::string> none, point = {"attenuation", "ambient_attenuated"},
-                                              spot = {"attenuation", "ambient_attenuated", "cone",
-                                                      "cutoff_units", "ambient_cut_by_cone"};
+  static const std::vector<std::string> none,
+      point = {"attenuation", "ambient_attenuated"},
+      spot = {"attenuation", "ambient_attenuated", "cone", "cutoff_units", "ambient_cut_by_cone"};
   return kind == LightKind::Spot ? spot : kind == LightKind::Point ? point : none;
 }
 
@@ -149,7 +156,8 @@ Status load_light_conventions(const SpecReader& r, const json& j, const std::str
                           light_kind_name(light.kind) + " light's own",
                       r.key_location(SpecReader::child(ptr, it.key())),
                       "set it in the spec-wide \"conventions\"; a " +
-                          std::string(light_kind_name(light.kind)) + " light's own may set " + list);
+                          std::string(light_kind_name(light.kind)) + " light's own may set " +
+                          list);
   }
   if (auto s = r.check_keys(j, ptr, allowed, {}); !s) return s;
   Conventions c = spec.conventions;

@@ -309,7 +309,8 @@ spec::Spec under(const spec::Spec& loaded, const spec::Conventions& c, const Lig
     if (l.conventions) {
       for (const auto& key : l.own_conventions) {
         if (key == "attenuation") merged.set_attenuation(l.conventions->attenuation_law);
-        if (key == "ambient_attenuated") merged.ambient_attenuated = l.conventions->ambient_attenuated;
+        if (key == "ambient_attenuated")
+          merged.ambient_attenuated = l.conventions->ambient_attenuated;
       }
     }
     if (own) {
@@ -333,7 +334,8 @@ std::vector<std::pair<spec::Conventions, LightLaws>> with_laws_per_light(const s
     for (auto q : laws)
       for (int ambient = 0; ambient < 4; ++ambient)
         for (bool smooth : {false, true}) {
-          if (p == q && ambient != 1 && ambient != 2) continue;  // the same law: only mixed ambients
+          if (p == q && ambient != 1 && ambient != 2)
+            continue;  // the same law: only mixed ambients
           spec::Conventions c = s.conventions;
           c.smooth_cone = smooth;
           c.global_ambient = false;
@@ -396,9 +398,8 @@ TEST(Wording, EverySentenceIsTrueUnderEverySpecAndConvention) {
                           << spec::cutoff_units_name(conventions.cutoff_units)
                           << (conventions.ambient_attenuated ? ", ambient attenuated" : "")
                           << (conventions.ambient_cut_by_cone ? ", ambient in cone" : "")
-                          << (conventions.global_ambient ? ", global ambient" : "")
-                          << laws.words() << "): \""
-                          << text << "\" " << why;
+                          << (conventions.global_ambient ? ", global ambient" : "") << laws.words()
+                          << "): \"" << text << "\" " << why;
       }
     }
   }

@@ -40,9 +40,9 @@ TEST(LawsPerLightLint, AnAttenuatedSpotWithoutAttenuationMembersIsAnError) {
     if (d.rule != "uniform-unknown") continue;
     EXPECT_EQ(d.severity, Severity::Error) << d.message;
     EXPECT_GT(d.where.line, 0) << d.message;
-    unknown.insert(d.message.substr(d.message.find('\'') + 1,
-                                    d.message.find('\'', d.message.find('\'') + 1) -
-                                        d.message.find('\'') - 1));
+    unknown.insert(d.message.substr(
+        d.message.find('\'') + 1,
+        d.message.find('\'', d.message.find('\'') + 1) - d.message.find('\'') - 1));
   }
   EXPECT_EQ(unknown, (std::set<std::string>{"spotLight.constant", "spotLight.linear",
                                             "spotLight.quadratic"}));

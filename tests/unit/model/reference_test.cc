@@ -259,8 +259,7 @@ TEST(Shade, EachLightFollowsItsOwnLaw) {
     EXPECT_EQ(v.lights[2].attenuation, 1.0) << deviation_id(d);
     EXPECT_EQ(v.lights[2].ambient_attenuation, 1.0) << deviation_id(d);
   }
-  EXPECT_EQ(shade(s, Surface{dvec3(0), dvec3(0, 0, 1)},
-                  Variant::of(Deviation::kAttenuationMissing))
+  EXPECT_EQ(shade(s, Surface{dvec3(0), dvec3(0, 0, 1)}, Variant::of(Deviation::kAttenuationMissing))
                 .lights[1]
                 .attenuation,
             1.0);

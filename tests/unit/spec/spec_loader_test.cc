@@ -152,32 +152,32 @@ TEST(SpecLoader, OnFlagsAreOptionalOtherMembersFollowTheConventions) {
 TEST(SpecLoader, ALightsOwnConventionsOverrideTheSpecs) {
   const std::string spot_members =
       "\"attenuation\": { \"name\": \"attenuation\", \"type\": \"float\" }\n      }\n    }\n  },";
-  auto spec = parse_spec(
-      "specs/x.json",
-      [&] {
-        std::string t = default_text();
-        // The spot: no attenuation, its member gone, a smooth cone given as cosines.
-        const auto at = t.find(spot_members);
-        EXPECT_NE(at, std::string::npos);
-        t.replace(at, spot_members.size(),
-                  "\"outer_cutoff\": { \"name\": \"outer\", \"type\": \"float\" }\n      },\n"
-                  "      \"conventions\": { \"attenuation\": \"none\", \"cone\": \"smooth\", "
-                  "\"cutoff_units\": \"cosine\" }\n    }\n  },");
-        const std::string point = "\"attenuation\": { \"name\": \"attenuation\", \"type\": "
-                                  "\"float\" }\n      }\n    },";
-        const auto p = t.find(point);
-        EXPECT_NE(p, std::string::npos);
-        t.replace(p, point.size(),
-                  "\"constant\": { \"name\": \"kc\", \"type\": \"float\" }, \"linear\": { "
-                  "\"name\": \"kl\", \"type\": \"float\" }, \"quadratic\": { \"name\": \"kq\", "
-                  "\"type\": \"float\" }\n      },\n      \"conventions\": { \"attenuation\": "
-                  "\"quadratic\", \"ambient_attenuated\": true }\n    },");
-        const std::string spot_att = ",\n        \"attenuation\": { \"name\": \"attenuation\", "
-                                     "\"type\": \"float\" },\n        \"outer_cutoff\"";
-        if (auto a = t.find(spot_att); a != std::string::npos)
-          t.replace(a, spot_att.size(), ",\n        \"outer_cutoff\"");
-        return t;
-      }());
+  auto spec = parse_spec("specs/x.json", [&] {
+    std::string t = default_text();
+    // The spot: no attenuation, its member gone, a smooth cone given as cosines.
+    const auto at = t.find(spot_members);
+    EXPECT_NE(at, std::string::npos);
+    t.replace(at, spot_members.size(),
+              "\"outer_cutoff\": { \"name\": \"outer\", \"type\": \"float\" }\n      },\n"
+              "      \"conventions\": { \"attenuation\": \"none\", \"cone\": \"smooth\", "
+              "\"cutoff_units\": \"cosine\" }\n    }\n  },");
+    const std::string point =
+        "\"attenuation\": { \"name\": \"attenuation\", \"type\": "
+        "\"float\" }\n      }\n    },";
+    const auto p = t.find(point);
+    EXPECT_NE(p, std::string::npos);
+    t.replace(p, point.size(),
+              "\"constant\": { \"name\": \"kc\", \"type\": \"float\" }, \"linear\": { "
+              "\"name\": \"kl\", \"type\": \"float\" }, \"quadratic\": { \"name\": \"kq\", "
+              "\"type\": \"float\" }\n      },\n      \"conventions\": { \"attenuation\": "
+              "\"quadratic\", \"ambient_attenuated\": true }\n    },");
+    const std::string spot_att =
+        ",\n        \"attenuation\": { \"name\": \"attenuation\", "
+        "\"type\": \"float\" },\n        \"outer_cutoff\"";
+    if (auto a = t.find(spot_att); a != std::string::npos)
+      t.replace(a, spot_att.size(), ",\n        \"outer_cutoff\"");
+    return t;
+  }());
   ASSERT_TRUE(spec.ok()) << spec.error().format();
   const auto& point = spec->conventions_for(LightKind::Point);
   const auto& spot = spec->conventions_for(LightKind::Spot);
@@ -202,12 +202,14 @@ TEST(SpecLoader, ALightsOwnConventionsOverrideTheSpecs) {
 }
 
 TEST(SpecLoader, ALightsOwnConventionsTakeOnlyItsKeys) {
-  const std::string point_end = "\"attenuation\": { \"name\": \"attenuation\", \"type\": "
-                                "\"float\" }\n      }\n    },";
+  const std::string point_end =
+      "\"attenuation\": { \"name\": \"attenuation\", \"type\": "
+      "\"float\" }\n      }\n    },";
   auto with_point = [&](const std::string& conventions) {
-    return edited(point_end, "\"attenuation\": { \"name\": \"attenuation\", \"type\": \"float\" "
-                             "}\n      },\n      \"conventions\": " +
-                                 conventions + "\n    },");
+    return edited(point_end,
+                  "\"attenuation\": { \"name\": \"attenuation\", \"type\": \"float\" "
+                  "}\n      },\n      \"conventions\": " +
+                      conventions + "\n    },");
   };
   // A spec-wide key in a light's own: at the key, naming where it belongs.
   auto r = parse_spec("specs/x.json", with_point("{ \"specular\": \"blinn_phong\" }"));
@@ -224,17 +226,18 @@ TEST(SpecLoader, ALightsOwnConventionsTakeOnlyItsKeys) {
   // An unknown key and a bad value, at their positions.
   EXPECT_EQ(error_of(with_point("{ \"attenuaton\": \"none\" }")),
             "specs/x.json:48:24: error: unknown key \"attenuaton\"; did you mean \"attenuation\"?");
-  EXPECT_EQ(error_of(with_point("{ \"attenuation\": \"inverse_d\" }")).rfind(
-                "specs/x.json:48:39: error: \"attenuation\" is \"inverse_d\"", 0),
+  EXPECT_EQ(error_of(with_point("{ \"attenuation\": \"inverse_d\" }"))
+                .rfind("specs/x.json:48:39: error: \"attenuation\" is \"inverse_d\"", 0),
             0u);
   // The light's law decides its members: "none" has no attenuation member.
   const std::string none = error_of(with_point("{ \"attenuation\": \"none\" }"));
   EXPECT_EQ(none.rfind("specs/x.json:46:9: error: unknown key \"attenuation\"", 0), 0u) << none;
   // A directional light has no conventions of its own.
-  EXPECT_EQ(error_of(edited("\"specular\":  { \"name\": \"specular\", \"type\": \"vec3\" }\n      }",
-                            "\"specular\":  { \"name\": \"specular\", \"type\": \"vec3\" }\n      },\n"
-                            "      \"conventions\": { \"attenuation\": \"none\" }")),
-            "specs/x.json:37:22: error: a directional light has no conventions of its own");
+  EXPECT_EQ(
+      error_of(edited("\"specular\":  { \"name\": \"specular\", \"type\": \"vec3\" }\n      }",
+                      "\"specular\":  { \"name\": \"specular\", \"type\": \"vec3\" }\n      },\n"
+                      "      \"conventions\": { \"attenuation\": \"none\" }")),
+      "specs/x.json:37:22: error: a directional light has no conventions of its own");
 }
 
 // The loader's side of tests/spec/validate_schema.py's edits of a light's own conventions: it
