@@ -454,6 +454,42 @@ TEST(Wording, TheCheckerCatchesTheOldSentences) {
 }
 
 // The words follow the spec: its names, its constants, its law.
+// Under laws per light the checker holds each sentence to the light it is about: the spec-wide
+// law is not the point light's, the spot's "none" has no attenuation, and an ambient attenuated
+// for one light only must say which.
+TEST(Wording, TheCheckerFollowsEachLightsLaw) {
+  auto s = spec::load_spec(std::string(FIATLUX_SOURCE_DIR) +
+                           "/tests/conventions/laws_per_light/spec.json");
+  ASSERT_TRUE(s) << s.error().format();
+  EXPECT_FALSE(contradictions("1/(c·d²) on a point light's diffuse and specular", *s, "attenuation",
+                              Kind::Description)
+                   .empty());
+  EXPECT_TRUE(
+      contradictions(term_description("attenuation", *s), *s, "attenuation", Kind::Description)
+          .empty())
+      << term_description("attenuation", *s);
+  EXPECT_NE(term_description("attenuation", *s).find("1/(k_c + k_l·d + k_q·d²)"),
+            std::string::npos);
+  EXPECT_FALSE(contradictions("add the light's diffuse + specular, attenuated, to the result", *s,
+                              "spot", Kind::Mistake)
+                   .empty());
+  spec::Spec mixed = *s;
+  mixed.lights[2].conventions->set_attenuation(AttenuationLaw::kInverseCD);  // the spot falls off
+  EXPECT_FALSE(contradictions("add material.ambient * light.ambient for every light that is on, "
+                              "attenuated like its diffuse and specular",
+                              mixed, "ambient", Kind::Mistake)
+                   .empty());
+  const std::string said = term_description("ambient", mixed);
+  EXPECT_TRUE(contradictions(said, mixed, "ambient", Kind::Description).empty()) << said;
+  EXPECT_NE(said.find("the point light's attenuated"), std::string::npos) << said;
+  // The spec-wide law of a spec whose lights both have none: nothing is said to fall off.
+  spec::Spec none = *s;
+  none.lights[1].conventions->set_attenuation(AttenuationLaw::kNone);
+  EXPECT_NE(term_description("attenuation", none).find("no attenuation"), std::string::npos);
+  EXPECT_FALSE(contradictions("your ambient term is attenuated too", none, "ambient", Kind::Mistake)
+                   .empty());
+}
+
 TEST(Wording, SentencesQuoteTheSpecsNames) {
   auto lo = spec::load_spec(std::string(FIATLUX_SOURCE_DIR) + "/specs/learnopengl.json");
   ASSERT_TRUE(lo);
