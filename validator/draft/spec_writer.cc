@@ -354,7 +354,7 @@ void light_intensity(DraftState& d, const LightCandidate& l, const std::string& 
 // member of the other attenuation law or a global ambient would have served.
 ordered_json light_members(DraftState& d, LightCandidate& l, LightKind kind,
                            const std::string& path, std::set<const Member*>& used) {
-  const spec::Conventions& conventions = d.conventions;
+  const spec::Conventions& conventions = d.conventions_for(kind);
   ordered_json members = ordered_json::object();
   for (const auto& r : spec::required_members(kind, conventions)) {
     auto m = l.members.by_semantic.find(r.semantic);
@@ -423,6 +423,7 @@ ordered_json light_entry(DraftState& d, LightCandidate& l, LightKind kind) {
   if (!l.group->name.empty()) ordered["name"] = lj["name"];  // flat: plain uniforms
   if (lj.contains("array")) ordered["array"] = lj["array"];
   ordered["members"] = lj["members"];
+  if (auto c = d.light_conv.find(kind); c != d.light_conv.end()) ordered["conventions"] = c->second;
   for (const auto& mem : l.group->members) {
     if (used.count(&mem)) continue;
     auto mm = l.members.mismatch.find(mem.name);

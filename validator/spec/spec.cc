@@ -54,19 +54,21 @@ const char* attenuation_law_name(model::AttenuationLaw law) {
     case model::AttenuationLaw::kInverseCD2: return "inverse_c_d2";
     case model::AttenuationLaw::kInverseCD: return "inverse_c_d";
     case model::AttenuationLaw::kQuadratic: return "quadratic";
+    case model::AttenuationLaw::kNone: return "none";
   }
   return "inverse_c_d2";
 }
 
 std::optional<model::AttenuationLaw> parse_attenuation_law(const std::string& name) {
   for (auto law : {model::AttenuationLaw::kInverseCD2, model::AttenuationLaw::kInverseCD,
-                   model::AttenuationLaw::kQuadratic})
+                   model::AttenuationLaw::kQuadratic, model::AttenuationLaw::kNone})
     if (name == attenuation_law_name(law)) return law;
   return std::nullopt;
 }
 
 const std::vector<std::string>& attenuation_law_names() {
-  static const std::vector<std::string> names = {"inverse_c_d2", "inverse_c_d", "quadratic"};
+  static const std::vector<std::string> names = {"inverse_c_d2", "inverse_c_d", "quadratic",
+                                                 "none"};
   return names;
 }
 
@@ -109,6 +111,11 @@ std::vector<GlslType> declarable_types(const std::string& semantic, GlslType mod
   return {model};
 }
 
+const Conventions& Spec::conventions_for(LightKind kind) const {
+  const Light* l = light(kind);
+  return l && l->conventions ? *l->conventions : conventions;
+}
+
 const std::vector<RequiredMember>& required_material_members() {
   static const std::vector<RequiredMember> m = {{"ambient", GlslType::Vec3},
                                                 {"diffuse", GlslType::Vec3},
@@ -130,7 +137,7 @@ std::vector<RequiredMember> required_members(LightKind kind, const Conventions& 
   if (!c.global_ambient) m.push_back({"ambient", GlslType::Vec3});
   m.push_back({"diffuse", GlslType::Vec3});
   m.push_back({"specular", GlslType::Vec3});
-  if (kind != LightKind::Directional) {
+  if (kind != LightKind::Directional && c.attenuation_law != model::AttenuationLaw::kNone) {
     if (c.attenuation_law == model::AttenuationLaw::kQuadratic) {
       for (const char* k : {"constant", "linear", "quadratic"}) m.push_back({k, GlslType::Float});
     } else {
