@@ -54,6 +54,10 @@ struct Available {
   LightConstants light_constants[3];
   // The shaders declare the shininess, or the spot exponent, an int: the probes use whole numbers.
   bool whole_shininess = false, whole_exponent = false;
+  // The largest shininess, or spot exponent, the host can give (a compatibility context's
+  // glMaterialf(GL_SHININESS) and glLightf(GL_SPOT_EXPONENT) take at most 128): the probes' larger
+  // values are lowered to it.
+  std::optional<double> max_shininess, max_exponent;
   // Probes that switch a light off need `on` flags on every kind they use.
   bool on_flags() const {
     return (!directional || directional_on) && (!point || point_on) && (!spot || spot_on);

@@ -162,6 +162,9 @@ void fit_interface(const Available& a, model::Scene& s) {
   if (a.whole_shininess) s.material.shininess = std::max(1.0, std::round(s.material.shininess));
   if (a.whole_exponent)
     for (auto& l : s.spot_lights) l.exponent = std::max(0.0, std::round(l.exponent));
+  if (a.max_shininess) s.material.shininess = std::min(s.material.shininess, *a.max_shininess);
+  if (a.max_exponent)
+    for (auto& l : s.spot_lights) l.exponent = std::min(l.exponent, *a.max_exponent);
   constants(a.light_constants[1], s.point_lights);
   constants(a.light_constants[2], s.spot_lights);
   if (!interface_binds_colours(a)) return;

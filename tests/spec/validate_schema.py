@@ -59,6 +59,8 @@ bad = [
      lambda s: s["transforms"].update({"mvp": s["transforms"].pop("model")})),
     ("a mat3 model matrix", lambda s: s["transforms"]["model"].update({"type": "mat3"})),
     ("a vec3 normal matrix", lambda s: s["transforms"].update({"normal_matrix": {"name": "n", "type": "vec3"}})),
+    ("fixed-function light past GL_LIGHT7", lambda s: s["lights"]["point"].update({"name": "gl_LightSource[8]"})),
+    ("highp term that is no term", lambda s: s.update({"highp_terms": ["shine"]})),
 ]
 def flat(s):
     s["material"].pop("name")
@@ -90,6 +92,8 @@ good = [
     ("modelview and projection, lit in view space", modelview),
     ("flat uniforms, shared colours, constants and fixed uniforms", flat),
     ("per term scoring", lambda s: s.update({"scoring": "per_term"})),
+    ("a term required at highp", lambda s: s.update({"highp_terms": ["specular", "spot"]})),
+    ("a fixed-function light's instance name", lambda s: s["lights"]["spot"].update({"name": "gl_LightSource[1]"})),
     ("partial credit rounded", lambda s: s.update({"partial": "samples", "partial_round_to": 0.5,
                                                    "partial_rounding": "nearest"})),
 ]

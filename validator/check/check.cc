@@ -325,6 +325,8 @@ void report_stage(const spec::Spec& spec, const SourceFile& vertex, const Source
   else out.cost.not_timed = plan.meshes.empty() ? "quick quality draws no mesh" : "not asked";
   out.timings.cost_ms += ms_since(t);
 
+  // A term the spec requires at highp may fail on the 16-bit model's evidence: before the verdict.
+  note_half_precision(spec, fragment, plan, out.terms);
   bool failed = false;
   for (const auto& term : out.terms) {
     if (term.status == TermStatus::Fail) failed = true;
@@ -335,7 +337,6 @@ void report_stage(const spec::Spec& spec, const SourceFile& vertex, const Source
   }
   out.verdict = failed ? Verdict::Fail : Verdict::Pass;
   note_source_variants(vertex, fragment, out.terms);
-  note_half_precision(fragment, plan, out.terms);
   link_lint_to_terms(spec, out);
 }
 

@@ -5,22 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <regex>
 
 #include "check/internal/check_steps.h"
 #include "common/glsl_version.h"
 #include "common/strings.h"
+#include "lint/precision.h"
 #include "model/half.h"
 
 namespace fiatlux::check {
 namespace {
-
-// Whether the fragment shader's floats default to (or are declared) mediump or lowp.
-bool computes_at_mediump(const SourceFile& fragment) {
-  if (find_version(fragment).glsl_profile() != GlslProfile::ES) return false;
-  static const std::regex precision(R"(\bprecision\s+(mediump|lowp)\s+float\s*;)");
-  return std::regex_search(fragment.text, precision);
-}
 
 struct HalfFit {
   size_t samples = 0, outside = 0, overflow = 0;
@@ -52,11 +45,14 @@ HalfFit half_fit(const probes::Probe& probe, const EvalSettings& settings) {
   return f;
 }
 
-std::string note_of(const HalfFit& f) {
+std::string note_of(const HalfFit& f, bool required) {
   if (f.samples == 0) return "";
   if (f.outside == 0)
-    return "at mediump (16-bit floats, as many phones compute GLSL ES mediump) this term stays "
-           "within the tolerance";
+    return std::string(
+               "at mediump (16-bit floats, as many phones compute GLSL ES mediump) this term stays "
+               "within the tolerance") +
+           (required ? ": the spec requires highp for it (lint highp-term-mediump), a warning only"
+                     : "");
   std::string s =
       "at mediump (16-bit floats, as many phones compute GLSL ES mediump) the model "
       "itself misses this term's tolerance on " +
@@ -65,14 +61,34 @@ std::string note_of(const HalfFit& f) {
   if (f.worst_ratio > 0.0 && std::isfinite(f.worst_ratio))
     s += ", by up to " + short_num(f.worst_error) + " (" + short_num(f.worst_ratio) +
          " times the tolerance)";
+  if (required) return s + ": the spec requires highp for this term, which fails";
   return s + ": declare `precision highp float;` for the GPUs that honour mediump";
+}
+
+// A term the spec requires at highp that the 16-bit model shows to miss its tolerance: it fails,
+// the cause named (mediump), whatever the output at highp showed.
+void fail_for_mediump(const HalfFit& f, const Location& at, TermResult& term) {
+  term.status = TermStatus::Fail;
+  Diagnosis d;
+  d.mistakes = {"mediump_precision"};
+  d.explanation =
+      "the spec requires highp for this term, and the fragment shader computes it at "
+      "mediump (" +
+      at.str() +
+      "): with 16-bit floats the model itself misses the "
+      "tolerance on " +
+      std::to_string(f.outside) + " of " + std::to_string(f.samples) + " samples";
+  d.hint = "declare `precision highp float;` in the fragment shader";
+  d.residual = f.worst_ratio;
+  term.diagnosis = std::move(d);
 }
 
 }  // namespace
 
-void note_half_precision(const SourceFile& fragment, const Plan& plan,
+void note_half_precision(const spec::Spec& spec, const SourceFile& fragment, const Plan& plan,
                          std::vector<TermResult>& terms) {
-  if (!computes_at_mediump(fragment)) return;
+  const auto at = lint::mediump_float_default(fragment);
+  if (!at) return;
   std::map<std::string, const probes::Probe*> by_id;
   for (const auto& p : plan.catalogue) by_id[p.id] = &p;
   for (auto& term : terms) {
@@ -87,7 +103,11 @@ void note_half_precision(const SourceFile& fragment, const Plan& plan,
       if (f.worst_ratio > total.worst_ratio)
         total.worst_ratio = f.worst_ratio, total.worst_error = f.worst_error;
     }
-    if (auto n = note_of(total); !n.empty()) term.notes.push_back(n);
+    const auto& highp = spec.highp_terms;
+    const bool required = std::find(highp.begin(), highp.end(), term.id) != highp.end();
+    if (auto n = note_of(total, required); !n.empty()) term.notes.push_back(n);
+    if (required && total.outside > 0 && term.status == TermStatus::Pass)
+      fail_for_mediump(total, *at, term);
   }
 }
 

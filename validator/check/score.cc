@@ -103,6 +103,12 @@ probes::Available available_lights(const spec::Spec& spec) {
   a.whole_shininess = shininess && !shininess->is_constant() && shininess->type == spec::GlslType::Int;
   const auto* exponent = spot ? spot->uniform.member("exponent") : nullptr;
   a.whole_exponent = exponent && !exponent->is_constant() && exponent->type == spec::GlslType::Int;
+  // A compatibility context takes a shininess and a spot exponent of at most 128 (the GL
+  // specification's range for GL_SHININESS and GL_SPOT_EXPONENT).
+  if (shininess && !shininess->is_constant() && spec.material.name == "gl_FrontMaterial")
+    a.max_shininess = 128.0;
+  if (exponent && !exponent->is_constant() && spot->uniform.name.rfind("gl_LightSource", 0) == 0)
+    a.max_exponent = 128.0;
   return a;
 }
 

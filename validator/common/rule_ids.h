@@ -35,6 +35,8 @@ inline constexpr RuleId kVaryingMismatch{"varying-mismatch", Severity::Error};
 inline constexpr RuleId kVaryingUnfed{"varying-unfed", Severity::Error};
 inline constexpr RuleId kFragmentOutput{"fragment-output", Severity::Error};
 inline constexpr RuleId kFragmentOutputExtra{"fragment-output-extra", Severity::Warning};
+// A GLSL ES fragment shader at mediump computing a term the spec's "highp_terms" lists.
+inline constexpr RuleId kHighpTermMediump{"highp-term-mediump", Severity::Warning};
 
 // The host lint (hostlint/check*.cc).
 // An error; a warning where the lookup's program is unknown and the name is like nothing declared.

@@ -200,6 +200,10 @@ bool GlBackend::set_uniform(ProgramId id, const std::string& name, const Uniform
   // Derived by a compatibility context from the two matrices it loads: nothing to send.
   if (name == "gl_NormalMatrix" || name == "gl_ModelViewProjectionMatrix")
     return info_.api == ContextApi::Compatibility;
+  // The fixed-function lights, material and light model (gl_fixed_function.cc).
+  bool fixed_function = false;
+  const bool fixed_set = set_fixed_function(name, value, &fixed_function);
+  if (fixed_function) return fixed_set;
   if (name == kModelViewMatrix || name == kProjectionMatrix) {
     if (info_.api != ContextApi::Compatibility || value.type != ValueType::Mat4) return false;
     gl_->MatrixMode(name == kModelViewMatrix ? GL_MODELVIEW : GL_PROJECTION);

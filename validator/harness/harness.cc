@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <regex>
 #include <set>
 
@@ -24,6 +25,46 @@ std::string driver_text(const SourceFile& file) {
   full.defines.push_back({"mediump", "highp"});
   full.defines.push_back({"lowp", "highp"});
   return text_with_defines(full);
+}
+
+// A fixed-function built-in (gl_LightSource[i].*, gl_FrontMaterial.*, gl_LightModel.ambient)
+// that the context did not take: only a compatibility-profile context has that state, and GL
+// rejects some values (a spotCutoff above 90 degrees, a shininess above 128).
+bool fixed_function_builtin(const std::string& name) {
+  return name.rfind("gl_LightSource[", 0) == 0 || name.rfind("gl_FrontMaterial.", 0) == 0 ||
+         name == "gl_LightModel.ambient";
+}
+
+std::string value_words(const gl::UniformValue& v) {
+  std::string s;
+  for (float x : v.f) s += (s.empty() ? "" : ", ") + short_num(x);
+  for (int x : v.i) s += (s.empty() ? "" : ", ") + std::to_string(x);
+  return v.f.size() + v.i.size() == 1 ? s : "(" + s + ")";
+}
+
+// Why the harness cannot give the shaders a fixed-function built-in the spec binds.
+std::optional<Error> fixed_function_unset(const gl::RenderBackend& backend,
+                                          const gl::BatchDraw& draw, const gl::BatchResult& drawn) {
+  for (const auto& name : drawn.unset) {
+    if (!fixed_function_builtin(name)) continue;
+    if (backend.info().api != gl::ContextApi::Compatibility)
+      return make_error(ErrorKind::Unavailable,
+                        name + " needs a compatibility-profile context, and this one is " +
+                            gl::context_api_name(backend.info().api),
+                        {},
+                        "the spec's fixed-function lights and material are for legacy GLSL "
+                        "(#version 110 to 130) pairs");
+    std::string value;
+    for (const auto& [n, v] : draw.uniforms)
+      if (n == name) value = value_words(v);
+    return make_error(ErrorKind::Unavailable,
+                      "the compatibility context rejects " + name + " = " + value +
+                          " (glLightfv, glMaterialfv or glLightModelfv)",
+                      {},
+                      "the fixed function takes a shininess and spot exponent up to 128 and "
+                      "a cutoff up to 90 degrees");
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -170,7 +211,8 @@ gl::BatchDraw Harness::point_draw(const DriverProgram& program, const probes::Pr
   call.width = probe.camera.width;
   call.height = probe.camera.height;
   call.inputs = {pos, nrm};
-  for (auto& in : constant_inputs(program, probe.samples.size())) call.inputs.push_back(std::move(in));
+  for (auto& in : constant_inputs(program, probe.samples.size()))
+    call.inputs.push_back(std::move(in));
   call.vertex_count = probe.samples.size();
   call.capture_feedback = !program.build.feedback_components.empty();
   call.depth_test = true;  // the meshes' state: one JIT compile serves both (DrawCall)
@@ -197,6 +239,11 @@ Expected<std::vector<ProbeResult>> Harness::run_all(const DriverProgram& program
     if (failed_probe != nullptr && failed < probes.size()) *failed_probe = probes[failed].id;
     return drawn.error();
   }
+  for (size_t k = 0; k < probes.size(); ++k)
+    if (auto e = fixed_function_unset(backend_, draws[k], (*drawn)[k])) {
+      if (failed_probe != nullptr) *failed_probe = probes[k].id;
+      return *e;
+    }
   std::vector<ProbeResult> out;
   out.reserve(probes.size());
   for (size_t k = 0; k < probes.size(); ++k)

@@ -77,6 +77,9 @@ void check_never_set(const HostContext& context, const std::vector<HostScan>& sc
   std::map<std::string, int> total, unset;
   std::vector<const lint::ExpectedUniform*> missing;
   for (const auto& e : expected) {
+    // A legacy built-in (gl_ModelViewMatrix, gl_LightSource[0].diffuse, gl_FrontMaterial.shininess)
+    // is fixed-function state the host sets with glLoadMatrixf, glLightfv or glMaterialfv.
+    if (e.name.rfind("gl_", 0) == 0) continue;
     const bool set = looked_up(e.name, scans, context.programs);
     for (const auto& key : std::set<std::string>{instance(e.name), root(e.name)}) {
       ++total[key];

@@ -42,6 +42,7 @@ const std::vector<std::unique_ptr<Rule>>& all_rules() {
     r.push_back(make_uniform_rule());
     r.push_back(make_attribute_rule());
     r.push_back(make_interface_rule());
+    r.push_back(make_precision_rule());
     return r;
   }();
   return rules;

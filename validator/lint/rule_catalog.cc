@@ -52,6 +52,10 @@ const std::vector<RuleInfo>& rule_catalog() {
        "The fragment shader must write one output: the colour."},
       {rules::kFragmentOutputExtra, "More than one fragment output",
        "fiatlux takes the output at location 0 as the colour."},
+      {rules::kHighpTermMediump, "A term the spec requires at highp computed at mediump",
+       "The spec's highp_terms lists a term this GLSL ES fragment shader computes at its default "
+       "mediump (or lowp) precision; GPUs that honour mediump compute it with 16-bit floats. The "
+       "check fails the term only where the model itself at 16 bits misses its tolerance."},
   };
   return rules;
 }

@@ -12,6 +12,7 @@ std::unique_ptr<Rule> make_version_rule();
 std::unique_ptr<Rule> make_uniform_rule();
 std::unique_ptr<Rule> make_attribute_rule();
 std::unique_ptr<Rule> make_interface_rule();
+std::unique_ptr<Rule> make_precision_rule();
 
 // Helpers shared by the rules.
 const char* glsl_name(spec::GlslType t);

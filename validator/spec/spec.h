@@ -211,6 +211,10 @@ struct Spec {
   // (report/score.h).
   Scoring scoring;
   Location versions_where;
+  // "highp_terms": term ids a GLSL ES fragment shader must compute at highp (lint
+  // highp-term-mediump; the check fails such a term where the 16-bit model misses its tolerance).
+  std::vector<std::string> highp_terms;
+  Location highp_where;
   std::vector<Scene> scenes;
   // Set by select_scene (spec/scenes.h): the scene in force, its terms, the lights it leaves out.
   std::string scene;

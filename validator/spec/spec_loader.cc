@@ -12,6 +12,7 @@
 #include "common/glsl_version.h"
 #include "spec/spec.h"
 #include "spec/scenes.h"
+#include "spec/internal/fixed_function.h"
 #include "spec/internal/spec_sections.h"
 #include "spec/internal/spec_reader.h"
 
@@ -41,7 +42,8 @@ const std::vector<std::string> kTopLevelKeys = {"$schema",
                                                 "partial_rounding",
                                                 "scenes",
                                                 "set",
-                                                "defines"};
+                                                "defines",
+                                                "highp_terms"};
 const std::vector<std::string> kRequiredKeys = {"spec_version", "name",     "glsl",  "attributes",
                                                 "transforms",   "material", "lights"};
 
@@ -114,6 +116,10 @@ class Loader {
     if (root.contains("defines")) {
       if (auto s = defines(root.at("defines"), "/defines"); !s) return s;
     }
+    if (root.contains("highp_terms")) {
+      if (auto s = highp_terms(root.at("highp_terms"), "/highp_terms"); !s) return s;
+    }
+    if (auto s = check_fixed_function(spec_); !s) return s;
     return unique_names(spec_);
   }
 
@@ -377,7 +383,9 @@ class Loader {
     f.where = r_.value_location(ptr);
     auto name = r_.get_string(j, ptr, "name");
     if (!name) return name.error();
-    if (!is_identifier(*name)) {
+    // gl_LightModel.ambient: legacy GLSL's global ambient, fed by glLightModelfv.
+    const bool builtin = semantic == "global_ambient" && *name == "gl_LightModel.ambient";
+    if (!is_identifier(*name) && !builtin) {
       return r_.error_at(SpecReader::child(ptr, "name"),
                          "\"" + *name + "\" is not a GLSL identifier");
     }
@@ -500,10 +508,19 @@ class Loader {
     if (j.contains("name")) {  // without one, flat: each member a top-level uniform of its name
       auto name = r_.get_string(j, ptr, "name");
       if (!name) return name.error();
-      if (!is_identifier(*name)) {
+      // gl_LightSource[i]: one of legacy GLSL's fixed-function lights (spec/fixed_function.cc).
+      const bool light_source = light_source_index(*name).has_value();
+      if (!is_identifier(*name) && !(light_source && allow_array)) {
         return r_.error_at(SpecReader::child(ptr, "name"),
-                           "\"" + *name + "\" is not a GLSL identifier");
+                           "\"" + *name + "\" is not a GLSL identifier",
+                           name->rfind("gl_LightSource", 0) == 0
+                               ? "name one fixed-function light, gl_LightSource[0] to [7]"
+                               : "");
       }
+      if (light_source && j.contains("array"))
+        return r_.error_at(SpecReader::child(ptr, "array"),
+                           "\"" + *name + "\" is one light, not an array",
+                           "give each kind of light its own gl_LightSource index");
       out.name = *name;
     }
     const std::string mptr = SpecReader::child(ptr, "members");
@@ -564,6 +581,28 @@ class Loader {
         }
         out.count = *c;
       }
+    }
+    return ok_status();
+  }
+
+  // "highp_terms": ["specular", ...]: terms a GLSL ES fragment shader must compute at highp.
+  Status highp_terms(const json& j, const std::string& ptr) {
+    if (!j.is_array())
+      return r_.error_at(ptr, "\"highp_terms\" must be an array of term ids",
+                         "for example [\"specular\"]");
+    spec_.highp_where = r_.value_location(ptr);
+    const auto& ids = scored_term_ids();
+    for (size_t i = 0; i < j.size(); ++i) {
+      const std::string p = ptr + "/" + std::to_string(i);
+      const std::string id = j[i].is_string() ? j[i].get<std::string>() : "";
+      if (std::find(ids.begin(), ids.end(), id) == ids.end()) {
+        std::string all;
+        for (const auto& t : ids) all += (all.empty() ? "" : ", ") + t;
+        return r_.error_at(p, "\"" + id + "\" is not a term fiatlux checks", "one of " + all);
+      }
+      if (std::find(spec_.highp_terms.begin(), spec_.highp_terms.end(), id) ==
+          spec_.highp_terms.end())
+        spec_.highp_terms.push_back(id);
     }
     return ok_status();
   }

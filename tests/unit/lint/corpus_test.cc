@@ -109,6 +109,9 @@ TEST(LintCorpus, EveryRuleInTheCatalogueHasACase) {
     // fragment-output needs a fragment shader with no output at all, so it is tested inline
     // (lint_test.cc, NoFragmentOutputIsAnError) instead of by an edit of the reference.
     if (std::string(rule.id) == "fragment-output") continue;
+    // highp-term-mediump needs a spec with "highp_terms", which the corpus's cse167.json has not:
+    // tested inline (precision_test.cc) and by tests/conventions/glsl_es_highp/.
+    if (std::string(rule.id) == "highp-term-mediump") continue;
     EXPECT_TRUE(covered.count(rule.id)) << "no corpus case exercises rule " << rule.id;
   }
 }

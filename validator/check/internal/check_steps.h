@@ -21,8 +21,10 @@ struct Plan {
 };
 
 // precision.cc: for a GLSL ES fragment shader at mediump, a note per term saying whether the model
-// computed at 16 bits (model/half.h) stays within the tolerance on the term's point probes.
-void note_half_precision(const SourceFile& fragment, const Plan& plan,
+// computed at 16 bits (model/half.h) stays within the tolerance on the term's point probes. A term
+// the spec's "highp_terms" lists fails where the 16-bit model misses its tolerance (mistake
+// `mediump_precision`); where it stays within, the note says the requirement is only a warning.
+void note_half_precision(const spec::Spec& spec, const SourceFile& fragment, const Plan& plan,
                          std::vector<TermResult>& terms);
 
 // source_variants.cc: notes on the passing terms for the accepted variants the output cannot tell

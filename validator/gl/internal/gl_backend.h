@@ -88,6 +88,11 @@ class GlBackend : public RenderBackend {
   // gl_textures.cc: a sampler's value, a constant texture (RenderBackend's ValueType), bound to
   // the program's own unit for it; and every sampler's texture bound again before a draw.
   bool set_sampler(Program& program, int location, const UniformValue& value);
+  // gl_fixed_function.cc: a compatibility context's light, material and light-model state
+  // (gl_LightSource[i].diffuse, gl_FrontMaterial.shininess, gl_LightModel.ambient) set through
+  // glLightfv, glMaterialfv and glLightModelfv. Sets *handled when `name` is such a built-in; false
+  // when the context has no such state or GL rejects the value.
+  bool set_fixed_function(const std::string& name, const UniformValue& value, bool* handled);
   void bind_textures(const Program& program);
   unsigned constant_texture(const UniformValue& value);
 
