@@ -14,8 +14,11 @@ namespace fiatlux::check {
 namespace {
 
 const std::string kCorpus = std::string(FIATLUX_SOURCE_DIR) + "/tests/conventions/glsl_es_highp/";
-// A term the 16-bit model computes within its tolerance on this pair.
+// Under the corpus spec's tolerance the 16-bit model misses every term that has point probes (by
+// 7 times the tolerance for the ambient term, the least: its 8e-6 against the floor of 1e-6);
+// with an absolute floor of 1e-4 it keeps the ambient term within.
 const std::string kSafeTerm = "ambient";
+constexpr double kSafeFloor = 1e-4;
 
 SourceFile file(const std::string& path) {
   std::ifstream in(path);
@@ -24,10 +27,12 @@ SourceFile file(const std::string& path) {
   return {path, s.str()};
 }
 
-CheckResult check(const std::string& pair, const std::vector<std::string>& highp) {
+CheckResult check(const std::string& pair, const std::vector<std::string>& highp,
+                  double absolute_floor = 0.0) {
   auto spec = spec::load_spec(kCorpus + "spec.json");
   EXPECT_TRUE(spec.ok()) << (spec.ok() ? "" : spec.error().format());
   spec->highp_terms = highp;
+  if (absolute_floor > 0.0) spec->tolerance.absolute_floor = absolute_floor;
   CheckOptions o;
   o.quality = Quality::Quick;
   return run_check(*spec, file(kCorpus + pair + "/shader.vert"),
@@ -67,7 +72,7 @@ TEST(HighpTerms, AMediumpShaderFailsATermThe16BitModelMisses) {
 }
 
 TEST(HighpTerms, AMediumpShaderThe16BitModelShowsSafeIsOnlyWarned) {
-  const auto r = check("mediump_specular_100", {kSafeTerm});
+  const auto r = check("mediump_specular_100", {kSafeTerm}, kSafeFloor);
   if (r.verdict == Verdict::Error) GTEST_SKIP() << "no GLSL ES context: " << r.error;
   EXPECT_TRUE(r.lint.diagnostics.has_rule("highp-term-mediump"));
   const TermResult* t = term(r, kSafeTerm);
