@@ -47,22 +47,20 @@ std::optional<Error> fixed_function_unset(const gl::RenderBackend& backend,
                                           const gl::BatchDraw& draw, const gl::BatchResult& drawn) {
   for (const auto& name : drawn.unset) {
     if (!fixed_function_builtin(name)) continue;
+    // The check keeps the message alone: it says the reason and the remedy.
     if (backend.info().api != gl::ContextApi::Compatibility)
       return make_error(ErrorKind::Unavailable,
                         name + " needs a compatibility-profile context, and this one is " +
-                            gl::context_api_name(backend.info().api),
-                        {},
-                        "the spec's fixed-function lights and material are for legacy GLSL "
-                        "(#version 110 to 130) pairs");
+                            gl::context_api_name(backend.info().api) +
+                            ": the spec's fixed-function lights and material are for legacy "
+                            "GLSL pairs (#version 110 to 130)");
     std::string value;
     for (const auto& [n, v] : draw.uniforms)
       if (n == name) value = value_words(v);
     return make_error(ErrorKind::Unavailable,
                       "the compatibility context rejects " + name + " = " + value +
-                          " (glLightfv, glMaterialfv or glLightModelfv)",
-                      {},
-                      "the fixed function takes a shininess and spot exponent up to 128 and "
-                      "a cutoff up to 90 degrees");
+                          " (glLightfv, glMaterialfv or glLightModelfv take a shininess and a "
+                          "spot exponent up to 128, a cutoff up to 90 degrees)");
   }
   return std::nullopt;
 }

@@ -64,7 +64,8 @@ TEST(FixedFunctionUniforms, ABuiltInTheContextCannotTakeIsAnErrorNamingIt) {
   EXPECT_EQ(r.error().kind, ErrorKind::Unavailable);
   EXPECT_EQ(r.error().message,
             "gl_FrontMaterial.shininess needs a compatibility-profile context, and this one is "
-            "core");
+            "core: the spec's fixed-function lights and material are for legacy GLSL pairs "
+            "(#version 110 to 130)");
   EXPECT_FALSE(failed.empty());
 }
 
