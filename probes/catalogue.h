@@ -52,6 +52,8 @@ struct Available {
   ColourRule light_colours[3];  // by model::LightKind: directional, point, spot
   std::optional<double> shininess;
   LightConstants light_constants[3];
+  // The kinds share one struct (spec::Selector): a probe lights with one kind at a time.
+  bool one_kind = false;
   // The shaders declare the shininess, or the spot exponent, an int: the probes use whole numbers.
   bool whole_shininess = false, whole_exponent = false;
   // The largest shininess, or spot exponent, the host can give (a compatibility context's

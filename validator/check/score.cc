@@ -99,8 +99,10 @@ probes::Available available_lights(const spec::Spec& spec) {
   a.spot_on = has_on(spec::LightKind::Spot);
   const auto* spot = spec.light(spec::LightKind::Spot);
   a.spot_exponent = !spot || spot->uniform.member("exponent") != nullptr;
+  a.one_kind = spec.one_kind_at_a_time();
   const auto* shininess = spec.material.member("shininess");
-  a.whole_shininess = shininess && !shininess->is_constant() && shininess->type == spec::GlslType::Int;
+  a.whole_shininess =
+      shininess && !shininess->is_constant() && shininess->type == spec::GlslType::Int;
   const auto* exponent = spot ? spot->uniform.member("exponent") : nullptr;
   a.whole_exponent = exponent && !exponent->is_constant() && exponent->type == spec::GlslType::Int;
   // A compatibility context takes a shininess and a spot exponent of at most 128 (the GL
@@ -175,7 +177,11 @@ std::string skip_reason(probes::Term t, const spec::Spec& spec) {
       return "no probe of the spec's lights exercises this term";
     case probes::Term::Interpolation:
       return "mesh probes run at standard and thorough quality, with a directional or point light";
-    default: return "no probe of the spec's lights exercises this term";
+    default:
+      if (spec.one_kind_at_a_time())
+        return "the spec's lights share one struct (a kind selector), so its probes light with "
+               "one kind at a time: none of them exercises this term";
+      return "no probe of the spec's lights exercises this term";
   }
 }
 

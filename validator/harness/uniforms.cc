@@ -225,6 +225,31 @@ void fixed_uniforms(const spec::Spec& spec, const std::vector<gl::ActiveUniform>
   }
 }
 
+size_t lights_of(const model::Scene& s, spec::LightKind k) {
+  switch (k) {
+    case spec::LightKind::Directional: return s.dir_lights.size();
+    case spec::LightKind::Point: return s.point_lights.size();
+    case spec::LightKind::Spot: return s.spot_lights.size();
+  }
+  return 0;
+}
+
+// A struct several kinds share (spec::Selector) holds the one kind the probe lights with: only
+// that kind's values are sent, or, when the probe lights with none of them, the first kind's
+// (off, black). Every other light is always sent.
+bool sends_shared_struct(const spec::Spec& spec, const spec::Light& light,
+                         const model::Scene& scene) {
+  if (!light.uniform.selector) return true;
+  if (lights_of(scene, light.kind) > 0) return true;
+  bool first = true;
+  for (const auto& other : spec.lights) {
+    if (&other == &light || other.uniform.name != light.uniform.name) continue;
+    if (lights_of(scene, other.kind) > 0) return false;
+    if (&other < &light) first = false;
+  }
+  return first;
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, UniformValue>> uniforms_for(
@@ -253,6 +278,9 @@ std::vector<std::pair<std::string, UniformValue>> uniforms_for(
   }
   fixed_uniforms(spec, active, out);
   for (const auto& light : spec.lights) {
+    if (!sends_shared_struct(spec, light, probe.scene)) continue;
+    if (const auto& sel = light.uniform.selector)
+      out.emplace_back(light.uniform.name + "." + sel->name, integer(sel->value));
     switch (light.kind) {
       case spec::LightKind::Directional:
         light_uniforms(light, probe.scene.dir_lights, spec, view, out);

@@ -167,6 +167,15 @@ std::vector<ExpectedUniform> expected_uniforms(const spec::Spec& spec) {
     if (u.count)
       add_expected(out, u.count->name, *u.count, u.count->type, "the number of " + kind + " lights",
                    "count", kind);
+    if (u.selector) {  // the int member saying which kind the shared struct holds
+      spec::Field f;
+      f.semantic = "selector";
+      f.name = u.selector->name;
+      f.type = spec::GlslType::Int;
+      f.where = u.selector->where;
+      add_expected(out, u.name + "." + f.name, f, f.type, "the light's kind selector", "selector",
+                   kind);
+    }
   }
   if (spec.global_ambient)
     add_expected(out, spec.global_ambient->name, *spec.global_ambient, spec.global_ambient->type,

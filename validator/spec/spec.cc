@@ -83,6 +83,14 @@ std::string StructUniform::uniform_name(const Field& m, int index) const {
   return (index >= 0 ? name + "[" + std::to_string(index) + "]" : name) + "." + m.name;
 }
 
+bool Spec::one_kind_at_a_time() const {
+  for (size_t i = 0; i < lights.size(); ++i)
+    for (size_t k = 0; k < i; ++k)
+      if (!lights[i].uniform.flat() && lights[i].uniform.name == lights[k].uniform.name)
+        return true;
+  return false;
+}
+
 const Field* Spec::attribute(const std::string& semantic) const {
   for (const auto& f : attributes)
     if (f.semantic == semantic) return &f;

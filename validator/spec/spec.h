@@ -66,8 +66,17 @@ inline constexpr double kIntensity = 2.0;
 // instance name it is flat: each member is a top-level uniform of its own name ("kd", "lightPos").
 // Colour members (ambient, diffuse, specular) may share one uniform ("color" for both diffuse and
 // specular).
+// A light struct shared by several kinds (`uniform Light light;` with `light.type` 0, 1, 2): the
+// int member that selects the kind, and this kind's value of it.
+struct Selector {
+  std::string name;  // the member: "type"
+  int value = 0;
+  Location where;
+};
+
 struct StructUniform {
   std::string name;               // instance name: "dirLight", "pointLights"; "" when flat
+  std::optional<Selector> selector;  // lights only: the member that says which kind it is
   std::vector<Field> members;     // by semantic
   std::optional<int> array_size;  // set when the uniform is an array of structs
   std::optional<Field> count;     // optional count uniform for arrays ("numPointLights")
@@ -229,6 +238,8 @@ struct Spec {
   std::vector<std::string> scene_terms;
   std::vector<std::string> out_of_scene;
 
+  // Two kinds of light share one struct (each with its Selector): a probe lights with one kind.
+  bool one_kind_at_a_time() const;
   const Field* attribute(const std::string& semantic) const;
   const Field* transform(const std::string& semantic) const;
   const Light* light(LightKind kind) const;

@@ -507,7 +507,7 @@ class Loader {
                         const std::vector<RequiredMember>& required, StructUniform& out,
                         bool allow_array, const Conventions* conventions = nullptr) {
     std::vector<std::string> keys = {"name", "members"};
-    if (allow_array) keys.insert(keys.end(), {"array", "conventions"});
+    if (allow_array) keys.insert(keys.end(), {"array", "conventions", "selector"});
     if (auto s = r_.check_keys(j, ptr, keys, {"members"}); !s) return s;
     out.where = r_.value_location(ptr);
     if (j.contains("name")) {  // without one, flat: each member a top-level uniform of its name
@@ -636,9 +636,66 @@ class Loader {
                                   /*allow_array=*/true, &c);
           !s)
         return s;
+      if (j.at(key).contains("selector"))
+        if (auto s = selector(j.at(key).at("selector"), SpecReader::child(lp, "selector"), light);
+            !s)
+          return s;
       spec_.lights.push_back(std::move(light));
     }
     lift_spot_cone();
+    return shared_structs();
+  }
+
+  // "selector": {"name": "type", "value": 1}: the int member that says which kind the struct is.
+  Status selector(const json& j, const std::string& ptr, Light& light) {
+    if (auto s = r_.check_keys(j, ptr, {"name", "value"}, {"name", "value"}); !s) return s;
+    auto name = r_.get_string(j, ptr, "name");
+    if (!name) return name.error();
+    if (!is_identifier(*name))
+      return r_.error_at(SpecReader::child(ptr, "name"),
+                         "\"" + *name + "\" is not a GLSL identifier",
+                         "name the struct's int member that selects the kind, such as \"type\"");
+    auto value = r_.get_int(j, ptr, "value", -1000000, 1000000);
+    if (!value) return value.error();
+    if (light.uniform.flat())
+      return r_.error_at(ptr, "a kind selector is a member of the light's struct",
+                         "give the light its struct's instance name, \"name\"");
+    for (const auto& m : light.uniform.members)
+      if (!m.is_constant() && m.name == *name)
+        return r_.error_at(SpecReader::child(ptr, "name"),
+                           "\"" + *name + "\" is also the light's \"" + m.semantic + "\"",
+                           "the selector is a member of its own");
+    light.uniform.selector = Selector{*name, *value, r_.value_location(ptr)};
+    return ok_status();
+  }
+
+  // Kinds sharing one struct (`uniform Light light;`): each says its kind with the same selector
+  // member and a value of its own, and none is an array (one struct holds one light).
+  Status shared_structs() {
+    const auto& ls = spec_.lights;
+    for (size_t i = 0; i < ls.size(); ++i)
+      for (size_t k = 0; k < i; ++k) {
+        const auto &a = ls[k].uniform, &b = ls[i].uniform;
+        if (a.flat() || a.name != b.name) continue;
+        const std::string who = std::string("the ") + light_kind_name(ls[i].kind) +
+                                " light shares the struct \"" + b.name + "\" with the " +
+                                light_kind_name(ls[k].kind) + " light";
+        if (!a.selector || !b.selector)
+          return make_error(ErrorKind::Input,
+                            who + " but " + (a.selector ? "has" : "they have") + " no \"selector\"",
+                            b.where,
+                            "give each kind sharing it \"selector\": {\"name\": \"type\", "
+                            "\"value\": N}, the int member and the value that selects it");
+        if (a.selector->name != b.selector->name || a.selector->value == b.selector->value)
+          return make_error(ErrorKind::Input,
+                            who +
+                                ": their selectors must name the same member with different "
+                                "values",
+                            b.selector->where, "");
+        if (a.array_size || b.array_size)
+          return make_error(ErrorKind::Input, who + ": a struct shared by kinds cannot be an array",
+                            b.where, "give each kind an array of its own");
+      }
     return ok_status();
   }
 

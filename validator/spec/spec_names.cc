@@ -68,7 +68,7 @@ void struct_names(const StructUniform& u, std::vector<std::pair<std::string, Loc
     seen.push_back(n);
     names.emplace_back(n, at);
   };
-  if (!u.flat()) names.emplace_back(u.name, u.where);
+  if (!u.flat() && !u.selector) names.emplace_back(u.name, u.where);
   for (const auto& m : u.members) {
     if (m.is_constant()) continue;
     if (u.flat()) once(m.name, m.where);
@@ -96,7 +96,13 @@ Status unique_names(const Spec& spec) {
     names.emplace_back(spec.global_ambient->name, spec.global_ambient->where);
   for (const auto& f : spec.transforms) names.emplace_back(f.name, f.where);
   struct_names(spec.material, names);
+  std::vector<std::string> selected;  // structs kinds share by their selectors: named once
   for (const auto& l : spec.lights) {
+    if (l.uniform.selector &&
+        std::find(selected.begin(), selected.end(), l.uniform.name) == selected.end()) {
+      selected.push_back(l.uniform.name);
+      names.emplace_back(l.uniform.name, l.uniform.where);
+    }
     struct_names(l.uniform, names);
     if (l.uniform.count) names.emplace_back(l.uniform.count->name, l.uniform.count->where);
   }

@@ -159,5 +159,28 @@ TEST(InterfaceUniforms, AFlatLightArrayIndexesEachMember) {
   EXPECT_EQ(u.find("numLights")->second.i, std::vector<int>{2});
 }
 
+// One struct for every kind: the probe's one kind is sent with its selector value, and no other
+// kind's values overwrite the shared members.
+TEST(InterfaceUniforms, ASharedStructCarriesTheProbesKindAndItsSelector) {
+  const auto spec = load("light_type");
+  probes::Probe p;
+  p.scene.material = probes::probe_material(8.0);
+  model::PointLight l;
+  l.pos = {1.0, 2.0, 3.0};
+  l.diffuse = {0.9, 0.5, 0.1};
+  p.scene.point_lights = {l};
+  auto u = sent(spec, p);
+  ASSERT_EQ(u.count("light.type"), 1u);
+  EXPECT_EQ(u.find("light.type")->second.i, std::vector<int>{1});
+  ASSERT_EQ(u.count("light.diffuse"), 1u);  // the point's, not an absent directional's black
+  EXPECT_FLOAT_EQ(u.find("light.diffuse")->second.f[0], 0.9f);
+  EXPECT_EQ(u.count("light.cosCutoff"), 0u);  // the spot's own member is not sent
+  model::SpotLight s;
+  s.pos = {0.0, 3.0, 0.0};
+  p.scene.point_lights.clear();
+  p.scene.spot_lights = {s};
+  EXPECT_EQ(sent(spec, p).find("light.type")->second.i, std::vector<int>{2});
+}
+
 }  // namespace
 }  // namespace fiatlux::harness

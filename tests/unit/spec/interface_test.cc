@@ -148,6 +148,28 @@ TEST(SpecInterface, AFlatLightArrayMakesEachMemberAnArray) {
   EXPECT_EQ(u.uniform_name(*u.member("position")), "lightPos");
 }
 
+TEST(SpecInterface, KindsShareAStructOnlyWithSelectors) {
+  auto spec =
+      load_spec(std::string(FIATLUX_SOURCE_DIR) + "/tests/conventions/light_type/spec.json");
+  ASSERT_TRUE(spec.ok()) << spec.error().format();
+  EXPECT_TRUE(spec->one_kind_at_a_time());
+  EXPECT_EQ(spec->light(LightKind::Spot)->uniform.selector->value, 2);
+  std::ifstream in(std::string(FIATLUX_SOURCE_DIR) + "/tests/conventions/light_type/spec.json");
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  auto without = text;  // the point's selector removed: it shares the struct without one
+  const std::string sel = "\"selector\": { \"name\": \"type\", \"value\": 1 },";
+  ASSERT_NE(without.find(sel), std::string::npos);
+  without.erase(without.find(sel), sel.size());
+  auto msg = error_of(without);
+  EXPECT_NE(msg.find("shares the struct \"light\""), std::string::npos) << msg;
+  EXPECT_NE(msg.find("\"selector\""), std::string::npos) << msg;
+  auto same = text;  // two kinds with one value
+  const std::string one = "\"value\": 1 }";
+  same.replace(same.find(one), one.size(), "\"value\": 0 }");
+  msg = error_of(same);
+  EXPECT_NE(msg.find("different values"), std::string::npos) << msg;
+}
+
 TEST(SpecInterface, FloatsShareAVec3OnlyByComponent) {
   const std::string members = R"(
         "position": { "name": "lightPos", "type": "vec3" },
