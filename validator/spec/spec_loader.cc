@@ -552,42 +552,48 @@ class Loader {
         out.members.push_back(*f);
         continue;
       }
-      const bool material = &out == &spec_.material;
-      const auto types = declarable_types(m.semantic, m.type, material);
-      if (f->component < 0 && std::find(types.begin(), types.end(), f->type) == types.end()) {
-        auto a = [](GlslType t) {
-          return std::string(t == GlslType::Int ? "an " : "a ") + glsl_type_name(t);
-        };
-        std::string names;
-        for (size_t i = 0; i < types.size(); ++i)
-          names += std::string(i == 0 ? "" : i + 1 == types.size() ? " or " : ", ") + a(types[i]);
-        if (coefficient_semantic(m.semantic)) names += ", or one \"component\" of a vec3";
-        return r_.error_at(SpecReader::child(fp, "type"),
-                           "the model needs \"" + std::string(m.semantic) + "\" to be " + names +
-                               ", not " + a(f->type),
-                           coefficient_semantic(m.semantic)
-                               ? "a float held in a vec3 names its \"component\" (0, 1 or 2)"
-                               : "");
-      }
+      if (auto s = member_type(m, *f, fp, &out == &spec_.material); !s) return s;
       out.members.push_back(*f);
     }
-    if (j.contains("array")) {
-      const std::string ap = SpecReader::child(ptr, "array");
-      const auto& a = j.at("array");
-      if (auto s = r_.check_keys(a, ap, {"size", "count"}, {"size"}); !s) return s;
-      auto size = r_.get_int(a, ap, "size", 1, 64);
-      if (!size) return size.error();
-      out.array_size = *size;
-      if (a.contains("count")) {
-        auto c = field(a.at("count"), SpecReader::child(ap, "count"), "count", false);
-        if (!c) return c.error();
-        if (c->type != GlslType::Int) {
-          return r_.error_at(SpecReader::child(SpecReader::child(ap, "count"), "type"),
-                             "a light count uniform must be an int");
-        }
-        out.count = *c;
-      }
-    }
+    if (j.contains("array"))
+      return light_array(j.at("array"), SpecReader::child(ptr, "array"), out);
+    return ok_status();
+  }
+
+  // A member's declared type must be one spec::declarable_types allows for its quantity.
+  Status member_type(const RequiredMember& m, const Field& f, const std::string& fp,
+                     bool material) {
+    const auto types = declarable_types(m.semantic, m.type, material);
+    if (f.component >= 0 || std::find(types.begin(), types.end(), f.type) != types.end())
+      return ok_status();
+    auto a = [](GlslType t) {
+      return std::string(t == GlslType::Int ? "an " : "a ") + glsl_type_name(t);
+    };
+    std::string names;
+    for (size_t i = 0; i < types.size(); ++i)
+      names += std::string(i == 0 ? "" : i + 1 == types.size() ? " or " : ", ") + a(types[i]);
+    if (coefficient_semantic(m.semantic)) names += ", or one \"component\" of a vec3";
+    return r_.error_at(
+        SpecReader::child(fp, "type"),
+        "the model needs \"" + std::string(m.semantic) + "\" to be " + names + ", not " + a(f.type),
+        coefficient_semantic(m.semantic)
+            ? "a float held in a vec3 names its \"component\" (0, 1 or 2)"
+            : "");
+  }
+
+  // "array": {"size": N, "count": {"name", "type": "int"}?}: an array of lights.
+  Status light_array(const json& a, const std::string& ap, StructUniform& out) {
+    if (auto s = r_.check_keys(a, ap, {"size", "count"}, {"size"}); !s) return s;
+    auto size = r_.get_int(a, ap, "size", 1, 64);
+    if (!size) return size.error();
+    out.array_size = *size;
+    if (!a.contains("count")) return ok_status();
+    auto c = field(a.at("count"), SpecReader::child(ap, "count"), "count", false);
+    if (!c) return c.error();
+    if (c->type != GlslType::Int)
+      return r_.error_at(SpecReader::child(SpecReader::child(ap, "count"), "type"),
+                         "a light count uniform must be an int");
+    out.count = *c;
     return ok_status();
   }
 
@@ -643,7 +649,7 @@ class Loader {
       spec_.lights.push_back(std::move(light));
     }
     lift_spot_cone();
-    return shared_structs();
+    return ok_status();
   }
 
   // "selector": {"name": "type", "value": 1}: the int member that says which kind the struct is.
@@ -666,36 +672,6 @@ class Loader {
                            "\"" + *name + "\" is also the light's \"" + m.semantic + "\"",
                            "the selector is a member of its own");
     light.uniform.selector = Selector{*name, *value, r_.value_location(ptr)};
-    return ok_status();
-  }
-
-  // Kinds sharing one struct (`uniform Light light;`): each says its kind with the same selector
-  // member and a value of its own, and none is an array (one struct holds one light).
-  Status shared_structs() {
-    const auto& ls = spec_.lights;
-    for (size_t i = 0; i < ls.size(); ++i)
-      for (size_t k = 0; k < i; ++k) {
-        const auto &a = ls[k].uniform, &b = ls[i].uniform;
-        if (a.flat() || a.name != b.name) continue;
-        const std::string who = std::string("the ") + light_kind_name(ls[i].kind) +
-                                " light shares the struct \"" + b.name + "\" with the " +
-                                light_kind_name(ls[k].kind) + " light";
-        if (!a.selector || !b.selector)
-          return make_error(ErrorKind::Input,
-                            who + " but " + (a.selector ? "has" : "they have") + " no \"selector\"",
-                            b.where,
-                            "give each kind sharing it \"selector\": {\"name\": \"type\", "
-                            "\"value\": N}, the int member and the value that selects it");
-        if (a.selector->name != b.selector->name || a.selector->value == b.selector->value)
-          return make_error(ErrorKind::Input,
-                            who +
-                                ": their selectors must name the same member with different "
-                                "values",
-                            b.selector->where, "");
-        if (a.array_size || b.array_size)
-          return make_error(ErrorKind::Input, who + ": a struct shared by kinds cannot be an array",
-                            b.where, "give each kind an array of its own");
-      }
     return ok_status();
   }
 

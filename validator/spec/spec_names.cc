@@ -1,5 +1,6 @@
 // The spec checked whole for names (spec_sections.h, unique_names): no two quantities bound to one
-// uniform where the model forbids it, and no "times" factor bound to a uniform of another type.
+// uniform where the model forbids it, no "times" factor bound to a uniform of another type, and
+// kinds of light sharing one struct only by their selectors.
 #include <algorithm>
 
 #include "spec/internal/spec_sections.h"
@@ -76,9 +77,41 @@ void struct_names(const StructUniform& u, std::vector<std::pair<std::string, Loc
   }
 }
 
+// Kinds sharing one struct (`uniform Light light;`): each says its kind with the same selector
+// member and a value of its own, and none is an array (one struct holds one light).
+Status shared_structs(const Spec& spec) {
+  const auto& ls = spec.lights;
+  for (size_t i = 0; i < ls.size(); ++i)
+    for (size_t k = 0; k < i; ++k) {
+      const auto &a = ls[k].uniform, &b = ls[i].uniform;
+      // Neither says its kind: one name used twice, which the checks below report.
+      if (a.flat() || a.name != b.name || (!a.selector && !b.selector)) continue;
+      const std::string who = std::string("the ") + light_kind_name(ls[i].kind) +
+                              " light shares the struct \"" + b.name + "\" with the " +
+                              light_kind_name(ls[k].kind) + " light";
+      if (!a.selector || !b.selector)
+        return make_error(
+            ErrorKind::Input,
+            who + " but " + (b.selector ? "the other has" : "has") + " no \"selector\"", b.where,
+            "give each kind sharing it \"selector\": {\"name\": \"type\", "
+            "\"value\": N}, the int member and the value that selects it");
+      if (a.selector->name != b.selector->name || a.selector->value == b.selector->value)
+        return make_error(ErrorKind::Input,
+                          who +
+                              ": their selectors must name the same member with different "
+                              "values",
+                          b.selector->where, "");
+      if (a.array_size || b.array_size)
+        return make_error(ErrorKind::Input, who + ": a struct shared by kinds cannot be an array",
+                          b.where, "give each kind an array of its own");
+    }
+  return ok_status();
+}
+
 }  // namespace
 
 Status unique_names(const Spec& spec) {
+  if (auto s = shared_structs(spec); !s) return s;
   if (auto s = unique_members(spec.attributes, "\"attributes\""); !s) return s;
   if (auto s = unique_members(spec.material.members, "the material"); !s) return s;
   for (const auto& l : spec.lights)
