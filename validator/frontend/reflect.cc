@@ -228,7 +228,8 @@ void reflect_stage(const glslang::TIntermediate& intermediate, Stage stage, cons
       const auto storage = type.getQualifier().storage;
       if (storage == glslang::EvqUniform) {
         if (type.getBasicType() == glslang::EbtBlock) {
-          // A uniform block: GL names its members "Block.member" whatever the instance name.
+          // A uniform block: its members are "Block.member", as GL names them for a block with
+          // an instance name (the host's backend finds a nameless block's plain "member" too).
           std::string block = type.getTypeName().c_str();
           for (const auto& member : *type.getStruct())
             flatten(*member.type, block + "." + member.type->getFieldName().c_str(),
@@ -261,6 +262,13 @@ void mark_live_uniforms(glslang::TProgram& program, Reflection& out) {
     std::string name = program.getUniform(i).name;
     out.live_uniforms.push_back(name);
     live.insert(name);
+    // A member of a block without an instance name is named plainly ("view"); fiatlux names
+    // every block member "Block.member" (the block's name, as GL does for a named instance).
+    const int block = program.getUniformBlockIndex(i);
+    if (block >= 0 && block < program.getNumUniformBlocks()) {
+      const std::string b = program.getUniformBlockName(block);
+      if (name.rfind(b + ".", 0) != 0) live.insert(b + "." + name);
+    }
     // Arrays of basic types may be named "weights" or "weights[0]".
     auto bracket = name.rfind('[');
     if (bracket != std::string::npos && name.back() == ']') live.insert(name.substr(0, bracket));

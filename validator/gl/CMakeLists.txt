@@ -28,7 +28,7 @@ add_library(fiatlux_glad STATIC ${glad_dir}/src/gl.c)
 target_include_directories(fiatlux_glad SYSTEM PUBLIC ${glad_dir}/include)
 
 fiatlux_library(gl
-  SOURCES backend.cc environment.cc egl_backend.cc gl_backend.cc gl_fixed_function.cc gl_draw.cc gl_batch.cc gl_program.cc gl_textures.cc gl_timing.cc
+  SOURCES backend.cc environment.cc egl_backend.cc gl_backend.cc gl_fixed_function.cc gl_draw.cc gl_batch.cc gl_blocks.cc gl_program.cc gl_textures.cc gl_timing.cc
           osmesa_backend.cc draw_clock.cc
           stub_backend.cc
   DEPS fiatlux_common

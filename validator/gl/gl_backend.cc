@@ -164,6 +164,8 @@ void GlBackend::shutdown_gl() {
     gl_->DeleteQueries(1, &feedback_query_);
     gl_->DeleteVertexArrays(1, &vao_);
     for (const auto& [key, tex] : textures_) gl_->DeleteTextures(1, &tex);
+    for (auto& [id, p] : programs_)
+      for (auto& [index, b] : p.blocks) gl_->DeleteBuffers(1, &b.buffer);
   }
   programs_.clear();
   targets_.clear();
@@ -213,7 +215,7 @@ bool GlBackend::set_uniform(ProgramId id, const std::string& name, const Uniform
     return false;
   }
   const int loc = uniform_location(it->second, name);
-  if (loc < 0) return false;
+  if (loc < 0) return set_block_member(it->second, name, value);  // or no uniform at all
   if (value.type == ValueType::Sampler2D || value.type == ValueType::SamplerCube ||
       value.type == ValueType::Sampler2DShadow)
     return set_sampler(it->second, loc, value);

@@ -139,6 +139,7 @@ Status GlBackend::draw_tile(const BatchDraw& draw, int ox, int oy, size_t feedba
     if (!set_uniform(c.program, name, value)) out.unset.push_back(name);
   use_program(program.name);
   bind_textures(program);
+  bind_blocks(program);
   if (Status s = bind_inputs(c); !s) return s;
   gl_->Viewport(ox, oy, c.width, c.height);
   gl_->Scissor(ox, oy, c.width, c.height);

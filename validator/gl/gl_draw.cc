@@ -244,6 +244,7 @@ Expected<Readback> GlBackend::draw_current(const DrawCall& call, const Program& 
 
   use_program(program.name);
   bind_textures(program);
+  bind_blocks(program);
   if (Status s = bind_inputs(call); !s) return s.error();
 
   // Nothing to draw: the cleared image (and an empty capture) is the answer. GL would reject

@@ -388,9 +388,15 @@ class Loader {
     if (!name) return name.error();
     // gl_LightModel.ambient: legacy GLSL's global ambient, fed by glLightModelfv.
     const bool builtin = semantic == "global_ambient" && *name == "gl_LightModel.ambient";
-    if (!is_identifier(*name) && !builtin) {
+    // "Camera.view": a member of a uniform block, as GL names it (the block's name, not its
+    // instance's); the host fills the block's buffer. Struct members are checked further in
+    // struct_uniform.
+    static const std::regex block_member("[A-Za-z_][A-Za-z0-9_]*\\.[A-Za-z_][A-Za-z0-9_]*");
+    if (!is_identifier(*name) && !builtin &&
+        (attribute || !std::regex_match(*name, block_member))) {
       return r_.error_at(SpecReader::child(ptr, "name"),
-                         "\"" + *name + "\" is not a GLSL identifier");
+                         "\"" + *name + "\" is not a GLSL identifier",
+                         attribute ? "" : "a uniform block's member is written Block.member");
     }
     f.name = *name;
     auto type = r_.get_choice(
@@ -548,6 +554,11 @@ class Loader {
       const std::string fp = SpecReader::child(mptr, m.semantic);
       auto f = member_field(members.at(m.semantic), fp, m);
       if (!f) return f.error();
+      if (!out.flat() && f->name.find('.') != std::string::npos)
+        return r_.error_at(SpecReader::child(fp, "name"),
+                           "\"" + f->name + "\" is not a member name of the struct",
+                           "a struct's member is one identifier; Block.member names a plain "
+                           "uniform (a flat material or light, a transform)");
       if (f->is_constant()) {
         out.members.push_back(*f);
         continue;

@@ -311,6 +311,21 @@ TEST(SpecLoader, MemberTypeMustFitTheModel) {
   EXPECT_NE(no_component.find("component"), std::string::npos) << no_component;
 }
 
+// A uniform block's member is named Block.member where a plain uniform stands (a transform), not
+// as a struct's member.
+TEST(SpecLoader, BlockMembersArePlainUniformsOnly) {
+  auto ok =
+      parse_spec("specs/x.json", edited("{ \"name\": \"view\", ", "{ \"name\": \"Camera.view\", "));
+  ASSERT_TRUE(ok.ok()) << ok.error().format();
+  EXPECT_EQ(ok->transform("view")->name, "Camera.view");
+  const std::string member =
+      error_of(edited("\"diffuse\":   { \"name\": \"diffuse\",  \"type\": \"vec3\" }",
+                      "\"diffuse\":   { \"name\": \"L.diffuse\",  \"type\": \"vec3\" }"));
+  EXPECT_NE(member.find("is not a member name of the struct"), std::string::npos) << member;
+  const std::string twice = error_of(edited("{ \"name\": \"view\", ", "{ \"name\": \"a.b.c\", "));
+  EXPECT_NE(twice.find("is not a GLSL identifier"), std::string::npos) << twice;
+}
+
 TEST(SpecLoader, DeclaredTypesBeyondTheModels) {
   // vec4 colours and positions, an int shininess, a texture for the material's diffuse colour.
   std::string text = edited("\"shininess\": { \"name\": \"shininess\", \"type\": \"float\" }",

@@ -63,6 +63,20 @@ class GlBackend : public RenderBackend {
       unsigned texture = 0;
     };
     std::map<int, Sampler> samplers;
+    // Uniform blocks (gl_blocks.cc): each block's bytes as the host last set them, its buffer and
+    // binding point; each member's place in its block, by the name set_uniform got.
+    struct Block {
+      std::vector<unsigned char> data;
+      unsigned buffer = 0;
+      unsigned binding = 0;
+      bool dirty = false;
+    };
+    struct BlockMember {
+      int block = -1;  // -1: not a block member either
+      int offset = 0, matrix_stride = 0;
+    };
+    mutable std::map<int, Block> blocks;  // bind_blocks uploads at draw time
+    std::unordered_map<std::string, BlockMember> block_members;
   };
   // A framebuffer of one size; attachments and depth grow on demand and are reused.
   struct Target {
@@ -88,6 +102,10 @@ class GlBackend : public RenderBackend {
   // gl_textures.cc: a sampler's value, a constant texture (RenderBackend's ValueType), bound to
   // the program's own unit for it; and every sampler's texture bound again before a draw.
   bool set_sampler(Program& program, int location, const UniformValue& value);
+  // gl_blocks.cc: a uniform block's member ("Camera.view") written into the block's bytes, which
+  // bind_blocks uploads (when changed) and binds before a draw. False when `name` is no member.
+  bool set_block_member(Program& program, const std::string& name, const UniformValue& value);
+  void bind_blocks(const Program& program);
   // gl_fixed_function.cc: a compatibility context's light, material and light-model state
   // (gl_LightSource[i].diffuse, gl_FrontMaterial.shininess, gl_LightModel.ambient) set through
   // glLightfv, glMaterialfv and glLightModelfv. Sets *handled when `name` is such a built-in; false
