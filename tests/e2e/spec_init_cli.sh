@@ -81,7 +81,7 @@ fi
 # Each draft names what the corpus spec names and the solution passes under it; where the text
 # misleads a convention, the check settles it and says so.
 conv="$src/tests/conventions"
-for c in textures vec4_components transforms transforms_view flat flat_arrays shared_color fixed_uniforms; do
+for c in textures vec4_components transforms transforms_view flat flat_arrays shared_color fixed_uniforms uniform_block light_type; do
   expect 0 "drafted $tmp/$c.json" -- "$bin" spec init --no-check --from "$conv/$c/correct/shader.vert" "$conv/$c/correct/shader.frag" --out "$tmp/$c.json"
   names_ok "$tmp/$c.json" "$conv/$c/spec.json"
   if [[ $gl -eq 1 ]]; then
@@ -93,6 +93,11 @@ expect 0 "guess: set.shadowMap = 1" -- "$bin" spec init --no-check --from "$conv
 expect 0 "holds (constant, linear, quadratic) in x, y, z" -- "$bin" spec init --no-check --from "$conv/vec4_components/correct/shader.vert" "$conv/vec4_components/correct/shader.frag" --out "$tmp/v.json"
 expect 0 "guess: material: flat, as plain uniforms" -- "$bin" spec init --no-check --from "$conv/flat_arrays/correct/shader.vert" "$conv/flat_arrays/correct/shader.frag" --out "$tmp/f.json"
 if [[ $gl -eq 1 ]]; then
+  # One struct of every kind, its kinds numbered 2, 0, 1: the check finds which value is which.
+  lt="$conv/light_type/correct_switch"
+  sed -e 's/#define DIRECTIONAL 0/#define DIRECTIONAL 2/' -e 's/#define POINT 1/#define POINT 0/' -e 's/#define SPOT 2/#define SPOT 1/' "$lt/shader.frag" >"$tmp/typed.frag"
+  expect 0 "guess: lights.directional: its selector value is 2" -- "$bin" spec init --from "$lt/shader.vert" "$tmp/typed.frag" --out "$tmp/typed.json"
+  expect 0 "check: pass" -- "$bin" spec init --from "$lt/shader.vert" "$tmp/typed.frag" --out "$tmp/typed.json"
   # A mode switch and a toggle outside the model: the check finds the values the lighting needs.
   expect 0 "guess: set.mode = 3" -- "$bin" spec init --from "$conv/fixed_uniforms/correct/shader.vert" "$conv/fixed_uniforms/correct/shader.frag" --out "$tmp/fx.json"
   expect 0 "conventions.ambient_attenuated = false, not true: the solution fails under the text's reading and passes under this one (checked)" -- "$bin" spec init --from "$conv/vec4_components/correct/shader.vert" "$conv/vec4_components/correct/shader.frag" --out "$tmp/v2.json"

@@ -191,6 +191,46 @@ bool settle_set(const SpecCommandOptions& opts, draft::DraftResult& result,
   return true;
 }
 
+// A struct of every kind (spec::Selector): the kinds' selector values the draft guessed are tried
+// in every order (at quick quality), and the order under which most terms pass is kept.
+bool settle_selectors(const SpecCommandOptions& opts, draft::DraftResult& result,
+                      const SourceFile& vs, const SourceFile& fs, gl::BackendKind kind) {
+  std::vector<std::string> kinds;
+  std::vector<int> values;
+  for (auto& [k, l] : result.spec["lights"].items())
+    if (l.contains("selector")) {
+      kinds.push_back(k);
+      values.push_back(l["selector"]["value"].get<int>());
+    }
+  if (kinds.size() < 2) return false;
+  const auto original = values;
+  std::sort(values.begin(), values.end());
+  int best = -1;
+  std::vector<int> best_values;
+  do {
+    auto trial = result.spec;
+    for (size_t i = 0; i < kinds.size(); ++i)
+      trial["lights"][kinds[i]]["selector"]["value"] = values[i];
+    auto loaded = spec::parse_spec("<draft>", draft::format_spec(trial));
+    if (!loaded) continue;
+    const auto r =
+        check::run_check(*loaded, vs, fs, check_options(opts, kind, check::Quality::Quick));
+    int n = 0;
+    for (const auto& t : r.terms) n += t.status == check::TermStatus::Pass;
+    if (n > best) best = n, best_values = values;
+    if (r.verdict == check::Verdict::Pass) break;
+  } while (std::next_permutation(values.begin(), values.end()));
+  if (best_values.empty() || best_values == original) return false;
+  for (size_t i = 0; i < kinds.size(); ++i) {
+    result.spec["lights"][kinds[i]]["selector"]["value"] = best_values[i];
+    result.guesses.push_back({"lights." + kinds[i] + ": its selector value is " +
+                                  std::to_string(best_values[i]) +
+                                  ": with these values the most terms pass (checked)",
+                              {}});
+  }
+  return true;
+}
+
 // When the solution fails under the drafted conventions, the evidence decides: each other value of
 // one or two settleable conventions is tried (at quick quality), and the first the solution passes
 // under is kept, each change printed as a guess with its reason. False when none passes: the draft
@@ -312,6 +352,7 @@ int run_spec_command(const SpecCommandOptions& opts) {
           check::run_check(*first, *vs, *fs, check_options(opts, *kind, check::Quality::Quick));
       if (checked.verdict == check::Verdict::Fail) {
         settle_set(opts, result, compiled.reflection, checked, *vs, *fs, *kind);
+        settle_selectors(opts, result, *vs, *fs, *kind);
         auto now = spec::parse_spec("<draft>", draft::format_spec(result.spec));
         if (now &&
             check::run_check(*now, *vs, *fs, check_options(opts, *kind, check::Quality::Quick))

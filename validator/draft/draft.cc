@@ -5,6 +5,7 @@
 #include <cctype>
 #include <map>
 #include <optional>
+#include <regex>
 
 #include "draft/internal/flat.h"
 #include "draft/internal/reflected.h"
@@ -166,6 +167,43 @@ void take_material_or_note(DraftState& d, Group& g, const MemberMap& mm) {
   }
 }
 
+// A spot-like struct with an int member named like a kind (`type`, `kind`, `lightType`) holds
+// every kind (`uniform Light light;`): one light per kind, each saying its kind by that member.
+// The values are those the fragment shader compares the member with, in order, for directional,
+// point and spot (0, 1, 2 when it compares with fewer); a guess the check settles.
+bool typed_light(DraftState& d, Group& g, const MemberMap& lm) {
+  const Member* sel = nullptr;
+  for (const auto& m : g.members) {
+    const std::string n = normalize_name(m.name);
+    if (m.type.name == "int" && m.type.array_size == 0 &&
+        (n == "type" || n == "kind" || n == "lighttype" || n == "ltype" || n == "lightkind"))
+      sel = &m;
+  }
+  if (!sel || g.array_size > 0) return false;
+  std::vector<int> values;
+  const std::regex compared("\\b" + sel->name + "\\s*==\\s*(\\d+)");
+  const std::string& text = d.options.fragment_source;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), compared);
+       it != std::sregex_iterator(); ++it) {
+    const int v = std::stoi((*it)[1]);
+    if (std::find(values.begin(), values.end(), v) == values.end()) values.push_back(v);
+  }
+  std::sort(values.begin(), values.end());
+  if (values.size() < 3) values = {0, 1, 2};
+  const LightKind kinds[] = {LightKind::Directional, LightKind::Point, LightKind::Spot};
+  for (int k = 0; k < 3; ++k) {
+    LightCandidate c{kinds[k], &g, lm, false};
+    c.selector = sel->name;
+    c.selector_value = values[static_cast<size_t>(k)];
+    d.lights.push_back(c);
+  }
+  d.guess("lights: '" + g.name + "' holds every kind, its '" + sel->name + "' " +
+              std::to_string(values[0]) + ", " + std::to_string(values[1]) + ", " +
+              std::to_string(values[2]) + " for directional, point and spot",
+          sel->where);
+  return true;
+}
+
 // Lights and the material: the struct uniforms, a light's kind told by its members (a cutoff:
 // spot; a position alone: point; a direction alone: directional; both: spot when named so).
 void map_structs(DraftState& d) {
@@ -190,6 +228,7 @@ void map_structs(DraftState& d) {
             "member is none of the model's lights";
     }
     if (kind) {
+      if (*kind == LightKind::Spot && typed_light(d, g, lm)) continue;
       d.lights.push_back({*kind, &g, lm, by_name});
       continue;
     }

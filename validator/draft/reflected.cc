@@ -20,7 +20,9 @@ bool contains(const std::string& s, const std::string& part) {
 
 // 0 no match, 1 a weak match (a guess), 2 a listed synonym, 3 the semantic's own name.
 int match_score(const std::string& name, const Synonyms& syn) {
-  const std::string n = normalize_name(name);
+  // A uniform block's member ("Camera.view") is matched by its member name.
+  const size_t dot = name.rfind('.');
+  const std::string n = normalize_name(dot == std::string::npos ? name : name.substr(dot + 1));
   for (size_t i = 0; i < syn.exact.size(); ++i)
     if (n == syn.exact[i]) return i == 0 ? 3 : 2;
   for (const auto& w : syn.weak)
@@ -132,7 +134,13 @@ std::vector<Group> group_uniforms(const frontend::Reflection& r) {
   std::vector<Group> groups;
   std::map<std::string, size_t> index;
   for (const auto& u : r.uniforms) {
-    const size_t cut = u.name.find_first_of(".[");
+    size_t cut = u.name.find_first_of(".[");
+    // A uniform block's member ("Camera.view") is a plain uniform of that name.
+    if (cut != std::string::npos &&
+        std::find(r.uniform_blocks.begin(), r.uniform_blocks.end(), u.name.substr(0, cut)) !=
+            r.uniform_blocks.end() &&
+        u.name.find_first_of(".[", cut + 1) == std::string::npos)
+      cut = std::string::npos;
     const std::string top = u.name.substr(0, cut);
     auto it = index.find(top);
     if (it == index.end()) {

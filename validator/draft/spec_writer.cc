@@ -421,11 +421,18 @@ ordered_json light_entry(DraftState& d, LightCandidate& l, LightKind kind) {
   // Keep the bundled specs' order: name, array, members.
   ordered_json ordered;
   if (!l.group->name.empty()) ordered["name"] = lj["name"];  // flat: plain uniforms
+  if (!l.selector.empty())
+    ordered["selector"] = {{"name", l.selector}, {"value", l.selector_value}};
   if (lj.contains("array")) ordered["array"] = lj["array"];
   ordered["members"] = lj["members"];
   if (auto c = d.light_conv.find(kind); c != d.light_conv.end()) ordered["conventions"] = c->second;
   for (const auto& mem : l.group->members) {
     if (used.count(&mem)) continue;
+    if (!l.selector.empty()) {  // a struct of every kind: a member another kind reads, or its kind
+      bool mapped = mem.name == l.selector;
+      for (const auto& [sem, m] : l.members.by_semantic) mapped |= m == &mem;
+      if (mapped || l.kind != LightKind::Spot) continue;
+    }
     auto mm = l.members.mismatch.find(mem.name);
     std::string why = mem.nested ? "a nested member: the model's members are plain"
                       : mm != l.members.mismatch.end()

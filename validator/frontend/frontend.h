@@ -56,6 +56,8 @@ struct Reflection {
   Location version_where;                  // the #version line of the vertex shader
   std::vector<DeclaredUniform> uniforms;   // every declared leaf, used or not
   std::vector<std::string> live_uniforms;  // glslang's reflection names, as it spells them
+  // The uniform blocks' names ("Camera"): their members are uniforms "Camera.view".
+  std::vector<std::string> uniform_blocks;
   std::vector<InterfaceVar> attributes;    // vertex inputs
   std::vector<InterfaceVar> vertex_outputs;
   std::vector<InterfaceVar> fragment_inputs;

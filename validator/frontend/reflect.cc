@@ -231,6 +231,9 @@ void reflect_stage(const glslang::TIntermediate& intermediate, Stage stage, cons
           // A uniform block: its members are "Block.member", as GL names them for a block with
           // an instance name (the host's backend finds a nameless block's plain "member" too).
           std::string block = type.getTypeName().c_str();
+          if (std::find(out.uniform_blocks.begin(), out.uniform_blocks.end(), block) ==
+              out.uniform_blocks.end())
+            out.uniform_blocks.push_back(block);
           for (const auto& member : *type.getStruct())
             flatten(*member.type, block + "." + member.type->getFieldName().c_str(),
                     loc_of(member.loc, file), stage, out, 1);

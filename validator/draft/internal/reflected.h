@@ -77,6 +77,10 @@ struct LightCandidate {
   Group* group;
   MemberMap members;
   bool by_name_only = false;  // the kind read from the instance name, not the members
+  // A struct of every kind: its int member saying which kind (spec::Selector), and this kind's
+  // value of it; empty otherwise.
+  std::string selector;
+  int selector_value = 0;
 };
 
 // {"name": ..., "type": ...}, as the bundled specs write a field.
