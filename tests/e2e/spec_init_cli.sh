@@ -7,6 +7,7 @@ source "$src/tests/e2e/expect.sh"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 ref="$src/shaders/reference"
 lo="$src/shaders/learnopengl"
+conv="$src/tests/conventions"
 
 # semantic -> name of every uniform and attribute in two specs, and the schema, compared in Python.
 same_names() {
@@ -20,11 +21,11 @@ def names(s):
             out[f"{sec}.{k}"] = (v["name"], v["type"], v.get("location"))
     out["material"] = s["material"].get("name")
     for k, v in s["material"]["members"].items():
-        out[f"material.{k}"] = (v["name"], v["type"])
+        out[f"material.{k}"] = (v.get("name"), v.get("type"), v.get("constant"))
     for kind, l in s["lights"].items():
         out[f"lights.{kind}"] = (l.get("name"), json.dumps(l.get("array")))
         for k, v in l["members"].items():
-            out[f"lights.{kind}.{k}"] = (v["name"], v["type"])
+            out[f"lights.{kind}.{k}"] = (v.get("name"), v.get("type"), v.get("constant"))
     return out
 draft, bundled = (json.load(open(p)) for p in sys.argv[1:3])
 jsonschema.Draft202012Validator(json.load(open(sys.argv[3]))).validate(draft)
@@ -71,17 +72,24 @@ if [[ $gl -eq 1 ]]; then
   expect 0 " terms pass, 0 fail" -- "$bin" check --spec "$tmp/lo-inferred.json" "$lo/shader.vert" "$lo/shader.frag"
   expect 0 " terms pass, 0 fail" -- "$bin" check --spec "$tmp/lo.json" "$lo/shader.vert" "$lo/shader.frag"
   # A solution whose law no name tells (1/(c d) with one attenuation member): the draft's guess
-  # (1/(c d^2)) fails the check, and spec init says which terms.
-  expect 1 "check: FAIL: under the draft the solution fails" -- "$bin" spec init --from "$src/tests/mutants/attenuation_linear/shader.vert" "$src/tests/mutants/attenuation_linear/shader.frag" --out "$tmp/m.json"
-  expect 1 "attenuation (mistake attenuation_linear)" -- "$bin" spec init --from "$src/tests/mutants/attenuation_linear/shader.vert" "$src/tests/mutants/attenuation_linear/shader.frag" --out "$tmp/m.json"
+  # (1/(c d^2)) fails the check, which then settles the law the solution uses.
+  expect 0 'conventions.attenuation = "inverse_c_d", not "inverse_c_d2"' -- "$bin" spec init --from "$conv/inverse_c_d/correct/shader.vert" "$conv/inverse_c_d/correct/shader.frag" --out "$tmp/m.json"
+  # LearnOpenGL's basic lighting: one object colour, one light colour with ambient and specular
+  # strengths, the shininess hard-coded, no attenuation (the corpus spec writes the same as the
+  # quadratic law's 1, 0, 0).
+  expect 0 "check: pass" -- "$bin" spec init --from "$conv/constants/correct/shader.vert" "$conv/constants/correct/shader.frag" --out "$tmp/basic.json"
+  expect 0 "lights.point.ambient is 0.1 × 'lightColor'" -- "$bin" spec init --from "$conv/constants/correct/shader.vert" "$conv/constants/correct/shader.frag" --out "$tmp/basic.json"
+  # A solution no convention explains (the diffuse term unclamped): the check fails and says which
+  # terms.
+  expect 1 "check: FAIL: under the draft the solution fails" -- "$bin" spec init --from "$src/tests/mutants/diffuse_unclamped/shader.vert" "$src/tests/mutants/diffuse_unclamped/shader.frag" --out "$tmp/m.json"
+  expect 1 "diffuse (mistake diffuse_unclamped)" -- "$bin" spec init --from "$src/tests/mutants/diffuse_unclamped/shader.vert" "$src/tests/mutants/diffuse_unclamped/shader.frag" --out "$tmp/m.json"
 fi
 
 # Every course's interface (tests/conventions): material maps and samplers outside the model,
 # vec4s, int flags and a vec3 of coefficients, the transforms' products, lighting in view space.
 # Each draft names what the corpus spec names and the solution passes under it; where the text
 # misleads a convention, the check settles it and says so.
-conv="$src/tests/conventions"
-for c in textures vec4_components transforms transforms_view flat flat_arrays shared_color fixed_uniforms uniform_block light_type; do
+for c in textures vec4_components transforms transforms_view flat flat_arrays shared_color fixed_uniforms uniform_block light_type constant_shininess view_space inverse_c_d; do
   expect 0 "drafted $tmp/$c.json" -- "$bin" spec init --no-check --from "$conv/$c/correct/shader.vert" "$conv/$c/correct/shader.frag" --out "$tmp/$c.json"
   names_ok "$tmp/$c.json" "$conv/$c/spec.json"
   if [[ $gl -eq 1 ]]; then

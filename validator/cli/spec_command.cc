@@ -105,7 +105,8 @@ const std::vector<std::pair<std::string, std::vector<nlohmann::ordered_json>>>& 
       {"ambient_attenuated", {false, true}},
       {"ambient_cut_by_cone", {false, true}},
       {"directional_dir", {"toward_scene", "toward_light"}},
-      {"cutoff_units", {"radians", "degrees", "cosine"}}};
+      {"cutoff_units", {"radians", "degrees", "cosine"}},
+      {"attenuation", {"inverse_c_d2", "inverse_c_d"}}};
   return k;
 }
 

@@ -393,13 +393,15 @@ class ConventionGuesser {
     std::string wide = law.count(LightKind::Point)  ? law.at(LightKind::Point)
                        : law.count(LightKind::Spot) ? law.at(LightKind::Spot)
                                                     : "inverse_c_d2";
-    // No positional light with attenuation members at all: the slides' law, its member missing.
-    if (wide == "none" && !e_.any_quadratic && !e_.any_single) wide = "inverse_c_d2";
+    // No positional light with attenuation members at all: no attenuation (the check shows
+    // whether the shaders hard-code one).
     d_.conv["attenuation"] = wide;
+    if (wide == "none")
+      say("attenuation", wide, "no light has an attenuation member: no fall-off with distance");
     if (e_.any_single && !e_.any_quadratic)
       say("attenuation", wide, "one attenuation member: 1/(c d^2) as in the slides, not 1/(c d)");
     for (auto [kind, own] : law) {
-      if (own == wide || (own == "none" && !e_.any_quadratic && !e_.any_single)) continue;
+      if (own == wide) continue;
       d_.light_conv[kind]["attenuation"] = own;
       const std::string who = std::string("lights.") + spec::light_kind_name(kind);
       d_.guess(who + ".conventions.attenuation = " + own + ": " +

@@ -118,10 +118,27 @@ bool map_flat_material(DraftState& d) {
       break;
     }
   }
-  // A material needs its diffuse colour and its shininess, or three of its four quantities.
+  // A material needs its diffuse colour and its shininess, or three of its four quantities; or
+  // it is one colour (`objectColor`), every term's, the shininess hard-coded.
   const bool enough =
       (semantics.count("diffuse") && semantics.count("shininess")) || semantics.size() >= 3;
-  if (!enough) return false;
+  if (!enough) {
+    flat = Group{};
+    taken.clear();
+    words.clear();
+    for (auto& g : d.groups) {
+      if (g.is_struct || g.used || g.type.array_size != 0 || g.type.name != "vec3") continue;
+      const std::string n = normalize_name(g.name);
+      for (const char* c : {"objectcolor", "objectcolour", "objcolor", "surfacecolor", "albedo",
+                            "basecolor", "materialcolor", "modelcolor", "meshcolor"})
+        if (n == c && taken.empty()) {
+          flat.members.push_back(as_member(g));
+          words.push_back("diffuse");
+          taken.push_back(&g);
+        }
+    }
+    if (taken.empty()) return false;
+  }
   d.flat_groups.push_back(std::move(flat));
   Group& g = d.flat_groups.back();
   d.material = &g;

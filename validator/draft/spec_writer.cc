@@ -1,10 +1,33 @@
 // draft_spec's second half: the spec JSON (spec_writer.h).
 #include "draft/internal/spec_writer.h"
 
+#include <optional>
+#include <regex>
 #include <set>
+#include <sstream>
 
 namespace fiatlux::draft::detail {
 namespace {
+
+// A number the fragment shader assigns to a variable the pattern names (`float ambientStrength =
+// 0.1;`), or the literal exponent of its first pow() for the shininess.
+const char* const kShininessLiteral =
+    R"((?:\bshin\w*\s*=\s*|\bpow\s*\([^;]*?,\s*)([0-9]+(?:\.[0-9]*)?)\s*[);])";
+const char* const kAmbientLiteral = R"(\b\w*[Aa]mbient\w*\s*=\s*([0-9]*\.?[0-9]+)\s*;)";
+const char* const kSpecularLiteral =
+    R"(\b\w*[Ss]pec\w*(?:Strength|Intensity|Factor|Amount)\s*=\s*([0-9]*\.?[0-9]+)\s*;)";
+
+std::optional<double> literal_in(const std::string& text, const char* pattern) {
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex(pattern))) return std::nullopt;
+  const double v = std::stod(m[1]);
+  return v > 0.0 ? std::optional(v) : std::nullopt;
+}
+std::string short_literal(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
 
 using nlohmann::ordered_json;
 using spec::LightKind;
@@ -224,6 +247,15 @@ void write_transforms(DraftState& d) {
     }
     if (!best) {
       if (eye && d.conventions.lights_in_view_space) continue;
+      if (eye && d.out.spec["transforms"].contains("view") && d.options.like.empty()) {
+        // No camera position: the shaders light in view space, where the eye is the origin.
+        d.conv["light_space"] = "view";
+        d.conventions.lights_in_view_space = true;
+        d.guess(
+            "conventions.light_space = view: the program takes no camera position, so it lights "
+            "in view space (lights given in view space)");
+        continue;
+      }
       if (!eye && products_cover(d, semantic)) continue;
       d.missing(std::string("transforms.") + semantic + ": no " + want +
                 " uniform named like the " +
@@ -258,13 +290,22 @@ void write_material(DraftState& d) {
   if (!material->name.empty()) m["name"] = material->name;  // flat: no instance name
   for (const auto& r : spec::required_material_members()) {
     auto it = material_map.by_semantic.find(r.semantic);
-    if (it == material_map.by_semantic.end() && std::string(r.semantic) == "ambient" &&
+    const std::string sem = r.semantic;
+    if (it == material_map.by_semantic.end() && (sem == "ambient" || sem == "specular") &&
         material_map.by_semantic.count("diffuse")) {
-      // LearnOpenGL's lighting maps: the ambient reads the diffuse colour (or map) too.
+      // LearnOpenGL's lighting maps (the ambient reads the diffuse map too) and its basic
+      // lighting (one object colour for every term).
       it = material_map.by_semantic.find("diffuse");
-      d.guess("material.ambient is '" + it->second->name +
-                  "', the diffuse colour: the material has no ambient member",
+      d.guess("material." + sem + " is '" + it->second->name +
+                  "', the diffuse colour: the material has no " + sem + " member",
               it->second->where);
+    }
+    if (it == material_map.by_semantic.end() && sem == "shininess") {
+      const double alpha = literal_in(d.options.fragment_source, kShininessLiteral).value_or(32.0);
+      m["members"]["shininess"] = {{"constant", alpha}, {"fit", true}};
+      d.guess("material.shininess is the constant " + short_literal(alpha) +
+              ": no shininess uniform, the fragment shader's pow() exponent");
+      continue;
     }
     if (it == material_map.by_semantic.end()) {
       d.missing("material." + std::string(r.semantic) + ": '" + material->name + "' has no " +
@@ -394,6 +435,18 @@ ordered_json light_members(DraftState& d, LightCandidate& l, LightKind kind,
           l.members.by_semantic.count("attenuation"))
         why += " (it has one attenuation member: the quadratic law needs three)";
       if (sem == "ambient" && conventions.global_ambient) why += " (nor a global one)";
+      if (sem == "ambient" && !conventions.global_ambient &&
+          l.members.by_semantic.count("diffuse")) {
+        // One colour per light, its ambient a fraction of it (`ambientStrength * lightColor`).
+        const Member* colour = l.members.by_semantic.at("diffuse");
+        const double k = literal_in(d.options.fragment_source, kAmbientLiteral).value_or(0.1);
+        members["ambient"] = field_json(colour->name, colour->type.name);
+        members["ambient"]["scale"] = k;
+        d.guess(path + ".ambient is " + short_literal(k) + " × '" + colour->name +
+                    "': the light has no ambient colour of its own",
+                colour->where);
+        continue;
+      }
       d.missing(path + "." + sem + ": " + why, l.group->where);
       continue;
     }
@@ -402,6 +455,14 @@ ordered_json light_members(DraftState& d, LightCandidate& l, LightKind kind,
       d.guess(path + "." + r.semantic + " is '" + m->second->name + "' (a loose synonym)",
               m->second->where);
     members[r.semantic] = field_json(m->second->name, m->second->type.name);
+    // One colour per light, its specular a fraction (`specularStrength * lightColor`).
+    if (std::string(r.semantic) == "specular" && m->first == "diffuse")
+      if (auto k = literal_in(d.options.fragment_source, kSpecularLiteral)) {
+        members["specular"]["scale"] = *k;
+        d.guess(path + ".specular is " + short_literal(*k) + " × '" + m->second->name +
+                    "', the fragment shader's specular strength",
+                m->second->where);
+      }
   }
   light_intensity(d, l, path, members, used);
   return members;

@@ -225,7 +225,8 @@ TEST(Draft, TypeMismatchesAreNotMappedAndSaySo) {
   auto d = draft_spec(reflect(vert, frag), {});
   EXPECT_FALSE(d.complete());
   EXPECT_TRUE(any_note(d.missing, "transforms.view")) << all(d.missing);
-  EXPECT_TRUE(any_note(d.missing, "material.shininess")) << all(d.missing);
+  // The shininess uniform of the wrong type is left out: the draft falls back to a constant.
+  EXPECT_TRUE(any_note(d.guesses, "material.shininess is the constant")) << all(d.guesses);
   EXPECT_TRUE(any_note(
       d.unmapped,
       "uniform view (mat3) — named like the view matrix, but the model needs a mat4, not a mat3"))
