@@ -74,6 +74,14 @@ if [[ $gl -eq 1 ]]; then
   # A solution whose law no name tells (1/(c d) with one attenuation member): the draft's guess
   # (1/(c d^2)) fails the check, which then settles the law the solution uses.
   expect 0 'conventions.attenuation = "inverse_c_d", not "inverse_c_d2"' -- "$bin" spec init --from "$conv/inverse_c_d/correct/shader.vert" "$conv/inverse_c_d/correct/shader.frag" --out "$tmp/m.json"
+  # Legacy GLSL's built-ins and GLSL ES: the draft names gl_Vertex, gl_ModelViewMatrix, ... and
+  # the versions and profile of the shader's own family.
+  for c in legacy/correct_120 legacy/correct_110_ftransform glsl_es/correct_100 glsl_es/correct_300es; do
+    expect 0 "check: pass" -- "$bin" spec init --from "$conv/$c/shader.vert" "$conv/$c/shader.frag" --out "$tmp/family.json"
+  done
+  expect 0 "attributes.position is the built-in gl_Vertex" -- "$bin" spec init --no-check --from "$conv/legacy/correct_110_ftransform/shader.vert" "$conv/legacy/correct_110_ftransform/shader.frag" --out "$tmp/family.json"
+  /usr/bin/python3 -c 'import json,sys; g=json.load(open(sys.argv[1]))["glsl"]; assert g == {"versions": [110, 120, 130]}, g' "$tmp/family.json" \
+    && passes=$((passes + 1)) || { echo "FAIL: legacy versions"; fails=$((fails + 1)); }
   # LearnOpenGL's basic lighting: one object colour, one light colour with ambient and specular
   # strengths, the shininess hard-coded, no attenuation (the corpus spec writes the same as the
   # quadratic law's 1, 0, 0).

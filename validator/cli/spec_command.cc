@@ -68,13 +68,15 @@ void print_notes(const char* what, const std::vector<draft::Note>& notes) {
 namespace {
 
 // The draft's options: --like, the solution's file names and text, the name (its folder's).
-draft::DraftOptions draft_options(const SpecCommandOptions& opts, const SourceFile& fs) {
+draft::DraftOptions draft_options(const SpecCommandOptions& opts, const SourceFile& vs,
+                                  const SourceFile& fs) {
   namespace fsys = std::filesystem;
   draft::DraftOptions dopt;
   dopt.like = opts.like;
   dopt.vertex_file = fsys::path(opts.from[0]).filename().string();
   dopt.fragment_file = fsys::path(opts.from[1]).filename().string();
   dopt.fragment_source = fs.text;
+  dopt.vertex_source = vs.text;
   dopt.name = opts.name;
   if (dopt.name.empty()) {
     dopt.name = fsys::absolute(fsys::path(opts.from[0]))
@@ -341,7 +343,7 @@ int run_spec_command(const SpecCommandOptions& opts) {
     return kExitUsage;
   }
 
-  auto result = draft::draft_spec(compiled.reflection, draft_options(opts, *fs));
+  auto result = draft::draft_spec(compiled.reflection, draft_options(opts, *vs, *fs));
   if (result.complete() && !opts.no_check) {
     // A draft the solution fails has a convention the text misread: let the check settle it.
     set_driver_environment(check::driver_policy(*check::parse_quality(opts.quality)));

@@ -23,6 +23,9 @@ struct DraftOptions {
   // The fragment shader's text, read for conventions that names cannot tell (source_hints.h);
   // empty: the conventions are the defaults (or --like's), each a guess.
   std::string fragment_source;
+  // The vertex shader's text, read for the legacy built-ins it uses (gl_Vertex, gl_Normal,
+  // gl_ModelViewMatrix, ftransform()); empty: none.
+  std::string vertex_source;
 };
 
 struct Note {

@@ -1,6 +1,7 @@
 // draft_spec's second half: the spec JSON (spec_writer.h).
 #include "draft/internal/spec_writer.h"
 
+#include <cctype>
 #include <optional>
 #include <regex>
 #include <set>
@@ -8,6 +9,19 @@
 
 namespace fiatlux::draft::detail {
 namespace {
+
+// A word of `text` (not part of a longer name).
+bool uses(const std::string& text, const std::string& word) {
+  for (size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+    auto name_char = [&](size_t i) {
+      return std::isalnum(static_cast<unsigned char>(text[i])) != 0 || text[i] == '_';
+    };
+    const size_t end = at + word.size();
+    if ((at == 0 || !name_char(at - 1)) && (end >= text.size() || !name_char(end))) return true;
+  }
+  return false;
+}
+
 
 // A number the fragment shader assigns to a variable the pattern names (`float ambientStrength =
 // 0.1;`), or the literal exponent of its first pow() for the shininess.
@@ -42,15 +56,26 @@ void write_header(DraftState& d) {
                          ? "Drafted by fiatlux spec init from " + options.vertex_file + " and " +
                                options.fragment_file + "; review the names and conventions."
                          : options.description;
-  static const std::vector<int> known = {110, 120, 130, 140, 150, 330, 400,
-                                         410, 420, 430, 440, 450, 460};
+  // The shader's own family from its version on: GLSL ES (an ES context), legacy GLSL 1.10-1.30
+  // (a compatibility context, each version's own profile), or core.
+  const int version = d.reflection.version;
+  const bool es = version == 100 || d.reflection.profile == "es";
+  const bool legacy = !es && version < 140 && d.reflection.profile != "core";
+  static const std::vector<int> desktop = {140, 150, 330, 400, 410, 420, 430, 440, 450, 460};
+  static const std::vector<int> legacy_versions = {110, 120, 130};
+  static const std::vector<int> es_versions = {300, 310, 320};
+  const auto& known = es       ? (version == 100 ? std::vector<int>{100} : es_versions)
+                      : legacy ? legacy_versions
+                               : desktop;
   ordered_json versions = ordered_json::array();
   for (int v : known)
-    if (v >= d.reflection.version) versions.push_back(v);
-  if (versions.empty()) versions.push_back(460);
+    if (v >= version) versions.push_back(v);
+  if (versions.empty()) versions.push_back(known.back());
   s["glsl"]["versions"] = versions;
-  s["glsl"]["profiles"] =
-      ordered_json::array({d.reflection.profile == "compatibility" ? "compatibility" : "core"});
+  if (es) s["glsl"]["profiles"] = ordered_json::array({"es"});
+  else if (!legacy)
+    s["glsl"]["profiles"] =
+        ordered_json::array({d.reflection.profile == "compatibility" ? "compatibility" : "core"});
   s["files"]["vertex"] = options.vertex_file;
   s["files"]["fragment"] = options.fragment_file;
   for (const char* key : {"attributes", "transforms", "material", "lights"})
@@ -141,6 +166,15 @@ void write_attributes(DraftState& d) {
   for (auto [semantic, syn] :
        {std::pair{"position", &kPositionAttr}, std::pair{"normal", &kNormalAttr}}) {
     const frontend::InterfaceVar* best = pick_attribute(d, semantic, *syn, taken);
+    // Legacy GLSL's built-in inputs, fed by the fixed-function arrays.
+    const bool position = std::string(semantic) == "position";
+    const char* builtin = position ? "gl_Vertex" : "gl_Normal";
+    if (!best && (uses(d.options.vertex_source, builtin) ||
+                  (position && uses(d.options.vertex_source, "ftransform")))) {
+      s["attributes"][semantic] = field_json(builtin, "vec3");
+      d.guess(std::string("attributes.") + semantic + " is the built-in " + builtin);
+      continue;
+    }
     if (!best) {
       d.missing(std::string("attributes.") + semantic + ": no vec3 vertex input named like the " +
                 semantic + " (" +
@@ -179,6 +213,24 @@ Group* pick_transform(DraftState& d, const char* semantic, const std::string& wa
   return best;
 }
 
+// Legacy GLSL's fixed-function matrices, where the shaders read them: the modelview and the
+// projection (gl_ModelViewProjectionMatrix and ftransform() follow from them), and the normal
+// matrix of the modelview. The shaders then light in eye space.
+void legacy_transforms(DraftState& d) {
+  const std::string both = d.options.vertex_source + "\n" + d.options.fragment_source;
+  auto& t = d.out.spec["transforms"];
+  if (uses(both, "gl_ModelViewMatrix") || uses(both, "gl_ModelViewProjectionMatrix") ||
+      uses(both, "ftransform")) {
+    t["modelview"] = field_json("gl_ModelViewMatrix", "mat4");
+    t["projection"] = field_json("gl_ProjectionMatrix", "mat4");
+    d.guess(
+        "transforms.modelview is the built-in gl_ModelViewMatrix, and the projection "
+        "gl_ProjectionMatrix: the host loads them with glLoadMatrix");
+  }
+  if (uses(both, "gl_NormalMatrix"))
+    t["view_normal_matrix"] = field_json("gl_NormalMatrix", "mat3");
+}
+
 // The products a course passes instead of (or beside) model, view and projection: modelview,
 // mvp, view_projection and a normal matrix (of the modelview when the program has no model
 // matrix, which then lights in view space: a guess, printed).
@@ -187,6 +239,7 @@ void write_transform_products(DraftState& d) {
   int unused_score = 0;
   const bool has_model = pick_transform(d, "model", "mat4", "mat4", &unused_score, unused);
   d.out.spec["transforms"] = ordered_json::object();
+  legacy_transforms(d);
   for (const char* semantic : {"modelview", "mvp", "view_projection", "normal_matrix"}) {
     const bool normal = std::string(semantic) == "normal_matrix";
     std::vector<std::string> also;
@@ -227,6 +280,7 @@ bool products_cover(const DraftState& d, const std::string& semantic) {
 // Transforms and the eye: top-level uniforms.
 void write_transforms(DraftState& d) {
   for (const char* semantic : {"model", "view", "projection", "eye"}) {
+    if (d.out.spec["transforms"].contains(semantic)) continue;  // a built-in (legacy_transforms)
     const bool eye = std::string(semantic) == "eye";
     const std::string want = eye ? "vec3" : "mat4";
     Group* best = nullptr;
