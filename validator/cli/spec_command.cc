@@ -59,6 +59,7 @@ void print_notes(const char* what, const std::vector<draft::Note>& notes) {
   for (const auto& n : notes) {
     std::cerr << what << ": " << n.message;
     if (n.where.known()) std::cerr << " (" << n.where.str() << ")";
+    if (std::string(what) == "guess") std::cerr << " [" << draft::guess_confidence(n) << "]";
     std::cerr << "\n";
   }
 }

@@ -46,6 +46,11 @@ struct DraftResult {
 // in `unmapped`, what a spec cannot do without is in `missing` (the draft then does not load).
 DraftResult draft_spec(const frontend::Reflection& reflection, const DraftOptions& options);
 
+// How sure a guess is, from what it rests on: "checked" (the check settled it on the solution's
+// output), "low" (a loose synonym, a default, a value the text does not show), "medium" (a
+// listed synonym, the text's own reading).
+const char* guess_confidence(const Note& guess);
+
 // Marks every guessed entry of result.spec with a "$guess" key holding the guess's sentence
 // (several, joined by "; "): the entry a guess concerns is the path its message opens with
 // ("lights.point.diffuse is ...", "conventions.cutoff_units = ...", "set.mode = 3: ..."). Marks

@@ -56,13 +56,24 @@ ordered_json* entry(ordered_json& spec, const std::vector<std::string>& p) {
 
 }  // namespace
 
+const char* guess_confidence(const Note& guess) {
+  const std::string& m = guess.message;
+  if (m.find("(checked)") != std::string::npos || m.find(", checked)") != std::string::npos)
+    return "checked";
+  for (const char* weak :
+       {"loose synonym", "cannot be read", "not visible", "default", "(0.1", "constant 1s",
+        "a texture of 1s", "names no kind", "at location", " 0.1 × "})
+    if (m.find(weak) != std::string::npos) return "low";
+  return "medium";
+}
+
 void mark_guesses(DraftResult& result) {
   strip(result.spec);
   for (const auto& g : result.guesses) {
     ordered_json* e = entry(result.spec, path_of(g.message));
     if (!e) continue;
     const std::string line = g.where.known() ? " (line " + std::to_string(g.where.line) + ")" : "";
-    std::string text = g.message + line;
+    std::string text = g.message + line + " [" + guess_confidence(g) + "]";
     if (e->contains("$guess")) text = (*e)["$guess"].get<std::string>() + "; " + text;
     (*e)["$guess"] = text;
   }

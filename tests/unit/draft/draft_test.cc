@@ -349,6 +349,23 @@ TEST(Draft, FlatUniformsAndFlatLightArrays) {
   EXPECT_FALSE(p["members"]["position"].contains("$guess"));  // lightPositions: a sure name
 }
 
+TEST(Draft, EachGuessSaysHowSureItIs) {
+  EXPECT_STREQ(
+      guess_confidence({"conventions.x = 1, not 0: ... passes under this one (checked)", {}}),
+      "checked");
+  EXPECT_STREQ(guess_confidence({"transforms.projection is 'P' (a loose synonym)", {}}), "low");
+  EXPECT_STREQ(guess_confidence({"material.shininess is 'Ns'", {}}), "medium");
+  // The marks in the draft carry it too.
+  const std::string frag = frag_with(std::string("uniform vec3 eye;\n") + kMaterial + kDir);
+  auto d = draft_spec(reflect(plain_vert(), frag), {});
+  bool marked = false;
+  for (const auto& [k, v] : d.spec["conventions"].items())
+    if (k == "$guess")
+      marked = v.get<std::string>().find("] ") != std::string::npos ||
+               v.get<std::string>().back() == ']';
+  EXPECT_TRUE(marked) << d.spec["conventions"].dump();
+}
+
 TEST(Draft, GlobalAmbientWhenTheLightsHaveNone) {
   const std::string frag =
       frag_with(std::string("uniform vec3 eye;\nuniform vec3 ambientLight;\n") + kMaterial +
