@@ -1,5 +1,5 @@
 set(cli_sources main.cc common.cc lint_command.cc check_command.cc grade_command.cc spec_command.cc
-                explain_command.cc)
+                spec_settle.cc explain_command.cc)
 add_executable(fiatlux ${cli_sources})
 target_link_libraries(fiatlux PRIVATE fiatlux_alloc_hook fiatlux_lint fiatlux_hostlint fiatlux_gl fiatlux_report fiatlux_spec fiatlux_check fiatlux_grade fiatlux_draft CLI11::CLI11)
 target_include_directories(fiatlux PRIVATE ${PROJECT_SOURCE_DIR}/validator)

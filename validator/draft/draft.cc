@@ -192,7 +192,7 @@ bool typed_light(DraftState& d, Group& g, const MemberMap& lm) {
   if (values.size() < 3) values = {0, 1, 2};
   const LightKind kinds[] = {LightKind::Directional, LightKind::Point, LightKind::Spot};
   for (int k = 0; k < 3; ++k) {
-    LightCandidate c{kinds[k], &g, lm, false};
+    LightCandidate c{kinds[k], &g, lm, false, {}, 0};
     c.selector = sel->name;
     c.selector_value = values[static_cast<size_t>(k)];
     d.lights.push_back(c);
@@ -229,7 +229,7 @@ void map_structs(DraftState& d) {
     }
     if (kind) {
       if (*kind == LightKind::Spot && typed_light(d, g, lm)) continue;
-      d.lights.push_back({*kind, &g, lm, by_name});
+      d.lights.push_back({*kind, &g, lm, by_name, {}, 0});
       continue;
     }
     if (d.not_light_reason.count(&g)) continue;

@@ -201,7 +201,7 @@ void map_flat_lights(DraftState& d) {
                            : std::nullopt;
     if (!kind) continue;
     for (Group* m : members) m->used = true;
-    d.lights.push_back({*kind, &g, lm, false});
+    d.lights.push_back({*kind, &g, lm, false, {}, 0});
     d.guess(std::string("lights.") + spec::light_kind_name(*kind) + ": flat, the plain uniforms " +
                 "named '" + word + "...'" +
                 (size > 0 ? " (arrays of " + std::to_string(size) + ")" : ""),

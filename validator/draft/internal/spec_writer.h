@@ -24,9 +24,9 @@ struct DraftState {
   const DraftOptions& options;
   DraftResult& out;
 
-  std::vector<Group> groups;                          // `used` is set on what the spec takes
-  std::list<Group> flat_groups;  // flat.h: plain uniforms gathered as a material or a light
-  std::vector<LightCandidate> lights;                 // every struct taken for a light
+  std::vector<Group> groups;           // `used` is set on what the spec takes
+  std::list<Group> flat_groups;        // flat.h: plain uniforms gathered as a material or a light
+  std::vector<LightCandidate> lights;  // every struct taken for a light
   std::map<spec::LightKind, LightCandidate*> chosen;  // one per kind, into `lights`
   Group* material = nullptr;
   MemberMap material_map;
@@ -56,5 +56,13 @@ struct DraftState {
 
 // The spec JSON into d.out.spec; what it leaves out or lacks into d.out's lists.
 void write_spec(DraftState& d);
+
+// transforms_writer.cc: the products a course passes (and legacy GLSL's fixed-function matrices)
+// first, then model, view, projection and the eye where no product stands in for them.
+void write_transform_products(DraftState& d);
+void write_transforms(DraftState& d);
+
+// A word of `text`, not part of a longer name (`uses(text, "gl_Vertex")`).
+bool uses(const std::string& text, const std::string& word);
 
 }  // namespace fiatlux::draft::detail
