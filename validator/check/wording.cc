@@ -103,9 +103,6 @@ bool has(const spec::Spec& s, LightKind k) { return s.light(k) != nullptr; }
 bool attenuates(const spec::Spec& s, LightKind k) {
   return has(s, k) && s.conventions_for(k).attenuation_law != AttenuationLaw::kNone;
 }
-bool attenuated(const spec::Spec& s) {
-  return attenuates(s, LightKind::Point) || attenuates(s, LightKind::Spot);
-}
 // The light an attenuation sentence is about: the point light (the attenuation probes'), else the
 // spot, whichever has a law with a falloff.
 LightKind attenuated_kind(const spec::Spec& s) {

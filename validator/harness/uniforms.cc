@@ -273,8 +273,10 @@ std::vector<std::pair<std::string, UniformValue>> uniforms_for(
     if (m.semantic == "ambient") colour(m, name, mat.ambient, out);
     if (m.semantic == "diffuse") colour(m, name, mat.diffuse, out);
     if (m.semantic == "specular") colour(m, name, mat.specular, out);
-    if (m.semantic == "shininess" && !m.is_constant())
-      out.emplace_back(name, declared(m, scalar(mat.shininess), 0.0f));
+    if (m.semantic == "shininess" && !m.is_constant()) {
+      if (m.component >= 0) component(name, m.component, mat.shininess, out);
+      else out.emplace_back(name, declared(m, scalar(mat.shininess), 0.0f));
+    }
   }
   fixed_uniforms(spec, active, out);
   for (const auto& light : spec.lights) {

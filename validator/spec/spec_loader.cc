@@ -49,9 +49,11 @@ const std::vector<std::string> kRequiredKeys = {"spec_version", "name",     "gls
 
 using nlohmann::json;
 
-// The attenuation's coefficients: floats that a course may keep in one vec3 ("component").
+// The model's float quantities, which a course may keep in a component of a vec3 ("component":
+// `vec3 attenuation` holding k_c, k_l, k_q; `vec3 spotParams` holding cutoff and exponent).
 bool coefficient_semantic(const std::string& s) {
-  return s == "attenuation" || s == "constant" || s == "linear" || s == "quadratic";
+  return s == "attenuation" || s == "constant" || s == "linear" || s == "quadratic" ||
+         s == "cutoff" || s == "outer_cutoff" || s == "exponent" || s == "shininess";
 }
 
 bool is_identifier(const std::string& s) {

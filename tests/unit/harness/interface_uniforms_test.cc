@@ -5,6 +5,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <cmath>
+#include <fstream>
 #include <map>
 
 #include "harness/harness.h"
@@ -128,6 +130,33 @@ TEST(InterfaceUniforms, DeclaredTypesBeyondTheModelsAreSentAsDeclared) {
   // The three coefficients fill one vec3, sent once.
   ASSERT_EQ(u.count("uLamp.attenuation"), 1u);
   EXPECT_EQ(u.find("uLamp.attenuation")->second.f, (std::vector<float>{0.25f, 0.5f, 0.75f}));
+}
+
+// Any float quantity may sit in a component of a vec3: a spot's cutoff and exponent in one.
+TEST(InterfaceUniforms, FloatsInComponentsOfOneVec3) {
+  std::ifstream in(kSource + "/tests/conventions/vec4_components/spec.json");
+  std::string text(std::istreambuf_iterator<char>(in), {});
+  for (auto [from, to] :
+       {std::pair{R"("cutoff": { "name": "cosCutoff", "type": "float" })",
+                  R"("cutoff": { "name": "cone", "type": "vec3", "component": 0 })"},
+        std::pair{R"("exponent": { "name": "exponent", "type": "int" })",
+                  R"("exponent": { "name": "cone", "type": "vec3", "component": 2 })"}}) {
+    ASSERT_NE(text.find(from), std::string::npos) << from;
+    text.replace(text.find(from), std::string(from).size(), to);
+  }
+  auto spec = spec::parse_spec("x.json", text);
+  ASSERT_TRUE(spec.ok()) << spec.error().format();
+  probes::Probe p;
+  model::SpotLight s;
+  s.cutoff = 0.5;
+  s.exponent = 6.0;
+  p.scene.spot_lights = {s};
+  auto u = sent(*spec, p);
+  ASSERT_EQ(u.count("uSpot.cone"), 1u);
+  const auto& cone = u.find("uSpot.cone")->second.f;
+  EXPECT_FLOAT_EQ(cone[0], static_cast<float>(std::cos(0.5)));  // the spec's cutoff is a cosine
+  EXPECT_FLOAT_EQ(cone[1], 0.0f);
+  EXPECT_FLOAT_EQ(cone[2], 6.0f);
 }
 
 TEST(InterfaceUniforms, MaterialMapsAndNeutralSamplersGetTexels) {

@@ -296,8 +296,8 @@ TEST(SpecLoader, BadTypeNameListsTheChoices) {
 TEST(SpecLoader, MemberTypeMustFitTheModel) {
   EXPECT_EQ(error_of(edited("\"shininess\": { \"name\": \"shininess\", \"type\": \"float\" }",
                             "\"shininess\": { \"name\": \"shininess\", \"type\": \"vec3\" }")),
-            "specs/x.json:24:51: error: the model needs \"shininess\" to be a float or an int, not "
-            "a vec3");
+            "specs/x.json:24:51: error: the model needs \"shininess\" to be a float or an int, or one "
+            "\"component\" of a vec3, not a vec3");
   // A light's colour may be a vec4 but not a texture: only the material's colours are maps.
   const std::string light_map =
       error_of(edited("\"diffuse\":   { \"name\": \"diffuse\",  \"type\": \"vec3\" }",
