@@ -110,6 +110,7 @@ Status GlBackend::init_gl(RendererInfo base, const char* what, GlProcLoader load
   gl_->GetIntegerv(GL_MAX_DRAW_BUFFERS, &draw_buffers);
   gl_->GetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &attachments);
   gl_->GetIntegerv(GL_MAX_VERTEX_ATTRIBS, &max_attribs_);
+  gl_->GetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &max_units_);
   max_size_ = std::min({tex, rb, dims[0], dims[1]});
   // 32: draw() keeps its glDrawBuffers list on the stack; no driver offers more than 8 today.
   max_attachments_ = std::min({draw_buffers, attachments, 32});

@@ -56,12 +56,10 @@ unsigned GlBackend::constant_texture(const UniformValue& value) {
 }
 
 bool GlBackend::set_sampler(Program& program, int location, const UniformValue& value) {
-  GLint units = 0;
-  gl_->GetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &units);
   auto it = program.samplers.find(location);
   if (it == program.samplers.end()) {
     const int unit = static_cast<int>(program.samplers.size()) + 1;
-    if (unit >= units) return false;
+    if (unit >= max_units_) return false;
     it = program.samplers.emplace(location, Program::Sampler{unit, 0, 0}).first;
   }
   const unsigned tex = constant_texture(value);

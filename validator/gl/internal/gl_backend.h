@@ -157,6 +157,7 @@ class GlBackend : public RenderBackend {
   int max_size_ = 0;         // min of GL_MAX_TEXTURE_SIZE, GL_MAX_RENDERBUFFER_SIZE, viewport
   int max_attachments_ = 0;  // min of GL_MAX_DRAW_BUFFERS, GL_MAX_COLOR_ATTACHMENTS
   int max_attribs_ = 0;      // GL_MAX_VERTEX_ATTRIBS
+  int max_units_ = 0;        // GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS
 
   std::vector<Target> targets_;  // a few sizes, oldest first
   unsigned vao_ = 0;
